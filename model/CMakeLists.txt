@@ -1,0 +1,23 @@
+# The headless core: recordings, geometry, nullspace models and fitting. Eigen only, no Qt.
+add_library(nss_model
+  src/atomic_file.cpp
+  src/coordinates.cpp
+  src/csv_lines.cpp
+  src/json_util.cpp
+  src/least_squares.cpp
+  src/model_selection.cpp
+  src/motive_csv_reader.cpp
+  src/motive_csv_writer.cpp
+  src/nullspace.cpp
+  src/pose.cpp
+  src/product_model.cpp
+  src/recording.cpp
+  src/rotation_manifolds.cpp
+  src/subgroup_models.cpp
+  src/translation_manifolds.cpp
+)
+target_include_directories(nss_model
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(nss_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+nss_warnings(nss_model)

@@ -1,0 +1,55 @@
+#pragma once
+// The paper's translation manifolds (Table II, plus Sphere) and rotation manifolds (Table III, plus Fixed).
+#include "nss/coordinates.h"
+#include "nss/json_util.h"
+#include "nss/pose.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nss {
+
+// A set of positions u of the constrained frame in the fixed frame, with chart coordinates.
+class TranslationManifold
+{
+public:
+    virtual ~TranslationManifold() = default;
+    virtual std::string name() const = 0;
+    virtual std::vector<Coordinate> coordinateSpecs() const = 0;
+    int dof() const { return int(coordinateSpecs().size()); }
+    // Coordinates of the nearest point of the unbounded manifold.
+    virtual void toCoordinates(const Vec3& u, double* xi) const = 0;
+    virtual Vec3 fromCoordinates(const double* xi) const = 0;
+    // Uniform over the bounded manifold's area/length.
+    virtual void sample(Rng& rng, const Coordinate* c, double* xi) const;
+    // Least-squares fit to the points (all assumed inliers).
+    virtual void fit(const std::vector<Vec3>& points) = 0;
+    virtual Json parameters() const = 0;
+    virtual void setParameters(const Json& j) = 0;
+    virtual std::unique_ptr<TranslationManifold> clone() const = 0;
+};
+
+// A set of rotations R of the constrained frame in the fixed frame, with chart coordinates.
+class RotationManifold
+{
+public:
+    virtual ~RotationManifold() = default;
+    virtual std::string name() const = 0;
+    virtual std::vector<Coordinate> coordinateSpecs() const = 0;
+    int dof() const { return int(coordinateSpecs().size()); }
+    virtual void toCoordinates(const Mat3& R, double* xi) const = 0;
+    virtual Mat3 fromCoordinates(const double* xi) const = 0;
+    virtual void sample(Rng& rng, const Coordinate* c, double* xi) const;
+    virtual void fit(const std::vector<Mat3>& rotations) = 0;
+    virtual Json parameters() const = 0;
+    virtual void setParameters(const Json& j) = 0;
+    virtual std::unique_ptr<RotationManifold> clone() const = 0;
+};
+
+std::unique_ptr<TranslationManifold> makeTranslationManifold(const std::string& name);  // nullptr if unknown
+std::unique_ptr<RotationManifold> makeRotationManifold(const std::string& name);
+const std::vector<std::string>& translationManifoldNames();  // "point", "line", ...
+const std::vector<std::string>& rotationManifoldNames();     // "fixed", "oneparallel", ...
+
+} // namespace nss

@@ -1,0 +1,46 @@
+#pragma once
+// Fitting every candidate nullspace model to relative poses and choosing one (DESIGN.md 2c).
+#include "nss/nullspace.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nss {
+
+struct SelectionOptions
+{
+    double maxTranslation = 0.008;                 // metres: a pose within this ...
+    double maxRotation = 5.0 * 3.14159265358979 / 180;  // ... and this is explained by a model
+    double minInlierFraction = 0.8;                // a model must explain this share of the poses
+    PoseMetric metric;
+    std::vector<std::string> models;               // candidates to try; empty = all
+    size_t fitSamples = 1000;                      // poses used to fit (evenly spread); all are scored
+};
+
+// One candidate's fit, scored on all poses. Statistics are over the poses it explains (inliers).
+struct CandidateFit
+{
+    std::unique_ptr<NullspaceModel> model;
+    double inlierFraction = 0;
+    double rmsTranslation = 0, rmsRotation = 0;
+    double p95Translation = 0, p95Rotation = 0;
+    bool accepted = false;
+};
+
+struct Selection
+{
+    std::vector<CandidateFit> candidates;  // ordered by DoF, then by residual
+    int chosen = -1;                       // index into candidates, -1 if none was accepted
+    std::vector<char> inliers;             // per input pose, for the chosen model
+    const CandidateFit* best() const { return chosen >= 0 ? &candidates[size_t(chosen)] : nullptr; }
+};
+
+// Fits all candidates robustly (trimmed refits shed approach motion and glitches), then keeps the
+// lowest-DoF model that explains minInlierFraction of the poses within the thresholds. The chosen
+// model's bounds are the extent of its inliers.
+Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& options = {});
+
+Json candidateToJson(const CandidateFit& c);
+
+} // namespace nss

@@ -1,0 +1,68 @@
+#pragma once
+// A nullspace: a bounded set of relative poses (the constrained frame in the fixed frame) with a chart.
+#include "nss/coordinates.h"
+#include "nss/json_util.h"
+#include "nss/pose.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nss {
+
+// Offsets of a pose from a nullspace: position (m) and rotation (rad).
+struct PoseResidual
+{
+    double translation = 0;
+    double rotation = 0;
+};
+
+// Metric weights used when a model couples position and rotation.
+struct PoseMetric
+{
+    double lengthScale = 0.1;  // metres per radian: 1 rad of rotation weighs as 10 cm of position
+};
+
+// A nullspace model: coordinates xi (one per DoF, each bounded) map to poses, and poses project back.
+class NullspaceModel
+{
+public:
+    virtual ~NullspaceModel() = default;
+    virtual std::string name() const = 0;       // e.g. "cylindrical", "plane×oneparallel"
+    virtual std::string subgroup() const = 0;   // the displacement subgroup the set is a coset of, or ""
+    int dof() const { return int(mCoords.size()); }
+    const std::vector<Coordinate>& coordinates() const { return mCoords; }
+    std::vector<Coordinate>& coordinates() { return mCoords; }
+
+    // Coordinates of the nearest pose of the unbounded model.
+    virtual void toCoordinates(const Pose& x, double* xi) const = 0;
+    virtual Pose fromCoordinates(const double* xi) const = 0;
+    // Fits the geometric parameters to poses (all assumed inliers); bounds are set separately.
+    virtual void fit(const std::vector<Pose>& samples) = 0;
+    virtual Json parameters() const = 0;
+    virtual void setParameters(const Json& j) = 0;
+    virtual std::unique_ptr<NullspaceModel> clone() const = 0;
+
+    // The nearest pose in the model (bounded: coordinates clamped to their ranges).
+    Pose project(const Pose& x, bool bounded = true) const;
+    PoseResidual residual(const Pose& x, bool bounded = true) const;
+    // A pose drawn uniformly over the bounded nullspace.
+    Pose sample(Rng& rng) const;
+    // Sets every coordinate's range to the extent of the given poses.
+    void setBoundsFrom(const std::vector<Pose>& samples);
+
+    Json toJson() const;
+
+protected:
+    virtual void sampleCoordinates(Rng& rng, double* xi) const;
+    std::vector<Coordinate> mCoords;
+};
+
+// Every model name the selection knows: products "T×R" and subgroup cosets.
+std::vector<std::string> candidateModelNames();
+// Creates an unfitted model by name ("×" or "x" between the factors); nullptr if the name is unknown.
+std::unique_ptr<NullspaceModel> makeModel(const std::string& name, const PoseMetric& metric = {});
+// Reads a model written by toJson(); throws JsonFieldError naming the field.
+std::unique_ptr<NullspaceModel> modelFromJson(const Json& j);
+
+} // namespace nss

@@ -1,0 +1,175 @@
+#include "nss/model_selection.h"
+
+#include "nss/error.h"
+#include "nss/manifolds.h"
+#include "product_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace nss {
+namespace {
+
+template <class T>
+std::vector<T> evenSubsample(const std::vector<T>& s, size_t n)
+{
+    if (s.size() <= n) return s;
+    std::vector<T> r;
+    r.reserve(n);
+    for (size_t i = 0; i < n; ++i) r.push_back(s[i * s.size() / n]);
+    return r;
+}
+
+double quantile(std::vector<double> v, double q)
+{
+    if (v.empty()) return 0;
+    size_t k = std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5));
+    std::nth_element(v.begin(), v.begin() + long(k), v.end());
+    return v[k];
+}
+
+// Trimmed refitting: fit, keep the poses within an adaptive cut-off, refit (3 rounds).
+template <class Item, class Fit, class Score>
+void robustFit(const std::vector<Item>& items, Fit fit, Score normalisedResidual)
+{
+    std::vector<Item> current = items;
+    for (int round = 0; round < 4; ++round) {
+        fit(current);
+        if (round == 3) break;
+        std::vector<double> r;
+        r.reserve(items.size());
+        for (const auto& it : items) r.push_back(normalisedResidual(it));
+        double cut = std::clamp(3.0 * 1.4826 * quantile(r, 0.5), 0.5, 2.0);
+        std::vector<Item> next;
+        for (size_t i = 0; i < items.size(); ++i)
+            if (r[i] <= cut) next.push_back(items[i]);
+        if (next.size() < std::max<size_t>(3, items.size() / 4)) break;
+        current.swap(next);
+    }
+}
+
+void score(CandidateFit& c, const std::vector<PoseResidual>& res, const SelectionOptions& o, std::vector<char>* mask)
+{
+    std::vector<double> dt, dr;
+    double st = 0, sr = 0;
+    if (mask) mask->assign(res.size(), 0);
+    for (size_t i = 0; i < res.size(); ++i) {
+        if (res[i].translation <= o.maxTranslation && res[i].rotation <= o.maxRotation) {
+            dt.push_back(res[i].translation);
+            dr.push_back(res[i].rotation);
+            st += res[i].translation * res[i].translation;
+            sr += res[i].rotation * res[i].rotation;
+            if (mask) (*mask)[i] = 1;
+        }
+    }
+    c.inlierFraction = res.empty() ? 0 : double(dt.size()) / double(res.size());
+    c.rmsTranslation = dt.empty() ? 0 : std::sqrt(st / double(dt.size()));
+    c.rmsRotation = dr.empty() ? 0 : std::sqrt(sr / double(dr.size()));
+    c.p95Translation = quantile(dt, 0.95);
+    c.p95Rotation = quantile(dr, 0.95);
+    c.accepted = c.inlierFraction >= o.minInlierFraction;
+}
+
+} // namespace
+
+Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& o)
+{
+    if (samples.size() < 5) throw JobError("too few relative poses to fit (" + std::to_string(samples.size()) + ")");
+    std::vector<std::string> names = o.models.empty() ? candidateModelNames() : o.models;
+    const std::vector<Pose> fitSet = evenSubsample(samples, o.fitSamples);
+    const size_t n = samples.size();
+
+    // Product factors are independent: fit each translation and rotation manifold once.
+    std::map<std::string, std::unique_ptr<TranslationManifold>> tFits;
+    std::map<std::string, std::unique_ptr<RotationManifold>> rFits;
+    std::map<std::string, std::vector<double>> tRes, rRes;
+    std::vector<Vec3> ts;
+    std::vector<Mat3> Rs;
+    for (const auto& s : fitSet) { ts.push_back(s.t); Rs.push_back(s.R); }
+    double xi[8];
+
+    Selection sel;
+    for (const auto& name : names) {
+        auto model = makeModel(name, o.metric);
+        if (!model) throw JobError("unknown model '" + name + "'");
+        CandidateFit c;
+        std::vector<PoseResidual> res(n);
+        if (auto* product = dynamic_cast<ProductModel*>(model.get())) {
+            const std::string tn = product->translation().name(), rn = product->rotation().name();
+            if (!tFits.count(tn)) {
+                auto t = makeTranslationManifold(tn);
+                robustFit(ts, [&](const std::vector<Vec3>& pts) { t->fit(pts); },
+                          [&](const Vec3& u) { t->toCoordinates(u, xi); return (t->fromCoordinates(xi) - u).norm() / o.maxTranslation; });
+                auto& r = tRes[tn];
+                r.resize(n);
+                for (size_t i = 0; i < n; ++i) {
+                    t->toCoordinates(samples[i].t, xi);
+                    r[i] = (t->fromCoordinates(xi) - samples[i].t).norm();
+                }
+                tFits[tn] = std::move(t);
+            }
+            if (!rFits.count(rn)) {
+                auto r = makeRotationManifold(rn);
+                robustFit(Rs, [&](const std::vector<Mat3>& rs) { r->fit(rs); },
+                          [&](const Mat3& R) { r->toCoordinates(R, xi); return rotationAngle(r->fromCoordinates(xi), R) / o.maxRotation; });
+                auto& rr = rRes[rn];
+                rr.resize(n);
+                for (size_t i = 0; i < n; ++i) {
+                    r->toCoordinates(samples[i].R, xi);
+                    rr[i] = rotationAngle(r->fromCoordinates(xi), samples[i].R);
+                }
+                rFits[rn] = std::move(r);
+            }
+            product->setFactors(*tFits[tn], *rFits[rn]);
+            for (size_t i = 0; i < n; ++i) res[i] = {tRes[tn][i], rRes[rn][i]};
+        } else {
+            robustFit(fitSet, [&](const std::vector<Pose>& s) { model->fit(s); },
+                      [&](const Pose& x) {
+                          auto r = model->residual(x, false);
+                          return std::max(r.translation / o.maxTranslation, r.rotation / o.maxRotation);
+                      });
+            for (size_t i = 0; i < n; ++i) res[i] = model->residual(samples[i], false);
+        }
+        c.model = std::move(model);
+        score(c, res, o, nullptr);
+        sel.candidates.push_back(std::move(c));
+    }
+
+    auto cost = [&](const CandidateFit& c) {
+        return c.rmsTranslation / o.maxTranslation + c.rmsRotation / o.maxRotation + (1.0 - c.inlierFraction) * 10;
+    };
+    std::stable_sort(sel.candidates.begin(), sel.candidates.end(), [&](const CandidateFit& a, const CandidateFit& b) {
+        if (a.model->dof() != b.model->dof()) return a.model->dof() < b.model->dof();
+        return cost(a) < cost(b);
+    });
+    for (size_t i = 0; i < sel.candidates.size(); ++i)
+        if (sel.candidates[i].accepted) { sel.chosen = int(i); break; }
+    if (sel.chosen >= 0) {
+        CandidateFit& c = sel.candidates[size_t(sel.chosen)];
+        std::vector<PoseResidual> res(n);
+        for (size_t i = 0; i < n; ++i) res[i] = c.model->residual(samples[i], false);
+        score(c, res, o, &sel.inliers);
+        std::vector<Pose> in;
+        for (size_t i = 0; i < n; ++i)
+            if (sel.inliers[i]) in.push_back(samples[i]);
+        c.model->setBoundsFrom(in);
+    }
+    return sel;
+}
+
+Json candidateToJson(const CandidateFit& c)
+{
+    Json j = {{"model", c.model->name()},
+              {"dof", c.model->dof()},
+              {"inlier_fraction", c.inlierFraction},
+              {"rms_translation_m", c.rmsTranslation},
+              {"rms_rotation_rad", c.rmsRotation},
+              {"p95_translation_m", c.p95Translation},
+              {"p95_rotation_rad", c.p95Rotation},
+              {"accepted", c.accepted}};
+    if (!c.model->subgroup().empty()) j["subgroup"] = c.model->subgroup();
+    return j;
+}
+
+} // namespace nss

@@ -1,0 +1,259 @@
+// Rotation manifolds of the paper's Table III (SO(3), OneParallel, OneAngle) and Fixed.
+#include "least_squares.h"
+#include "nss/manifolds.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace nss {
+
+using detail::principalAxes;
+using detail::refineLeastSquares;
+
+void RotationManifold::sample(Rng& rng, const Coordinate* c, double* xi) const
+{
+    for (int i = 0; i < dof(); ++i) xi[i] = c[i].uniform(rng);
+}
+
+namespace {
+
+Vec3 unitOr(const Vec3& v, const Vec3& fallback)
+{
+    double n = v.norm();
+    return n > 1e-12 && std::isfinite(n) ? Vec3(v / n) : fallback;
+}
+
+std::vector<Mat3> evenSubsample(const std::vector<Mat3>& Rs, size_t n)
+{
+    if (Rs.size() <= n) return Rs;
+    std::vector<Mat3> s;
+    for (size_t i = 0; i < n; ++i) s.push_back(Rs[i * Rs.size() / n]);
+    return s;
+}
+
+Mat3 mean(const std::vector<Mat3>& Rs) { return Rs.empty() ? Mat3::Identity() : meanRotation(Rs.data(), Rs.size()); }
+
+// Rotation vectors of the rotations relative to their mean, in the fixed frame.
+std::vector<Vec3> relativeRotationVectors(const std::vector<Mat3>& Rs, const Mat3& Rm)
+{
+    std::vector<Vec3> w;
+    w.reserve(Rs.size());
+    for (const auto& R : Rs) w.push_back(logSO3(R * Rm.transpose()));
+    return w;
+}
+
+// The minimal rotation taking R*vc onto vf, applied to R.
+Mat3 alignVector(const Mat3& R, const Vec3& vc, const Vec3& vf) { return rotationBetween(R * vc, vf) * R; }
+
+class SO3Manifold final : public RotationManifold
+{
+public:
+    std::string name() const override { return "so3"; }
+    std::vector<Coordinate> coordinateSpecs() const override { return {{"wx"}, {"wy"}, {"wz"}}; }
+    void toCoordinates(const Mat3& R, double* xi) const override
+    {
+        Vec3 w = logSO3(R * mRm.transpose());
+        xi[0] = w.x(); xi[1] = w.y(); xi[2] = w.z();
+    }
+    Mat3 fromCoordinates(const double* xi) const override { return expSO3(Vec3(xi[0], xi[1], xi[2])) * mRm; }
+    void sample(Rng& rng, const Coordinate* c, double* xi) const override
+    {
+        // Within the box of rotation vectors; the whole group (bounds past pi) is sampled uniformly (Haar).
+        bool whole = true;
+        for (int i = 0; i < 3; ++i) whole = whole && c[i].lo <= -M_PI + 1e-6 && c[i].hi >= M_PI - 1e-6;
+        if (!whole) return RotationManifold::sample(rng, c, xi);
+        std::normal_distribution<double> g;
+        Quat q(g(rng), g(rng), g(rng), g(rng));
+        Vec3 w = logSO3(q.normalized().toRotationMatrix() * mRm.transpose());
+        xi[0] = w.x(); xi[1] = w.y(); xi[2] = w.z();
+    }
+    void fit(const std::vector<Mat3>& Rs) override { mRm = mean(Rs); }
+    Json parameters() const override { return {{"reference", toJson(mRm)}}; }
+    void setParameters(const Json& j) override { mRm = rotationField(j, "reference"); }
+    std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<SO3Manifold>(*this); }
+
+private:
+    Mat3 mRm = Mat3::Identity();
+};
+
+class FixedRotation final : public RotationManifold
+{
+public:
+    std::string name() const override { return "fixed"; }
+    std::vector<Coordinate> coordinateSpecs() const override { return {}; }
+    void toCoordinates(const Mat3&, double*) const override {}
+    Mat3 fromCoordinates(const double*) const override { return mR0; }
+    void fit(const std::vector<Mat3>& Rs) override { mR0 = mean(Rs); }
+    Json parameters() const override { return {{"rotation", toJson(mR0)}}; }
+    void setParameters(const Json& j) override { mR0 = rotationField(j, "rotation"); }
+    std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<FixedRotation>(*this); }
+
+private:
+    Mat3 mR0 = Mat3::Identity();
+};
+
+// R * vc parallel to vf: a spin about vf (paper: OneParallel[v_f], with v_c fitted too).
+class OneParallelRotation final : public RotationManifold
+{
+public:
+    std::string name() const override { return "oneparallel"; }
+    std::vector<Coordinate> coordinateSpecs() const override { return {{"spin", true}}; }
+    void toCoordinates(const Mat3& R, double* xi) const override
+    {
+        xi[0] = spinAbout(alignVector(R, mVc, mVf) * mB.transpose(), mVf);
+    }
+    Mat3 fromCoordinates(const double* xi) const override { return rotAxis(mVf, xi[0]) * mB; }
+    void fit(const std::vector<Mat3>& Rs) override
+    {
+        Mat3 Rm = mean(Rs);
+        Mat3 axes;
+        Vec3 m, var;
+        principalAxes(relativeRotationVectors(Rs, Rm), m, axes, var);
+        // The spin axis is the dominant direction of the relative rotations (defined up to sign).
+        mVf = axes.col(0);
+        Vec3 sum = Vec3::Zero();
+        for (const auto& R : Rs) sum += R.transpose() * mVf;
+        mVc = unitOr(sum, Rm.transpose() * mVf);
+        refine(evenSubsample(Rs, 300));
+        mB = alignVector(Rm, mVc, mVf);
+    }
+    Json parameters() const override
+    {
+        return {{"fixed_vector", toJson(mVf)}, {"constrained_vector", toJson(mVc)}, {"reference", toJson(mB)}};
+    }
+    void setParameters(const Json& j) override
+    {
+        mVf = unitField(j, "fixed_vector");
+        mVc = unitField(j, "constrained_vector");
+        mB = alignVector(rotationField(j, "reference"), mVc, mVf);
+    }
+    std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<OneParallelRotation>(*this); }
+
+private:
+    void refine(const std::vector<Mat3>& Rs)
+    {
+        Eigen::VectorXd x(6);
+        x << mVf, mVc;
+        auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
+            Vec3 vf = unitOr(v.head<3>(), mVf), vc = unitOr(v.tail<3>(), mVc);
+            for (size_t i = 0; i < Rs.size(); ++i) r.segment<3>(3 * i) = (Rs[i] * vc).cross(vf);
+        };
+        refineLeastSquares(f, x, int(3 * Rs.size()));
+        mVf = unitOr(x.head<3>(), mVf);
+        mVc = unitOr(x.tail<3>(), mVc);
+    }
+    Vec3 mVf = Vec3::UnitZ(), mVc = Vec3::UnitZ();
+    Mat3 mB = Mat3::Identity();
+};
+
+// angle(vf, R * vc) = theta: R * vc on a cone about vf, plus a spin about vc (2 DoF).
+class OneAngleRotation final : public RotationManifold
+{
+public:
+    std::string name() const override { return "oneangle"; }
+    std::vector<Coordinate> coordinateSpecs() const override { return {{"cone", true}, {"spin", true}}; }
+    void toCoordinates(const Mat3& R, double* xi) const override
+    {
+        Mat3 P = ontoCone(R);
+        Vec3 u = P * mVc, u0 = mA * mVc;
+        Vec3 a = u0 - u0.dot(mVf) * mVf, b = u - u.dot(mVf) * mVf;
+        xi[0] = std::atan2(mVf.dot(a.cross(b)), a.dot(b));
+        xi[1] = spinAbout(mA.transpose() * rotAxis(mVf, xi[0]).transpose() * P, mVc);
+    }
+    Mat3 fromCoordinates(const double* xi) const override
+    {
+        return rotAxis(mVf, xi[0]) * mA * rotAxis(mVc, xi[1]);
+    }
+    void fit(const std::vector<Mat3>& Rs) override
+    {
+        Mat3 Rm = mean(Rs);
+        Mat3 axes;
+        Vec3 m, var;
+        principalAxes(relativeRotationVectors(Rs, Rm), m, axes, var);
+        const std::vector<Mat3> sub = evenSubsample(Rs, 300);
+        // The two dominant rotation directions span {vf, R*vc}; try both assignments and their mixes.
+        Vec3 e1 = axes.col(0), e2 = axes.col(1);
+        const Vec3 tries[4][2] = {{e1, e2}, {e2, e1}, {(e1 + e2).normalized(), (e1 - e2).normalized()},
+                                  {(e1 - e2).normalized(), (e1 + e2).normalized()}};
+        double best = HUGE_VAL;
+        for (const auto& t : tries) {
+            Eigen::VectorXd x(7);
+            Vec3 vc = Rm.transpose() * t[1];
+            x << t[0], vc, meanAngle(sub, t[0], vc);
+            double cost = refine(sub, x);
+            if (cost < best) {
+                best = cost;
+                mVf = unitOr(x.head<3>(), t[0]);
+                mVc = unitOr(x.segment<3>(3), vc);
+                mTheta = x[6];
+            }
+        }
+        mA = Mat3::Identity();
+        mA = ontoCone(Rm);
+    }
+    Json parameters() const override
+    {
+        return {{"fixed_vector", toJson(mVf)}, {"constrained_vector", toJson(mVc)}, {"angle", mTheta},
+                {"reference", toJson(mA)}};
+    }
+    void setParameters(const Json& j) override
+    {
+        mVf = unitField(j, "fixed_vector");
+        mVc = unitField(j, "constrained_vector");
+        mTheta = numberField(j, "angle");
+        if (mTheta < 0 || mTheta > M_PI) throw JsonFieldError("field 'angle' must lie in [0, pi]");
+        mA = ontoCone(rotationField(j, "reference"));
+    }
+    std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<OneAngleRotation>(*this); }
+
+private:
+    static double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+    static double meanAngle(const std::vector<Mat3>& Rs, const Vec3& vf, const Vec3& vc)
+    {
+        double s = 0;
+        for (const auto& R : Rs) s += angleBetween(vf, R * vc);
+        return Rs.empty() ? 0 : s / double(Rs.size());
+    }
+    static double refine(const std::vector<Mat3>& Rs, Eigen::VectorXd& x)
+    {
+        auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
+            Vec3 vf = unitOr(v.head<3>(), Vec3::UnitZ()), vc = unitOr(v.segment<3>(3), Vec3::UnitZ());
+            for (size_t i = 0; i < Rs.size(); ++i) r[i] = angleBetween(vf, Rs[i] * vc) - v[6];
+        };
+        return refineLeastSquares(f, x, int(Rs.size()));
+    }
+    // The nearest rotation (tilting R*vc along the great circle through vf) with angle(vf, R*vc) = theta.
+    Mat3 ontoCone(const Mat3& R) const
+    {
+        Vec3 u = R * mVc;
+        Vec3 w = mVf.cross(u);
+        if (w.norm() < 1e-9) {
+            Vec3 e1, e2;
+            orthonormalBasis(mVf, e1, e2);
+            w = e1;
+        }
+        return rotAxis(w.normalized(), mTheta - angleBetween(mVf, u)) * R;
+    }
+    Vec3 mVf = Vec3::UnitZ(), mVc = Vec3::UnitZ();
+    double mTheta = 0;
+    Mat3 mA = Mat3::Identity();
+};
+
+} // namespace
+
+const std::vector<std::string>& rotationManifoldNames()
+{
+    static const std::vector<std::string> names = {"fixed", "oneparallel", "oneangle", "so3"};
+    return names;
+}
+
+std::unique_ptr<RotationManifold> makeRotationManifold(const std::string& n)
+{
+    if (n == "so3") return std::make_unique<SO3Manifold>();
+    if (n == "fixed") return std::make_unique<FixedRotation>();
+    if (n == "oneparallel") return std::make_unique<OneParallelRotation>();
+    if (n == "oneangle") return std::make_unique<OneAngleRotation>();
+    return nullptr;
+}
+
+} // namespace nss
