@@ -9,11 +9,16 @@ add_library(nss_model
   src/motive_csv_reader.cpp
   src/motive_csv_writer.cpp
   src/nullspace.cpp
+  src/objects.cpp
   src/pose.cpp
   src/product_model.cpp
   src/recording.cpp
+  src/relative_poses.cpp
+  src/segments.cpp
+  src/skill_file.cpp
   src/rotation_manifolds.cpp
   src/subgroup_models.cpp
+  src/synth.cpp
   src/translation_manifolds.cpp
 )
 target_include_directories(nss_model

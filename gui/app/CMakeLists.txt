@@ -1,1 +1,18 @@
+# The nullspace-studio executable: headless commands now, the editor later (issue 5).
+add_library(nss_commands STATIC
+  commands/cli_common.cpp
+  commands/fit_command.cpp
+  commands/sample_command.cpp
+  commands/distance_command.cpp
+  commands/synth_command.cpp
+)
+target_include_directories(nss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/commands)
+target_link_libraries(nss_commands PUBLIC nss_model CLI11::CLI11)
+target_compile_definitions(nss_commands PRIVATE NSS_VERSION="${PROJECT_VERSION}")
+nss_warnings(nss_commands)
 
+add_executable(nullspace-studio main.cpp)
+target_link_libraries(nullspace-studio PRIVATE nss_commands)
+target_compile_definitions(nullspace-studio PRIVATE NSS_VERSION="${PROJECT_VERSION}")
+nss_warnings(nullspace-studio)
+install(TARGETS nullspace-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

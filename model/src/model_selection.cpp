@@ -69,6 +69,10 @@ void score(CandidateFit& c, const std::vector<PoseResidual>& res, const Selectio
     c.p95Translation = quantile(dt, 0.95);
     c.p95Rotation = quantile(dr, 0.95);
     c.accepted = c.inlierFraction >= o.minInlierFraction;
+    double data = 0;
+    for (const auto& r : res)
+        data += std::min(9.0 * (std::pow(r.translation / o.maxTranslation, 2) + std::pow(r.rotation / o.maxRotation, 2)), 9.0);
+    c.cost = data + c.model->parameterCount() * std::log(double(std::max<size_t>(2, res.size())));
 }
 
 } // namespace
@@ -136,12 +140,9 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
         sel.candidates.push_back(std::move(c));
     }
 
-    auto cost = [&](const CandidateFit& c) {
-        return c.rmsTranslation / o.maxTranslation + c.rmsRotation / o.maxRotation + (1.0 - c.inlierFraction) * 10;
-    };
     std::stable_sort(sel.candidates.begin(), sel.candidates.end(), [&](const CandidateFit& a, const CandidateFit& b) {
         if (a.model->dof() != b.model->dof()) return a.model->dof() < b.model->dof();
-        return cost(a) < cost(b);
+        return a.cost < b.cost;
     });
     for (size_t i = 0; i < sel.candidates.size(); ++i)
         if (sel.candidates[i].accepted) { sel.chosen = int(i); break; }
@@ -167,7 +168,9 @@ Json candidateToJson(const CandidateFit& c)
               {"rms_rotation_rad", c.rmsRotation},
               {"p95_translation_m", c.p95Translation},
               {"p95_rotation_rad", c.p95Rotation},
-              {"accepted", c.accepted}};
+              {"accepted", c.accepted},
+              {"parameters", c.model->parameterCount()},
+              {"cost", c.cost}};
     if (!c.model->subgroup().empty()) j["subgroup"] = c.model->subgroup();
     return j;
 }

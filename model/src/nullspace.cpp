@@ -53,7 +53,7 @@ Json NullspaceModel::toJson() const
     j["parameters"] = parameters();
     Json coords = Json::array();
     for (const auto& c : mCoords) {
-        Json cj = {{"name", c.name}, {"unit", c.angle ? "rad" : "m"}, {"min", c.lo}, {"max", c.hi}};
+        Json cj = {{"name", c.name}, {"unit", c.angle || c.radians ? "rad" : "m"}, {"min", c.lo}, {"max", c.hi}};
         if (c.angle) cj["full_circle"] = c.fullCircle();
         coords.push_back(cj);
     }

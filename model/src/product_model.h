@@ -13,6 +13,7 @@ public:
     ProductModel(const ProductModel& o);
     std::string name() const override { return mT->name() + "×" + mR->name(); }
     std::string subgroup() const override;
+    int parameterCount() const override { return mT->parameterCount() + mR->parameterCount(); }
     void toCoordinates(const Pose& x, double* xi) const override;
     Pose fromCoordinates(const double* xi) const override;
     void fit(const std::vector<Pose>& samples) override;

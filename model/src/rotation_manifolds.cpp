@@ -49,6 +49,7 @@ class SO3Manifold final : public RotationManifold
 {
 public:
     std::string name() const override { return "so3"; }
+    int parameterCount() const override { return 0; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"wx"}, {"wy"}, {"wz"}}; }
     void toCoordinates(const Mat3& R, double* xi) const override
     {
@@ -80,6 +81,7 @@ class FixedRotation final : public RotationManifold
 {
 public:
     std::string name() const override { return "fixed"; }
+    int parameterCount() const override { return 3; }
     std::vector<Coordinate> coordinateSpecs() const override { return {}; }
     void toCoordinates(const Mat3&, double*) const override {}
     Mat3 fromCoordinates(const double*) const override { return mR0; }
@@ -97,6 +99,7 @@ class OneParallelRotation final : public RotationManifold
 {
 public:
     std::string name() const override { return "oneparallel"; }
+    int parameterCount() const override { return 4; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"spin", true}}; }
     void toCoordinates(const Mat3& R, double* xi) const override
     {
@@ -136,7 +139,8 @@ private:
         x << mVf, mVc;
         auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
             Vec3 vf = unitOr(v.head<3>(), mVf), vc = unitOr(v.tail<3>(), mVc);
-            for (size_t i = 0; i < Rs.size(); ++i) r.segment<3>(3 * i) = (Rs[i] * vc).cross(vf);
+            // R vc - vf, not the cross product: that one is also zero for the antiparallel solution.
+            for (size_t i = 0; i < Rs.size(); ++i) r.segment<3>(3 * i) = Rs[i] * vc - vf;
         };
         refineLeastSquares(f, x, int(3 * Rs.size()));
         mVf = unitOr(x.head<3>(), mVf);
@@ -151,6 +155,7 @@ class OneAngleRotation final : public RotationManifold
 {
 public:
     std::string name() const override { return "oneangle"; }
+    int parameterCount() const override { return 5; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"cone", true}, {"spin", true}}; }
     void toCoordinates(const Mat3& R, double* xi) const override
     {

@@ -42,7 +42,7 @@ public:
     enum Kind { Revolute, Helical, Cylindrical };
     ScrewCoset(Kind k, const PoseMetric& m) : mKind(k), mMetric(m)
     {
-        mCoords.push_back({"theta", k != Helical});  // a helix never closes
+        mCoords.push_back({"theta", k != Helical, true});  // a helix never closes
         if (k == Cylindrical) mCoords.push_back({"h"});
     }
     std::string name() const override
@@ -50,6 +50,8 @@ public:
         return mKind == Revolute ? "revolute" : mKind == Helical ? "helical" : "cylindrical";
     }
     std::string subgroup() const override { return name(); }
+    // axis (4) + reference rotation (3) + reference position off the orbit (2), plus the pitch
+    int parameterCount() const override { return mKind == Helical ? 10 : 9; }
 
     void toCoordinates(const Pose& x, double* xi) const override
     {
@@ -65,17 +67,16 @@ public:
         double theta = std::atan2(B, A);
         if (mKind == Helical && std::abs(mPitch) > 1e-12) {
             auto f = [&](double t) { return std::pow(c - mPitch * t, 2) - A * std::cos(t) - B * std::sin(t); };
-            double best = theta, bestF = f(theta);
-            for (double t : {theta, c / mPitch}) {
-                for (int it = 0; it < 12; ++it) {
-                    double g = -2 * mPitch * (c - mPitch * t) + A * std::sin(t) - B * std::cos(t);
-                    double h = 2 * mPitch * mPitch + A * std::cos(t) + B * std::sin(t);
-                    if (h <= 1e-12) break;
-                    t -= g / h;
-                }
-                if (f(t) < bestF) { bestF = f(t); best = t; }
+            // Newton from the revolute angle, staying on the reference turn: with a small pitch, jumping
+            // to another turn would absorb axial scatter into whole turns.
+            double t = theta;
+            for (int it = 0; it < 12; ++it) {
+                double g = -2 * mPitch * (c - mPitch * t) + A * std::sin(t) - B * std::cos(t);
+                double h = 2 * mPitch * mPitch + A * std::cos(t) + B * std::sin(t);
+                if (h <= 1e-12) break;
+                t = std::clamp(t - g / h, theta - M_PI, theta + M_PI);
             }
-            theta = best;  // helical angles are not wrapped: the pitch makes every turn distinct
+            if (f(t) < f(theta)) theta = t;
         }
         xi[0] = theta;
         if (mKind == Cylindrical) xi[1] = c;
@@ -207,6 +208,7 @@ public:
     explicit SphericalCoset(const PoseMetric& m) : mMetric(m) { mCoords = {{"wx"}, {"wy"}, {"wz"}}; }
     std::string name() const override { return "spherical"; }
     std::string subgroup() const override { return "spherical"; }
+    int parameterCount() const override { return 6; }
 
     void toCoordinates(const Pose& x, double* xi) const override
     {

@@ -55,6 +55,7 @@ class R3Manifold final : public TranslationManifold
 {
 public:
     std::string name() const override { return "r3"; }
+    int parameterCount() const override { return 0; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"x"}, {"y"}, {"z"}}; }
     void toCoordinates(const Vec3& u, double* xi) const override { xi[0] = u.x(); xi[1] = u.y(); xi[2] = u.z(); }
     Vec3 fromCoordinates(const double* xi) const override { return Vec3(xi[0], xi[1], xi[2]); }
@@ -68,6 +69,7 @@ class PointManifold final : public TranslationManifold
 {
 public:
     std::string name() const override { return "point"; }
+    int parameterCount() const override { return 3; }
     std::vector<Coordinate> coordinateSpecs() const override { return {}; }
     void toCoordinates(const Vec3&, double*) const override {}
     Vec3 fromCoordinates(const double*) const override { return mP; }
@@ -89,6 +91,7 @@ class LineManifold final : public TranslationManifold
 {
 public:
     std::string name() const override { return "line"; }
+    int parameterCount() const override { return 4; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"s"}}; }
     void toCoordinates(const Vec3& u, double* xi) const override { xi[0] = (u - mP).dot(mA); }
     Vec3 fromCoordinates(const double* xi) const override { return mP + xi[0] * mA; }
@@ -111,6 +114,7 @@ class PlaneManifold final : public TranslationManifold
 {
 public:
     std::string name() const override { return "plane"; }
+    int parameterCount() const override { return 3; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"u"}, {"v"}}; }
     void toCoordinates(const Vec3& u, double* xi) const override
     {
@@ -164,6 +168,7 @@ class CircleManifold final : public TranslationManifold
 {
 public:
     std::string name() const override { return "circle"; }
+    int parameterCount() const override { return 6; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"phi", true}}; }
     void toCoordinates(const Vec3& u, double* xi) const override { xi[0] = mF.angleOf(u); }
     Vec3 fromCoordinates(const double* xi) const override { return mF.p + mR * mF.radial(xi[0]); }
@@ -229,6 +234,7 @@ class CylinderManifold final : public TranslationManifold
 {
 public:
     std::string name() const override { return "cylinder"; }
+    int parameterCount() const override { return 5; }
     std::vector<Coordinate> coordinateSpecs() const override { return {{"phi", true}, {"h"}}; }
     void toCoordinates(const Vec3& u, double* xi) const override
     {
@@ -319,6 +325,7 @@ class SphereManifold final : public TranslationManifold
 {
 public:
     std::string name() const override { return "sphere"; }
+    int parameterCount() const override { return 4; }
     // polar: angle from the cap's centre direction (radians, linear in [0, pi]); azimuth about it.
     std::vector<Coordinate> coordinateSpecs() const override { return {{"polar"}, {"azimuth", true}}; }
     void toCoordinates(const Vec3& u, double* xi) const override

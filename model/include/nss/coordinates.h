@@ -13,6 +13,7 @@ struct Coordinate
 {
     std::string name;
     bool angle = false;      // periodic (radians); ranges may wrap
+    bool radians = false;    // an angle that does not wrap (a helix's turn); periodic ones are radians too
     double lo = 0, hi = 0;   // bounds; for angles hi - lo >= 2*pi means the full circle
 
     bool fullCircle() const { return angle && hi - lo >= 2 * 3.14159265358979323846 - 1e-9; }

@@ -18,6 +18,8 @@ public:
     virtual std::string name() const = 0;
     virtual std::vector<Coordinate> coordinateSpecs() const = 0;
     int dof() const { return int(coordinateSpecs().size()); }
+    // Number of free geometric parameters (for comparing models of equal DoF).
+    virtual int parameterCount() const = 0;
     // Coordinates of the nearest point of the unbounded manifold.
     virtual void toCoordinates(const Vec3& u, double* xi) const = 0;
     virtual Vec3 fromCoordinates(const double* xi) const = 0;
@@ -38,6 +40,7 @@ public:
     virtual std::string name() const = 0;
     virtual std::vector<Coordinate> coordinateSpecs() const = 0;
     int dof() const { return int(coordinateSpecs().size()); }
+    virtual int parameterCount() const = 0;
     virtual void toCoordinates(const Mat3& R, double* xi) const = 0;
     virtual Mat3 fromCoordinates(const double* xi) const = 0;
     virtual void sample(Rng& rng, const Coordinate* c, double* xi) const;

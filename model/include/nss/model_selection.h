@@ -26,11 +26,14 @@ struct CandidateFit
     double rmsTranslation = 0, rmsRotation = 0;
     double p95Translation = 0, p95Rotation = 0;
     bool accepted = false;
+    // BIC-like cost for ranking models of equal DoF: truncated squared residuals (sigma = threshold/3)
+    // over all poses plus log(n) per geometric parameter.
+    double cost = 0;
 };
 
 struct Selection
 {
-    std::vector<CandidateFit> candidates;  // ordered by DoF, then by residual
+    std::vector<CandidateFit> candidates;  // ordered by DoF, then by cost
     int chosen = -1;                       // index into candidates, -1 if none was accepted
     std::vector<char> inliers;             // per input pose, for the chosen model
     const CandidateFit* best() const { return chosen >= 0 ? &candidates[size_t(chosen)] : nullptr; }

@@ -31,6 +31,8 @@ public:
     virtual std::string name() const = 0;       // e.g. "cylindrical", "plane×oneparallel"
     virtual std::string subgroup() const = 0;   // the displacement subgroup the set is a coset of, or ""
     int dof() const { return int(mCoords.size()); }
+    // Free geometric parameters: the tie-break between models of equal DoF (fewer wins unless it fits worse).
+    virtual int parameterCount() const = 0;
     const std::vector<Coordinate>& coordinates() const { return mCoords; }
     std::vector<Coordinate>& coordinates() { return mCoords; }
 

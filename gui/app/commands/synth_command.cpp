@@ -1,0 +1,66 @@
+// `nullspace-studio synth`: a seeded, reproducible Motive take of a skill demonstrated with human variability.
+#include "cli_common.h"
+
+#include "nss/atomic_file.h"
+#include "nss/motive_csv.h"
+#include "nss/synth.h"
+
+#include <iostream>
+#include <memory>
+
+namespace nss::cli {
+namespace {
+
+struct SynthArgs
+{
+    std::string skill, output, truth, units = "Meters";
+    unsigned long long seed = 1;
+    int demos = 12;
+};
+
+int runSynth(const SynthArgs& a)
+{
+    SynthOptions o;
+    o.seed = a.seed;
+    if (a.demos < 2) throw std::invalid_argument("--demos must be at least 2");
+    o.demonstrations = a.demos;
+    SynthTake take = synthesizeSkill(a.skill, o);
+    MotiveWriteOptions w;
+    w.takeName = "synthetic " + a.skill + " seed " + std::to_string(a.seed);
+    w.lengthUnits = a.units;
+    writeMotiveCsv(a.output, take.recording, w);
+    if (!a.truth.empty()) {
+        Json t = {{"skill", a.skill},
+                  {"fixed", take.fixedBody},
+                  {"constrained", take.constrainedBody},
+                  {"nullspace", take.truth->toJson()}};
+        if (take.constrainedPoint) t["constrained_point"] = toJson(*take.constrainedPoint);
+        Json seg = Json::array(), app = Json::array();
+        for (auto [f, l] : take.segments) seg.push_back({f, l});
+        for (auto [f, l] : take.approaches) app.push_back({f, l});
+        t["segments"] = seg;
+        t["approaches"] = app;
+        writeFileAtomically(a.truth, t.dump(2) + "\n");
+    }
+    std::cerr << "synth: " << a.skill << ": " << take.recording.frameCount() << " frames, " << take.segments.size()
+              << " demonstrations, " << take.fixedBody << " (fixed) / " << take.constrainedBody << " (constrained)\n";
+    return Done;
+}
+
+} // namespace
+
+Action addSynthCommand(CLI::App& app)
+{
+    auto a = std::make_shared<SynthArgs>();
+    auto* c = app.add_subcommand("synth", "Generate a Motive take of a skill with known truth (demo and test data)");
+    c->add_option("skill", a->skill, "grasp, place, move, pull, mix or pour")->required()
+        ->check(CLI::IsMember({"grasp", "place", "move", "pull", "mix", "pour"}));
+    c->add_option("-o,--output", a->output, "Write the take (Motive CSV) here")->required();
+    c->add_option("--truth", a->truth, "Also write the true nullspace and segments (JSON) here");
+    c->add_option("--seed", a->seed, "Random seed");
+    c->add_option("--demos", a->demos, "Number of demonstrations (default 12)");
+    c->add_option("--units", a->units, "Length units of the take")->check(CLI::IsMember({"Meters", "Millimeters", "Centimeters"}));
+    return [a] { return runSynth(*a); };
+}
+
+} // namespace nss::cli

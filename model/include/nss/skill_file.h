@@ -1,0 +1,27 @@
+#pragma once
+// Skill documents (SKILL.json, INTERFACES.md): writing a fitted skill and reading one back.
+#include "nss/json_util.h"
+#include "nss/nullspace.h"
+
+#include <memory>
+#include <string>
+
+namespace nss {
+
+inline constexpr const char* kSkillFormat = "nullspace-studio.skill";
+inline constexpr int kSkillVersion = 1;
+
+struct Skill
+{
+    std::string fixed, constrained;
+    std::unique_ptr<NullspaceModel> nullspace;
+    Json document;  // the whole file as read (constraints, fit report, provenance)
+};
+
+// Reads and validates SKILL.json; throws InputError("FILE", line, what).
+Skill readSkillFile(const std::string& path);
+
+// Reads a JSON file; syntax errors become InputError with the line. Shared by all our JSON readers.
+Json readJsonFile(const std::string& path);
+
+} // namespace nss

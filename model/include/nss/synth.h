@@ -1,0 +1,44 @@
+#pragma once
+// Synthetic demonstrations of the paper's skills with known truth, for demo takes and accuracy tests.
+#include "nss/nullspace.h"
+#include "nss/recording.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace nss {
+
+struct SynthOptions
+{
+    uint64_t seed = 1;
+    int demonstrations = 12;
+    double frameRate = 120;
+    int64_t firstFrame = 1000;
+    double demoScatterM = 0.002, demoScatterRad = 1.5 * 3.14159265358979 / 180;   // per demonstration
+    double trackingNoiseM = 0.0003, trackingNoiseRad = 0.15 * 3.14159265358979 / 180;  // per frame, per body
+    double occlusionFraction = 0.03;  // share of frames lost in gaps of the constrained body
+};
+
+// A generated take with its ground truth.
+struct SynthTake
+{
+    std::string skill;
+    Recording recording;
+    std::string fixedBody, constrainedBody;
+    std::optional<Vec3> constrainedPoint;               // fit with --point X,Y,Z when set
+    std::unique_ptr<NullspaceModel> truth;              // bounded true nullspace (of the point frame if set)
+    std::vector<std::pair<int64_t, int64_t>> segments;  // Frame ranges where the skill is performed
+    std::vector<std::pair<int64_t, int64_t>> approaches;  // Frame ranges of approach/retreat motion
+};
+
+const std::vector<std::string>& synthSkillNames();  // grasp, place, move, pull, mix, pour
+// The true model of a skill (bounded), in its fixed body's frame.
+std::unique_ptr<NullspaceModel> skillTruth(const std::string& skill);
+// Throws std::invalid_argument for an unknown skill.
+SynthTake synthesizeSkill(const std::string& skill, const SynthOptions& options = {});
+
+} // namespace nss

@@ -1,0 +1,86 @@
+#include "nss/objects.h"
+
+#include "nss/error.h"
+#include "nss/json_util.h"
+#include "nss/skill_file.h"
+
+namespace nss {
+
+Pose Geometry::frame() const
+{
+    return {rotationBetween(Vec3::UnitZ(), direction), point};
+}
+
+const Geometry* ObjectDef::geometry(const std::string& n) const
+{
+    for (const auto& g : geometries)
+        if (g.name == n) return &g;
+    return nullptr;
+}
+
+const ObjectDef* ObjectLibrary::objectForBody(const std::string& body) const
+{
+    for (const auto& o : objects)
+        if (o.body == body) return &o;
+    return nullptr;
+}
+
+ObjectLibrary readObjectLibrary(const std::string& path)
+{
+    Json j = readJsonFile(path);
+    ObjectLibrary lib;
+    lib.file = path;
+    auto bad = [&](const std::string& what) { return InputError(path, 0, what); };
+    if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array())
+        throw bad("an object library needs an 'objects' array");
+    for (size_t i = 0; i < j["objects"].size(); ++i) {
+        const Json& o = j["objects"][i];
+        const std::string where = "objects[" + std::to_string(i) + "]";
+        if (!o.is_object() || !o.contains("name") || !o["name"].is_string())
+            throw bad(where + ": missing string field 'name'");
+        ObjectDef def;
+        def.name = o["name"].get<std::string>();
+        def.body = o.contains("body") && o["body"].is_string() ? o["body"].get<std::string>() : def.name;
+        def.mesh = o.contains("mesh") && o["mesh"].is_string() ? o["mesh"].get<std::string>() : "";
+        if (lib.objectForBody(def.body)) throw bad(where + ": body '" + def.body + "' is bound to two objects");
+        const Json geoms = o.value("geometries", Json::array());
+        if (!geoms.is_array()) throw bad(where + ": 'geometries' must be an array");
+        for (size_t k = 0; k < geoms.size(); ++k) {
+            const Json& g = geoms[k];
+            const std::string gw = where + ".geometries[" + std::to_string(k) + "]";
+            try {
+                Geometry geo;
+                if (!g.is_object() || !g.contains("name") || !g["name"].is_string() || !g.contains("type") ||
+                    !g["type"].is_string())
+                    throw JsonFieldError("needs string fields 'name' and 'type'");
+                geo.name = g["name"].get<std::string>();
+                geo.type = g["type"].get<std::string>();
+                geo.point = vec3Field(g, "point");
+                if (geo.type == "line") geo.direction = unitField(g, "direction");
+                else if (geo.type == "plane") geo.direction = unitField(g, "normal");
+                else if (geo.type == "circle") {
+                    geo.direction = unitField(g, "normal");
+                    geo.radius = numberField(g, "radius");
+                } else if (geo.type == "cylinder") {
+                    geo.direction = unitField(g, "axis");
+                    geo.radius = numberField(g, "radius");
+                    geo.height = numberField(g, "height");
+                } else if (geo.type == "sphere") {
+                    geo.radius = numberField(g, "radius");
+                } else if (geo.type != "point") {
+                    throw JsonFieldError("unknown geometry type '" + geo.type +
+                                         "' (point, line, plane, circle, cylinder, sphere)");
+                }
+                if (geo.radius < 0 || geo.height < 0) throw JsonFieldError("radius and height must not be negative");
+                if (def.geometry(geo.name)) throw JsonFieldError("duplicate geometry name '" + geo.name + "'");
+                def.geometries.push_back(geo);
+            } catch (const JsonFieldError& e) {
+                throw bad(gw + ": " + e.what());
+            }
+        }
+        lib.objects.push_back(std::move(def));
+    }
+    return lib;
+}
+
+} // namespace nss

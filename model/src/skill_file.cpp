@@ -1,0 +1,63 @@
+#include "nss/skill_file.h"
+
+#include "nss/error.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace nss {
+
+Json readJsonFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    if (text.empty()) throw InputError(path, 0, "empty file: expected JSON");
+    try {
+        return Json::parse(text);
+    } catch (const Json::parse_error& e) {
+        size_t upto = std::min(text.size(), size_t(e.byte > 0 ? e.byte - 1 : 0));
+        long line = 1 + long(std::count(text.begin(), text.begin() + long(upto), '\n'));
+        std::string what = e.what();
+        auto at = what.find("parse error");
+        throw InputError(path, line, "invalid JSON: " + (at == std::string::npos ? what : what.substr(at)));
+    }
+}
+
+Skill readSkillFile(const std::string& path)
+{
+    Json j = readJsonFile(path);
+    auto bad = [&](const std::string& what) { return InputError(path, 0, what); };
+    if (!j.is_object()) throw bad("a skill file must hold a JSON object");
+    if (j.value("format", std::string()) != kSkillFormat)
+        throw bad(std::string("not a skill file: 'format' must be \"") + kSkillFormat + "\"");
+    if (!j.contains("version") || !j["version"].is_number_integer())
+        throw bad("missing integer field 'version'");
+    if (j["version"].get<int>() != kSkillVersion)
+        throw bad("unsupported skill version " + std::to_string(j["version"].get<int>()) + " (this build reads version " +
+                  std::to_string(kSkillVersion) + ")");
+    Skill s;
+    try {
+    for (auto [key, dst] : {std::pair{"fixed", &s.fixed}, std::pair{"constrained", &s.constrained}}) {
+        if (!j.contains(key) || !j[key].is_string()) throw bad(std::string("missing string field '") + key + "'");
+        *dst = j[key].get<std::string>();
+    }
+    if (!j.contains("nullspace")) throw bad("missing field 'nullspace'");
+    try {
+        s.nullspace = modelFromJson(j["nullspace"]);
+    } catch (const JsonFieldError& e) {
+        throw bad(e.what());
+    }
+    } catch (const Json::exception& e) {
+        throw bad(std::string("malformed skill: ") + e.what());
+    }
+    s.document = std::move(j);
+    return s;
+}
+
+} // namespace nss
