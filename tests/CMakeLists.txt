@@ -1,1 +1,20 @@
-add_subdirectory(model)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per topic; fixtures are passed in as a compile definition (never ../shared).
+function(nss_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE nss_model GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE NSS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             NSS_EXE="$<TARGET_FILE:nullspace-studio>")
+  nss_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+nss_test(test_pose model/test_pose.cpp)
+nss_test(test_motive_csv model/test_motive_csv.cpp)
+nss_test(test_manifolds model/test_manifolds.cpp)
+nss_test(test_fitting model/test_fitting.cpp)
+nss_test(test_files model/test_files.cpp)
+nss_test(test_cli cli/test_cli.cpp)
+add_dependencies(test_cli nullspace-studio)

@@ -23,13 +23,19 @@ double Coordinate::uniform(Rng& rng) const
     return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
-void setBoundsFrom(Coordinate& c, std::vector<double> v)
+static void trimmedExtent(std::vector<double>& v, double trim, double& lo, double& hi)
+{
+    std::sort(v.begin(), v.end());
+    size_t k = std::min(v.size() / 2, size_t(trim * double(v.size())));
+    lo = v[k];
+    hi = v[v.size() - 1 - k];
+}
+
+void setBoundsFrom(Coordinate& c, std::vector<double> v, double trim)
 {
     if (v.empty()) { c.lo = c.hi = 0; return; }
     if (!c.angle) {
-        auto [mn, mx] = std::minmax_element(v.begin(), v.end());
-        c.lo = *mn;
-        c.hi = *mx;
+        trimmedExtent(v, trim, c.lo, c.hi);
         return;
     }
     for (double& x : v) x = wrapAngle(x);
@@ -39,8 +45,9 @@ void setBoundsFrom(Coordinate& c, std::vector<double> v)
     for (size_t i = 1; i < v.size(); ++i)
         if (v[i] - v[i - 1] > bestGap) { bestGap = v[i] - v[i - 1]; bestAfter = i; }
     if (bestGap < 10 * M_PI / 180) { c.lo = -M_PI; c.hi = M_PI; return; }
-    c.lo = v[bestAfter];
-    c.hi = c.lo + (2 * M_PI - bestGap);
+    const double start = v[bestAfter];
+    for (double& x : v) x = start + std::fmod(x - start + 4 * M_PI, 2 * M_PI);  // unwrapped onto the arc
+    trimmedExtent(v, trim, c.lo, c.hi);
 }
 
 } // namespace nss

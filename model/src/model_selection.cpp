@@ -49,7 +49,20 @@ void robustFit(const std::vector<Item>& items, Fit fit, Score normalisedResidual
     }
 }
 
-void score(CandidateFit& c, const std::vector<PoseResidual>& res, const SelectionOptions& o, std::vector<char>* mask)
+// Residual dimensions a pose offers per parameter of each factor: at least two per parameter are needed.
+bool hasSupport(const NullspaceModel& m, size_t distinct)
+{
+    auto enough = [distinct](int params, int residualDims) {
+        return params == 0 || double(distinct) * residualDims >= 2.0 * params;
+    };
+    if (auto* p = dynamic_cast<const ProductModel*>(&m))
+        return enough(p->translation().parameterCount(), 3 - p->translation().dof()) &&
+               enough(p->rotation().parameterCount(), 3 - p->rotation().dof());
+    return enough(m.parameterCount(), 6 - m.dof());
+}
+
+void score(CandidateFit& c, const std::vector<PoseResidual>& res, const SelectionOptions& o, size_t distinct,
+           std::vector<char>* mask)
 {
     std::vector<double> dt, dr;
     double st = 0, sr = 0;
@@ -68,11 +81,14 @@ void score(CandidateFit& c, const std::vector<PoseResidual>& res, const Selectio
     c.rmsRotation = dr.empty() ? 0 : std::sqrt(sr / double(dr.size()));
     c.p95Translation = quantile(dt, 0.95);
     c.p95Rotation = quantile(dr, 0.95);
-    c.accepted = c.inlierFraction >= o.minInlierFraction;
+    c.supported = hasSupport(*c.model, distinct);
+    c.accepted = c.inlierFraction >= o.minInlierFraction && c.supported;
     double data = 0;
     for (const auto& r : res)
         data += std::min(9.0 * (std::pow(r.translation / o.maxTranslation, 2) + std::pow(r.rotation / o.maxRotation, 2)), 9.0);
-    c.cost = data + c.model->parameterCount() * std::log(double(std::max<size_t>(2, res.size())));
+    // Frames of one dwell are not independent evidence: weigh the data by distinct poses.
+    const double nEff = double(std::max<size_t>(2, distinct));
+    c.cost = data * nEff / double(std::max<size_t>(1, res.size())) + c.model->parameterCount() * std::log(nEff);
 }
 
 } // namespace
@@ -94,6 +110,7 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
     double xi[8];
 
     Selection sel;
+    sel.distinctPoses = distinctPoseCount(fitSet, o.maxTranslation, o.maxRotation);
     for (const auto& name : names) {
         auto model = makeModel(name, o.metric);
         if (!model) throw JobError("unknown model '" + name + "'");
@@ -136,7 +153,7 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
             for (size_t i = 0; i < n; ++i) res[i] = model->residual(samples[i], false);
         }
         c.model = std::move(model);
-        score(c, res, o, nullptr);
+        score(c, res, o, sel.distinctPoses, nullptr);
         sel.candidates.push_back(std::move(c));
     }
 
@@ -150,13 +167,26 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
         CandidateFit& c = sel.candidates[size_t(sel.chosen)];
         std::vector<PoseResidual> res(n);
         for (size_t i = 0; i < n; ++i) res[i] = c.model->residual(samples[i], false);
-        score(c, res, o, &sel.inliers);
+        score(c, res, o, sel.distinctPoses, &sel.inliers);
         std::vector<Pose> in;
         for (size_t i = 0; i < n; ++i)
             if (sel.inliers[i]) in.push_back(samples[i]);
-        c.model->setBoundsFrom(in);
+        c.model->setBoundsFrom(in, o.boundsTrim);
     }
     return sel;
+}
+
+size_t distinctPoseCount(const std::vector<Pose>& samples, double translation, double rotation)
+{
+    const std::vector<Pose> s = evenSubsample(samples, 2000);
+    std::vector<const Pose*> centres;
+    for (const auto& p : s) {
+        bool near = false;
+        for (const Pose* c : centres)
+            if ((c->t - p.t).norm() < 2 * translation && rotationAngle(c->R, p.R) < 2 * rotation) { near = true; break; }
+        if (!near) centres.push_back(&p);
+    }
+    return centres.size();
 }
 
 Json candidateToJson(const CandidateFit& c)
@@ -168,6 +198,7 @@ Json candidateToJson(const CandidateFit& c)
               {"rms_rotation_rad", c.rmsRotation},
               {"p95_translation_m", c.p95Translation},
               {"p95_rotation_rad", c.p95Rotation},
+              {"supported", c.supported},
               {"accepted", c.accepted},
               {"parameters", c.model->parameterCount()},
               {"cost", c.cost}};

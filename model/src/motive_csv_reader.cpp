@@ -160,12 +160,19 @@ Layout Reader::parseColumnRows(const std::vector<std::vector<std::string>>& rows
             }
         }
         int ai = axisIndex(ax);
+        // Two assets with one name in adjacent columns show up as a repeated column (or a second ID).
+        auto claim = [&](int& slot) {
+            if (slot >= 0) fail(lineNos[1], "duplicate " + t + " name '" + nm + "' (its " + cp + " " + ax + " column appears twice)");
+            slot = int(c);
+        };
+        std::string cid = id ? trim((*id)[c]) : std::string();
         if (isBody) {
             auto& bc = layout.bodies.back();
-            if (cp == "Rotation" && ai >= 0) bc.rot[ai] = int(c);
-            else if (cp == "Position" && ai >= 0 && ai < 3) bc.pos[ai] = int(c);
+            if (cid != rec.bodies[bc.track].id) fail(lineNos[1], "duplicate rigid body name '" + nm + "' (two IDs)");
+            if (cp == "Rotation" && ai >= 0) claim(bc.rot[ai]);
+            else if (cp == "Position" && ai >= 0 && ai < 3) claim(bc.pos[ai]);
         } else if (isMarker) {
-            if (cp == "Position" && ai >= 0 && ai < 3) layout.markers.back().pos[ai] = int(c);
+            if (cp == "Position" && ai >= 0 && ai < 3) claim(layout.markers.back().pos[ai]);
         }
     }
     bool quat = mRotationType == "Quaternion";

@@ -33,15 +33,16 @@ Pose NullspaceModel::sample(Rng& rng) const
     return fromCoordinates(xi);
 }
 
-void NullspaceModel::setBoundsFrom(const std::vector<Pose>& samples)
+void NullspaceModel::setBoundsFrom(const std::vector<Pose>& samples, double trim)
 {
+    alignChart(samples);
     std::vector<std::vector<double>> values(dof());
     double xi[8];
     for (const auto& s : samples) {
         toCoordinates(s, xi);
         for (int i = 0; i < dof(); ++i) values[i].push_back(xi[i]);
     }
-    for (int i = 0; i < dof(); ++i) nss::setBoundsFrom(mCoords[i], std::move(values[i]));
+    for (int i = 0; i < dof(); ++i) nss::setBoundsFrom(mCoords[i], std::move(values[i]), trim);
 }
 
 Json NullspaceModel::toJson() const

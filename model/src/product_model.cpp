@@ -48,6 +48,13 @@ void ProductModel::sampleCoordinates(Rng& rng, double* xi) const
     mR->sample(rng, mCoords.data() + mT->dof(), xi + mT->dof());
 }
 
+void ProductModel::alignChart(const std::vector<Pose>& samples)
+{
+    std::vector<Vec3> ts;
+    for (const auto& s : samples) ts.push_back(s.t);
+    mT->alignChart(ts);
+}
+
 void ProductModel::fit(const std::vector<Pose>& samples)
 {
     std::vector<Vec3> ts;

@@ -28,6 +28,7 @@ public:
 
 protected:
     void sampleCoordinates(Rng& rng, double* xi) const override;
+    void alignChart(const std::vector<Pose>& samples) override;
 
 private:
     std::unique_ptr<TranslationManifold> mT;

@@ -50,7 +50,7 @@ std::vector<char> dwellMask(const RelativePoses& rel, double rate, const Segment
                  rotationAngle(rel.poses[j].R, rel.poses[i].R) < o.dwellRotation;
             ++span;
         }
-        still[i] = ok && double(span) >= o.dwellWindowS * rate * 0.6;  // enough tracked frames around it
+        still[i] = ok && double(span) >= o.dwellWindowS * rate * 0.3;  // enough tracked frames around it
     }
     return still;
 }
@@ -65,7 +65,8 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
 
     // Discrete skills: long dwells at poses that differ from one demonstration to the next.
     std::vector<std::pair<size_t, size_t>> dwells;
-    for (auto r : runs(rel, dwellMask(rel, rate, o), 3))
+    // Occlusion gaps (up to a quarter second) do not split a dwell.
+    for (auto r : runs(rel, dwellMask(rel, rate, o), int64_t(0.25 * rate)))
         if (double(rel.frame[r.second] - rel.frame[r.first] + 1) >= o.minDwellS * rate) dwells.push_back(r);
     if (dwells.size() >= 3) {
         std::vector<Pose> means;

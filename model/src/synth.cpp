@@ -118,13 +118,18 @@ public:
     SynthTake run()
     {
         const auto& truth = *mTake.truth;
-        const int K = mO.demonstrations;
-        // Stratified coordinates: every coordinate's extremes are demonstrated.
+        const int K = mO.demonstrations > 0 ? mO.demonstrations : 8 + 3 * truth.dof();
+        // Stratified coordinates: every coordinate's extremes are demonstrated, and the first demonstrations
+        // go to the corners of the leading coordinates (a careful demonstrator shows the extent of the skill).
         std::vector<std::vector<double>> strata(truth.dof());
         for (int j = 0; j < truth.dof(); ++j) {
             for (int k = 0; k < K; ++k) strata[j].push_back(K == 1 ? 0.5 : double(k) / (K - 1));
             std::shuffle(strata[j].begin(), strata[j].end(), mRng);
         }
+        int m = 0;
+        while (m < truth.dof() && (2 << m) <= K / 2) ++m;
+        for (int k = 0; k < (1 << m); ++k)
+            for (int j = 0; j < m; ++j) strata[j][k] = (k >> j) & 1 ? 1.0 : 0.0;
         mRel.push_back(away(mTake.truth->fromCoordinates(std::vector<double>(8, 0.0).data())));
         for (int k = 0; k < K; ++k) {
             std::vector<double> xi(truth.dof());

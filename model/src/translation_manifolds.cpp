@@ -43,6 +43,28 @@ Vec3 safeNormal(const Vec3& v, const Vec3& fallback)
     return n > 1e-12 && std::isfinite(n) ? Vec3(v / n) : fallback;
 }
 
+// Andrew's monotone chain; counter-clockwise, without collinear points.
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p)
+{
+    std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    if (p.size() < 3) return p;
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+    };
+    std::vector<Eigen::Vector2d> h(2 * p.size());
+    size_t k = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+        h[k++] = p[i];
+    }
+    for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+        while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+        h[k++] = p[i - 1];
+    }
+    h.resize(k - 1);
+    return h;
+}
+
 std::vector<Vec3> evenSubsample(const std::vector<Vec3>& pts, size_t n)
 {
     if (pts.size() <= n) return pts;
@@ -129,6 +151,31 @@ public:
         principalAxes(pts, mP, axes, var);
         mE1 = axes.col(0);
         mE2 = axes.col(1);
+    }
+    void alignChart(const std::vector<Vec3>& pts) override
+    {
+        // The minimum-area rectangle of the points in the plane (rotating calipers on the convex hull).
+        std::vector<Eigen::Vector2d> q;
+        for (const auto& u : pts) q.emplace_back((u - mP).dot(mE1), (u - mP).dot(mE2));
+        std::vector<Eigen::Vector2d> hull = convexHull(q);
+        if (hull.size() < 3) return;
+        double bestArea = HUGE_VAL, bestAngle = 0;
+        for (size_t i = 0; i < hull.size(); ++i) {
+            Eigen::Vector2d e = hull[(i + 1) % hull.size()] - hull[i];
+            if (e.norm() < 1e-12) continue;
+            e.normalize();
+            Eigen::Vector2d f(-e.y(), e.x());
+            double a0 = HUGE_VAL, a1 = -HUGE_VAL, b0 = HUGE_VAL, b1 = -HUGE_VAL;
+            for (const auto& h : hull) {
+                a0 = std::min(a0, h.dot(e)); a1 = std::max(a1, h.dot(e));
+                b0 = std::min(b0, h.dot(f)); b1 = std::max(b1, h.dot(f));
+            }
+            if ((a1 - a0) * (b1 - b0) < bestArea) { bestArea = (a1 - a0) * (b1 - b0); bestAngle = std::atan2(e.y(), e.x()); }
+        }
+        Vec3 n = mE1.cross(mE2);
+        Vec3 e1 = std::cos(bestAngle) * mE1 + std::sin(bestAngle) * mE2;
+        mE1 = e1.normalized();
+        mE2 = n.cross(mE1);
     }
     Json parameters() const override
     {

@@ -159,6 +159,7 @@ int runFit(const FitArgs& a)
          {{"samples", rel.size()},
           {"frames", framesJson},
           {"segments", segmentMode},
+          {"distinct_poses", result.distinctPoses},
           {"inlier_fraction", best->inlierFraction},
           {"rms_translation_m", best->rmsTranslation},
           {"rms_rotation_rad", best->rmsRotation},

@@ -15,14 +15,14 @@ struct SynthArgs
 {
     std::string skill, output, truth, units = "Meters";
     unsigned long long seed = 1;
-    int demos = 12;
+    int demos = 0;
 };
 
 int runSynth(const SynthArgs& a)
 {
     SynthOptions o;
     o.seed = a.seed;
-    if (a.demos < 2) throw std::invalid_argument("--demos must be at least 2");
+    if (a.demos != 0 && a.demos < 2) throw std::invalid_argument("--demos must be at least 2");
     o.demonstrations = a.demos;
     SynthTake take = synthesizeSkill(a.skill, o);
     MotiveWriteOptions w;
@@ -58,7 +58,7 @@ Action addSynthCommand(CLI::App& app)
     c->add_option("-o,--output", a->output, "Write the take (Motive CSV) here")->required();
     c->add_option("--truth", a->truth, "Also write the true nullspace and segments (JSON) here");
     c->add_option("--seed", a->seed, "Random seed");
-    c->add_option("--demos", a->demos, "Number of demonstrations (default 12)");
+    c->add_option("--demos", a->demos, "Number of demonstrations (default: 8 + 3 per DoF of the skill)");
     c->add_option("--units", a->units, "Length units of the take")->check(CLI::IsMember({"Meters", "Millimeters", "Centimeters"}));
     return [a] { return runSynth(*a); };
 }

@@ -22,8 +22,9 @@ struct Coordinate
     double uniform(Rng& rng) const;
 };
 
-// Sets a coordinate's bounds to the extent of the given values (angles: the smallest arc covering them;
-// an arc whose largest gap is under 10 degrees becomes the full circle).
-void setBoundsFrom(Coordinate& c, std::vector<double> values);
+// Sets a coordinate's bounds to the extent of the given values, without the `trim` share at each end
+// (the last frames of an approach that already lie within the thresholds). Angles: the smallest arc
+// covering them; an arc whose largest gap is under 10 degrees becomes the full circle.
+void setBoundsFrom(Coordinate& c, std::vector<double> values, double trim = 0);
 
 } // namespace nss

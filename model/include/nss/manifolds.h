@@ -27,6 +27,8 @@ public:
     virtual void sample(Rng& rng, const Coordinate* c, double* xi) const;
     // Least-squares fit to the points (all assumed inliers).
     virtual void fit(const std::vector<Vec3>& points) = 0;
+    // Turns the chart (not the set) so that a box of coordinates hugs the points; before bounds are set.
+    virtual void alignChart(const std::vector<Vec3>&) {}
     virtual Json parameters() const = 0;
     virtual void setParameters(const Json& j) = 0;
     virtual std::unique_ptr<TranslationManifold> clone() const = 0;

@@ -16,6 +16,7 @@ struct SelectionOptions
     PoseMetric metric;
     std::vector<std::string> models;               // candidates to try; empty = all
     size_t fitSamples = 1000;                      // poses used to fit (evenly spread); all are scored
+    double boundsTrim = 0.01;                      // share of inliers left out at each end of a bound
 };
 
 // One candidate's fit, scored on all poses. Statistics are over the poses it explains (inliers).
@@ -26,16 +27,22 @@ struct CandidateFit
     double rmsTranslation = 0, rmsRotation = 0;
     double p95Translation = 0, p95Rotation = 0;
     bool accepted = false;
+    // Enough distinct poses to pin the model's geometry down (a surface through 9 demonstrations is chance).
+    bool supported = true;
     // BIC-like cost for ranking models of equal DoF: truncated squared residuals (sigma = threshold/3)
-    // over all poses plus log(n) per geometric parameter.
+    // per distinct pose, plus log(distinct poses) per geometric parameter.
     double cost = 0;
 };
+
+// The number of distinct poses: greedy clusters 2 thresholds wide (a dwell counts once, not per frame).
+size_t distinctPoseCount(const std::vector<Pose>& samples, double translation, double rotation);
 
 struct Selection
 {
     std::vector<CandidateFit> candidates;  // ordered by DoF, then by cost
     int chosen = -1;                       // index into candidates, -1 if none was accepted
     std::vector<char> inliers;             // per input pose, for the chosen model
+    size_t distinctPoses = 0;
     const CandidateFit* best() const { return chosen >= 0 ? &candidates[size_t(chosen)] : nullptr; }
 };
 

@@ -50,13 +50,15 @@ public:
     PoseResidual residual(const Pose& x, bool bounded = true) const;
     // A pose drawn uniformly over the bounded nullspace.
     Pose sample(Rng& rng) const;
-    // Sets every coordinate's range to the extent of the given poses.
-    void setBoundsFrom(const std::vector<Pose>& samples);
+    // Sets every coordinate's range to the extent of the given poses (less `trim` at each end).
+    void setBoundsFrom(const std::vector<Pose>& samples, double trim = 0);
 
     Json toJson() const;
 
 protected:
     virtual void sampleCoordinates(Rng& rng, double* xi) const;
+    // Turns the chart so that coordinate bounds hug the samples (e.g. a plane's u/v axes).
+    virtual void alignChart(const std::vector<Pose>&) {}
     std::vector<Coordinate> mCoords;
 };
 

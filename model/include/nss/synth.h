@@ -15,7 +15,7 @@ namespace nss {
 struct SynthOptions
 {
     uint64_t seed = 1;
-    int demonstrations = 12;
+    int demonstrations = 0;  // 0: more for skills with more DoF (8 + 3 * DoF)
     double frameRate = 120;
     int64_t firstFrame = 1000;
     double demoScatterM = 0.002, demoScatterRad = 1.5 * 3.14159265358979 / 180;   // per demonstration

@@ -1,0 +1,192 @@
+// The command-line contract of INTERFACES.md, end to end: synth -> fit -> sample -> distance, exit codes,
+// one-line errors, atomic outputs.
+#include "nss/skill_file.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome
+{
+    int status;
+    std::string out, err;
+};
+
+class Cli : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        dir = fs::temp_directory_path() / ("nss_cli_" + std::to_string(::getpid()) + "_" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    std::string path(const std::string& n) const { return (dir / n).string(); }
+    static std::string slurp(const std::string& p)
+    {
+        std::ifstream in(p, std::ios::binary);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+    Outcome run(const std::string& args) const
+    {
+        std::string cmd = std::string(NSS_EXE) + " " + args + " >" + path("stdout.txt") + " 2>" + path("stderr.txt") + " </dev/null";
+        int st = std::system(cmd.c_str());
+        return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(path("stdout.txt")), slurp(path("stderr.txt"))};
+    }
+    fs::path dir;
+};
+
+std::string data(const std::string& n) { return std::string(NSS_TEST_DATA) + "/" + n; }
+
+} // namespace
+
+TEST_F(Cli, VersionAndHelpOnEveryCommand)
+{
+    Outcome v = run("--version");
+    EXPECT_EQ(v.status, 0);
+    EXPECT_NE(v.out.find("nullspace-studio"), std::string::npos);
+    for (const char* c : {"fit", "sample", "distance", "synth"}) {
+        Outcome h = run(std::string(c) + " --help");
+        EXPECT_EQ(h.status, 0) << c;
+        EXPECT_NE(h.out.find("--"), std::string::npos) << c;
+    }
+    EXPECT_EQ(run("").status, 2);
+    EXPECT_EQ(run("frobnicate").status, 2);
+}
+
+TEST_F(Cli, FitSampleDistanceEndToEnd)
+{
+    ASSERT_EQ(run("synth grasp --seed 3 -o " + path("grasp.csv")).status, 0);
+    Outcome fit = run("fit " + path("grasp.csv") + " --fixed Cup --constrained Hand -o " + path("grasp.skill.json"));
+    ASSERT_EQ(fit.status, 0) << fit.err;
+    EXPECT_NE(fit.err.find("cylindrical"), std::string::npos) << fit.err;
+    nss::Skill skill = nss::readSkillFile(path("grasp.skill.json"));
+    const auto& d = skill.document;
+    EXPECT_EQ(d["format"], "nullspace-studio.skill");
+    EXPECT_EQ(d["version"], 1);
+    EXPECT_EQ(d["fixed"], "Cup");
+    EXPECT_EQ(d["constrained"], "Hand");
+    EXPECT_EQ(d["nullspace"]["model"], "cylindrical");
+    EXPECT_EQ(d["nullspace"]["dof"], 2);
+    EXPECT_TRUE(d["constraints"].is_array());
+    for (const char* k : {"samples", "frames", "rms_translation_m", "rms_rotation_rad", "candidates"})
+        EXPECT_TRUE(d["fit"].contains(k)) << k;
+    for (const auto& c : d["fit"]["candidates"])
+        for (const char* k : {"model", "dof", "rms_translation_m", "rms_rotation_rad", "accepted"})
+            EXPECT_TRUE(c.contains(k)) << k;
+
+    Outcome s1 = run("sample " + path("grasp.skill.json") + " --count 500 --seed 9 -o " + path("poses.csv"));
+    ASSERT_EQ(s1.status, 0) << s1.err;
+    Outcome s2 = run("sample " + path("grasp.skill.json") + " --count 500 --seed 9");
+    EXPECT_EQ(slurp(path("poses.csv")), s2.out);  // same seed, same poses
+    EXPECT_EQ(s2.out.substr(0, 18), "x,y,z,qx,qy,qz,qw\n");
+    EXPECT_NE(run("sample " + path("grasp.skill.json") + " --count 500 --seed 10").out, s2.out);
+
+    Outcome dist = run("distance " + path("grasp.skill.json") + " " + path("poses.csv") + " -o " + path("dist.csv"));
+    ASSERT_EQ(dist.status, 0) << dist.err;
+    std::istringstream in(slurp(path("dist.csv")));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "translation_m,rotation_rad");
+    int rows = 0;
+    while (std::getline(in, line)) {
+        ++rows;
+        double t = std::stod(line.substr(0, line.find(','))), r = std::stod(line.substr(line.find(',') + 1));
+        EXPECT_LT(t, 1e-6);  // sampled poses lie in the nullspace
+        EXPECT_LT(r, 1e-6);
+    }
+    EXPECT_EQ(rows, 500);
+
+    // A pose 5 cm out from the cup wall, with the hand orientation of the first sample.
+    std::ofstream(path("off.csv")) << "x,y,z,qx,qy,qz,qw\n0.115,0,0,0.5,0.5,0.5,0.5\n";
+    Outcome off = run("distance " + path("grasp.skill.json") + " " + path("off.csv"));
+    ASSERT_EQ(off.status, 0) << off.err;
+    double t = std::stod(off.out.substr(off.out.find('\n') + 1));
+    EXPECT_NEAR(t, 0.05, 0.005);
+}
+
+TEST_F(Cli, FitWithFramesPointAndPooledTakes)
+{
+    ASSERT_EQ(run("synth mix --seed 4 --demos 6 -o " + path("a.csv") + " --truth " + path("a.truth.json")).status, 0);
+    ASSERT_EQ(run("synth mix --seed 5 --demos 6 --units Millimeters -o " + path("b.csv")).status, 0);
+    auto truth = nss::readJsonFile(path("a.truth.json"));
+    std::string frames;
+    for (const auto& s : truth["segments"]) frames += (frames.empty() ? "" : ",") + std::to_string(s[0].get<long>()) + "-" + std::to_string(s[1].get<long>());
+    Outcome fit = run("fit " + path("a.csv") + " " + path("b.csv") + " --fixed Cup --constrained Spoon --point 0,-0.13,0 --frames " +
+                  frames + " -o " + path("mix.json"));
+    ASSERT_EQ(fit.status, 0) << fit.err;
+    auto skill = nss::readJsonFile(path("mix.json"));
+    EXPECT_EQ(skill["nullspace"]["model"], "circle×oneparallel");
+    EXPECT_EQ(skill["fit"]["segments"], "given");
+    // Pooled: two takes, detected segments in both.
+    Outcome pooled = run("fit " + path("a.csv") + " " + path("b.csv") + " --fixed Cup --constrained Spoon --point 0,-0.13,0 -o " + path("pooled.json"));
+    ASSERT_EQ(pooled.status, 0) << pooled.err;
+    auto p = nss::readJsonFile(path("pooled.json"));
+    EXPECT_EQ(p["nullspace"]["model"], "circle×oneparallel");
+    EXPECT_EQ(p["provenance"]["takes"].size(), 2u);
+    EXPECT_FALSE(p["provenance"]["takes"][1]["frames"].empty());
+}
+
+TEST_F(Cli, ObjectGeometryAsTheFixedFrame)
+{
+    ASSERT_EQ(run("synth grasp --seed 3 -o " + path("g.csv")).status, 0);
+    Outcome fit = run("fit " + path("g.csv") + " --fixed Cup/axis --constrained Hand --objects " + data("objects/cup.json") + " -o " + path("s.json"));
+    ASSERT_EQ(fit.status, 0) << fit.err;
+    auto s = nss::readJsonFile(path("s.json"));
+    EXPECT_EQ(s["nullspace"]["model"], "cylindrical");
+    // In the frame of the cup's axis geometry (z along the cup's y), the fitted axis is that frame's z.
+    std::vector<double> pt = s["nullspace"]["parameters"]["point"];
+    std::vector<double> ax = s["nullspace"]["parameters"]["axis"];
+    EXPECT_GT(std::abs(ax[2]), 0.999);
+    EXPECT_LT(std::hypot(pt[0], pt[1]), 0.002);
+    EXPECT_EQ(run("fit " + path("g.csv") + " --fixed Cup/handle --constrained Hand --objects " + data("objects/cup.json")).status, 3);
+    EXPECT_EQ(run("fit " + path("g.csv") + " --fixed Cup/lip --constrained Hand").status, 2);
+}
+
+TEST_F(Cli, BadInputExitsThreeWithOneLineAndLeavesOutputsAlone)
+{
+    std::ofstream(path("keep.json")) << "previous content\n";
+    Outcome r = run("fit " + data("motive/bad_number.csv") + " --fixed device02 --constrained device02 -o " + path("keep.json"));
+    EXPECT_EQ(r.status, 3);
+    EXPECT_EQ(r.err, data("motive/bad_number.csv") + ":9: column 5: 'zero' is not a finite number\n");
+    EXPECT_EQ(slurp(path("keep.json")), "previous content\n");
+
+    Outcome missing = run("fit " + data("motive/motive123_resaved.csv") + " --fixed Table --constrained device02");
+    EXPECT_EQ(missing.status, 3);
+    EXPECT_NE(missing.err.find("no rigid body 'Table'"), std::string::npos) << missing.err;
+    EXPECT_NE(missing.err.find("'bird 2:left'"), std::string::npos) << missing.err;
+
+    EXPECT_EQ(run("sample " + data("skills/future_version.json") + " --count 3").status, 3);
+    std::ofstream(path("bad.csv")) << "x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,0,0,0,nan,1\n";
+    ASSERT_EQ(run("synth pour -o " + path("p.csv")).status, 0);
+    ASSERT_EQ(run("fit " + path("p.csv") + " --fixed Cup --constrained Bottle -o " + path("p.json")).status, 0);
+    Outcome bad = run("distance " + path("p.json") + " " + path("bad.csv"));
+    EXPECT_EQ(bad.status, 3);
+    EXPECT_EQ(bad.err.rfind(path("bad.csv") + ":3: ", 0), 0u) << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1);
+}
+
+TEST_F(Cli, UsageErrorsExitTwoAndNothingFitsExitsOne)
+{
+    ASSERT_EQ(run("synth place -o " + path("p.csv")).status, 0);
+    EXPECT_EQ(run("fit " + path("p.csv") + " --fixed Table").status, 2);
+    EXPECT_EQ(run("fit " + path("p.csv") + " --fixed Table --constrained Bottle --max-error 8").status, 2);
+    EXPECT_EQ(run("fit " + path("p.csv") + " --fixed Table --constrained Bottle --frames 10-5").status, 2);
+    EXPECT_EQ(run("fit " + path("p.csv") + " --fixed Table --constrained Bottle --frames 2:1000-2000").status, 2);
+    EXPECT_EQ(run("sample " + path("p.csv") + " --count 0").status, 2);
+    // Only 0-DoF candidates for a 3-DoF skill: nothing fits.
+    Outcome none = run("fit " + path("p.csv") + " --fixed Table --constrained Bottle --models point×fixed -o " + path("none.json"));
+    EXPECT_EQ(none.status, 1);
+    EXPECT_NE(none.err.find("no model explains"), std::string::npos) << none.err;
+    EXPECT_FALSE(fs::exists(path("none.json")));
+}
