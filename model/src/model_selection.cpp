@@ -29,22 +29,24 @@ double quantile(std::vector<double> v, double q)
     return v[k];
 }
 
-// Trimmed refitting: fit, keep the poses within an adaptive cut-off, refit (3 rounds).
+// Trimmed refitting: fit, keep the poses within an adaptive cut-off (never fewer than the better half,
+// so that a first fit pulled off by outliers still recovers), refit; three trims.
 template <class Item, class Fit, class Score>
 void robustFit(const std::vector<Item>& items, Fit fit, Score normalisedResidual)
 {
     std::vector<Item> current = items;
     for (int round = 0; round < 4; ++round) {
-        fit(current);
+        fit(current, round == 3);  // closed-form starts while trimming, refined at the end
         if (round == 3) break;
         std::vector<double> r;
         r.reserve(items.size());
         for (const auto& it : items) r.push_back(normalisedResidual(it));
-        double cut = std::clamp(3.0 * 1.4826 * quantile(r, 0.5), 0.5, 2.0);
+        const double median = quantile(r, 0.5);
+        const double cut = std::max(std::clamp(3.0 * 1.4826 * median, 0.5, 2.0), median);
         std::vector<Item> next;
         for (size_t i = 0; i < items.size(); ++i)
             if (r[i] <= cut) next.push_back(items[i]);
-        if (next.size() < std::max<size_t>(3, items.size() / 4)) break;
+        if (next.size() < 3) break;
         current.swap(next);
     }
 }
@@ -107,8 +109,6 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
     std::vector<Vec3> ts;
     std::vector<Mat3> Rs;
     for (const auto& s : fitSet) { ts.push_back(s.t); Rs.push_back(s.R); }
-    double xi[8];
-
     Selection sel;
     sel.distinctPoses = distinctPoseCount(fitSet, o.maxTranslation, o.maxRotation);
     for (const auto& name : names) {
@@ -120,32 +120,27 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
             const std::string tn = product->translation().name(), rn = product->rotation().name();
             if (!tFits.count(tn)) {
                 auto t = makeTranslationManifold(tn);
-                robustFit(ts, [&](const std::vector<Vec3>& pts) { t->fit(pts); },
-                          [&](const Vec3& u) { t->toCoordinates(u, xi); return (t->fromCoordinates(xi) - u).norm() / o.maxTranslation; });
+                robustFit(ts, [&](const std::vector<Vec3>& pts, bool refine) { t->fit(pts, refine); },
+                          [&](const Vec3& u) { return t->distance(u) / o.maxTranslation; });
                 auto& r = tRes[tn];
                 r.resize(n);
-                for (size_t i = 0; i < n; ++i) {
-                    t->toCoordinates(samples[i].t, xi);
-                    r[i] = (t->fromCoordinates(xi) - samples[i].t).norm();
-                }
+                for (size_t i = 0; i < n; ++i) r[i] = t->distance(samples[i].t);
                 tFits[tn] = std::move(t);
             }
             if (!rFits.count(rn)) {
                 auto r = makeRotationManifold(rn);
-                robustFit(Rs, [&](const std::vector<Mat3>& rs) { r->fit(rs); },
-                          [&](const Mat3& R) { r->toCoordinates(R, xi); return rotationAngle(r->fromCoordinates(xi), R) / o.maxRotation; });
+                robustFit(Rs, [&](const std::vector<Mat3>& rs, bool refine) { r->fit(rs, refine); },
+                          [&](const Mat3& R) { return r->distance(R) / o.maxRotation; });
                 auto& rr = rRes[rn];
                 rr.resize(n);
-                for (size_t i = 0; i < n; ++i) {
-                    r->toCoordinates(samples[i].R, xi);
-                    rr[i] = rotationAngle(r->fromCoordinates(xi), samples[i].R);
-                }
+                for (size_t i = 0; i < n; ++i) rr[i] = r->distance(samples[i].R);
                 rFits[rn] = std::move(r);
             }
             product->setFactors(*tFits[tn], *rFits[rn]);
-            for (size_t i = 0; i < n; ++i) res[i] = {tRes[tn][i], rRes[rn][i]};
+            const auto &tr = tRes[tn], &rr = rRes[rn];
+            for (size_t i = 0; i < n; ++i) res[i] = {tr[i], rr[i]};
         } else {
-            robustFit(fitSet, [&](const std::vector<Pose>& s) { model->fit(s); },
+            robustFit(fitSet, [&](const std::vector<Pose>& s, bool refine) { model->fit(s, refine); },
                       [&](const Pose& x) {
                           auto r = model->residual(x, false);
                           return std::max(r.translation / o.maxTranslation, r.rotation / o.maxRotation);

@@ -55,7 +55,7 @@ void ProductModel::alignChart(const std::vector<Pose>& samples)
     mT->alignChart(ts);
 }
 
-void ProductModel::fit(const std::vector<Pose>& samples)
+void ProductModel::fit(const std::vector<Pose>& samples, bool refine)
 {
     std::vector<Vec3> ts;
     std::vector<Mat3> Rs;
@@ -63,8 +63,8 @@ void ProductModel::fit(const std::vector<Pose>& samples)
         ts.push_back(s.t);
         Rs.push_back(s.R);
     }
-    mT->fit(ts);
-    mR->fit(Rs);
+    mT->fit(ts, refine);
+    mR->fit(Rs, refine);
 }
 
 void ProductModel::setFactors(const TranslationManifold& t, const RotationManifold& r)

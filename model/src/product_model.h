@@ -16,7 +16,7 @@ public:
     int parameterCount() const override { return mT->parameterCount() + mR->parameterCount(); }
     void toCoordinates(const Pose& x, double* xi) const override;
     Pose fromCoordinates(const double* xi) const override;
-    void fit(const std::vector<Pose>& samples) override;
+    void fit(const std::vector<Pose>& samples, bool refine) override;
     Json parameters() const override;
     void setParameters(const Json& j) override;
     std::unique_ptr<NullspaceModel> clone() const override { return std::make_unique<ProductModel>(*this); }

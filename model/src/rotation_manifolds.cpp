@@ -15,6 +15,13 @@ void RotationManifold::sample(Rng& rng, const Coordinate* c, double* xi) const
     for (int i = 0; i < dof(); ++i) xi[i] = c[i].uniform(rng);
 }
 
+double RotationManifold::distance(const Mat3& R) const
+{
+    double xi[3];
+    toCoordinates(R, xi);
+    return rotationAngle(fromCoordinates(xi), R);
+}
+
 namespace {
 
 Vec3 unitOr(const Vec3& v, const Vec3& fallback)
@@ -57,6 +64,7 @@ public:
         xi[0] = w.x(); xi[1] = w.y(); xi[2] = w.z();
     }
     Mat3 fromCoordinates(const double* xi) const override { return expSO3(Vec3(xi[0], xi[1], xi[2])) * mRm; }
+    double distance(const Mat3&) const override { return 0; }
     void sample(Rng& rng, const Coordinate* c, double* xi) const override
     {
         // Within the box of rotation vectors; the whole group (bounds past pi) is sampled uniformly (Haar).
@@ -68,7 +76,7 @@ public:
         Vec3 w = logSO3(q.normalized().toRotationMatrix() * mRm.transpose());
         xi[0] = w.x(); xi[1] = w.y(); xi[2] = w.z();
     }
-    void fit(const std::vector<Mat3>& Rs) override { mRm = mean(Rs); }
+    void fit(const std::vector<Mat3>& Rs, bool) override { mRm = mean(Rs); }
     Json parameters() const override { return {{"reference", toJson(mRm)}}; }
     void setParameters(const Json& j) override { mRm = rotationField(j, "reference"); }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<SO3Manifold>(*this); }
@@ -85,7 +93,8 @@ public:
     std::vector<Coordinate> coordinateSpecs() const override { return {}; }
     void toCoordinates(const Mat3&, double*) const override {}
     Mat3 fromCoordinates(const double*) const override { return mR0; }
-    void fit(const std::vector<Mat3>& Rs) override { mR0 = mean(Rs); }
+    double distance(const Mat3& R) const override { return rotationAngle(mR0, R); }
+    void fit(const std::vector<Mat3>& Rs, bool) override { mR0 = mean(Rs); }
     Json parameters() const override { return {{"rotation", toJson(mR0)}}; }
     void setParameters(const Json& j) override { mR0 = rotationField(j, "rotation"); }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<FixedRotation>(*this); }
@@ -106,7 +115,13 @@ public:
         xi[0] = spinAbout(alignVector(R, mVc, mVf) * mB.transpose(), mVf);
     }
     Mat3 fromCoordinates(const double* xi) const override { return rotAxis(mVf, xi[0]) * mB; }
-    void fit(const std::vector<Mat3>& Rs) override
+    // The minimal tilt that brings R * vc onto vf.
+    double distance(const Mat3& R) const override
+    {
+        Vec3 u = R * mVc;
+        return std::atan2(u.cross(mVf).norm(), u.dot(mVf));
+    }
+    void fit(const std::vector<Mat3>& Rs, bool refine) override
     {
         Mat3 Rm = mean(Rs);
         Mat3 axes;
@@ -117,7 +132,7 @@ public:
         Vec3 sum = Vec3::Zero();
         for (const auto& R : Rs) sum += R.transpose() * mVf;
         mVc = unitOr(sum, Rm.transpose() * mVf);
-        refine(evenSubsample(Rs, 300));
+        if (refine) this->refine(evenSubsample(Rs, 150));
         mB = alignVector(Rm, mVc, mVf);
     }
     Json parameters() const override
@@ -169,30 +184,34 @@ public:
     {
         return rotAxis(mVf, xi[0]) * mA * rotAxis(mVc, xi[1]);
     }
-    void fit(const std::vector<Mat3>& Rs) override
+    double distance(const Mat3& R) const override { return std::abs(angleBetween(mVf, R * mVc) - mTheta); }
+    void fit(const std::vector<Mat3>& Rs, bool refine) override
     {
         Mat3 Rm = mean(Rs);
         Mat3 axes;
         Vec3 m, var;
         principalAxes(relativeRotationVectors(Rs, Rm), m, axes, var);
-        const std::vector<Mat3> sub = evenSubsample(Rs, 300);
+        const std::vector<Mat3> sub = evenSubsample(Rs, 150);
         // The two dominant rotation directions span {vf, R*vc}; try both assignments and their mixes.
         Vec3 e1 = axes.col(0), e2 = axes.col(1);
         const Vec3 tries[4][2] = {{e1, e2}, {e2, e1}, {(e1 + e2).normalized(), (e1 - e2).normalized()},
                                   {(e1 - e2).normalized(), (e1 + e2).normalized()}};
+        // Refine only the most promising start: the cone residual of each, before refinement.
         double best = HUGE_VAL;
+        Eigen::VectorXd start(7);
         for (const auto& t : tries) {
-            Eigen::VectorXd x(7);
             Vec3 vc = Rm.transpose() * t[1];
-            x << t[0], vc, meanAngle(sub, t[0], vc);
-            double cost = refine(sub, x);
+            double theta = meanAngle(sub, t[0], vc), cost = 0;
+            for (const auto& R : sub) cost += std::pow(angleBetween(t[0], R * vc) - theta, 2);
             if (cost < best) {
                 best = cost;
-                mVf = unitOr(x.head<3>(), t[0]);
-                mVc = unitOr(x.segment<3>(3), vc);
-                mTheta = x[6];
+                start << t[0], vc, theta;
             }
         }
+        if (refine) this->refine(sub, start);
+        mVf = unitOr(start.head<3>(), Vec3::UnitZ());
+        mVc = unitOr(start.segment<3>(3), Vec3::UnitZ());
+        mTheta = start[6];
         mA = Mat3::Identity();
         mA = ontoCone(Rm);
     }

@@ -109,7 +109,7 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
         if (window.size() < size_t(win / 2)) continue;
         for (const auto& name : lowDof) {
             auto m = makeModel(name, sel.metric);
-            m->fit(window);
+            m->fit(window, false);
             size_t in = 0;
             for (size_t i : scoreIdx) {
                 auto r = m->residual(rel.poses[i], false);
@@ -129,7 +129,7 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
             auto r = best->residual(p, false);
             if (r.translation <= sel.maxTranslation && r.rotation <= sel.maxRotation) in.push_back(p);
         }
-        if (in.size() >= 10) best->fit(in);
+        if (in.size() >= 10) best->fit(in, true);
     }
     std::vector<char> mark(rel.size());
     for (size_t i = 0; i < rel.size(); ++i) {

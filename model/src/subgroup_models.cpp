@@ -74,7 +74,10 @@ public:
                 double g = -2 * mPitch * (c - mPitch * t) + A * std::sin(t) - B * std::cos(t);
                 double h = 2 * mPitch * mPitch + A * std::cos(t) + B * std::sin(t);
                 if (h <= 1e-12) break;
-                t = std::clamp(t - g / h, theta - M_PI, theta + M_PI);
+                double next = std::clamp(t - g / h, theta - M_PI, theta + M_PI);
+                bool done = std::abs(next - t) < 1e-12;
+                t = next;
+                if (done) break;
             }
             if (f(t) < f(theta)) theta = t;
         }
@@ -89,7 +92,7 @@ public:
         return {Rot * mR0, mP + Rot * (mT0 - mP) + axial * mA};
     }
 
-    void fit(const std::vector<Pose>& samples) override
+    void fit(const std::vector<Pose>& samples, bool refine) override
     {
         if (samples.empty()) return;
         // Axis from the relative rotations; angles about it; then p, t0 (and pitch) by linear least squares.
@@ -142,7 +145,7 @@ public:
             mT0 = tMean;
             mP = tMean;
         }
-        refine(evenSubsample(samples, 150));
+        if (refine) this->refine(evenSubsample(samples, 80));
     }
 
     Json parameters() const override
@@ -187,10 +190,12 @@ private:
             for (size_t i = 0; i < sub.size(); ++i) {
                 Pose p = m.project(sub[i], false);
                 r.segment<3>(6 * i) = sub[i].t - p.t;
-                r.segment<3>(6 * i + 3) = L * logSO3(p.R.transpose() * sub[i].R);
+                // The skew part of the rotation residual: sin(angle) * axis, cheaper than the logarithm.
+                const Mat3 Q = p.R.transpose() * sub[i].R;
+                r.segment<3>(6 * i + 3) = 0.5 * L * Vec3(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1));
             }
         };
-        refineLeastSquares(f, x, int(6 * sub.size()), 60 * n);
+        refineLeastSquares(f, x, int(6 * sub.size()), 30 * n);
         apply(x, *this);
     }
 
@@ -223,7 +228,7 @@ public:
             Vec3 g = J.transpose() * r + L2 * e;
             Vec3 delta = -H.ldlt().solve(g);
             R = R * expSO3(delta);
-            if (delta.norm() < 1e-12) break;
+            if (delta.norm() < 1e-10) break;
         }
         Vec3 w = logSO3(R * mRm.transpose());
         xi[0] = w.x(); xi[1] = w.y(); xi[2] = w.z();
@@ -233,7 +238,7 @@ public:
         Mat3 R = expSO3(Vec3(xi[0], xi[1], xi[2])) * mRm;
         return {R, mP + R * mC};
     }
-    void fit(const std::vector<Pose>& samples) override
+    void fit(const std::vector<Pose>& samples, bool) override
     {
         if (samples.empty()) return;
         // t_i = p + R_i c: linear in (p, c).

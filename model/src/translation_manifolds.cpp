@@ -15,6 +15,13 @@ void TranslationManifold::sample(Rng& rng, const Coordinate* c, double* xi) cons
     for (int i = 0; i < dof(); ++i) xi[i] = c[i].uniform(rng);
 }
 
+double TranslationManifold::distance(const Vec3& u) const
+{
+    double xi[3];
+    toCoordinates(u, xi);
+    return (fromCoordinates(xi) - u).norm();
+}
+
 namespace {
 
 // Algebraic (Kasa) circle fit in 2-D; returns false when degenerate.
@@ -81,7 +88,7 @@ public:
     std::vector<Coordinate> coordinateSpecs() const override { return {{"x"}, {"y"}, {"z"}}; }
     void toCoordinates(const Vec3& u, double* xi) const override { xi[0] = u.x(); xi[1] = u.y(); xi[2] = u.z(); }
     Vec3 fromCoordinates(const double* xi) const override { return Vec3(xi[0], xi[1], xi[2]); }
-    void fit(const std::vector<Vec3>&) override {}
+    void fit(const std::vector<Vec3>&, bool) override {}
     Json parameters() const override { return Json::object(); }
     void setParameters(const Json&) override {}
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<R3Manifold>(*this); }
@@ -95,7 +102,7 @@ public:
     std::vector<Coordinate> coordinateSpecs() const override { return {}; }
     void toCoordinates(const Vec3&, double*) const override {}
     Vec3 fromCoordinates(const double*) const override { return mP; }
-    void fit(const std::vector<Vec3>& pts) override
+    void fit(const std::vector<Vec3>& pts, bool) override
     {
         mP.setZero();
         for (const auto& p : pts) mP += p;
@@ -117,7 +124,8 @@ public:
     std::vector<Coordinate> coordinateSpecs() const override { return {{"s"}}; }
     void toCoordinates(const Vec3& u, double* xi) const override { xi[0] = (u - mP).dot(mA); }
     Vec3 fromCoordinates(const double* xi) const override { return mP + xi[0] * mA; }
-    void fit(const std::vector<Vec3>& pts) override
+    double distance(const Vec3& u) const override { Vec3 d = u - mP; return (d - d.dot(mA) * mA).norm(); }
+    void fit(const std::vector<Vec3>& pts, bool) override
     {
         Mat3 axes;
         Vec3 var;
@@ -144,7 +152,8 @@ public:
         xi[1] = (u - mP).dot(mE2);
     }
     Vec3 fromCoordinates(const double* xi) const override { return mP + xi[0] * mE1 + xi[1] * mE2; }
-    void fit(const std::vector<Vec3>& pts) override
+    double distance(const Vec3& u) const override { return std::abs((u - mP).dot(mE1.cross(mE2))); }
+    void fit(const std::vector<Vec3>& pts, bool) override
     {
         Mat3 axes;
         Vec3 var;
@@ -219,7 +228,14 @@ public:
     std::vector<Coordinate> coordinateSpecs() const override { return {{"phi", true}}; }
     void toCoordinates(const Vec3& u, double* xi) const override { xi[0] = mF.angleOf(u); }
     Vec3 fromCoordinates(const double* xi) const override { return mF.p + mR * mF.radial(xi[0]); }
-    void fit(const std::vector<Vec3>& pts) override
+    double distance(const Vec3& u) const override
+    {
+        Vec3 d = u - mF.p;
+        double axial = d.dot(mF.a);
+        double radial = (d - axial * mF.a).norm();
+        return radial < 1e-12 ? std::hypot(axial, mR) : std::hypot(axial, radial - mR);
+    }
+    void fit(const std::vector<Vec3>& pts, bool refine) override
     {
         Mat3 axes;
         Vec3 var, mean;
@@ -237,7 +253,7 @@ public:
         } else {
             mR = std::sqrt(std::max(0.0, var[0] + var[1]));
         }
-        refine(pts);
+        if (refine) this->refine(pts);
     }
     Json parameters() const override
     {
@@ -256,7 +272,7 @@ public:
 private:
     void refine(const std::vector<Vec3>& pts)
     {
-        const std::vector<Vec3> sub = evenSubsample(pts, 300);
+        const std::vector<Vec3> sub = evenSubsample(pts, 150);
         Eigen::VectorXd x(7);
         x << mF.p, mF.a, mR;
         auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
@@ -289,7 +305,13 @@ public:
         xi[1] = (u - mF.p).dot(mF.a);
     }
     Vec3 fromCoordinates(const double* xi) const override { return mF.p + mR * mF.radial(xi[0]) + xi[1] * mF.a; }
-    void fit(const std::vector<Vec3>& pts) override
+    double distance(const Vec3& u) const override
+    {
+        Vec3 d = u - mF.p;
+        double radial = (d - d.dot(mF.a) * mF.a).norm();
+        return radial < 1e-12 ? mR : std::abs(radial - mR);
+    }
+    void fit(const std::vector<Vec3>& pts, bool refine) override
     {
         // Search axis directions over a hemisphere, fitting a circle to the points projected along each.
         const std::vector<Vec3> sub = evenSubsample(pts, 150);
@@ -326,7 +348,7 @@ public:
             mF.setAxis(axes.col(0));
             mR = 0;
         }
-        refine(evenSubsample(pts, 300));
+        if (refine) this->refine(evenSubsample(pts, 150));
         // Put the axis origin at the middle of the data along the axis.
         double h = 0;
         for (const auto& p : pts) h += (p - mF.p).dot(mF.a);
@@ -385,6 +407,11 @@ public:
     {
         return mF.p + mR * (std::cos(xi[0]) * mF.a + std::sin(xi[0]) * mF.radial(xi[1]));
     }
+    double distance(const Vec3& u) const override
+    {
+        double r = (u - mF.p).norm();
+        return r < 1e-12 ? mR : std::abs(r - mR);
+    }
     void sample(Rng& rng, const Coordinate* c, double* xi) const override
     {
         // Uniform on the spherical zone: cos(polar) is uniform.
@@ -392,7 +419,7 @@ public:
         xi[0] = std::acos(std::uniform_real_distribution<double>(std::min(c0, c1), std::max(c0, c1))(rng));
         xi[1] = c[1].uniform(rng);
     }
-    void fit(const std::vector<Vec3>& pts) override
+    void fit(const std::vector<Vec3>& pts, bool refine) override
     {
         // Algebraic fit |u|^2 = 2 p.u + k, then geometric refinement.
         Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
@@ -413,15 +440,17 @@ public:
             mF.p = mean;
             mR = 0;
         }
-        const std::vector<Vec3> sub = evenSubsample(pts, 300);
-        Eigen::VectorXd x(4);
-        x << mF.p, mR;
-        auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
-            for (size_t i = 0; i < sub.size(); ++i) r[i] = (sub[i] - v.head<3>()).norm() - v[3];
-        };
-        refineLeastSquares(f, x, int(sub.size()));
-        mF.p = x.head<3>();
-        mR = std::abs(x[3]);
+        if (refine) {
+            const std::vector<Vec3> sub = evenSubsample(pts, 150);
+            Eigen::VectorXd x(4);
+            x << mF.p, mR;
+            auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
+                for (size_t i = 0; i < sub.size(); ++i) r[i] = (sub[i] - v.head<3>()).norm() - v[3];
+            };
+            refineLeastSquares(f, x, int(sub.size()));
+            mF.p = x.head<3>();
+            mR = std::abs(x[3]);
+        }
         mF.setAxis(safeNormal(mean - mF.p, Vec3::UnitZ()));
     }
     Json parameters() const override

@@ -28,7 +28,7 @@ protected:
         model = makeModel(GetParam());
         ASSERT_NE(model, nullptr);
         data = cloud(std::hash<std::string>()(GetParam()));
-        model->fit(data);
+        model->fit(data, true);
         model->setBoundsFrom(data);
     }
     std::unique_ptr<NullspaceModel> model;

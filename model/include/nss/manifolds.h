@@ -23,10 +23,13 @@ public:
     // Coordinates of the nearest point of the unbounded manifold.
     virtual void toCoordinates(const Vec3& u, double* xi) const = 0;
     virtual Vec3 fromCoordinates(const double* xi) const = 0;
+    // Distance from the unbounded manifold (the paper's distT), without going through coordinates.
+    virtual double distance(const Vec3& u) const;
     // Uniform over the bounded manifold's area/length.
     virtual void sample(Rng& rng, const Coordinate* c, double* xi) const;
-    // Least-squares fit to the points (all assumed inliers).
-    virtual void fit(const std::vector<Vec3>& points) = 0;
+    // Least-squares fit to the points (all assumed inliers); without refine only the closed-form start
+    // (cheap enough for the trimming rounds of a robust fit).
+    virtual void fit(const std::vector<Vec3>& points, bool refine) = 0;
     // Turns the chart (not the set) so that a box of coordinates hugs the points; before bounds are set.
     virtual void alignChart(const std::vector<Vec3>&) {}
     virtual Json parameters() const = 0;
@@ -45,8 +48,10 @@ public:
     virtual int parameterCount() const = 0;
     virtual void toCoordinates(const Mat3& R, double* xi) const = 0;
     virtual Mat3 fromCoordinates(const double* xi) const = 0;
+    // Geodesic angle to the unbounded manifold (the paper's distR), without going through coordinates.
+    virtual double distance(const Mat3& R) const;
     virtual void sample(Rng& rng, const Coordinate* c, double* xi) const;
-    virtual void fit(const std::vector<Mat3>& rotations) = 0;
+    virtual void fit(const std::vector<Mat3>& rotations, bool refine) = 0;
     virtual Json parameters() const = 0;
     virtual void setParameters(const Json& j) = 0;
     virtual std::unique_ptr<RotationManifold> clone() const = 0;

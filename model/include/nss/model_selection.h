@@ -15,7 +15,7 @@ struct SelectionOptions
     double minInlierFraction = 0.8;                // a model must explain this share of the poses
     PoseMetric metric;
     std::vector<std::string> models;               // candidates to try; empty = all
-    size_t fitSamples = 1000;                      // poses used to fit (evenly spread); all are scored
+    size_t fitSamples = 600;                       // poses used to fit (evenly spread); all are scored
     double boundsTrim = 0.01;                      // share of inliers left out at each end of a bound
 };
 

@@ -39,8 +39,9 @@ public:
     // Coordinates of the nearest pose of the unbounded model.
     virtual void toCoordinates(const Pose& x, double* xi) const = 0;
     virtual Pose fromCoordinates(const double* xi) const = 0;
-    // Fits the geometric parameters to poses (all assumed inliers); bounds are set separately.
-    virtual void fit(const std::vector<Pose>& samples) = 0;
+    // Fits the geometric parameters to poses (all assumed inliers); bounds are set separately. Without
+    // refine, only the closed-form initialisation runs (for consensus and trimming rounds).
+    virtual void fit(const std::vector<Pose>& samples, bool refine) = 0;
     virtual Json parameters() const = 0;
     virtual void setParameters(const Json& j) = 0;
     virtual std::unique_ptr<NullspaceModel> clone() const = 0;
