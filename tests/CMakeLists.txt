@@ -6,6 +6,7 @@ function(nss_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE nss_model GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE NSS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
                                              NSS_EXE="$<TARGET_FILE:nullspace-studio>")
   nss_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

@@ -190,3 +190,26 @@ TEST_F(Cli, UsageErrorsExitTwoAndNothingFitsExitsOne)
     EXPECT_NE(none.err.find("no model explains"), std::string::npos) << none.err;
     EXPECT_FALSE(fs::exists(path("none.json")));
 }
+
+TEST_F(Cli, BundledDemosAreReproducibleAndFitAsThePaperSays)
+{
+    struct Demo
+    {
+        const char *skill, *fixed, *constrained, *extra, *model;
+    };
+    const Demo demos[] = {{"grasp", "Cup", "Hand", "", "cylindrical"},
+                          {"place", "Table", "Bottle", "", "plane×oneparallel"},
+                          {"move", "Table", "Cup", "", "r3×oneparallel"},
+                          {"pull", "Table", "Hand", "", "line×oneparallel"},
+                          {"mix", "Cup", "Spoon", " --point 0,-0.13,0", "circle×oneparallel"},
+                          {"pour", "Cup", "Bottle", "", "revolute"}};
+    for (const auto& d : demos) {
+        const std::string bundled = std::string(NSS_DEMOS) + "/" + d.skill + ".csv";
+        ASSERT_EQ(run(std::string("synth ") + d.skill + " --seed 2026 -o " + path("regen.csv")).status, 0);
+        EXPECT_TRUE(slurp(path("regen.csv")) == slurp(bundled)) << d.skill << ": run resources/demos/regenerate.sh";
+        Outcome fit = run("fit " + bundled + " --fixed " + d.fixed + " --constrained " + d.constrained + d.extra + " -o " +
+                          path("s.json"));
+        ASSERT_EQ(fit.status, 0) << fit.err;
+        EXPECT_EQ(nss::readJsonFile(path("s.json"))["nullspace"]["model"], d.model) << d.skill;
+    }
+}

@@ -1,0 +1,9 @@
+#!/bin/sh
+# Regenerates the bundled demonstration takes with the project's own generator (seeded, reproducible).
+# Usage: resources/demos/regenerate.sh [path/to/nullspace-studio]
+set -eu
+D=$(dirname "$0")
+NSS=${1:-build/gui/app/nullspace-studio}
+for skill in grasp place move pull mix pour; do
+    "$NSS" synth "$skill" --seed 2026 -o "$D/$skill.csv" --truth "$D/$skill.truth.json"
+done

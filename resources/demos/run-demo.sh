@@ -1,0 +1,24 @@
+#!/bin/sh
+# Set up, build, and fit every bundled demonstration take; prints what each skill came out as.
+set -eu
+cd "$(dirname "$0")/../.."
+sh packaging/install-deps.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build --target nullspace-studio
+NSS=build/gui/app/nullspace-studio
+D=resources/demos
+OUT=build/demo-skills
+mkdir -p "$OUT"
+fit() {  # skill fixed constrained [extra args]
+    skill=$1; fixed=$2; constrained=$3; shift 3
+    printf '%-6s ' "$skill"
+    "$NSS" fit "$D/$skill.csv" --fixed "$fixed" --constrained "$constrained" "$@" -o "$OUT/$skill.skill.json"
+}
+fit grasp Cup Hand
+fit place Table Bottle
+fit move Table Cup
+fit pull Table Hand
+fit mix Cup Spoon --point 0,-0.13,0
+fit pour Cup Bottle
+"$NSS" sample "$OUT/grasp.skill.json" --count 5 --seed 1
+echo "skills written to $OUT/"
