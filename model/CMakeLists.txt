@@ -19,6 +19,7 @@ add_library(nss_model
   src/rotation_manifolds.cpp
   src/subgroup_models.cpp
   src/synth.cpp
+  src/synth_sequence.cpp
   src/translation_manifolds.cpp
 )
 target_include_directories(nss_model

@@ -51,16 +51,18 @@ void robustFit(const std::vector<Item>& items, Fit fit, Score normalisedResidual
     }
 }
 
-// Residual dimensions a pose offers per parameter of each factor: at least two per parameter are needed.
+// Residual dimensions the distinct poses offer per geometric parameter: two per parameter for a set
+// with freedom (else a surface through a handful of demonstrations fits by chance), one for a single
+// pose or rotation (one demonstration does define "exactly this").
 bool hasSupport(const NullspaceModel& m, size_t distinct)
 {
-    auto enough = [distinct](int params, int residualDims) {
-        return params == 0 || double(distinct) * residualDims >= 2.0 * params;
+    auto enough = [distinct](int params, int dof, int dims) {
+        return params == 0 || double(distinct) * (dims - dof) >= (dof == 0 ? 1.0 : 2.0) * params;
     };
     if (auto* p = dynamic_cast<const ProductModel*>(&m))
-        return enough(p->translation().parameterCount(), 3 - p->translation().dof()) &&
-               enough(p->rotation().parameterCount(), 3 - p->rotation().dof());
-    return enough(m.parameterCount(), 6 - m.dof());
+        return enough(p->translation().parameterCount(), p->translation().dof(), 3) &&
+               enough(p->rotation().parameterCount(), p->rotation().dof(), 3);
+    return enough(m.parameterCount(), m.dof(), 6);
 }
 
 void score(CandidateFit& c, const std::vector<PoseResidual>& res, const SelectionOptions& o, size_t distinct,

@@ -212,4 +212,7 @@ TEST_F(Cli, BundledDemosAreReproducibleAndFitAsThePaperSays)
         ASSERT_EQ(fit.status, 0) << fit.err;
         EXPECT_EQ(nss::readJsonFile(path("s.json"))["nullspace"]["model"], d.model) << d.skill;
     }
+    ASSERT_EQ(run("synth tea --seed 2026 -o " + path("tea.csv") + " --truth " + path("tea.json")).status, 0);
+    EXPECT_TRUE(slurp(path("tea.csv")) == slurp(std::string(NSS_DEMOS) + "/tea.csv")) << "run resources/demos/regenerate.sh";
+    EXPECT_EQ(slurp(path("tea.json")), slurp(std::string(NSS_DEMOS) + "/tea.steps.json"));
 }

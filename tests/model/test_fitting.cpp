@@ -174,3 +174,37 @@ TEST(FitAccuracy, CoupledGraspFacesTheCupWhereTheProductDoesNot)
     EXPECT_GE(validCoupled, 0.99);
     EXPECT_LT(validProduct, 0.5);
 }
+
+TEST(TeaMaking, StepsInThePapersOrderAndEachFitsItsSkill)
+{
+    SynthSequence seq = synthesizeTeaMaking({});
+    std::vector<std::string> order;
+    for (const auto& s : seq.steps) order.push_back(s.skill);
+    const std::vector<std::string> paper = {"grasp", "pull", "grasp", "pour", "place", "grasp", "pour", "place", "mix", "grasp", "move"};
+    EXPECT_EQ(order, paper);
+    for (const auto& s : seq.steps) {
+        Pose offset{Mat3::Identity(), s.constrainedPoint.value_or(Vec3::Zero())};
+        RelativePoses rel = relativePoses(seq.recording, 0, s.fixedBody, s.constrainedBody, {{0, s.first, s.last}}, {}, offset);
+        EXPECT_GE(double(rel.size()), 0.8 * double(s.last - s.first + 1)) << s.skill;
+        Selection sel = selectModel(rel.poses);
+        ASSERT_NE(sel.best(), nullptr) << s.skill;
+        const std::string m = sel.best()->model->name();
+        if (s.skill == "grasp" || s.skill == "place") {
+            EXPECT_EQ(m, "point×fixed") << "one demonstration is one pose";
+        }
+        if (s.skill == "pull") {
+            EXPECT_EQ(m, "line×fixed");
+        }
+        if (s.skill == "pour") {
+            EXPECT_EQ(m, "revolute");
+            auto p = params(*sel.best()->model);
+            EXPECT_LT(pointToLine(Vec3(0.03, 0.14, 0), vec(p["point"]), vec(p["axis"])), 0.003);
+        }
+        if (s.skill == "mix") {
+            EXPECT_EQ(m, "circle×oneparallel");
+        }
+        if (s.skill == "move") {  // one carry: an upright path (the rotation keeps the cup axis vertical)
+            EXPECT_EQ(sel.best()->model->toJson()["parameters"]["rotation"].value("fixed_vector", Json()).is_array(), true) << m;
+        }
+    }
+}

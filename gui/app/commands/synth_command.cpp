@@ -18,8 +18,32 @@ struct SynthArgs
     int demos = 0;
 };
 
+int runTea(const SynthArgs& a)
+{
+    SynthOptions o;
+    o.seed = a.seed;
+    SynthSequence seq = synthesizeTeaMaking(o);
+    MotiveWriteOptions w;
+    w.takeName = "synthetic tea making seed " + std::to_string(a.seed);
+    w.lengthUnits = a.units;
+    writeMotiveCsv(a.output, seq.recording, w);
+    if (!a.truth.empty()) {
+        Json steps = Json::array();
+        for (const auto& s : seq.steps) {
+            Json j = {{"skill", s.skill}, {"fixed", s.fixedBody}, {"constrained", s.constrainedBody},
+                      {"frames", {s.first, s.last}}};
+            if (s.constrainedPoint) j["constrained_point"] = toJson(*s.constrainedPoint);
+            steps.push_back(j);
+        }
+        writeFileAtomically(a.truth, Json({{"task", seq.task}, {"steps", steps}}).dump(2) + "\n");
+    }
+    std::cerr << "synth: tea making: " << seq.recording.frameCount() << " frames, " << seq.steps.size() << " steps\n";
+    return Done;
+}
+
 int runSynth(const SynthArgs& a)
 {
+    if (a.skill == "tea") return runTea(a);
     SynthOptions o;
     o.seed = a.seed;
     if (a.demos != 0 && a.demos < 2) throw std::invalid_argument("--demos must be at least 2");
@@ -53,10 +77,10 @@ Action addSynthCommand(CLI::App& app)
 {
     auto a = std::make_shared<SynthArgs>();
     auto* c = app.add_subcommand("synth", "Generate a Motive take of a skill with known truth (demo and test data)");
-    c->add_option("skill", a->skill, "grasp, place, move, pull, mix or pour")->required()
-        ->check(CLI::IsMember({"grasp", "place", "move", "pull", "mix", "pour"}));
+    c->add_option("skill", a->skill, "grasp, place, move, pull, mix, pour, or tea (the tea-making sequence)")->required()
+        ->check(CLI::IsMember({"grasp", "place", "move", "pull", "mix", "pour", "tea"}));
     c->add_option("-o,--output", a->output, "Write the take (Motive CSV) here")->required();
-    c->add_option("--truth", a->truth, "Also write the true nullspace and segments (JSON) here");
+    c->add_option("--truth", a->truth, "Also write the true nullspace and segments (for tea: the steps) as JSON here");
     c->add_option("--seed", a->seed, "Random seed");
     c->add_option("--demos", a->demos, "Number of demonstrations (default: 8 + 3 per DoF of the skill)");
     c->add_option("--units", a->units, "Length units of the take")->check(CLI::IsMember({"Meters", "Millimeters", "Centimeters"}));

@@ -35,10 +35,28 @@ struct SynthTake
     std::vector<std::pair<int64_t, int64_t>> approaches;  // Frame ranges of approach/retreat motion
 };
 
+// One step of a skill sequence: which pair performs which skill over which frames.
+struct SequenceStep
+{
+    std::string skill, fixedBody, constrainedBody;
+    std::optional<Vec3> constrainedPoint;
+    int64_t first = 0, last = 0;
+};
+
+// A take of a whole task performed once (the paper's tea making, Sec. IV-C), with its steps.
+struct SynthSequence
+{
+    std::string task;
+    Recording recording;
+    std::vector<SequenceStep> steps;
+};
+
 const std::vector<std::string>& synthSkillNames();  // grasp, place, move, pull, mix, pour
 // The true model of a skill (bounded), in its fixed body's frame.
 std::unique_ptr<NullspaceModel> skillTruth(const std::string& skill);
 // Throws std::invalid_argument for an unknown skill.
 SynthTake synthesizeSkill(const std::string& skill, const SynthOptions& options = {});
+// Tea making: pull the cup near; grasp, pour, place the tea; the same with the milk; mix; move the cup.
+SynthSequence synthesizeTeaMaking(const SynthOptions& options = {});
 
 } // namespace nss
