@@ -9,6 +9,7 @@ add_library(nss_model
   src/motive_csv_reader.cpp
   src/motive_csv_writer.cpp
   src/nullspace.cpp
+  src/path_models.cpp
   src/objects.cpp
   src/pose.cpp
   src/product_model.cpp

@@ -4,9 +4,9 @@
 
 namespace nss {
 
-Json toJson(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vectorJson(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-Json toJson(const Mat3& R)
+Json quaternionJson(const Mat3& R)
 {
     Quat q(R);
     if (q.w() < 0) q.coeffs() = -q.coeffs();

@@ -176,11 +176,13 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
 size_t distinctPoseCount(const std::vector<Pose>& samples, double translation, double rotation)
 {
     const std::vector<Pose> s = evenSubsample(samples, 2000);
+    const double t2 = 4 * translation * translation;
+    const double minTrace = 1 + 2 * std::cos(std::min(M_PI, 2 * rotation));  // angle < 2 rotation
     std::vector<const Pose*> centres;
     for (const auto& p : s) {
         bool near = false;
         for (const Pose* c : centres)
-            if ((c->t - p.t).norm() < 2 * translation && rotationAngle(c->R, p.R) < 2 * rotation) { near = true; break; }
+            if ((c->t - p.t).squaredNorm() < t2 && (c->R.transpose() * p.R).trace() > minTrace) { near = true; break; }
         if (!near) centres.push_back(&p);
     }
     return centres.size();

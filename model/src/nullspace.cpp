@@ -1,13 +1,22 @@
 #include "nss/nullspace.h"
 
 #include "nss/manifolds.h"
+#include "path_models.h"
 #include "product_model.h"
 #include "subgroup_models.h"
 
 namespace nss {
 
+Pose NullspaceModel::nearest(const Pose& x) const
+{
+    double xi[8];
+    toCoordinates(x, xi);
+    return fromCoordinates(xi);
+}
+
 Pose NullspaceModel::project(const Pose& x, bool bounded) const
 {
+    if (!bounded) return nearest(x);
     double xi[8];
     toCoordinates(x, xi);
     if (bounded)
@@ -68,6 +77,7 @@ std::vector<std::string> candidateModelNames()
     for (const auto& t : translationManifoldNames())
         for (const auto& r : rotationManifoldNames()) names.push_back(t + "×" + r);
     for (const auto& s : subgroupModelNames()) names.push_back(s);
+    for (const auto& s : pathModelNames()) names.push_back(s);
     return names;
 }
 
@@ -80,6 +90,7 @@ std::unique_ptr<NullspaceModel> makeModel(const std::string& name, const PoseMet
         auto r = makeRotationManifold(name.substr(at + std::string(sep).size()));
         if (t && r) return std::make_unique<ProductModel>(std::move(t), std::move(r));
     }
+    if (auto m = makePathModel(name)) return m;
     return makeSubgroupModel(name, metric);
 }
 

@@ -10,6 +10,24 @@ Mat3 rotAxis(const Vec3& a, double angle)
     return Eigen::AngleAxisd(angle, a).toRotationMatrix();
 }
 
+Mat3 rotAxis(const Vec3& a, double c, double s)
+{
+    Mat3 K;
+    K << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    return c * Mat3::Identity() + s * K + (1 - c) * a * a.transpose();
+}
+
+bool spinCosSin(const Mat3& Q, const Vec3& a, double& c, double& s)
+{
+    const double A = Q.trace() - a.dot(Q * a);
+    const double B = a.dot(Vec3(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1)));
+    const double n = std::hypot(A, B);
+    if (!(n > 1e-300)) { c = 1; s = 0; return false; }
+    c = A / n;
+    s = B / n;
+    return true;
+}
+
 Vec3 logSO3(const Mat3& R)
 {
     Eigen::AngleAxisd aa(R);

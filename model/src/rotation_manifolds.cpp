@@ -77,7 +77,7 @@ public:
         xi[0] = w.x(); xi[1] = w.y(); xi[2] = w.z();
     }
     void fit(const std::vector<Mat3>& Rs, bool) override { mRm = mean(Rs); }
-    Json parameters() const override { return {{"reference", toJson(mRm)}}; }
+    Json parameters() const override { return {{"reference", quaternionJson(mRm)}}; }
     void setParameters(const Json& j) override { mRm = rotationField(j, "reference"); }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<SO3Manifold>(*this); }
 
@@ -95,7 +95,7 @@ public:
     Mat3 fromCoordinates(const double*) const override { return mR0; }
     double distance(const Mat3& R) const override { return rotationAngle(mR0, R); }
     void fit(const std::vector<Mat3>& Rs, bool) override { mR0 = mean(Rs); }
-    Json parameters() const override { return {{"rotation", toJson(mR0)}}; }
+    Json parameters() const override { return {{"rotation", quaternionJson(mR0)}}; }
     void setParameters(const Json& j) override { mR0 = rotationField(j, "rotation"); }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<FixedRotation>(*this); }
 
@@ -137,7 +137,7 @@ public:
     }
     Json parameters() const override
     {
-        return {{"fixed_vector", toJson(mVf)}, {"constrained_vector", toJson(mVc)}, {"reference", toJson(mB)}};
+        return {{"fixed_vector", vectorJson(mVf)}, {"constrained_vector", vectorJson(mVc)}, {"reference", quaternionJson(mB)}};
     }
     void setParameters(const Json& j) override
     {
@@ -217,8 +217,8 @@ public:
     }
     Json parameters() const override
     {
-        return {{"fixed_vector", toJson(mVf)}, {"constrained_vector", toJson(mVc)}, {"angle", mTheta},
-                {"reference", toJson(mA)}};
+        return {{"fixed_vector", vectorJson(mVf)}, {"constrained_vector", vectorJson(mVc)}, {"angle", mTheta},
+                {"reference", quaternionJson(mA)}};
     }
     void setParameters(const Json& j) override
     {

@@ -85,6 +85,23 @@ public:
         if (mKind == Cylindrical) xi[1] = c;
     }
 
+    Pose nearest(const Pose& x) const override
+    {
+        if (mKind == Helical) return NullspaceModel::nearest(x);
+        // As toCoordinates, with the angle kept as its cosine and sine.
+        const Vec3 d = mT0 - mP, v = x.t - mP;
+        const Mat3 Q = x.R * mR0.transpose();
+        const Vec3 w(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1));
+        const double L2 = mMetric.lengthScale * mMetric.lengthScale;
+        const Vec3 dPerp = d - d.dot(mA) * mA, vPerp = v - v.dot(mA) * mA;
+        const double A = 2 * vPerp.dot(dPerp) + L2 * (Q.trace() - mA.dot(Q * mA));
+        const double B = 2 * v.dot(mA.cross(d)) + L2 * mA.dot(w);
+        const double n = std::hypot(A, B);
+        const Mat3 Rot = n > 1e-300 ? rotAxis(mA, A / n, B / n) : Mat3::Identity();
+        const double axial = mKind == Cylindrical ? (v - d).dot(mA) : 0.0;
+        return {Rot * mR0, mP + Rot * d + axial * mA};
+    }
+
     Pose fromCoordinates(const double* xi) const override
     {
         const Mat3 Rot = rotAxis(mA, xi[0]);
@@ -150,8 +167,8 @@ public:
 
     Json parameters() const override
     {
-        Json j = {{"point", nss::toJson(mP)}, {"axis", nss::toJson(mA)}, {"reference_rotation", nss::toJson(mR0)},
-                  {"reference_position", nss::toJson(mT0)}};
+        Json j = {{"point", vectorJson(mP)}, {"axis", vectorJson(mA)}, {"reference_rotation", quaternionJson(mR0)},
+                  {"reference_position", vectorJson(mT0)}};
         if (mKind == Helical) j["pitch_m_per_rad"] = mPitch;
         return j;
     }
@@ -258,7 +275,7 @@ public:
     }
     Json parameters() const override
     {
-        return {{"point", nss::toJson(mP)}, {"constrained_point", nss::toJson(mC)}, {"reference_rotation", nss::toJson(mRm)}};
+        return {{"point", vectorJson(mP)}, {"constrained_point", vectorJson(mC)}, {"reference_rotation", quaternionJson(mRm)}};
     }
     void setParameters(const Json& j) override
     {

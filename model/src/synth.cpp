@@ -23,8 +23,6 @@ Json coord(const char* name, bool angle, double lo, double hi)
     return {{"name", name}, {"unit", angle ? "rad" : "m"}, {"min", lo}, {"max", hi}};
 }
 
-Json quat(const Mat3& R) { return toJson(R); }
-Json v3(const Vec3& v) { return toJson(v); }
 
 Mat3 columns(const Vec3& x, const Vec3& y, const Vec3& z)
 {
@@ -36,20 +34,20 @@ Mat3 columns(const Vec3& x, const Vec3& y, const Vec3& z)
 SkillSpec spec(const std::string& skill)
 {
     SkillSpec s;
-    const Json up = v3(Vec3::UnitY());
+    const Json up = vectorJson(Vec3::UnitY());
     if (skill == "grasp") {
         s = {"Cup", "Hand", {}, false, std::nullopt, {Mat3::Identity(), Vec3(0.35, 0.78, -0.1)}};
         Mat3 R0 = columns(Vec3::UnitZ(), Vec3::UnitY(), -Vec3::UnitX());  // palm faces the cup axis
         s.truth = {{"model", "cylindrical"},
-                   {"parameters", {{"point", v3(Vec3::Zero())}, {"axis", up}, {"reference_rotation", quat(R0)},
-                                   {"reference_position", v3(Vec3(0.065, 0, 0))}}},
+                   {"parameters", {{"point", vectorJson(Vec3::Zero())}, {"axis", up}, {"reference_rotation", quaternionJson(R0)},
+                                   {"reference_position", vectorJson(Vec3(0.065, 0, 0))}}},
                    {"coordinates", {coord("theta", true, -100 * kDeg, 100 * kDeg), coord("h", false, -0.03, 0.03)}}};
     } else if (skill == "place") {
         s = {"Table", "Bottle", {}, false, std::nullopt, {Mat3::Identity(), Vec3(0, 0.74, 0)}};
         s.truth = {{"model", "plane×oneparallel"},
                    {"parameters",
-                    {{"translation", {{"point", v3(Vec3(0, 0.11, 0))}, {"normal", up}, {"u_axis", v3(Vec3::UnitX())}}},
-                     {"rotation", {{"fixed_vector", up}, {"constrained_vector", up}, {"reference", quat(Mat3::Identity())}}}}},
+                    {{"translation", {{"point", vectorJson(Vec3(0, 0.11, 0))}, {"normal", up}, {"u_axis", vectorJson(Vec3::UnitX())}}},
+                     {"rotation", {{"fixed_vector", up}, {"constrained_vector", up}, {"reference", quaternionJson(Mat3::Identity())}}}}},
                    {"coordinates", {coord("u", false, -0.35, 0.35), coord("v", false, -0.25, 0.25),
                                     coord("spin", true, -90 * kDeg, 90 * kDeg)}}};
     } else if (skill == "move") {
@@ -57,33 +55,34 @@ SkillSpec spec(const std::string& skill)
         s.truth = {{"model", "r3×oneparallel"},
                    {"parameters",
                     {{"translation", Json::object()},
-                     {"rotation", {{"fixed_vector", up}, {"constrained_vector", up}, {"reference", quat(Mat3::Identity())}}}}},
+                     {"rotation", {{"fixed_vector", up}, {"constrained_vector", up}, {"reference", quaternionJson(Mat3::Identity())}}}}},
                    {"coordinates", {coord("x", false, -0.3, 0.3), coord("y", false, 0.15, 0.45), coord("z", false, -0.2, 0.2),
                                     coord("spin", true, -60 * kDeg, 60 * kDeg)}}};
     } else if (skill == "pull") {
-        s = {"Table", "Hand", {}, true, std::nullopt, {Mat3::Identity(), Vec3(0, 0.74, 0)}};
+        // The hand's marker cluster sits on the back of the hand, off the gripper centre.
+        s = {"Table", "Hand", {}, true, Vec3(0.03, 0, 0.08), {Mat3::Identity(), Vec3(0, 0.74, 0)}};
         Mat3 down = columns(Vec3::UnitX(), Vec3::UnitZ(), -Vec3::UnitY());  // gripper z points at the table
         s.truth = {{"model", "line×oneparallel"},
                    {"parameters",
-                    {{"translation", {{"point", v3(Vec3(0, 0.05, 0.1))}, {"direction", v3(Vec3::UnitX())}}},
-                     {"rotation", {{"fixed_vector", v3(Vec3(-Vec3::UnitY()))}, {"constrained_vector", v3(Vec3::UnitZ())},
-                                   {"reference", quat(down)}}}}},
+                    {{"translation", {{"point", vectorJson(Vec3(0, 0.05, 0.1))}, {"direction", vectorJson(Vec3::UnitX())}}},
+                     {"rotation", {{"fixed_vector", vectorJson(Vec3(-Vec3::UnitY()))}, {"constrained_vector", vectorJson(Vec3::UnitZ())},
+                                   {"reference", quaternionJson(down)}}}}},
                    {"coordinates", {coord("s", false, -0.15, 0.15), coord("spin", true, -25 * kDeg, 25 * kDeg)}}};
     } else if (skill == "mix") {
         s = {"Cup", "Spoon", {}, true, Vec3(0, -0.13, 0), {Mat3::Identity(), Vec3(0.35, 0.78, -0.1)}};
         s.truth = {{"model", "circle×oneparallel"},
                    {"parameters",
-                    {{"translation", {{"center", v3(Vec3(0, -0.02, 0))}, {"normal", up}, {"radius", 0.025},
-                                      {"phi_zero", v3(Vec3::UnitX())}}},
-                     {"rotation", {{"fixed_vector", up}, {"constrained_vector", up}, {"reference", quat(Mat3::Identity())}}}}},
+                    {{"translation", {{"center", vectorJson(Vec3(0, -0.02, 0))}, {"normal", up}, {"radius", 0.025},
+                                      {"phi_zero", vectorJson(Vec3::UnitX())}}},
+                     {"rotation", {{"fixed_vector", up}, {"constrained_vector", up}, {"reference", quaternionJson(Mat3::Identity())}}}}},
                    {"coordinates", {coord("phi", true, -M_PI, M_PI), coord("spin", true, -30 * kDeg, 30 * kDeg)}}};
     } else if (skill == "pour") {
         s = {"Cup", "Bottle", {}, true, std::nullopt, {Mat3::Identity(), Vec3(0.35, 0.78, -0.1)}};
         Vec3 lip(0.03, 0.14, 0);
         s.truth = {{"model", "revolute"},
-                   {"parameters", {{"point", v3(lip)}, {"axis", v3(Vec3::UnitZ())},
-                                   {"reference_rotation", quat(Mat3::Identity())},
-                                   {"reference_position", v3(Vec3(lip - Vec3(0, 0.16, 0)))}}},
+                   {"parameters", {{"point", vectorJson(lip)}, {"axis", vectorJson(Vec3::UnitZ())},
+                                   {"reference_rotation", quaternionJson(Mat3::Identity())},
+                                   {"reference_position", vectorJson(Vec3(lip - Vec3(0, 0.16, 0)))}}},
                    {"coordinates", {coord("theta", true, 40 * kDeg, 130 * kDeg)}}};
     } else {
         throw std::invalid_argument("unknown skill '" + skill + "' (expected grasp, place, move, pull, mix or pour)");

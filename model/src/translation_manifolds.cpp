@@ -108,7 +108,7 @@ public:
         for (const auto& p : pts) mP += p;
         if (!pts.empty()) mP /= double(pts.size());
     }
-    Json parameters() const override { return {{"point", toJson(mP)}}; }
+    Json parameters() const override { return {{"point", vectorJson(mP)}}; }
     void setParameters(const Json& j) override { mP = vec3Field(j, "point"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<PointManifold>(*this); }
 
@@ -132,7 +132,7 @@ public:
         principalAxes(pts, mP, axes, var);
         mA = axes.col(0);
     }
-    Json parameters() const override { return {{"point", toJson(mP)}, {"direction", toJson(mA)}}; }
+    Json parameters() const override { return {{"point", vectorJson(mP)}, {"direction", vectorJson(mA)}}; }
     void setParameters(const Json& j) override { mP = vec3Field(j, "point"); mA = unitField(j, "direction"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<LineManifold>(*this); }
 
@@ -188,7 +188,7 @@ public:
     }
     Json parameters() const override
     {
-        return {{"point", toJson(mP)}, {"normal", toJson(Vec3(mE1.cross(mE2)))}, {"u_axis", toJson(mE1)}};
+        return {{"point", vectorJson(mP)}, {"normal", vectorJson(Vec3(mE1.cross(mE2)))}, {"u_axis", vectorJson(mE1)}};
     }
     void setParameters(const Json& j) override
     {
@@ -257,7 +257,7 @@ public:
     }
     Json parameters() const override
     {
-        return {{"center", toJson(mF.p)}, {"normal", toJson(mF.a)}, {"radius", mR}, {"phi_zero", toJson(mF.e1)}};
+        return {{"center", vectorJson(mF.p)}, {"normal", vectorJson(mF.a)}, {"radius", mR}, {"phi_zero", vectorJson(mF.e1)}};
     }
     void setParameters(const Json& j) override
     {
@@ -314,7 +314,7 @@ public:
     void fit(const std::vector<Vec3>& pts, bool refine) override
     {
         // Search axis directions over a hemisphere, fitting a circle to the points projected along each.
-        const std::vector<Vec3> sub = evenSubsample(pts, 150);
+        const std::vector<Vec3> sub = evenSubsample(pts, 80);
         Vec3 mean = Vec3::Zero();
         for (const auto& p : sub) mean += p;
         mean /= double(std::max<size_t>(1, sub.size()));
@@ -356,7 +356,7 @@ public:
     }
     Json parameters() const override
     {
-        return {{"point", toJson(mF.p)}, {"axis", toJson(mF.a)}, {"radius", mR}, {"phi_zero", toJson(mF.e1)}};
+        return {{"point", vectorJson(mF.p)}, {"axis", vectorJson(mF.a)}, {"radius", mR}, {"phi_zero", vectorJson(mF.e1)}};
     }
     void setParameters(const Json& j) override
     {
@@ -455,7 +455,7 @@ public:
     }
     Json parameters() const override
     {
-        return {{"center", toJson(mF.p)}, {"radius", mR}, {"pole", toJson(mF.a)}, {"azimuth_zero", toJson(mF.e1)}};
+        return {{"center", vectorJson(mF.p)}, {"radius", mR}, {"pole", vectorJson(mF.a)}, {"azimuth_zero", vectorJson(mF.e1)}};
     }
     void setParameters(const Json& j) override
     {

@@ -17,7 +17,7 @@ fit() {  # skill fixed constrained [extra args]
 fit grasp Cup Hand
 fit place Table Bottle
 fit move Table Cup
-fit pull Table Hand
+fit pull Table Hand --point 0.03,0,0.08
 fit mix Cup Spoon --point 0,-0.13,0
 fit pour Cup Bottle
 "$NSS" sample "$OUT/grasp.skill.json" --count 5 --seed 1

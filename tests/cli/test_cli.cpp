@@ -200,7 +200,7 @@ TEST_F(Cli, BundledDemosAreReproducibleAndFitAsThePaperSays)
     const Demo demos[] = {{"grasp", "Cup", "Hand", "", "cylindrical"},
                           {"place", "Table", "Bottle", "", "plane×oneparallel"},
                           {"move", "Table", "Cup", "", "r3×oneparallel"},
-                          {"pull", "Table", "Hand", "", "line×oneparallel"},
+                          {"pull", "Table", "Hand", " --point 0.03,0,0.08", "line×oneparallel"},
                           {"mix", "Cup", "Spoon", " --point 0,-0.13,0", "circle×oneparallel"},
                           {"pour", "Cup", "Bottle", "", "revolute"}};
     for (const auto& d : demos) {

@@ -203,8 +203,51 @@ TEST(TeaMaking, StepsInThePapersOrderAndEachFitsItsSkill)
         if (s.skill == "mix") {
             EXPECT_EQ(m, "circle×oneparallel");
         }
-        if (s.skill == "move") {  // one carry: an upright path (the rotation keeps the cup axis vertical)
-            EXPECT_EQ(sel.best()->model->toJson()["parameters"]["rotation"].value("fixed_vector", Json()).is_array(), true) << m;
+        if (s.skill == "move") {  // one carry: whatever path the model found, the cup stays upright on it
+            auto model = sel.best()->model->clone();
+            std::vector<Pose> in;
+            for (size_t i = 0; i < rel.size(); ++i)
+                if (sel.inliers[i]) in.push_back(rel.poses[i]);
+            model->setBoundsFrom(in);
+            Rng rng(4);
+            for (int i = 0; i < 200; ++i) EXPECT_GT((model->sample(rng).R * Vec3::UnitY()).y(), std::cos(3 * kDeg)) << m;
         }
     }
+}
+
+TEST(FitAccuracy, PullWithoutTheGripperPointIsARevoluteSlidingOnTheLine)
+{
+    // The tracked hand frame is 8.5 cm off the gripper's spin axis: without --point the spin moves the
+    // frame on a circle about that axis while the axis slides along the table line.
+    SynthTake take = synthesizeSkill("pull", {});
+    ASSERT_TRUE(take.constrainedPoint.has_value());
+    RelativePoses all = relativePoses(take.recording, 0, take.fixedBody, take.constrainedBody, {});
+    std::vector<Pose> poses;
+    for (size_t i = 0; i < all.size(); ++i)
+        for (auto [a, b] : take.segments)
+            if (all.frame[i] >= a && all.frame[i] <= b) poses.push_back(all.poses[i]);
+    Selection sel = selectModel(poses);
+    ASSERT_NE(sel.best(), nullptr);
+    EXPECT_EQ(sel.best()->model->name(), "revolute-on-line");
+    auto p = params(*sel.best()->model);
+    EXPECT_LT(axisError(vec(p["path"]["direction"]), Vec3::UnitX()), 1 * kDeg);
+    EXPECT_LT(axisError(vec(p["axis"]), Vec3::UnitY()), 1 * kDeg);
+    const Vec3 g = *take.constrainedPoint;
+    // Its poses, moved to the gripper point, are valid pulls.
+    Rng rng(2);
+    int ok = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Pose x = sel.best()->model->sample(rng) * Pose{Mat3::Identity(), g};
+        PoseResidual r = take.truth->residual(x, true);
+        ok += r.translation <= 0.005 && r.rotation <= 3 * kDeg;
+    }
+    EXPECT_GE(ok, 1980);
+    // And the true pulls, seen from the tracked hand frame, are in it.
+    ok = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Pose x = take.truth->sample(rng) * Pose{Mat3::Identity(), -g};
+        PoseResidual r = sel.best()->model->residual(x, true);
+        ok += r.translation <= 0.005 && r.rotation <= 3 * kDeg;
+    }
+    EXPECT_GE(ok, 1900);
 }

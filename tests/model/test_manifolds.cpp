@@ -3,6 +3,7 @@
 #include "nss/manifolds.h"
 #include "nss/nullspace.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 using namespace nss;
@@ -125,6 +126,7 @@ std::string testName(const ::testing::TestParamInfo<std::string>& info)
     std::string n = info.param;
     auto at = n.find("×");
     if (at != std::string::npos) n.replace(at, std::string("×").size(), "_x_");
+    std::replace(n.begin(), n.end(), '-', '_');
     return n;
 }
 

@@ -170,9 +170,9 @@ int runFit(const FitArgs& a)
           {"candidates", candidates}}},
         {"provenance",
          {{"takes", takesJson},
-          {"fixed_frame", {{"body", fixed.body}, {"geometry", fixed.geometry}, {"offset", {{"position", toJson(fixed.offset.t)}, {"rotation", toJson(fixed.offset.R)}}}}},
+          {"fixed_frame", {{"body", fixed.body}, {"geometry", fixed.geometry}, {"offset", {{"position", vectorJson(fixed.offset.t)}, {"rotation", quaternionJson(fixed.offset.R)}}}}},
           {"constrained_frame", {{"body", constrained.body}, {"geometry", constrained.geometry},
-                                 {"offset", {{"position", toJson(constrained.offset.t)}, {"rotation", toJson(constrained.offset.R)}}}}},
+                                 {"offset", {{"position", vectorJson(constrained.offset.t)}, {"rotation", quaternionJson(constrained.offset.R)}}}}},
           {"tool", std::string("nullspace-studio ") + NSS_VERSION}}}};
     skill["nullspace"]["length_scale_m"] = sel.metric.lengthScale;
     const std::string text = skill.dump(2) + "\n";

@@ -32,7 +32,7 @@ int runTea(const SynthArgs& a)
         for (const auto& s : seq.steps) {
             Json j = {{"skill", s.skill}, {"fixed", s.fixedBody}, {"constrained", s.constrainedBody},
                       {"frames", {s.first, s.last}}};
-            if (s.constrainedPoint) j["constrained_point"] = toJson(*s.constrainedPoint);
+            if (s.constrainedPoint) j["constrained_point"] = vectorJson(*s.constrainedPoint);
             steps.push_back(j);
         }
         writeFileAtomically(a.truth, Json({{"task", seq.task}, {"steps", steps}}).dump(2) + "\n");
@@ -58,7 +58,7 @@ int runSynth(const SynthArgs& a)
                   {"fixed", take.fixedBody},
                   {"constrained", take.constrainedBody},
                   {"nullspace", take.truth->toJson()}};
-        if (take.constrainedPoint) t["constrained_point"] = toJson(*take.constrainedPoint);
+        if (take.constrainedPoint) t["constrained_point"] = vectorJson(*take.constrainedPoint);
         Json seg = Json::array(), app = Json::array();
         for (auto [f, l] : take.segments) seg.push_back({f, l});
         for (auto [f, l] : take.approaches) app.push_back({f, l});

@@ -17,8 +17,8 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-Json toJson(const Vec3& v);
-Json toJson(const Mat3& R);  // as a quaternion [qx, qy, qz, qw]
+Json vectorJson(const Vec3& v);
+Json quaternionJson(const Mat3& R);  // as a quaternion [qx, qy, qz, qw]
 Vec3 vec3Field(const Json& j, const char* key);
 Vec3 unitField(const Json& j, const char* key);
 Mat3 rotationField(const Json& j, const char* key);

@@ -38,6 +38,8 @@ public:
 
     // Coordinates of the nearest pose of the unbounded model.
     virtual void toCoordinates(const Pose& x, double* xi) const = 0;
+    // The nearest pose of the unbounded model (models may override it with a faster direct form).
+    virtual Pose nearest(const Pose& x) const;
     virtual Pose fromCoordinates(const double* xi) const = 0;
     // Fits the geometric parameters to poses (all assumed inliers); bounds are set separately. Without
     // refine, only the closed-form initialisation runs (for consensus and trimming rounds).

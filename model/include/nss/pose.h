@@ -25,6 +25,10 @@ struct Pose
 
 // Rotation about a unit axis by an angle (radians).
 Mat3 rotAxis(const Vec3& unitAxis, double angle);
+// The same from the angle's cosine and sine (no trigonometry: for hot loops).
+Mat3 rotAxis(const Vec3& unitAxis, double cosAngle, double sinAngle);
+// The cosine and sine of spinAbout(Q, axis), without trigonometry; false if the spin is undefined.
+bool spinCosSin(const Mat3& Q, const Vec3& unitAxis, double& c, double& s);
 // Rotation vector (axis * angle) of a rotation, angle in [0, pi].
 Vec3 logSO3(const Mat3& R);
 Mat3 expSO3(const Vec3& w);
