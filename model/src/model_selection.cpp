@@ -88,8 +88,11 @@ void score(CandidateFit& c, const std::vector<PoseResidual>& res, const Selectio
     c.supported = hasSupport(*c.model, distinct);
     c.accepted = c.inlierFraction >= o.minInlierFraction && c.supported;
     double data = 0;
-    for (const auto& r : res)
-        data += std::min(9.0 * (std::pow(r.translation / o.maxTranslation, 2) + std::pow(r.rotation / o.maxRotation, 2)), 9.0);
+    const double wt = 3.0 / o.maxTranslation, wr = 3.0 / o.maxRotation;
+    for (const auto& r : res) {
+        const double et = r.translation * wt, er = r.rotation * wr;
+        data += std::min(et * et + er * er, 9.0);
+    }
     // Frames of one dwell are not independent evidence: weigh the data by distinct poses.
     const double nEff = double(std::max<size_t>(2, distinct));
     c.cost = data * nEff / double(std::max<size_t>(1, res.size())) + c.model->parameterCount() * std::log(nEff);

@@ -21,7 +21,7 @@ bool spinCosSin(const Mat3& Q, const Vec3& a, double& c, double& s)
 {
     const double A = Q.trace() - a.dot(Q * a);
     const double B = a.dot(Vec3(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1)));
-    const double n = std::hypot(A, B);
+    const double n = std::sqrt(A * A + B * B);
     if (!(n > 1e-300)) { c = 1; s = 0; return false; }
     c = A / n;
     s = B / n;

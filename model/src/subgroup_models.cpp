@@ -96,7 +96,7 @@ public:
         const Vec3 dPerp = d - d.dot(mA) * mA, vPerp = v - v.dot(mA) * mA;
         const double A = 2 * vPerp.dot(dPerp) + L2 * (Q.trace() - mA.dot(Q * mA));
         const double B = 2 * v.dot(mA.cross(d)) + L2 * mA.dot(w);
-        const double n = std::hypot(A, B);
+        const double n = std::sqrt(A * A + B * B);
         const Mat3 Rot = n > 1e-300 ? rotAxis(mA, A / n, B / n) : Mat3::Identity();
         const double axial = mKind == Cylindrical ? (v - d).dot(mA) : 0.0;
         return {Rot * mR0, mP + Rot * d + axial * mA};
