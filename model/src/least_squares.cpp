@@ -1,5 +1,7 @@
 #include "least_squares.h"
 
+#include "nss/pose.h"
+
 #include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/LevenbergMarquardt>
 #include <unsupported/Eigen/NumericalDiff>
@@ -37,6 +39,17 @@ double refineLeastSquares(const ResidualFn& f, Eigen::VectorXd& params, int m, i
     Eigen::VectorXd r(m);
     f(params, r);
     return r.squaredNorm();
+}
+
+Eigen::Vector3d dominantRotationAxis(const std::vector<Eigen::Matrix3d>& rotations, const Eigen::Matrix3d& reference)
+{
+    std::vector<Eigen::Vector3d> omega;
+    omega.reserve(rotations.size());
+    for (const auto& R : rotations) omega.push_back(nss::logSO3(R * reference.transpose()));
+    Eigen::Vector3d mean, var;
+    Eigen::Matrix3d axes;
+    principalAxes(omega, mean, axes, var);
+    return axes.col(0);
 }
 
 void principalAxes(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& mean, Eigen::Matrix3d& axes,

@@ -2,6 +2,7 @@
 
 #include "nss/error.h"
 #include "nss/manifolds.h"
+#include "least_squares.h"
 #include "product_model.h"
 
 #include <algorithm>
@@ -9,17 +10,10 @@
 #include <map>
 
 namespace nss {
-namespace {
 
-template <class T>
-std::vector<T> evenSubsample(const std::vector<T>& s, size_t n)
-{
-    if (s.size() <= n) return s;
-    std::vector<T> r;
-    r.reserve(n);
-    for (size_t i = 0; i < n; ++i) r.push_back(s[i * s.size() / n]);
-    return r;
-}
+using detail::evenSubsample;
+
+namespace {
 
 double quantile(std::vector<double> v, double q)
 {

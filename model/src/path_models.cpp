@@ -13,14 +13,9 @@ namespace nss {
 
 using detail::principalAxes;
 using detail::refineLeastSquares;
+using detail::unitOr;
 
 namespace {
-
-Vec3 unitOr(const Vec3& v, const Vec3& fallback)
-{
-    double n = v.norm();
-    return n > 1e-12 && std::isfinite(n) ? Vec3(v / n) : fallback;
-}
 
 class RevoluteOnPath final : public NullspaceModel
 {
@@ -58,17 +53,11 @@ public:
     {
         if (samples.size() < 3) return;
         // Spin axis from the relative rotations, as for the revolute coset.
-        Mat3 S = Mat3::Zero();
-        for (const auto& s : samples) S += s.R;
-        mR0 = nearestRotation(S);
-        std::vector<Vec3> omega;
-        for (const auto& s : samples) omega.push_back(logSO3(s.R * mR0.transpose()));
-        Mat3 axes;
-        Vec3 mean, var;
-        principalAxes(omega, mean, axes, var);
-        mA = axes.col(0);
         std::vector<Mat3> Rs;
-        for (const auto& s : samples) Rs.push_back(rotAxis(mA, spinAbout(s.R * mR0.transpose(), mA)) * mR0);
+        for (const auto& s : samples) Rs.push_back(s.R);
+        mR0 = meanRotation(Rs.data(), Rs.size());
+        mA = detail::dominantRotationAxis(Rs, mR0);
+        for (auto& R : Rs) R = rotAxis(mA, spinAbout(R * mR0.transpose(), mA)) * mR0;  // onto the spin
         // Alternate: the pivot's path through q_i = t_i - R_i c, then c by linear least squares.
         mC.setZero();
         for (int round = 0; round < 8; ++round) {

@@ -8,7 +8,9 @@
 namespace nss {
 
 using detail::principalAxes;
+using detail::evenSubsample;
 using detail::refineLeastSquares;
+using detail::unitOr;
 
 void RotationManifold::sample(Rng& rng, const Coordinate* c, double* xi) const
 {
@@ -23,20 +25,6 @@ double RotationManifold::distance(const Mat3& R) const
 }
 
 namespace {
-
-Vec3 unitOr(const Vec3& v, const Vec3& fallback)
-{
-    double n = v.norm();
-    return n > 1e-12 && std::isfinite(n) ? Vec3(v / n) : fallback;
-}
-
-std::vector<Mat3> evenSubsample(const std::vector<Mat3>& Rs, size_t n)
-{
-    if (Rs.size() <= n) return Rs;
-    std::vector<Mat3> s;
-    for (size_t i = 0; i < n; ++i) s.push_back(Rs[i * Rs.size() / n]);
-    return s;
-}
 
 Mat3 mean(const std::vector<Mat3>& Rs) { return Rs.empty() ? Mat3::Identity() : meanRotation(Rs.data(), Rs.size()); }
 
@@ -124,11 +112,7 @@ public:
     void fit(const std::vector<Mat3>& Rs, bool refine) override
     {
         Mat3 Rm = mean(Rs);
-        Mat3 axes;
-        Vec3 m, var;
-        principalAxes(relativeRotationVectors(Rs, Rm), m, axes, var);
-        // The spin axis is the dominant direction of the relative rotations (defined up to sign).
-        mVf = axes.col(0);
+        mVf = detail::dominantRotationAxis(Rs, Rm);
         Vec3 sum = Vec3::Zero();
         for (const auto& R : Rs) sum += R.transpose() * mVf;
         mVc = unitOr(sum, Rm.transpose() * mVf);

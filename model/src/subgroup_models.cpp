@@ -10,23 +10,11 @@
 namespace nss {
 
 using detail::principalAxes;
+using detail::evenSubsample;
 using detail::refineLeastSquares;
+using detail::unitOr;
 
 namespace {
-
-Vec3 unitOr(const Vec3& v, const Vec3& fallback)
-{
-    double n = v.norm();
-    return n > 1e-12 && std::isfinite(n) ? Vec3(v / n) : fallback;
-}
-
-std::vector<Pose> evenSubsample(const std::vector<Pose>& s, size_t n)
-{
-    if (s.size() <= n) return s;
-    std::vector<Pose> r;
-    for (size_t i = 0; i < n; ++i) r.push_back(s[i * s.size() / n]);
-    return r;
-}
 
 Mat3 meanOf(const std::vector<Pose>& s)
 {
@@ -53,17 +41,25 @@ public:
     // axis (4) + reference rotation (3) + reference position off the orbit (2), plus the pitch
     int parameterCount() const override { return mKind == Helical ? 10 : 9; }
 
-    void toCoordinates(const Pose& x, double* xi) const override
+    // The cost of a pose at angle theta: |dt|^2 + L^2/2 |dR|_F^2 = (c - k theta)^2 - A cos(theta) - B sin(theta) + const.
+    struct AngleCost
+    {
+        double A, B, c;
+    };
+    AngleCost angleCost(const Pose& x) const
     {
         const Vec3 d = mT0 - mP, v = x.t - mP;
         const Mat3 Q = x.R * mR0.transpose();
         const Vec3 w(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1));
         const double L2 = mMetric.lengthScale * mMetric.lengthScale;
         const Vec3 dPerp = d - d.dot(mA) * mA, vPerp = v - v.dot(mA) * mA;
-        // cost(theta) = |dt|^2 + L^2/2 |dR|_F^2 = (c - k theta)^2 - A cos(theta) - B sin(theta) + const
-        const double A = 2 * vPerp.dot(dPerp) + L2 * (Q.trace() - mA.dot(Q * mA));
-        const double B = 2 * v.dot(mA.cross(d)) + L2 * mA.dot(w);
-        const double c = (v - d).dot(mA);
+        return {2 * vPerp.dot(dPerp) + L2 * (Q.trace() - mA.dot(Q * mA)), 2 * v.dot(mA.cross(d)) + L2 * mA.dot(w),
+                (v - d).dot(mA)};
+    }
+
+    void toCoordinates(const Pose& x, double* xi) const override
+    {
+        const auto [A, B, c] = angleCost(x);
         double theta = std::atan2(B, A);
         if (mKind == Helical && std::abs(mPitch) > 1e-12) {
             auto f = [&](double t) { return std::pow(c - mPitch * t, 2) - A * std::cos(t) - B * std::sin(t); };
@@ -89,17 +85,11 @@ public:
     {
         if (mKind == Helical) return NullspaceModel::nearest(x);
         // As toCoordinates, with the angle kept as its cosine and sine.
-        const Vec3 d = mT0 - mP, v = x.t - mP;
-        const Mat3 Q = x.R * mR0.transpose();
-        const Vec3 w(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1));
-        const double L2 = mMetric.lengthScale * mMetric.lengthScale;
-        const Vec3 dPerp = d - d.dot(mA) * mA, vPerp = v - v.dot(mA) * mA;
-        const double A = 2 * vPerp.dot(dPerp) + L2 * (Q.trace() - mA.dot(Q * mA));
-        const double B = 2 * v.dot(mA.cross(d)) + L2 * mA.dot(w);
+        const auto [A, B, c] = angleCost(x);
         const double n = std::sqrt(A * A + B * B);
         const Mat3 Rot = n > 1e-300 ? rotAxis(mA, A / n, B / n) : Mat3::Identity();
-        const double axial = mKind == Cylindrical ? (v - d).dot(mA) : 0.0;
-        return {Rot * mR0, mP + Rot * d + axial * mA};
+        const double axial = mKind == Cylindrical ? c : 0.0;
+        return {Rot * mR0, mP + Rot * (mT0 - mP) + axial * mA};
     }
 
     Pose fromCoordinates(const double* xi) const override
@@ -114,12 +104,9 @@ public:
         if (samples.empty()) return;
         // Axis from the relative rotations; angles about it; then p, t0 (and pitch) by linear least squares.
         const Mat3 Rm = meanOf(samples);
-        std::vector<Vec3> omega;
-        for (const auto& s : samples) omega.push_back(logSO3(s.R * Rm.transpose()));
-        Mat3 axes;
-        Vec3 mean, var;
-        principalAxes(omega, mean, axes, var);
-        mA = axes.col(0);
+        std::vector<Mat3> Rs;
+        for (const auto& s : samples) Rs.push_back(s.R);
+        mA = detail::dominantRotationAxis(Rs, Rm);
         mR0 = Rm;
         const int n = mKind == Helical ? 7 : 6;
         Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n);

@@ -1,10 +1,16 @@
 // Human-like demonstrations: approach, perform within the true nullspace (dwell or continuous), retreat.
 #include "nss/synth.h"
 
+#include "synth_motion.h"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace nss {
+
+using detail::interpolate;
+using detail::minJerk;
+
 namespace {
 
 constexpr double kDeg = M_PI / 180;
@@ -88,18 +94,6 @@ SkillSpec spec(const std::string& skill)
         throw std::invalid_argument("unknown skill '" + skill + "' (expected grasp, place, move, pull, mix or pour)");
     }
     return s;
-}
-
-double minJerk(double tau)
-{
-    tau = std::clamp(tau, 0.0, 1.0);
-    return tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
-}
-
-Pose interpolate(const Pose& a, const Pose& b, double s)
-{
-    Quat qa(a.R), qb(b.R);
-    return {qa.slerp(s, qb).toRotationMatrix(), (1 - s) * a.t + s * b.t};
 }
 
 class Generator

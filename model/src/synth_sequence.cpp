@@ -2,26 +2,20 @@
 // objects riding on the hand while held.
 #include "nss/synth.h"
 
+#include "synth_motion.h"
+
 #include <cmath>
 #include <functional>
 #include <map>
 
 namespace nss {
+
+using detail::interpolate;
+using detail::minJerk;
+
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-
-double minJerk(double tau)
-{
-    tau = std::clamp(tau, 0.0, 1.0);
-    return tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
-}
-
-Pose lerp(const Pose& a, const Pose& b, double s)
-{
-    Quat qa(a.R), qb(b.R);
-    return {qa.slerp(s, qb).toRotationMatrix(), (1 - s) * a.t + s * b.t};
-}
 
 Pose at(double x, double y, double z, const Mat3& R = Mat3::Identity()) { return {R, Vec3(x, y, z)}; }
 
@@ -58,7 +52,7 @@ public:
     void moveTo(const std::string& body, const Pose& target, double seconds)
     {
         Pose from = world[body];
-        path(body, seconds, [&](double tau) { return lerp(from, target, minJerk(tau)); });
+        path(body, seconds, [&](double tau) { return interpolate(from, target, minJerk(tau)); });
     }
     void hold(double seconds)
     {
@@ -231,7 +225,7 @@ SynthSequence synthesizeTeaMaking(const SynthOptions& o)
         int64_t first = s.now();
         s.path("Cup", 2.4, [&](double tau) {
             double m = minJerk(tau);
-            Pose p = lerp(from, to, m);
+            Pose p = interpolate(from, to, m);
             p.t.y() += 0.12 * std::sin(M_PI * m);  // lifted on the way: the cup stays upright
             return p;
         });

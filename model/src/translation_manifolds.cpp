@@ -8,7 +8,9 @@
 namespace nss {
 
 using detail::principalAxes;
+using detail::evenSubsample;
 using detail::refineLeastSquares;
+using detail::unitOr;
 
 void TranslationManifold::sample(Rng& rng, const Coordinate* c, double* xi) const
 {
@@ -44,12 +46,6 @@ bool fitCircle2D(const std::vector<Eigen::Vector2d>& q, Eigen::Vector2d& centre,
     return true;
 }
 
-Vec3 safeNormal(const Vec3& v, const Vec3& fallback)
-{
-    double n = v.norm();
-    return n > 1e-12 && std::isfinite(n) ? Vec3(v / n) : fallback;
-}
-
 // Andrew's monotone chain; counter-clockwise, without collinear points.
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p)
 {
@@ -70,14 +66,6 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p)
     }
     h.resize(k - 1);
     return h;
-}
-
-std::vector<Vec3> evenSubsample(const std::vector<Vec3>& pts, size_t n)
-{
-    if (pts.size() <= n) return pts;
-    std::vector<Vec3> s;
-    for (size_t i = 0; i < n; ++i) s.push_back(pts[i * pts.size() / n]);
-    return s;
 }
 
 class R3Manifold final : public TranslationManifold
@@ -195,7 +183,7 @@ public:
         mP = vec3Field(j, "point");
         Vec3 n = unitField(j, "normal");
         Vec3 e1 = vec3Field(j, "u_axis");
-        mE1 = safeNormal(e1 - e1.dot(n) * n, Vec3::Zero());
+        mE1 = unitOr(e1 - e1.dot(n) * n, Vec3::Zero());
         if (mE1.isZero()) orthonormalBasis(n, mE1, mE2);
         mE2 = n.cross(mE1);
     }
@@ -218,6 +206,20 @@ struct AxisFrame
     }
     double angleOf(const Vec3& u) const { return std::atan2((u - p).dot(e2), (u - p).dot(e1)); }
     Vec3 radial(double phi) const { return std::cos(phi) * e1 + std::sin(phi) * e2; }
+    // JSON with the given key names for point, axis and angle origin, plus the radius.
+    Json toJson(const char* pointKey, const char* axisKey, const char* zeroKey, double radius) const
+    {
+        return {{pointKey, vectorJson(p)}, {axisKey, vectorJson(a)}, {"radius", radius}, {zeroKey, vectorJson(e1)}};
+    }
+    double read(const Json& j, const char* pointKey, const char* axisKey, const char* zeroKey)
+    {
+        p = vec3Field(j, pointKey);
+        e1 = vec3Field(j, zeroKey);
+        setAxis(unitField(j, axisKey));
+        double r = numberField(j, "radius");
+        if (r < 0) throw JsonFieldError("field 'radius' must not be negative");
+        return r;
+    }
 };
 
 class CircleManifold final : public TranslationManifold
@@ -255,18 +257,8 @@ public:
         }
         if (refine) this->refine(pts);
     }
-    Json parameters() const override
-    {
-        return {{"center", vectorJson(mF.p)}, {"normal", vectorJson(mF.a)}, {"radius", mR}, {"phi_zero", vectorJson(mF.e1)}};
-    }
-    void setParameters(const Json& j) override
-    {
-        mF.p = vec3Field(j, "center");
-        mF.e1 = vec3Field(j, "phi_zero");
-        mF.setAxis(unitField(j, "normal"));
-        mR = numberField(j, "radius");
-        if (mR < 0) throw JsonFieldError("field 'radius' must not be negative");
-    }
+    Json parameters() const override { return mF.toJson("center", "normal", "phi_zero", mR); }
+    void setParameters(const Json& j) override { mR = mF.read(j, "center", "normal", "phi_zero"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<CircleManifold>(*this); }
 
 private:
@@ -276,17 +268,17 @@ private:
         Eigen::VectorXd x(7);
         x << mF.p, mF.a, mR;
         auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
-            Vec3 p = v.head<3>(), a = safeNormal(v.segment<3>(3), mF.a);
+            Vec3 p = v.head<3>(), a = unitOr(v.segment<3>(3), mF.a);
             for (size_t i = 0; i < sub.size(); ++i) {
                 Vec3 d = sub[i] - p;
                 Vec3 inPlane = d - d.dot(a) * a;
-                Vec3 proj = p + v[6] * safeNormal(inPlane, mF.e1);
+                Vec3 proj = p + v[6] * unitOr(inPlane, mF.e1);
                 r.segment<3>(3 * i) = sub[i] - proj;
             }
         };
         refineLeastSquares(f, x, int(3 * sub.size()));
         mF.p = x.head<3>();
-        mF.setAxis(safeNormal(x.segment<3>(3), mF.a));
+        mF.setAxis(unitOr(x.segment<3>(3), mF.a));
         mR = std::abs(x[6]);
     }
     AxisFrame mF;
@@ -354,18 +346,8 @@ public:
         for (const auto& p : pts) h += (p - mF.p).dot(mF.a);
         if (!pts.empty()) mF.p += h / double(pts.size()) * mF.a;
     }
-    Json parameters() const override
-    {
-        return {{"point", vectorJson(mF.p)}, {"axis", vectorJson(mF.a)}, {"radius", mR}, {"phi_zero", vectorJson(mF.e1)}};
-    }
-    void setParameters(const Json& j) override
-    {
-        mF.p = vec3Field(j, "point");
-        mF.e1 = vec3Field(j, "phi_zero");
-        mF.setAxis(unitField(j, "axis"));
-        mR = numberField(j, "radius");
-        if (mR < 0) throw JsonFieldError("field 'radius' must not be negative");
-    }
+    Json parameters() const override { return mF.toJson("point", "axis", "phi_zero", mR); }
+    void setParameters(const Json& j) override { mR = mF.read(j, "point", "axis", "phi_zero"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<CylinderManifold>(*this); }
 
 private:
@@ -374,7 +356,7 @@ private:
         Eigen::VectorXd x(7);
         x << mF.p, mF.a, mR;
         auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
-            Vec3 p = v.head<3>(), a = safeNormal(v.segment<3>(3), mF.a);
+            Vec3 p = v.head<3>(), a = unitOr(v.segment<3>(3), mF.a);
             for (size_t i = 0; i < sub.size(); ++i) {
                 Vec3 d = sub[i] - p;
                 Vec3 radial = d - d.dot(a) * a;
@@ -383,7 +365,7 @@ private:
         };
         refineLeastSquares(f, x, int(sub.size()));
         mF.p = x.head<3>();
-        mF.setAxis(safeNormal(x.segment<3>(3), mF.a));
+        mF.setAxis(unitOr(x.segment<3>(3), mF.a));
         mR = std::abs(x[6]);
     }
     AxisFrame mF;
@@ -451,20 +433,10 @@ public:
             mF.p = x.head<3>();
             mR = std::abs(x[3]);
         }
-        mF.setAxis(safeNormal(mean - mF.p, Vec3::UnitZ()));
+        mF.setAxis(unitOr(mean - mF.p, Vec3::UnitZ()));
     }
-    Json parameters() const override
-    {
-        return {{"center", vectorJson(mF.p)}, {"radius", mR}, {"pole", vectorJson(mF.a)}, {"azimuth_zero", vectorJson(mF.e1)}};
-    }
-    void setParameters(const Json& j) override
-    {
-        mF.p = vec3Field(j, "center");
-        mF.e1 = vec3Field(j, "azimuth_zero");
-        mF.setAxis(unitField(j, "pole"));
-        mR = numberField(j, "radius");
-        if (mR < 0) throw JsonFieldError("field 'radius' must not be negative");
-    }
+    Json parameters() const override { return mF.toJson("center", "pole", "azimuth_zero", mR); }
+    void setParameters(const Json& j) override { mR = mF.read(j, "center", "pole", "azimuth_zero"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<SphereManifold>(*this); }
 
 private:
