@@ -15,6 +15,7 @@ option(NSS_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
+find_package(assimp 5 REQUIRED)
 
 # Per-target warnings, never global flag edits.
 function(nss_warnings target)

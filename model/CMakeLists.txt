@@ -1,14 +1,18 @@
-# The headless core: recordings, geometry, nullspace models and fitting. Eigen only, no Qt.
+# The headless core: recordings, geometry, nullspace models, fitting, object meshes. No Qt.
+# assimp stays private: only src/mesh_io.cpp includes it.
 add_library(nss_model
   src/atomic_file.cpp
   src/coordinates.cpp
   src/csv_lines.cpp
   src/json_util.cpp
   src/least_squares.cpp
+  src/mesh_io.cpp
+  src/mesh_primitives.cpp
   src/model_selection.cpp
   src/motive_csv_reader.cpp
   src/motive_csv_writer.cpp
   src/nullspace.cpp
+  src/object_meshes.cpp
   src/path_models.cpp
   src/objects.cpp
   src/pose.cpp
@@ -26,5 +30,5 @@ add_library(nss_model
 target_include_directories(nss_model
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(nss_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(nss_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
 nss_warnings(nss_model)

@@ -1,0 +1,106 @@
+// The only file that includes assimp.
+#include "nss/atomic_file.h"
+#include "nss/error.h"
+#include "nss/mesh.h"
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+namespace nss {
+
+Vec3 Mesh::normal(size_t t) const
+{
+    const auto& f = triangles[t];
+    Vec3 n = (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
+    double len = n.norm();
+    return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+double Mesh::area(size_t t) const
+{
+    const auto& f = triangles[t];
+    return 0.5 * (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]).norm();
+}
+
+void Mesh::append(const Mesh& o, const Pose& where)
+{
+    const uint32_t base = uint32_t(vertices.size());
+    for (const auto& v : o.vertices) vertices.push_back(where * v);
+    for (const auto& t : o.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
+double meshUnitScale(const std::string& u)
+{
+    std::string s;
+    for (char c : u) s += char(std::tolower(static_cast<unsigned char>(c)));
+    if (s == "m" || s == "meters" || s == "metres") return 1.0;
+    if (s == "cm" || s == "centimeters" || s == "centimetres") return 0.01;
+    if (s == "mm" || s == "millimeters" || s == "millimetres") return 0.001;
+    if (s == "in" || s == "inches") return 0.0254;
+    throw std::invalid_argument("unknown mesh units '" + u + "' (m, cm, mm or in)");
+}
+
+Mesh loadMesh(const std::string& path, const MeshUnits& units)
+{
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                       aiProcess_PreTransformVertices | aiProcess_SortByPType);
+    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+        std::string why = importer.GetErrorString();
+        throw InputError(path, 0, "cannot read the mesh: " + (why.empty() ? std::string("unknown format") : why));
+    }
+    const Mat3 R = units.zUp ? rotAxis(Vec3::UnitX(), -M_PI / 2) : Mat3::Identity();  // z up -> y up
+    Mesh mesh;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+        const aiMesh* am = scene->mMeshes[m];
+        const uint32_t base = uint32_t(mesh.vertices.size());
+        for (unsigned v = 0; v < am->mNumVertices; ++v) {
+            Vec3 p(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
+            if (!p.allFinite()) throw InputError(path, 0, "mesh '" + std::string(am->mName.C_Str()) + "' has a non-finite vertex");
+            mesh.vertices.push_back(R * (units.scale * p));
+        }
+        for (unsigned f = 0; f < am->mNumFaces; ++f) {
+            const aiFace& face = am->mFaces[f];
+            if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+            mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+        }
+    }
+    if (mesh.triangles.empty()) throw InputError(path, 0, "the mesh file holds no triangles");
+    return mesh;
+}
+
+void saveMesh(const std::string& path, const Mesh& mesh, const std::string& format)
+{
+    aiScene scene;
+    scene.mRootNode = new aiNode();
+    scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+    scene.mNumMaterials = 1;
+    auto* am = new aiMesh();
+    scene.mMeshes = new aiMesh*[1]{am};
+    scene.mNumMeshes = 1;
+    scene.mRootNode->mMeshes = new unsigned[1]{0};
+    scene.mRootNode->mNumMeshes = 1;
+    am->mMaterialIndex = 0;
+    am->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    am->mNumVertices = unsigned(mesh.vertices.size());
+    am->mVertices = new aiVector3D[am->mNumVertices];
+    for (size_t i = 0; i < mesh.vertices.size(); ++i)
+        am->mVertices[i] = aiVector3D(float(mesh.vertices[i].x()), float(mesh.vertices[i].y()), float(mesh.vertices[i].z()));
+    am->mNumFaces = unsigned(mesh.triangles.size());
+    am->mFaces = new aiFace[am->mNumFaces];
+    for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+        am->mFaces[i].mNumIndices = 3;
+        am->mFaces[i].mIndices = new unsigned[3]{mesh.triangles[i][0], mesh.triangles[i][1], mesh.triangles[i][2]};
+    }
+    Assimp::Exporter exporter;
+    const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format);
+    if (!blob) throw InputError(path, 0, "cannot export the mesh as '" + format + "': " + exporter.GetErrorString());
+    writeFileAtomically(path, std::string(static_cast<const char*>(blob->data), blob->size));
+}
+
+} // namespace nss
