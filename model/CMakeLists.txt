@@ -12,6 +12,7 @@ add_library(nss_model
   src/motive_csv_reader.cpp
   src/motive_csv_writer.cpp
   src/nullspace.cpp
+  src/object_library_writer.cpp
   src/object_meshes.cpp
   src/path_models.cpp
   src/objects.cpp

@@ -4,6 +4,7 @@
 #include "nss/error.h"
 
 #include <iostream>
+#include <iterator>
 
 int main(int argc, char** argv)
 {
@@ -11,7 +12,8 @@ int main(int argc, char** argv)
     CLI::App app{"Nullspace Studio: learn robot skills from demonstrations as geometric nullspaces"};
     app.set_version_flag("--version", std::string("nullspace-studio ") + NSS_VERSION);
     app.require_subcommand(1);
-    Action actions[] = {addFitCommand(app), addSampleCommand(app), addDistanceCommand(app), addSynthCommand(app)};
+    Action actions[] = {addFitCommand(app), addSampleCommand(app), addDistanceCommand(app), addSynthCommand(app),
+                        addMeshFitCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -22,8 +24,8 @@ int main(int argc, char** argv)
         std::cerr << "nullspace-studio: " << e.what() << " (see --help)\n";
         return BadUsage;
     }
-    const char* names[] = {"fit", "sample", "distance", "synth"};
-    for (size_t k = 0; k < 4; ++k) {
+    const char* names[] = {"fit", "sample", "distance", "synth", "mesh-fit"};
+    for (size_t k = 0; k < std::size(names); ++k) {
         if (!app.got_subcommand(names[k])) continue;
         try {
             return actions[k]();

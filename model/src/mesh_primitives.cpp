@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace nss {
@@ -133,17 +134,37 @@ RevolvedFit fitRevolved(const Mesh& m)
 BoxFit fitBox(const Mesh& m)
 {
     if (m.triangles.empty()) throw JobError("empty mesh");
-    // Principal axes of the vertices, then the extents along them.
-    Vec3 mean, var;
-    Mat3 axes;
-    detail::principalAxes(m.vertices, mean, axes, var);
-    BoxFit fit;
+    // The box's axes are the eigenvectors of its area-weighted normal tensor (independent of how the
+    // vertices are spread); they are then ordered by extent: length, width, thickness.
+    Eigen::SelfAdjointEigenSolver<Mat3> es(normalTensor(m, [](const Vec3&) { return true; }));
+    Mat3 axes = es.eigenvectors();
     Vec3 lo = Vec3::Constant(HUGE_VAL), hi = Vec3::Constant(-HUGE_VAL);
     for (const auto& v : m.vertices) {
-        Vec3 q = axes.transpose() * (v - mean);
+        Vec3 q = axes.transpose() * v;
         lo = lo.cwiseMin(q);
         hi = hi.cwiseMax(q);
     }
+    std::array<int, 3> order = {0, 1, 2};
+    std::sort(order.begin(), order.end(), [&](int i, int j) { return hi[i] - lo[i] > hi[j] - lo[j]; });
+    {
+        Mat3 sorted;
+        Vec3 l2, h2;
+        for (int k = 0; k < 3; ++k) {
+            sorted.col(k) = axes.col(order[k]);
+            l2[k] = lo[order[k]];
+            h2[k] = hi[order[k]];
+        }
+        axes = sorted;
+        lo = l2;
+        hi = h2;
+        if (axes.determinant() < 0) {
+            axes.col(1) = -axes.col(1);
+            std::swap(lo[1], hi[1]);
+            lo[1] = -lo[1];
+            hi[1] = -hi[1];
+        }
+    }
+    BoxFit fit;
     fit.length = axes.col(0);
     fit.width = axes.col(1);
     fit.up = axes.col(2);
@@ -159,7 +180,7 @@ BoxFit fitBox(const Mesh& m)
         fit.width = -fit.width;  // keep (length, width, up) right-handed
         top = -lo[2];
     }
-    Vec3 centre = mean + axes.col(0) * (lo[0] + hi[0]) / 2 + axes.col(1) * (lo[1] + hi[1]) / 2;
+    Vec3 centre = axes.col(0) * (lo[0] + hi[0]) / 2 + axes.col(1) * (lo[1] + hi[1]) / 2;
     fit.topCenter = centre + top * fit.up;
     return fit;
 }

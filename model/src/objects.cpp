@@ -2,7 +2,11 @@
 
 #include "nss/error.h"
 #include "nss/json_util.h"
+#include "nss/mesh.h"
 #include "nss/skill_file.h"
+
+#include <filesystem>
+#include <stdexcept>
 
 namespace nss {
 
@@ -25,6 +29,13 @@ const ObjectDef* ObjectLibrary::objectForBody(const std::string& body) const
     return nullptr;
 }
 
+std::string meshPath(const ObjectLibrary& lib, const ObjectDef& object)
+{
+    if (object.mesh.empty()) return "";
+    std::filesystem::path p(object.mesh);
+    return p.is_absolute() ? p.string() : (std::filesystem::path(lib.file).parent_path() / p).string();
+}
+
 ObjectLibrary readObjectLibrary(const std::string& path)
 {
     Json j = readJsonFile(path);
@@ -42,6 +53,20 @@ ObjectLibrary readObjectLibrary(const std::string& path)
         def.name = o["name"].get<std::string>();
         def.body = o.contains("body") && o["body"].is_string() ? o["body"].get<std::string>() : def.name;
         def.mesh = o.contains("mesh") && o["mesh"].is_string() ? o["mesh"].get<std::string>() : "";
+        if (o.contains("mesh_units")) {
+            if (!o["mesh_units"].is_string()) throw bad(where + ": 'mesh_units' must be a string");
+            def.meshUnits = o["mesh_units"].get<std::string>();
+            try {
+                meshUnitScale(def.meshUnits);
+            } catch (const std::invalid_argument& e) {
+                throw bad(where + ": " + e.what());
+            }
+        }
+        if (o.contains("mesh_up")) {
+            const std::string upAxis = o["mesh_up"].is_string() ? o["mesh_up"].get<std::string>() : "";
+            if (upAxis != "y" && upAxis != "z") throw bad(where + ": 'mesh_up' must be \"y\" or \"z\"");
+            def.meshZUp = upAxis == "z";
+        }
         if (lib.objectForBody(def.body)) throw bad(where + ": body '" + def.body + "' is bound to two objects");
         const Json geoms = o.value("geometries", Json::array());
         if (!geoms.is_array()) throw bad(where + ": 'geometries' must be an array");

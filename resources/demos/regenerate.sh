@@ -7,4 +7,5 @@ NSS=${1:-build/gui/app/nullspace-studio}
 for skill in grasp place move pull mix pour; do
     "$NSS" synth "$skill" --seed 2026 -o "$D/$skill.csv" --truth "$D/$skill.truth.json"
 done
+"$NSS" synth objects -o "$D/../objects"
 "$NSS" synth tea --seed 2026 -o "$D/tea.csv" --truth "$D/tea.steps.json"

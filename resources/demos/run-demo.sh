@@ -8,6 +8,7 @@ cmake --build build --target nullspace-studio
 NSS=build/gui/app/nullspace-studio
 D=resources/demos
 OUT=build/demo-skills
+OBJ=resources/objects/objects.json
 mkdir -p "$OUT"
 fit() {  # skill fixed constrained [extra args]
     skill=$1; fixed=$2; constrained=$3; shift 3
@@ -17,8 +18,9 @@ fit() {  # skill fixed constrained [extra args]
 fit grasp Cup Hand
 fit place Table Bottle
 fit move Table Cup
-fit pull Table Hand --point 0.03,0,0.08
-fit mix Cup Spoon --point 0,-0.13,0
+fit pull Table Hand/pinch_point --objects "$OBJ"
+fit mix Cup Spoon/tip --objects "$OBJ"
 fit pour Cup Bottle
 "$NSS" sample "$OUT/grasp.skill.json" --count 5 --seed 1
+"$NSS" mesh-fit resources/objects/cup.stl --name cup >/dev/null
 echo "skills written to $OUT/"

@@ -1,5 +1,7 @@
 // The command-line contract of INTERFACES.md, end to end: synth -> fit -> sample -> distance, exit codes,
 // one-line errors, atomic outputs.
+#include "nss/mesh.h"
+#include "nss/objects.h"
 #include "nss/skill_file.h"
 
 #include <cstdio>
@@ -212,7 +214,49 @@ TEST_F(Cli, BundledDemosAreReproducibleAndFitAsThePaperSays)
         ASSERT_EQ(fit.status, 0) << fit.err;
         EXPECT_EQ(nss::readJsonFile(path("s.json"))["nullspace"]["model"], d.model) << d.skill;
     }
+    ASSERT_EQ(run("synth objects -o " + path("objects")).status, 0);
+    for (const auto& f : fs::directory_iterator(std::string(NSS_DEMOS) + "/../objects"))
+        EXPECT_TRUE(slurp(f.path().string()) == slurp(path("objects/" + f.path().filename().string()))) << f.path();
     ASSERT_EQ(run("synth tea --seed 2026 -o " + path("tea.csv") + " --truth " + path("tea.json")).status, 0);
     EXPECT_TRUE(slurp(path("tea.csv")) == slurp(std::string(NSS_DEMOS) + "/tea.csv")) << "run resources/demos/regenerate.sh";
     EXPECT_EQ(slurp(path("tea.json")), slurp(std::string(NSS_DEMOS) + "/tea.steps.json"));
+}
+
+TEST_F(Cli, BundledObjectsLoadAndTheirGeometriesServeAsFrames)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    nss::ObjectLibrary objects = nss::readObjectLibrary(lib);
+    for (const char* body : {"Table", "Cup", "Bottle", "Tray", "Spoon", "Hand"}) {
+        const nss::ObjectDef* o = objects.objectForBody(body);
+        ASSERT_NE(o, nullptr) << body;
+        EXPECT_GT(nss::loadMesh(nss::meshPath(objects, *o)).triangles.size(), 10u) << body;
+    }
+    // The mix demo from the spoon's tip and the pull demo from the hand's pinch point, named in the library.
+    Outcome mix = run("fit " + std::string(NSS_DEMOS) + "/mix.csv --fixed Cup --constrained Spoon/tip --objects " + lib + " -o " + path("m.json"));
+    ASSERT_EQ(mix.status, 0) << mix.err;
+    EXPECT_EQ(nss::readJsonFile(path("m.json"))["nullspace"]["model"], "circle×oneparallel");
+    Outcome pull = run("fit " + std::string(NSS_DEMOS) + "/pull.csv --fixed Table --constrained Hand/pinch_point --objects " + lib + " -o " + path("p.json"));
+    ASSERT_EQ(pull.status, 0) << pull.err;
+    EXPECT_EQ(nss::readJsonFile(path("p.json"))["nullspace"]["model"], "line×oneparallel");
+}
+
+TEST_F(Cli, MeshFitProposesGeometries)
+{
+    const std::string cup = std::string(NSS_DEMOS) + "/../objects/cup.stl";
+    Outcome r = run("mesh-fit " + cup + " --name cup -o " + path("cup.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto j = nss::readJsonFile(path("cup.json"));
+    EXPECT_EQ(j["shape"], "revolved");
+    EXPECT_NEAR(j["fit"]["radius_m"].get<double>(), 0.04, 0.001);
+    EXPECT_NEAR(j["fit"]["height_m"].get<double>(), 0.10, 0.001);
+    // The proposal is a valid object library entry.
+    std::ofstream(path("lib.json")) << nss::Json({{"objects", {{{"name", "cup"}, {"body", "Cup"}, {"geometries", j["geometries"]}}}}}).dump();
+    EXPECT_EQ(nss::readObjectLibrary(path("lib.json")).objects[0].geometries.size(), 5u);
+    Outcome box = run("mesh-fit " + std::string(NSS_DEMOS) + "/../objects/tray.stl");
+    ASSERT_EQ(box.status, 0) << box.err;
+    EXPECT_NE(box.out.find("\"box\""), std::string::npos);
+    std::ofstream(path("bad.stl")) << "solid x\nfacet\n";
+    Outcome bad = run("mesh-fit " + path("bad.stl"));
+    EXPECT_EQ(bad.status, 3);
+    EXPECT_EQ(bad.err.rfind(path("bad.stl") + ": ", 0), 0u) << bad.err;
 }

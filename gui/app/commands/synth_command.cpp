@@ -4,6 +4,10 @@
 #include "nss/atomic_file.h"
 #include "nss/motive_csv.h"
 #include "nss/synth.h"
+#include "nss/error.h"
+#include "nss/object_library_writer.h"
+
+#include <filesystem>
 
 #include <iostream>
 #include <memory>
@@ -44,6 +48,14 @@ int runTea(const SynthArgs& a)
 int runSynth(const SynthArgs& a)
 {
     if (a.skill == "tea") return runTea(a);
+    if (a.skill == "objects") {
+        std::error_code ec;
+        std::filesystem::create_directories(a.output, ec);
+        if (ec) throw InputError(a.output, 0, "cannot create the folder: " + ec.message());
+        writeBundledObjects(a.output);
+        std::cerr << "synth: objects: meshes and objects.json written to " << a.output << "\n";
+        return Done;
+    }
     SynthOptions o;
     o.seed = a.seed;
     if (a.demos != 0 && a.demos < 2) throw std::invalid_argument("--demos must be at least 2");
@@ -77,9 +89,9 @@ Action addSynthCommand(CLI::App& app)
 {
     auto a = std::make_shared<SynthArgs>();
     auto* c = app.add_subcommand("synth", "Generate a Motive take of a skill with known truth (demo and test data)");
-    c->add_option("skill", a->skill, "grasp, place, move, pull, mix, pour, or tea (the tea-making sequence)")->required()
-        ->check(CLI::IsMember({"grasp", "place", "move", "pull", "mix", "pour", "tea"}));
-    c->add_option("-o,--output", a->output, "Write the take (Motive CSV) here")->required();
+    c->add_option("skill", a->skill, "grasp, place, move, pull, mix, pour, tea (the tea-making sequence) or objects")->required()
+        ->check(CLI::IsMember({"grasp", "place", "move", "pull", "mix", "pour", "tea", "objects"}));
+    c->add_option("-o,--output", a->output, "Write the take (Motive CSV) here; for objects, a folder")->required();
     c->add_option("--truth", a->truth, "Also write the true nullspace and segments (for tea: the steps) as JSON here");
     c->add_option("--seed", a->seed, "Random seed");
     c->add_option("--demos", a->demos, "Number of demonstrations (default: 8 + 3 per DoF of the skill)");

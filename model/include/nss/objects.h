@@ -20,7 +20,9 @@ struct Geometry
 
 struct ObjectDef
 {
-    std::string name, body, mesh;
+    std::string name, body, mesh;       // mesh: a path relative to the library file ("" if none)
+    std::string meshUnits = "m";        // the mesh file's length unit: m, cm, mm or in
+    bool meshZUp = false;               // the mesh file is Z-up (turned Y-up on loading)
     std::vector<Geometry> geometries;
     const Geometry* geometry(const std::string& n) const;
 };
@@ -34,5 +36,7 @@ struct ObjectLibrary
 
 // Reads OBJECTS.json; throws InputError naming the file (and the line for syntax errors).
 ObjectLibrary readObjectLibrary(const std::string& path);
+// The path of an object's mesh (resolved against the library's folder); "" if it has none.
+std::string meshPath(const ObjectLibrary& lib, const ObjectDef& object);
 
 } // namespace nss
