@@ -2,6 +2,7 @@
 # assimp stays private: only src/mesh_io.cpp includes it.
 add_library(nss_model
   src/atomic_file.cpp
+  src/constraint_inference.cpp
   src/coordinates.cpp
   src/csv_lines.cpp
   src/json_util.cpp

@@ -61,8 +61,8 @@ void writeBundledObjects(const std::string& dir)
     add("bottle", "Bottle", "bottle.stl", bottle);
     Json spoon = Json::array({line("axis", Vec3::Zero(), up), point("tip", Vec3(0, -0.13, 0))});
     add("spoon", "Spoon", "spoon.stl", spoon);
-    // The table's frame sits on its top; the cup is pulled along a line across it.
-    add("table", "Table", "table.stl", Json::array({plane("top", Vec3::Zero(), up), line("pull_line", Vec3(0, 0, 0.1), Vec3::UnitX())}));
+    // The table's frame sits on its top; a cup is pulled along a line across it, held 5 cm above it.
+    add("table", "Table", "table.stl", Json::array({plane("top", Vec3::Zero(), up), line("pull_line", Vec3(0, 0.05, 0.1), Vec3::UnitX())}));
     add("tray", "Tray", "tray.stl", boxGeometries(fitBox(objectMesh("tray"))));
     // The hand: it closes around a line 6.5 cm in front of its palm; its fingertips pinch at a point.
     Json hand = Json::array({plane("palm", Vec3::Zero(), Vec3::UnitZ()), line("grasp_axis", Vec3(0, 0, 0.065), up),

@@ -197,22 +197,30 @@ TEST_F(Cli, BundledDemosAreReproducibleAndFitAsThePaperSays)
 {
     struct Demo
     {
-        const char *skill, *fixed, *constrained, *extra, *model;
+        const char *skill, *fixed, *constrained, *model, *constraint;  // the paper's first constraint
     };
-    const Demo demos[] = {{"grasp", "Cup", "Hand", "", "cylindrical"},
-                          {"place", "Table", "Bottle", "", "plane×oneparallel"},
-                          {"move", "Table", "Cup", "", "r3×oneparallel"},
-                          {"pull", "Table", "Hand", " --point 0.03,0,0.08", "line×oneparallel"},
-                          {"mix", "Cup", "Spoon", " --point 0,-0.13,0", "circle×oneparallel"},
-                          {"pour", "Cup", "Bottle", "", "revolute"}};
+    const Demo demos[] = {{"grasp", "Cup", "Hand", "cylindrical", "Concentric(Hand/grasp_axis, Cup/axis)"},
+                          {"place", "Table", "Bottle", "plane×oneparallel", "Coincident(Bottle/bottom, Table/top)"},
+                          {"move", "Table", "Cup", "r3×oneparallel", "Parallel(Cup/bottom, Table/top)"},
+                          {"pull", "Table", "Hand/pinch_point", "line×oneparallel", "Coincident(Hand/pinch_point, Table/pull_line)"},
+                          {"mix", "Cup", "Spoon/tip", "circle×oneparallel", "Coincident(Spoon/tip, Cup/stir_circle)"},
+                          {"pour", "Cup", "Bottle", "revolute", "Coincident(Bottle/lip, Cup/pour_point)"}};
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
     for (const auto& d : demos) {
         const std::string bundled = std::string(NSS_DEMOS) + "/" + d.skill + ".csv";
         ASSERT_EQ(run(std::string("synth ") + d.skill + " --seed 2026 -o " + path("regen.csv")).status, 0);
         EXPECT_TRUE(slurp(path("regen.csv")) == slurp(bundled)) << d.skill << ": run resources/demos/regenerate.sh";
-        Outcome fit = run("fit " + bundled + " --fixed " + d.fixed + " --constrained " + d.constrained + d.extra + " -o " +
-                          path("s.json"));
+        Outcome fit = run("fit " + bundled + " --fixed " + d.fixed + " --constrained " + d.constrained + " --objects " + lib +
+                          " -o " + path("s.json"));
         ASSERT_EQ(fit.status, 0) << fit.err;
-        EXPECT_EQ(nss::readJsonFile(path("s.json"))["nullspace"]["model"], d.model) << d.skill;
+        auto skill = nss::readJsonFile(path("s.json"));
+        EXPECT_EQ(skill["nullspace"]["model"], d.model) << d.skill;
+        ASSERT_FALSE(skill["constraints"].empty()) << d.skill;
+        const auto& c = skill["constraints"][0];
+        std::string got = c["type"].get<std::string>() + "(" + c["constrained"]["body"].get<std::string>() + "/" +
+                          c["constrained"]["geometry"].get<std::string>() + ", " + c["fixed"]["body"].get<std::string>() + "/" +
+                          c["fixed"]["geometry"].get<std::string>() + ")";
+        EXPECT_EQ(got, d.constraint) << d.skill;
     }
     ASSERT_EQ(run("synth objects -o " + path("objects")).status, 0);
     for (const auto& f : fs::directory_iterator(std::string(NSS_DEMOS) + "/../objects"))

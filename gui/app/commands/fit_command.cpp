@@ -2,6 +2,7 @@
 #include "cli_common.h"
 
 #include "nss/atomic_file.h"
+#include "nss/constraints.h"
 #include "nss/error.h"
 #include "nss/model_selection.h"
 #include "nss/motive_csv.h"
@@ -140,6 +141,10 @@ int runFit(const FitArgs& a)
                   << "% (raise --max-error or lower --min-inliers)\n";
         return JobFailed;
     }
+    InferenceContext ictx{fixed.body, constrained.body, fixed.offset, constrained.offset, lib.get()};
+    InferredConstraints inferred = inferConstraints(*best->model, ictx);
+    Json constraintsJson = Json::array();
+    for (const auto& c : inferred.constraints) constraintsJson.push_back(toJson(c));
     Json framesJson = Json::array(), takesJson = Json::array();
     for (const auto& r : used) framesJson.push_back({r.first, r.last});
     for (size_t t = 0; t < a.takes.size(); ++t) {
@@ -154,7 +159,7 @@ int runFit(const FitArgs& a)
         {"fixed", fixed.body},
         {"constrained", constrained.body},
         {"nullspace", best->model->toJson()},
-        {"constraints", Json::array()},
+        {"constraints", constraintsJson},
         {"fit",
          {{"samples", rel.size()},
           {"frames", framesJson},
@@ -167,6 +172,7 @@ int runFit(const FitArgs& a)
           {"p95_rotation_rad", best->p95Rotation},
           {"thresholds", {{"translation_m", sel.maxTranslation}, {"rotation_rad", sel.maxRotation},
                           {"min_inlier_fraction", sel.minInlierFraction}}},
+          {"constraint_notes", inferred.notes},
           {"candidates", candidates}}},
         {"provenance",
          {{"takes", takesJson},
@@ -184,6 +190,16 @@ int runFit(const FitArgs& a)
               << (best->model->subgroup().empty() ? "" : ", " + best->model->subgroup()) << "): rms "
               << fmt(best->rmsTranslation * 1000, 2) << " mm, " << fmt(best->rmsRotation * 180 / M_PI, 2) << " deg, "
               << fmt(100 * best->inlierFraction, 1) << "% of poses explained\n";
+    for (const auto& c : inferred.constraints) {
+        std::cerr << "  " << constraintTypeName(c.type) << "(" << c.constrained.body << "/" << c.constrained.name << ", "
+                  << c.fixed.body << "/" << c.fixed.name << ")";
+        const bool angle = c.type == ConstraintType::Angle;
+        const double k = angle ? 180 / M_PI : 1000;
+        if (c.hasValue && c.min == c.max) std::cerr << " = " << fmt(c.min * k, 1) << (angle ? " deg" : " mm");
+        else if (c.hasValue) std::cerr << " in [" << fmt(c.min * k, 1) << ", " << fmt(c.max * k, 1) << "]" << (angle ? " deg" : " mm");
+        if (!c.about.empty()) std::cerr << " (" << c.about << ")";
+        std::cerr << "\n";
+    }
     return Done;
 }
 

@@ -1,0 +1,64 @@
+#pragma once
+// Geometric constraints between a geometry of the constrained object and one of the fixed object
+// (the paper's Sec. III-D, Table I): what an operator reads and edits instead of nullspace parameters.
+#include "nss/json_util.h"
+#include "nss/nullspace.h"
+#include "nss/objects.h"
+
+#include <string>
+#include <vector>
+
+namespace nss {
+
+enum class ConstraintType { Coincident, Concentric, Parallel, Perpendicular, Distance, Angle };
+const char* constraintTypeName(ConstraintType t);
+
+// A geometry taking part in a constraint: an object's named geometry, or one derived from the fit
+// (name "derived:..."). Its value, in its body's frame, is kept so that a skill stands on its own.
+struct GeometryRef
+{
+    std::string body;
+    std::string name;
+    bool derived = false;
+    Geometry geometry;
+};
+
+// One constraint; Distance (m) and Angle (rad) carry a value (min == max) or a [min, max] range.
+struct Constraint
+{
+    ConstraintType type = ConstraintType::Coincident;
+    GeometryRef constrained, fixed;
+    bool hasValue = false;
+    double min = 0, max = 0;
+    std::string about;  // Angle: "spin" when measured about the fixed geometry's axis
+};
+
+Json toJson(const Constraint& c);
+
+struct InferenceOptions
+{
+    double matchDistance = 0.005;                     // a fitted geometry matches an object's within these
+    double matchAngle = 2.0 * 3.14159265358979 / 180;
+};
+
+struct InferredConstraints
+{
+    std::vector<Constraint> constraints;
+    std::vector<std::string> notes;  // which geometries had to be derived, and why
+};
+
+// Where the fitted frames sit on their bodies, and the objects bound to those bodies (may be null).
+struct InferenceContext
+{
+    std::string fixedBody, constrainedBody;
+    Pose fixedOffset, constrainedOffset;  // frame on body: x_body = offset * x_frame
+    const ObjectLibrary* objects = nullptr;
+};
+
+// Maps a fitted nullspace to constraints between named geometries (DESIGN.md 3): the fitted axes,
+// points and planes are matched to the objects' own geometries; where none matches, a derived
+// geometry is created and a note says so.
+InferredConstraints inferConstraints(const NullspaceModel& model, const InferenceContext& context,
+                                     const InferenceOptions& options = {});
+
+} // namespace nss

@@ -1,0 +1,393 @@
+// Nullspace -> constraints: the fitted model's geometry, matched to the objects' geometries.
+#include "nss/constraints.h"
+
+#include <cmath>
+
+namespace nss {
+
+const char* constraintTypeName(ConstraintType t)
+{
+    switch (t) {
+    case ConstraintType::Coincident: return "Coincident";
+    case ConstraintType::Concentric: return "Concentric";
+    case ConstraintType::Parallel: return "Parallel";
+    case ConstraintType::Perpendicular: return "Perpendicular";
+    case ConstraintType::Distance: return "Distance";
+    case ConstraintType::Angle: return "Angle";
+    }
+    return "?";
+}
+
+static Json geometryJson(const GeometryRef& g)
+{
+    Json j = {{"body", g.body}, {"geometry", g.name}, {"type", g.geometry.type}, {"point", vectorJson(g.geometry.point)}};
+    if (g.geometry.type == "line" || g.geometry.type == "cylinder") j["direction"] = vectorJson(g.geometry.direction);
+    if (g.geometry.type == "plane" || g.geometry.type == "circle") j["normal"] = vectorJson(g.geometry.direction);
+    if (g.geometry.radius > 0) j["radius"] = g.geometry.radius;
+    if (g.derived) j["derived"] = true;
+    return j;
+}
+
+Json toJson(const Constraint& c)
+{
+    Json j = {{"type", constraintTypeName(c.type)}, {"constrained", geometryJson(c.constrained)}, {"fixed", geometryJson(c.fixed)}};
+    if (c.hasValue) {
+        const char* unit = c.type == ConstraintType::Angle ? "rad" : "m";
+        if (c.min == c.max) j["value"] = c.min;
+        else j["range"] = {c.min, c.max};
+        j["unit"] = unit;
+    }
+    if (!c.about.empty()) j["about"] = c.about;
+    return j;
+}
+
+namespace {
+
+double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double lineAngle(const Vec3& a, const Vec3& b) { return std::min(angleBetween(a, b), angleBetween(a, -b)); }
+double pointToLine(const Vec3& q, const Vec3& p, const Vec3& a)
+{
+    Vec3 d = q - p;
+    return (d - d.dot(a) * a).norm();
+}
+Geometry geometry(const char* type, const Vec3& point, const Vec3& direction = Vec3::UnitZ(), double radius = 0)
+{
+    Geometry g;
+    g.type = type;
+    g.point = point;
+    g.direction = direction.normalized();
+    g.radius = radius;
+    return g;
+}
+Vec3 vec(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
+Mat3 rot(const Json& j) { return Quat(j[3].get<double>(), j[0].get<double>(), j[1].get<double>(), j[2].get<double>()).normalized().toRotationMatrix(); }
+
+// Finds, for fitted geometry in a frame, the matching geometry of the object on that frame's body.
+class Matcher
+{
+public:
+    Matcher(const InferenceContext& c, const InferenceOptions& o, InferredConstraints& out) : mC(c), mO(o), mOut(out) {}
+
+    enum Side { Fixed, Constrained };
+
+    // g is in the side's frame; the result is in its body frame.
+    GeometryRef match(Side side, Geometry g, const std::string& what, bool directionOnly = false)
+    {
+        const Pose& offset = side == Fixed ? mC.fixedOffset : mC.constrainedOffset;
+        g.point = offset * g.point;
+        g.direction = offset.R * g.direction;
+        GeometryRef ref;
+        ref.body = side == Fixed ? mC.fixedBody : mC.constrainedBody;
+        const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(ref.body) : nullptr;
+        if (obj)
+            for (const auto& cand : obj->geometries)
+                if (matches(g, cand, directionOnly)) {
+                    ref.name = cand.name;
+                    ref.geometry = cand;
+                    return ref;
+                }
+        ref.derived = true;
+        ref.name = "derived:" + what;
+        ref.geometry = g;
+        mOut.notes.push_back(ref.name + " on " + ref.body + ": " +
+                             (obj ? "no geometry of object '" + obj->name + "' matches the fitted " + g.type
+                                  : std::string("no object is bound to the body")));
+        return ref;
+    }
+
+    // A direction on each side, as a plane pair (normals) if both objects have one, else as lines.
+    std::pair<GeometryRef, GeometryRef> directions(const Vec3& vc, const Vec3& vf, const std::string& what)
+    {
+        for (const char* kind : {"plane", "line"}) {
+            auto c = find(Constrained, vc, kind), f = find(Fixed, vf, kind);
+            if (c && f) return {ref(Constrained, *c), ref(Fixed, *f)};
+        }
+        return {match(Constrained, geometry("line", Vec3::Zero(), vc), what, true),
+                match(Fixed, geometry("line", Vec3::Zero(), vf), what, true)};
+    }
+
+private:
+    bool matches(const Geometry& g, const Geometry& c, bool directionOnly) const
+    {
+        const double d = mO.matchDistance, a = mO.matchAngle;
+        if (directionOnly)
+            return (c.type == "line" || c.type == "cylinder" || c.type == "plane") && lineAngle(g.direction, c.direction) <= a;
+        if (g.type == "point") return c.type == "point" && (c.point - g.point).norm() <= d;
+        if (g.type == "line")
+            return (c.type == "line" || c.type == "cylinder") && lineAngle(g.direction, c.direction) <= a &&
+                   pointToLine(c.point, g.point, g.direction) <= d;
+        if (g.type == "plane")
+            return c.type == "plane" && lineAngle(g.direction, c.direction) <= a &&
+                   std::abs((c.point - g.point).dot(g.direction)) <= d;
+        if (g.type == "circle")
+            return c.type == "circle" && lineAngle(g.direction, c.direction) <= a && (c.point - g.point).norm() <= d &&
+                   std::abs(c.radius - g.radius) <= d;
+        return false;
+    }
+    const Geometry* find(Side side, const Vec3& dirInFrame, const char* kind) const
+    {
+        const Pose& offset = side == Fixed ? mC.fixedOffset : mC.constrainedOffset;
+        const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(side == Fixed ? mC.fixedBody : mC.constrainedBody) : nullptr;
+        if (!obj) return nullptr;
+        for (const auto& cand : obj->geometries)
+            if ((cand.type == kind || (std::string(kind) == "line" && cand.type == "cylinder")) &&
+                lineAngle(offset.R * dirInFrame, cand.direction) <= mO.matchAngle)
+                return &cand;
+        return nullptr;
+    }
+    GeometryRef ref(Side side, const Geometry& g) const
+    {
+        return {side == Fixed ? mC.fixedBody : mC.constrainedBody, g.name, false, g};
+    }
+    const InferenceContext& mC;
+    InferenceOptions mO;
+    InferredConstraints& mOut;
+};
+
+class Inference
+{
+public:
+    Inference(const NullspaceModel& m, const InferenceContext& c, const InferenceOptions& o)
+        : mModel(m), mP(m.parameters()), mMatch(c, o, mOut), mC(c), mO(o)
+    {
+    }
+
+    InferredConstraints run()
+    {
+        const std::string name = mModel.name();
+        if (name == "cylindrical") cylindrical();
+        else if (name == "revolute") revolute();
+        else if (name == "helical") helical();
+        else if (name == "spherical") spherical();
+        else if (name == "revolute-on-line" || name == "revolute-on-circle") revoluteOnPath(name == "revolute-on-circle");
+        else product(name.substr(0, name.find("×")), name.substr(name.find("×") + std::string("×").size()));
+        return std::move(mOut);
+    }
+
+private:
+    using Side = Matcher::Side;
+    void add(ConstraintType t, GeometryRef c, GeometryRef f, bool hasValue = false, double lo = 0, double hi = 0,
+             std::string about = "")
+    {
+        mOut.constraints.push_back({t, std::move(c), std::move(f), hasValue, std::min(lo, hi), std::max(lo, hi), std::move(about)});
+    }
+    const Coordinate* coord(const char* n) const
+    {
+        for (const auto& c : mModel.coordinates())
+            if (c.name == n) return &c;
+        return nullptr;
+    }
+    // A spin range about vf (skipped when the spin is free all round).
+    void spinRange(const Coordinate* spin, const Mat3& reference, const Vec3& vc)
+    {
+        if (!spin || spin->fullCircle()) return;
+        Vec3 e1, e2;
+        orthonormalBasis(vc, e1, e2);
+        add(ConstraintType::Angle, mMatch.match(Side::Constrained, geometry("line", Vec3::Zero(), e1), "spin reference", true),
+            mMatch.match(Side::Fixed, geometry("line", Vec3::Zero(), reference * e1), "spin reference", true), true, spin->lo,
+            spin->hi, "spin");
+    }
+    // A plane of the object across the given axis (any offset; "bottom" first), else a derived one at `at`.
+    GeometryRef planeAcross(Side side, const Vec3& axis, const Vec3& at, const std::string& what)
+    {
+        const std::string& body = side == Side::Fixed ? mC.fixedBody : mC.constrainedBody;
+        const Pose& offset = side == Side::Fixed ? mC.fixedOffset : mC.constrainedOffset;
+        const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(body) : nullptr;
+        const Geometry* best = nullptr;
+        if (obj)
+            for (const auto& g : obj->geometries)
+                if (g.type == "plane" && lineAngle(offset.R * axis, g.direction) <= mO.matchAngle && (!best || g.name == "bottom"))
+                    best = &g;
+        if (best) return {body, best->name, false, *best};
+        return mMatch.match(side, geometry("plane", at, axis), what);
+    }
+    GeometryRef origin() { return mMatch.match(Side::Constrained, geometry("point", Vec3::Zero()), "origin"); }
+
+    void product(const std::string& t, const std::string& r)
+    {
+        const Json& pt = mP["translation"];
+        const Json& pr = mP["rotation"];
+        bool planeMate = false;
+        if (t == "plane" && r == "oneparallel" && lineAngle(vec(pt["normal"]), vec(pr["fixed_vector"])) <= mO.matchAngle)
+            planeMate = placePlanes(pt, pr);
+        if (!planeMate) {
+            if (t == "point") add(ConstraintType::Coincident, origin(), mMatch.match(Side::Fixed, geometry("point", vec(pt["point"])), "point"));
+            if (t == "line")
+                add(ConstraintType::Coincident, origin(),
+                    mMatch.match(Side::Fixed, geometry("line", vec(pt["point"]), vec(pt["direction"])), "path line"));
+            if (t == "plane")
+                add(ConstraintType::Coincident, origin(),
+                    mMatch.match(Side::Fixed, geometry("plane", vec(pt["point"]), vec(pt["normal"])), "plane"));
+            if (t == "circle")
+                add(ConstraintType::Coincident, origin(),
+                    mMatch.match(Side::Fixed, geometry("circle", vec(pt["center"]), vec(pt["normal"]), pt["radius"].get<double>()), "circle"));
+            if (t == "cylinder") {
+                double radius = pt["radius"].get<double>();
+                add(ConstraintType::Distance, origin(), mMatch.match(Side::Fixed, geometry("line", vec(pt["point"]), vec(pt["axis"])), "axis"),
+                    true, radius, radius);
+            }
+            if (t == "sphere") {
+                double radius = pt["radius"].get<double>();
+                add(ConstraintType::Distance, origin(), mMatch.match(Side::Fixed, geometry("point", vec(pt["center"])), "centre"), true,
+                    radius, radius);
+            }
+        }
+        if (r == "fixed") {
+            const Mat3 R0 = rot(pr["rotation"]);
+            for (int k = 0; k < 2; ++k) {
+                auto [c, f] = mMatch.directions(Vec3::Unit(k), R0 * Vec3::Unit(k), std::string("axis ") + "xy"[k]);
+                add(ConstraintType::Parallel, c, f);
+            }
+        } else if (r == "oneparallel") {
+            const Vec3 vc = vec(pr["constrained_vector"]), vf = vec(pr["fixed_vector"]);
+            if (!planeMate) {
+                auto [c, f] = mMatch.directions(vc, vf, "upright axis");
+                add(ConstraintType::Parallel, c, f);
+            }
+            spinRange(coord("spin"), rot(pr["reference"]), vc);
+        } else if (r == "oneangle") {
+            const Vec3 vc = vec(pr["constrained_vector"]), vf = vec(pr["fixed_vector"]);
+            auto [c, f] = mMatch.directions(vc, vf, "tilt axis");
+            double th = pr["angle"].get<double>();
+            add(ConstraintType::Angle, c, f, true, th, th);
+        }
+    }
+
+    // Place: the constrained object's plane lies on the fixed object's plane (paper: Coincident planes).
+    bool placePlanes(const Json& pt, const Json& pr)
+    {
+        const Vec3 p = vec(pt["point"]), n = vec(pt["normal"]).normalized();
+        Vec3 vc = vec(pr["constrained_vector"]).normalized();
+        if (vec(pr["fixed_vector"]).dot(n) < 0) vc = -vc;  // R vc = n
+        const ObjectDef* fixedObj = mC.objects ? mC.objects->objectForBody(mC.fixedBody) : nullptr;
+        if (!fixedObj) return false;
+        // Each plane of the fixed object parallel to the fitted one implies a plane on the constrained body.
+        for (const auto& cand : fixedObj->geometries) {
+            if (cand.type != "plane") continue;
+            Vec3 nf = mC.fixedOffset.inverse().R * cand.direction, qf = mC.fixedOffset.inverse() * cand.point;
+            if (lineAngle(nf, n) > mO.matchAngle) continue;
+            double h = n.dot(qf - p);
+            GeometryRef c = mMatch.match(Side::Constrained, geometry("plane", h * vc, vc), "contact plane");
+            if (c.derived) {
+                mOut.notes.pop_back();
+                continue;
+            }
+            add(ConstraintType::Coincident, c, GeometryRef{mC.fixedBody, cand.name, false, cand});
+            return true;
+        }
+        return false;
+    }
+
+    // Grasp: the constrained object's axis is the fixed object's; an axial range; a spin range.
+    void cylindrical()
+    {
+        const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
+        const Mat3 R0 = rot(mP["reference_rotation"]);
+        GeometryRef cl = mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "grasp axis");
+        GeometryRef fl = mMatch.match(Side::Fixed, geometry("line", p, a), "axis");
+        add(ConstraintType::Concentric, cl, fl);
+        // The axial range: from a plane of the fixed object across its axis (its bottom, say) to the plane
+        // across the grasp axis through the constrained frame's own origin.
+        const Coordinate* h = coord("h");
+        GeometryRef fp = planeAcross(Side::Fixed, a, p, "plane across the axis");
+        const Vec3 nf = mC.fixedOffset.inverse().R * fp.geometry.direction, qf = mC.fixedOffset.inverse() * fp.geometry.point;
+        const Vec3 cp = R0.transpose() * (p - t0), dc = R0.transpose() * a;
+        const double shift = -cp.dot(dc);  // from the axis point to the foot of the frame origin
+        const double base = nf.dot(p - qf), s = nf.dot(a);
+        GeometryRef cpl = planeAcross(Side::Constrained, dc, cp + shift * dc, "plane across the grasp axis");
+        add(ConstraintType::Distance, cpl, fp, true, base + s * (h->lo + shift), base + s * (h->hi + shift));
+        spinRange(coord("theta"), R0, R0.transpose() * a);
+    }
+
+    // Pour: a point of the constrained object stays at a point of the fixed one; the tilt is bounded.
+    void revolute()
+    {
+        const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
+        const Mat3 R0 = rot(mP["reference_rotation"]);
+        const Pose X0{R0, t0};
+        // The hinge point: an object's point on the hinge line, else the line's point.
+        Vec3 hinge = p;
+        for (Side side : {Side::Fixed, Side::Constrained}) {
+            const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(side == Side::Fixed ? mC.fixedBody : mC.constrainedBody) : nullptr;
+            if (!obj) continue;
+            for (const auto& g : obj->geometries) {
+                if (g.type != "point") continue;
+                Vec3 q = side == Side::Fixed ? mC.fixedOffset.inverse() * g.point : X0 * (mC.constrainedOffset.inverse() * g.point);
+                if (pointToLine(q, p, a) <= mO.matchDistance) { hinge = p + (q - p).dot(a) * a; break; }
+            }
+        }
+        add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", X0.inverse() * hinge), "hinge point"),
+            mMatch.match(Side::Fixed, geometry("point", hinge), "hinge point"));
+        auto [hc, hf] = mMatch.directions(R0.transpose() * a, a, "hinge axis");
+        add(ConstraintType::Parallel, hc, hf);
+        // The tilt: the angle between the objects' axes over the demonstrated turn.
+        const Coordinate* th = coord("theta");
+        auto axisOf = [&](const std::string& body) -> const Geometry* {
+            const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(body) : nullptr;
+            if (obj)
+                for (const auto& g : obj->geometries)
+                    if (g.name == "axis" && g.type == "line") return &g;
+            return nullptr;
+        };
+        const Geometry* ca = axisOf(mC.constrainedBody);
+        const Geometry* fa = axisOf(mC.fixedBody);
+        if (ca && fa && !th->fullCircle()) {
+            const Vec3 dc = mC.constrainedOffset.inverse().R * ca->direction, df = mC.fixedOffset.inverse().R * fa->direction;
+            double lo = HUGE_VAL, hi = -HUGE_VAL;
+            for (int k = 0; k <= 64; ++k) {
+                double ang = angleBetween(rotAxis(a, th->lo + (th->hi - th->lo) * k / 64) * R0 * dc, df);
+                lo = std::min(lo, ang);
+                hi = std::max(hi, ang);
+            }
+            add(ConstraintType::Angle, GeometryRef{mC.constrainedBody, ca->name, false, *ca}, GeometryRef{mC.fixedBody, fa->name, false, *fa},
+                true, lo, hi);
+        } else {
+            spinRange(th, R0, R0.transpose() * a);
+        }
+    }
+
+    void helical()
+    {
+        const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
+        const Mat3 R0 = rot(mP["reference_rotation"]);
+        add(ConstraintType::Concentric, mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "screw axis"),
+            mMatch.match(Side::Fixed, geometry("line", p, a), "screw axis"));
+        mOut.notes.push_back("helical: the turn and the advance along the axis are coupled (" +
+                             std::to_string(mP["pitch_m_per_rad"].get<double>() * 2 * M_PI * 1000) + " mm per turn)");
+    }
+
+    void spherical()
+    {
+        add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", vec(mP["constrained_point"])), "pivot"),
+            mMatch.match(Side::Fixed, geometry("point", vec(mP["point"])), "pivot"));
+    }
+
+    void revoluteOnPath(bool circle)
+    {
+        const Json& path = mP["path"];
+        const Vec3 a = vec(mP["axis"]), c = vec(mP["pivot_in_body"]);
+        const Mat3 R0 = rot(mP["reference_rotation"]);
+        GeometryRef f = circle ? mMatch.match(Side::Fixed, geometry("circle", vec(path["center"]), vec(path["normal"]), path["radius"].get<double>()), "path circle")
+                               : mMatch.match(Side::Fixed, geometry("line", vec(path["point"]), vec(path["direction"])), "path line");
+        add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", c), "pivot"), f);
+        auto [dc, df] = mMatch.directions(R0.transpose() * a, a, "spin axis");
+        add(ConstraintType::Parallel, dc, df);
+        spinRange(coord("theta"), R0, R0.transpose() * a);
+    }
+
+    const NullspaceModel& mModel;
+    Json mP;
+    InferredConstraints mOut;
+    Matcher mMatch;
+    const InferenceContext& mC;
+    InferenceOptions mO;
+};
+
+} // namespace
+
+InferredConstraints inferConstraints(const NullspaceModel& model, const InferenceContext& context, const InferenceOptions& options)
+{
+    return Inference(model, context, options).run();
+}
+
+} // namespace nss
