@@ -1,5 +1,6 @@
 #!/bin/sh
-# Set up, build, and fit every bundled demonstration take; prints what each skill came out as.
+# Set up, build, and fit every bundled demonstration take; prints the nullspace and the constraints
+# each skill came out as.
 set -eu
 cd "$(dirname "$0")/../.."
 sh packaging/install-deps.sh
@@ -10,16 +11,16 @@ D=resources/demos
 OUT=build/demo-skills
 OBJ=resources/objects/objects.json
 mkdir -p "$OUT"
-fit() {  # skill fixed constrained [extra args]
-    skill=$1; fixed=$2; constrained=$3; shift 3
+fit() {  # skill fixed constrained
+    skill=$1; fixed=$2; constrained=$3
     printf '%-6s ' "$skill"
-    "$NSS" fit "$D/$skill.csv" --fixed "$fixed" --constrained "$constrained" "$@" -o "$OUT/$skill.skill.json"
+    "$NSS" fit "$D/$skill.csv" --fixed "$fixed" --constrained "$constrained" --objects "$OBJ" -o "$OUT/$skill.skill.json"
 }
 fit grasp Cup Hand
 fit place Table Bottle
 fit move Table Cup
-fit pull Table Hand/pinch_point --objects "$OBJ"
-fit mix Cup Spoon/tip --objects "$OBJ"
+fit pull Table Hand/pinch_point
+fit mix Cup Spoon/tip
 fit pour Cup Bottle
 "$NSS" sample "$OUT/grasp.skill.json" --count 5 --seed 1
 "$NSS" mesh-fit resources/objects/cup.stl --name cup >/dev/null
