@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per topic; fixtures are passed in as a compile definition (never ../shared).
+# One executable per topic; fixtures are passed in as a compile definition (only files of this repository).
 function(nss_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE nss_model GTest::gtest GTest::gtest_main)

@@ -1,6 +1,9 @@
 #include "cli_common.h"
 
+#include "nss/atomic_file.h"
+
 #include <charconv>
+#include <iostream>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +34,12 @@ Pose parsePose(const std::string& text, const std::string& what)
     Quat q(v[6], v[3], v[4], v[5]);
     if (std::abs(q.norm() - 1.0) > 1e-3) throw std::invalid_argument(what + ": the quaternion qx,qy,qz,qw must be unit");
     return Pose::fromQuat(q, Vec3(v[0], v[1], v[2]));
+}
+
+void emit(const std::string& output, const std::string& text)
+{
+    if (output.empty()) std::cout << text;
+    else writeFileAtomically(output, text);
 }
 
 std::string formatNumber(double v)

@@ -22,6 +22,8 @@ Action addMeshFitCommand(CLI::App& app);
 // Parses n comma-separated numbers (locale-independent); throws std::invalid_argument naming `what`.
 std::vector<double> parseNumbers(const std::string& text, size_t n, const std::string& what);
 Pose parsePose(const std::string& text, const std::string& what);  // x,y,z,qx,qy,qz,qw
+// Writes a command's result to the -o file (atomically) or, without one, to stdout.
+void emit(const std::string& output, const std::string& text);
 // Shortest round-trip text of a double.
 std::string formatNumber(double v);
 

@@ -53,8 +53,7 @@ int runDistance(const DistanceArgs& a)
         PoseResidual r = s.nullspace->residual(p, true);
         out += formatNumber(r.translation) + ',' + formatNumber(r.rotation) + '\n';
     }
-    if (a.output.empty()) std::cout << out;
-    else writeFileAtomically(a.output, out);
+    emit(a.output, out);
     return Done;
 }
 

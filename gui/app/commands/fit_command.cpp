@@ -182,8 +182,7 @@ int runFit(const FitArgs& a)
           {"tool", std::string("nullspace-studio ") + NSS_VERSION}}}};
     skill["nullspace"]["length_scale_m"] = sel.metric.lengthScale;
     const std::string text = skill.dump(2) + "\n";
-    if (a.output.empty()) std::cout << text;
-    else writeFileAtomically(a.output, text);
+    emit(a.output, text);
 
     std::cerr << "fit: " << rel.size() << " poses in " << used.size() << " segment(s) (" << segmentMode << "); "
               << best->model->name() << " (" << best->model->dof() << " DoF"

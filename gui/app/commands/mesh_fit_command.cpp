@@ -60,8 +60,7 @@ int runMeshFit(const MeshFitArgs& a)
     }
     if (!a.name.empty()) out["name"] = a.name;
     const std::string text = out.dump(2) + "\n";
-    if (a.output.empty()) std::cout << text;
-    else writeFileAtomically(a.output, text);
+    emit(a.output, text);
     return Done;
 }
 

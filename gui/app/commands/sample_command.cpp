@@ -34,8 +34,7 @@ int runSample(const SampleArgs& a)
     std::string out = "x,y,z,qx,qy,qz,qw\n";
     out.reserve(out.size() + size_t(a.count) * 120);
     for (long i = 0; i < a.count; ++i) out += formatPoseRow(s.nullspace->sample(rng));
-    if (a.output.empty()) std::cout << out;
-    else writeFileAtomically(a.output, out);
+    emit(a.output, out);
     return Done;
 }
 
