@@ -25,6 +25,7 @@ add_library(nss_model
   src/skill_file.cpp
   src/rotation_manifolds.cpp
   src/subgroup_models.cpp
+  src/symmetry.cpp
   src/synth.cpp
   src/synth_sequence.cpp
   src/translation_manifolds.cpp

@@ -268,3 +268,29 @@ TEST_F(Cli, MeshFitProposesGeometries)
     EXPECT_EQ(bad.status, 3);
     EXPECT_EQ(bad.err.rfind(path("bad.stl") + ": ", 0), 0u) << bad.err;
 }
+
+TEST_F(Cli, SymmetricCupGeneralisesTheGraspToTheWholeCircle)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    const std::string take = std::string(NSS_DEMOS) + "/grasp.csv";
+    Outcome r = run("fit " + take + " --fixed Cup --constrained Hand --objects " + lib + " --symmetric -o " + path("g.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto s = nss::readJsonFile(path("g.json"));
+    ASSERT_EQ(s["fit"]["generalised"].size(), 1u);
+    EXPECT_EQ(s["fit"]["generalised"][0]["coordinate"], "theta");
+    EXPECT_EQ(s["fit"]["generalised"][0]["about"], "Cup/wall");
+    EXPECT_TRUE(s["nullspace"]["coordinates"][0]["full_circle"].get<bool>());
+    for (const auto& c : s["constraints"]) EXPECT_NE(c.value("about", ""), "spin");  // no spin range left
+    // Hands drawn from it stand all around the cup (the demonstrations covered 200 degrees).
+    ASSERT_EQ(run("sample " + path("g.json") + " --count 2000 --seed 3 -o " + path("p.csv")).status, 0);
+    std::istringstream in(slurp(path("p.csv")));
+    std::string line;
+    std::getline(in, line);
+    std::vector<char> sector(36, 0);
+    while (std::getline(in, line)) {
+        double x = std::stod(line.substr(0, line.find(','))), z = std::stod(line.substr(line.find(',', line.find(',') + 1) + 1));
+        sector[size_t((std::atan2(z, x) + M_PI) / (2 * M_PI) * 36) % 36] = 1;
+    }
+    EXPECT_EQ(std::count(sector.begin(), sector.end(), 1), 36);
+    EXPECT_EQ(run("fit " + take + " --fixed Cup --constrained Hand --symmetric").status, 2);
+}

@@ -10,6 +10,7 @@
 #include "nss/relative_poses.h"
 #include "nss/segments.h"
 #include "nss/skill_file.h"
+#include "nss/symmetry.h"
 
 #include <cmath>
 #include <cstdio>
@@ -26,7 +27,7 @@ struct FitArgs
     std::string fixed, constrained, frames, objects, point, maxError, output;
     std::vector<std::string> models;
     double minInliers = 0.8;
-    bool zUp = false;
+    bool zUp = false, symmetric = false;
 };
 
 // BODY[/GEOMETRY] resolved to a body name and a frame on that body.
@@ -142,6 +143,13 @@ int runFit(const FitArgs& a)
         return JobFailed;
     }
     InferenceContext ictx{fixed.body, constrained.body, fixed.offset, constrained.offset, lib.get()};
+    Json generalised = Json::array();
+    if (a.symmetric) {
+        if (!lib) throw std::invalid_argument("--symmetric needs --objects: the symmetry is the fixed object's");
+        for (const auto& g : generaliseSymmetricTurns(*best->model, ictx))
+            generalised.push_back({{"coordinate", g.coordinate}, {"about", g.about},
+                                   {"demonstrated", {g.demonstratedMin, g.demonstratedMax}}});
+    }
     InferredConstraints inferred = inferConstraints(*best->model, ictx);
     Json constraintsJson = Json::array();
     for (const auto& c : inferred.constraints) constraintsJson.push_back(toJson(c));
@@ -173,6 +181,7 @@ int runFit(const FitArgs& a)
           {"thresholds", {{"translation_m", sel.maxTranslation}, {"rotation_rad", sel.maxRotation},
                           {"min_inlier_fraction", sel.minInlierFraction}}},
           {"constraint_notes", inferred.notes},
+          {"generalised", generalised},
           {"candidates", candidates}}},
         {"provenance",
          {{"takes", takesJson},
@@ -189,6 +198,9 @@ int runFit(const FitArgs& a)
               << (best->model->subgroup().empty() ? "" : ", " + best->model->subgroup()) << "): rms "
               << fmt(best->rmsTranslation * 1000, 2) << " mm, " << fmt(best->rmsRotation * 180 / M_PI, 2) << " deg, "
               << fmt(100 * best->inlierFraction, 1) << "% of poses explained\n";
+    for (const auto& g : generalised)
+        std::cerr << "  " << g["coordinate"].get<std::string>() << " generalised to the full circle about "
+                  << g["about"].get<std::string>() << "\n";
     for (const auto& c : inferred.constraints) {
         std::cerr << "  " << constraintTypeName(c.type) << "(" << c.constrained.body << "/" << c.constrained.name << ", "
                   << c.fixed.body << "/" << c.fixed.name << ")";
@@ -218,6 +230,8 @@ Action addFitCommand(CLI::App& app)
     c->add_option("--min-inliers", a->minInliers, "Share of poses a model must explain (default 0.8)");
     c->add_option("--models", a->models, "Candidate models to try (default: all)")->delimiter(',');
     c->add_flag("--z-up", a->zUp, "The take was exported Z-up: remap it to Motive's Y-up");
+    c->add_flag("--symmetric", a->symmetric,
+                "Generalise turns about the fixed object's symmetry axis (its cylinder or circle) to the full circle");
     c->add_option("-o,--output", a->output, "Write SKILL.json here (default: stdout)");
     return [a] { return runFit(*a); };
 }
