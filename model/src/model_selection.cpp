@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 namespace nss {
@@ -15,7 +16,8 @@ using detail::evenSubsample;
 
 namespace {
 
-double quantile(std::vector<double> v, double q)
+// The q-quantile of v (reorders v).
+double quantileInPlace(std::vector<double>& v, double q)
 {
     if (v.empty()) return 0;
     size_t k = std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5));
@@ -35,7 +37,8 @@ void robustFit(const std::vector<Item>& items, Fit fit, Score normalisedResidual
         std::vector<double> r;
         r.reserve(items.size());
         for (const auto& it : items) r.push_back(normalisedResidual(it));
-        const double median = quantile(r, 0.5);
+        std::vector<double> sorted = r;
+        const double median = quantileInPlace(sorted, 0.5);
         const double cut = std::max(std::clamp(3.0 * 1.4826 * median, 0.5, 2.0), median);
         std::vector<Item> next;
         for (size_t i = 0; i < items.size(); ++i)
@@ -62,7 +65,9 @@ bool hasSupport(const NullspaceModel& m, size_t distinct)
 void score(CandidateFit& c, const std::vector<PoseResidual>& res, const SelectionOptions& o, size_t distinct,
            std::vector<char>* mask)
 {
-    std::vector<double> dt, dr;
+    static thread_local std::vector<double> dt, dr;  // reused: scoring runs once per candidate
+    dt.clear();
+    dr.clear();
     double st = 0, sr = 0;
     if (mask) mask->assign(res.size(), 0);
     for (size_t i = 0; i < res.size(); ++i) {
@@ -77,8 +82,8 @@ void score(CandidateFit& c, const std::vector<PoseResidual>& res, const Selectio
     c.inlierFraction = res.empty() ? 0 : double(dt.size()) / double(res.size());
     c.rmsTranslation = dt.empty() ? 0 : std::sqrt(st / double(dt.size()));
     c.rmsRotation = dr.empty() ? 0 : std::sqrt(sr / double(dr.size()));
-    c.p95Translation = quantile(dt, 0.95);
-    c.p95Rotation = quantile(dr, 0.95);
+    c.p95Translation = quantileInPlace(dt, 0.95);
+    c.p95Rotation = quantileInPlace(dr, 0.95);
     c.supported = hasSupport(*c.model, distinct);
     c.accepted = c.inlierFraction >= o.minInlierFraction && c.supported;
     double data = 0;
@@ -101,53 +106,82 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
     const std::vector<Pose> fitSet = evenSubsample(samples, o.fitSamples);
     const size_t n = samples.size();
 
-    // Product factors are independent: fit each translation and rotation manifold once.
+    // Product factors are independent: fit each translation and rotation manifold once, and keep their
+    // distances (on the fit set, and on all poses once a candidate needs them).
+    struct Distances
+    {
+        std::vector<double> onFit, onAll;
+    };
     std::map<std::string, std::unique_ptr<TranslationManifold>> tFits;
     std::map<std::string, std::unique_ptr<RotationManifold>> rFits;
-    std::map<std::string, std::vector<double>> tRes, rRes;
+    std::map<std::string, Distances> tDist, rDist;
     std::vector<Vec3> ts;
     std::vector<Mat3> Rs;
     for (const auto& s : fitSet) { ts.push_back(s.t); Rs.push_back(s.R); }
+    auto translationDistances = [&](const std::string& tn, bool all) -> const std::vector<double>& {
+        auto& v = all ? tDist[tn].onAll : tDist[tn].onFit;
+        const auto& poses = all ? samples : fitSet;
+        if (v.empty())
+            for (const auto& p : poses) v.push_back(tFits[tn]->distance(p.t));
+        return v;
+    };
+    auto rotationDistances = [&](const std::string& rn, bool all) -> const std::vector<double>& {
+        auto& v = all ? rDist[rn].onAll : rDist[rn].onFit;
+        const auto& poses = all ? samples : fitSet;
+        if (v.empty())
+            for (const auto& p : poses) v.push_back(rFits[rn]->distance(p.R));
+        return v;
+    };
     Selection sel;
     sel.distinctPoses = distinctPoseCount(fitSet, o.maxTranslation, o.maxRotation);
     for (const auto& name : names) {
         auto model = makeModel(name, o.metric);
         if (!model) throw JobError("unknown model '" + name + "'");
-        CandidateFit c;
-        std::vector<PoseResidual> res(n);
+        std::function<std::vector<PoseResidual>(bool)> residuals;
         if (auto* product = dynamic_cast<ProductModel*>(model.get())) {
             const std::string tn = product->translation().name(), rn = product->rotation().name();
             if (!tFits.count(tn)) {
                 auto t = makeTranslationManifold(tn);
                 robustFit(ts, [&](const std::vector<Vec3>& pts, bool refine) { t->fit(pts, refine); },
                           [&](const Vec3& u) { return t->distance(u) / o.maxTranslation; });
-                auto& r = tRes[tn];
-                r.resize(n);
-                for (size_t i = 0; i < n; ++i) r[i] = t->distance(samples[i].t);
                 tFits[tn] = std::move(t);
             }
             if (!rFits.count(rn)) {
                 auto r = makeRotationManifold(rn);
                 robustFit(Rs, [&](const std::vector<Mat3>& rs, bool refine) { r->fit(rs, refine); },
                           [&](const Mat3& R) { return r->distance(R) / o.maxRotation; });
-                auto& rr = rRes[rn];
-                rr.resize(n);
-                for (size_t i = 0; i < n; ++i) rr[i] = r->distance(samples[i].R);
                 rFits[rn] = std::move(r);
             }
             product->setFactors(*tFits[tn], *rFits[rn]);
-            const auto &tr = tRes[tn], &rr = rRes[rn];
-            for (size_t i = 0; i < n; ++i) res[i] = {tr[i], rr[i]};
+            residuals = [&, tn, rn](bool all) {
+                const auto &tr = translationDistances(tn, all), &rr = rotationDistances(rn, all);
+                std::vector<PoseResidual> res(tr.size());
+                for (size_t i = 0; i < tr.size(); ++i) res[i] = {tr[i], rr[i]};
+                return res;
+            };
         } else {
             robustFit(fitSet, [&](const std::vector<Pose>& s, bool refine) { model->fit(s, refine); },
                       [&](const Pose& x) {
                           auto r = model->residual(x, false);
                           return std::max(r.translation / o.maxTranslation, r.rotation / o.maxRotation);
                       });
-            for (size_t i = 0; i < n; ++i) res[i] = model->residual(samples[i], false);
+            const NullspaceModel* m = model.get();
+            residuals = [&, m](bool all) {
+                const auto& poses = all ? samples : fitSet;
+                std::vector<PoseResidual> res(poses.size());
+                for (size_t i = 0; i < poses.size(); ++i) res[i] = m->residual(poses[i], false);
+                return res;
+            };
         }
+        CandidateFit c;
         c.model = std::move(model);
-        score(c, res, o, sel.distinctPoses, nullptr);
+        // Scored on the fit set first: a candidate far from acceptance there is not scored on all poses.
+        score(c, residuals(false), o, sel.distinctPoses, nullptr);
+        c.scoredOn = fitSet.size();
+        if (fitSet.size() < n && c.inlierFraction >= o.minInlierFraction - 0.1) {
+            score(c, residuals(true), o, sel.distinctPoses, nullptr);
+            c.scoredOn = n;
+        }
         sel.candidates.push_back(std::move(c));
     }
 
@@ -197,7 +231,8 @@ Json candidateToJson(const CandidateFit& c)
               {"supported", c.supported},
               {"accepted", c.accepted},
               {"parameters", c.model->parameterCount()},
-              {"cost", c.cost}};
+              {"cost", c.cost},
+              {"scored_on", c.scoredOn}};
     if (!c.model->subgroup().empty()) j["subgroup"] = c.model->subgroup();
     return j;
 }

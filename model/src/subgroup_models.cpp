@@ -227,7 +227,8 @@ public:
         for (int it = 0; it < 4; ++it) {
             Vec3 r = x.t - mP - R * mC;
             Mat3 J = R * skew(mC);  // d(-R c)/d(delta) for R <- R exp(delta)
-            Vec3 e = logSO3(x.R.transpose() * R);
+            const Mat3 Q = x.R.transpose() * R;  // the skew part stands in for the log: same zero, cheaper
+            Vec3 e = 0.5 * Vec3(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1));
             Mat3 H = J.transpose() * J + L2 * Mat3::Identity();
             Vec3 g = J.transpose() * r + L2 * e;
             Vec3 delta = -H.ldlt().solve(g);

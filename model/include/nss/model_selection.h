@@ -32,6 +32,8 @@ struct CandidateFit
     // BIC-like cost for ranking models of equal DoF: truncated squared residuals (sigma = threshold/3)
     // per distinct pose, plus log(distinct poses) per geometric parameter.
     double cost = 0;
+    // Poses it was scored on: all of them, or (when it was far from acceptance on the fit set) just those.
+    size_t scoredOn = 0;
 };
 
 // The number of distinct poses: greedy clusters 2 thresholds wide (a dwell counts once, not per frame).
