@@ -16,6 +16,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(assimp 5 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 # Per-target warnings, never global flag edits.
 function(nss_warnings target)
@@ -23,6 +24,7 @@ function(nss_warnings target)
 endfunction()
 
 add_subdirectory(model)
+add_subdirectory(solver)
 add_subdirectory(gui)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -7,12 +7,15 @@ function(nss_test name)
   target_link_libraries(${name} PRIVATE nss_model GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE NSS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
+                                             NSS_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
                                              NSS_EXE="$<TARGET_FILE:nullspace-studio>")
   nss_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 nss_test(test_pose model/test_pose.cpp)
+nss_test(test_kinematics solver/test_kinematics.cpp)
+target_link_libraries(test_kinematics PRIVATE nss_solver)
 nss_test(test_motive_csv model/test_motive_csv.cpp)
 nss_test(test_manifolds model/test_manifolds.cpp)
 nss_test(test_fitting model/test_fitting.cpp)

@@ -1,0 +1,36 @@
+#pragma once
+// Forward kinematics and Jacobians of a chain from a base link to a tip link (with a TCP offset).
+#include "nss/robot_model.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace nss {
+
+// The joints from base to tip, in order; the chain's variables are its movable, non-mimic joints.
+struct KinematicChain
+{
+    const RobotModel* model = nullptr;
+    Pose basePrefix;              // the common ancestor's frame in the base link's frame (fixed joints up)
+    std::vector<int> joints;      // every joint on the path down from that ancestor to the tip
+    std::vector<int> variables;   // model joint index of each chain variable, in chain order
+    Pose tcp;                     // the constrained frame in the tip link's frame
+    int dof() const { return int(variables.size()); }
+    std::vector<std::string> variableNames() const;
+    // Lower/upper limits per variable (continuous joints: -inf/+inf).
+    Eigen::VectorXd lower() const;
+    Eigen::VectorXd upper() const;
+};
+
+// The base may sit beside the chain (e.g. a base_link fixed to the robot's root): fixed joints up from it to
+// the tip's ancestors are allowed. Throws std::invalid_argument when a link is unknown or a movable joint
+// lies between the base and the tip's branch.
+KinematicChain makeChain(const RobotModel& model, const std::string& base, const std::string& tip, const Pose& tcp = {});
+
+// The TCP pose in the base link frame.
+Pose forwardKinematics(const KinematicChain& chain, const Eigen::VectorXd& q);
+// The geometric Jacobian in the base frame: rows (v; omega) of the TCP, one column per variable.
+Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const KinematicChain& chain, const Eigen::VectorXd& q);
+
+} // namespace nss

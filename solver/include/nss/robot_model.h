@@ -1,0 +1,75 @@
+#pragma once
+// A robot's kinematic tree, immutable once loaded (Pinocchio's Model): links, joints, limits, geometry.
+// No urdfdom type appears here: only src/urdf_loader.cpp includes urdfdom.
+#include "nss/pose.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nss {
+
+enum class JointType { Fixed, Revolute, Continuous, Prismatic };
+
+struct JointLimits
+{
+    double lower = 0, upper = 0, velocity = 0, effort = 0;
+};
+
+// q = multiplier * q(master) + offset (URDF <mimic>), applied by the kinematics.
+struct Mimic
+{
+    int master = -1;
+    double multiplier = 1, offset = 0;
+};
+
+struct RobotJoint
+{
+    std::string name;
+    JointType type = JointType::Fixed;
+    int parentLink = -1, childLink = -1;
+    Pose origin;              // child frame at q = 0, in the parent link's frame
+    Vec3 axis = Vec3::UnitX();  // unit, in the child frame
+    std::optional<JointLimits> limits;  // none for continuous and fixed joints
+    std::optional<Mimic> mimic;
+};
+
+// Collision or visual geometry of a link: a primitive or a mesh file (path resolved, may be unloadable).
+struct LinkShape
+{
+    enum Kind { Box, Cylinder, Sphere, MeshFile } kind = Box;
+    Pose origin;
+    Vec3 size = Vec3::Zero();  // box: full sizes; cylinder: (radius, length, 0); sphere: (radius, 0, 0)
+    std::string meshPath;      // MeshFile: resolved path
+    Vec3 meshScale = Vec3::Ones();
+};
+
+struct RobotLink
+{
+    std::string name;
+    int parentJoint = -1;  // -1 for the root
+    std::vector<LinkShape> visuals, collisions;
+};
+
+struct RobotModel
+{
+    std::string name, file;
+    std::vector<RobotLink> links;
+    std::vector<RobotJoint> joints;
+    int root = -1;
+    std::vector<std::string> warnings;  // e.g. a mesh URI that could not be resolved
+
+    int linkIndex(const std::string& name) const;
+    int jointIndex(const std::string& name) const;
+};
+
+struct UrdfOptions
+{
+    std::vector<std::string> packagePaths;  // package://NAME/... resolves to DIR/NAME/...
+};
+
+// Parses a URDF file. Throws InputError naming the file: bad XML, xacro, a revolute or prismatic joint
+// without limits, a mimic of a missing joint, an unsupported joint type (floating, planar).
+RobotModel loadUrdf(const std::string& path, const UrdfOptions& options = {});
+
+} // namespace nss

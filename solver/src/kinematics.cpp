@@ -1,0 +1,165 @@
+#include "nss/kinematics.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace nss {
+
+KinematicChain makeChain(const RobotModel& model, const std::string& base, const std::string& tip, const Pose& tcp)
+{
+    const int b = model.linkIndex(base), t = model.linkIndex(tip);
+    if (b < 0) throw std::invalid_argument("no link '" + base + "' in " + model.name);
+    if (t < 0) throw std::invalid_argument("no link '" + tip + "' in " + model.name);
+    KinematicChain c;
+    c.model = &model;
+    c.tcp = tcp;
+    // Up from the base through fixed joints to the first ancestor of the tip, then down to the tip.
+    std::vector<int> tipAncestors;
+    for (int link = t;;) {
+        tipAncestors.push_back(link);
+        const int j = model.links[size_t(link)].parentJoint;
+        if (j < 0) break;
+        link = model.joints[size_t(j)].parentLink;
+    }
+    int top = b;
+    while (std::find(tipAncestors.begin(), tipAncestors.end(), top) == tipAncestors.end()) {
+        const int j = model.links[size_t(top)].parentJoint;
+        if (j < 0) throw std::invalid_argument("links '" + base + "' and '" + tip + "' are not connected");
+        if (model.joints[size_t(j)].type != JointType::Fixed)
+            throw std::invalid_argument("joint '" + model.joints[size_t(j)].name + "' moves '" + base +
+                                        "' itself: choose a base on the tip's side of it");
+        c.basePrefix = c.basePrefix * model.joints[size_t(j)].origin.inverse();
+        top = model.joints[size_t(j)].parentLink;
+    }
+    for (int link = t; link != top;) {
+        const int j = model.links[size_t(link)].parentJoint;
+        c.joints.insert(c.joints.begin(), j);
+        link = model.joints[size_t(j)].parentLink;
+    }
+    for (int j : c.joints) {
+        const auto& joint = model.joints[size_t(j)];
+        if (joint.type != JointType::Fixed && !joint.mimic) c.variables.push_back(j);
+    }
+    return c;
+}
+
+std::vector<std::string> KinematicChain::variableNames() const
+{
+    std::vector<std::string> n;
+    for (int j : variables) n.push_back(model->joints[size_t(j)].name);
+    return n;
+}
+
+Eigen::VectorXd KinematicChain::lower() const
+{
+    Eigen::VectorXd v(dof());
+    for (int k = 0; k < dof(); ++k) {
+        const auto& l = model->joints[size_t(variables[size_t(k)])].limits;
+        v[k] = l ? l->lower : -std::numeric_limits<double>::infinity();
+    }
+    return v;
+}
+
+Eigen::VectorXd KinematicChain::upper() const
+{
+    Eigen::VectorXd v(dof());
+    for (int k = 0; k < dof(); ++k) {
+        const auto& l = model->joints[size_t(variables[size_t(k)])].limits;
+        v[k] = l ? l->upper : std::numeric_limits<double>::infinity();
+    }
+    return v;
+}
+
+namespace {
+
+// The value of a chain joint, and which variable drives it with which factor (-1: none).
+struct JointValue
+{
+    double q = 0;
+    int variable = -1;
+    double factor = 1;
+};
+
+double neutral(const RobotJoint& j)
+{
+    if (j.limits && (j.limits->lower > 0 || j.limits->upper < 0)) return 0.5 * (j.limits->lower + j.limits->upper);
+    return 0;
+}
+
+JointValue valueOf(const KinematicChain& c, int j, const Eigen::VectorXd& q)
+{
+    const RobotJoint& joint = c.model->joints[size_t(j)];
+    auto variableOf = [&](int idx) {
+        for (int k = 0; k < c.dof(); ++k)
+            if (c.variables[size_t(k)] == idx) return k;
+        return -1;
+    };
+    if (!joint.mimic) {
+        int k = variableOf(j);
+        return {k >= 0 ? q[k] : neutral(joint), k, 1};
+    }
+    const int k = variableOf(joint.mimic->master);
+    const double master = k >= 0 ? q[k] : neutral(c.model->joints[size_t(joint.mimic->master)]);
+    return {joint.mimic->multiplier * master + joint.mimic->offset, k, joint.mimic->multiplier};
+}
+
+Pose motion(const RobotJoint& j, double q)
+{
+    if (j.type == JointType::Prismatic) return {Mat3::Identity(), q * j.axis};
+    if (j.type == JointType::Fixed) return {};
+    return {rotAxis(j.axis, q), Vec3::Zero()};
+}
+
+void checkSize(const KinematicChain& c, const Eigen::VectorXd& q)
+{
+    if (q.size() != c.dof())
+        throw std::invalid_argument("the chain has " + std::to_string(c.dof()) + " joints, got " + std::to_string(q.size()) + " values");
+}
+
+} // namespace
+
+Pose forwardKinematics(const KinematicChain& c, const Eigen::VectorXd& q)
+{
+    checkSize(c, q);
+    Pose T = c.basePrefix;
+    for (int j : c.joints) {
+        const RobotJoint& joint = c.model->joints[size_t(j)];
+        T = T * joint.origin * motion(joint, valueOf(c, j, q).q);
+    }
+    return T * c.tcp;
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const KinematicChain& c, const Eigen::VectorXd& q)
+{
+    checkSize(c, q);
+    struct Axis
+    {
+        Vec3 z, p;
+        bool prismatic;
+        int variable;
+        double factor;
+    };
+    std::vector<Axis> axes;
+    Pose T = c.basePrefix;
+    for (int j : c.joints) {
+        const RobotJoint& joint = c.model->joints[size_t(j)];
+        T = T * joint.origin;
+        const JointValue v = valueOf(c, j, q);
+        if (joint.type != JointType::Fixed && v.variable >= 0)
+            axes.push_back({T.R * joint.axis, T.t, joint.type == JointType::Prismatic, v.variable, v.factor});
+        T = T * motion(joint, v.q);
+    }
+    const Vec3 tip = (T * c.tcp).t;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, c.dof());
+    for (const auto& a : axes) {
+        if (a.prismatic) J.block<3, 1>(0, a.variable) += a.factor * a.z;
+        else {
+            J.block<3, 1>(0, a.variable) += a.factor * a.z.cross(tip - a.p);
+            J.block<3, 1>(3, a.variable) += a.factor * a.z;
+        }
+    }
+    return J;
+}
+
+} // namespace nss

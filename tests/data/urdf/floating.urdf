@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<robot name="floaty"><link name="a"/><link name="b"/>
+  <joint name="j" type="floating"><parent link="a"/><child link="b"/></joint>
+</robot>
