@@ -38,6 +38,7 @@ Json toJson(const Constraint& c)
         j["unit"] = unit;
     }
     if (!c.about.empty()) j["about"] = c.about;
+    if (c.opposite) j["sense"] = "opposite";
     return j;
 }
 
@@ -93,6 +94,15 @@ public:
                              (obj ? "no geometry of object '" + obj->name + "' matches the fitted " + g.type
                                   : std::string("no object is bound to the body")));
         return ref;
+    }
+
+    // A derived geometry without looking for a match: bounding planes and reference directions are ours.
+    GeometryRef derived(Side side, Geometry g, const std::string& what) const
+    {
+        const Pose& offset = side == Fixed ? mC.fixedOffset : mC.constrainedOffset;
+        g.point = offset * g.point;
+        g.direction = offset.R * g.direction;
+        return {side == Fixed ? mC.fixedBody : mC.constrainedBody, "derived:" + what, true, g};
     }
 
     // A direction on each side, as a plane pair (normals) if both objects have one, else as lines.
@@ -166,10 +176,23 @@ public:
 
 private:
     using Side = Matcher::Side;
+    static bool directed(const GeometryRef& g)
+    {
+        const std::string& t = g.geometry.type;
+        return t == "line" || t == "plane" || t == "cylinder" || t == "circle";
+    }
     void add(ConstraintType t, GeometryRef c, GeometryRef f, bool hasValue = false, double lo = 0, double hi = 0,
              std::string about = "")
     {
-        mOut.constraints.push_back({t, std::move(c), std::move(f), hasValue, std::min(lo, hi), std::max(lo, hi), std::move(about)});
+        Constraint k{t, std::move(c), std::move(f), hasValue, std::min(lo, hi), std::max(lo, hi), std::move(about), false};
+        if ((t == ConstraintType::Parallel || t == ConstraintType::Concentric || t == ConstraintType::Coincident) &&
+            directed(k.constrained) && directed(k.fixed)) {
+            const Vec3 dc = mC.constrainedOffset.inverse().R * k.constrained.geometry.direction;
+            const Vec3 df = mC.fixedOffset.inverse().R * k.fixed.geometry.direction;
+            k.opposite = (mRef * dc).dot(df) < 0;
+            mPairFixed = df;
+        }
+        mOut.constraints.push_back(std::move(k));
     }
     const Coordinate* coord(const char* n) const
     {
@@ -178,14 +201,17 @@ private:
         return nullptr;
     }
     // A spin range about vf (skipped when the spin is free all round).
-    void spinRange(const Coordinate* spin, const Mat3& reference, const Vec3& vc)
+    // The spin range, measured about the last direction pair's fixed direction (so negated when that
+    // points against the model's own spin axis).
+    void spinRange(const Coordinate* spin, const Mat3& reference, const Vec3& vc, const Vec3& modelAxis)
     {
         if (!spin || spin->fullCircle()) return;
+        const bool flip = mPairFixed.dot(modelAxis) < 0;
         Vec3 e1, e2;
         orthonormalBasis(vc, e1, e2);
-        add(ConstraintType::Angle, mMatch.match(Side::Constrained, geometry("line", Vec3::Zero(), e1), "spin reference", true),
-            mMatch.match(Side::Fixed, geometry("line", Vec3::Zero(), reference * e1), "spin reference", true), true, spin->lo,
-            spin->hi, "spin");
+        add(ConstraintType::Angle, mMatch.derived(Side::Constrained, geometry("line", Vec3::Zero(), e1), "spin reference"),
+            mMatch.derived(Side::Fixed, geometry("line", Vec3::Zero(), reference * e1), "spin reference"), true,
+            flip ? -spin->hi : spin->lo, flip ? -spin->lo : spin->hi, "spin");
     }
     // A plane of the object across the given axis (any offset; "bottom" first), else a derived one at `at`.
     GeometryRef planeAcross(Side side, const Vec3& axis, const Vec3& at, const std::string& what)
@@ -207,6 +233,8 @@ private:
     {
         const Json& pt = mP["translation"];
         const Json& pr = mP["rotation"];
+        if (pr.contains("reference")) mRef = rot(pr["reference"]);
+        if (pr.contains("rotation")) mRef = rot(pr["rotation"]);
         bool planeMate = false;
         if (t == "plane" && r == "oneparallel" && lineAngle(vec(pt["normal"]), vec(pr["fixed_vector"])) <= mO.matchAngle)
             planeMate = placePlanes(pt, pr);
@@ -244,12 +272,39 @@ private:
                 auto [c, f] = mMatch.directions(vc, vf, "upright axis");
                 add(ConstraintType::Parallel, c, f);
             }
-            spinRange(coord("spin"), rot(pr["reference"]), vc);
+            spinRange(coord("spin"), rot(pr["reference"]), vc, vf);
         } else if (r == "oneangle") {
             const Vec3 vc = vec(pr["constrained_vector"]), vf = vec(pr["fixed_vector"]);
             auto [c, f] = mMatch.directions(vc, vf, "tilt axis");
             double th = pr["angle"].get<double>();
             add(ConstraintType::Angle, c, f, true, th, th);
+        }
+        translationBounds(t, pt);  // the extents last: the relations above are the skill
+    }
+
+    // The demonstrated extent of a position coordinate, as the signed distance of the constrained frame's
+    // origin from a plane across it (derived), or an arc angle about a circle's normal.
+    void boundBy(const std::string& what, const Vec3& point, const Vec3& normal, const Coordinate* c)
+    {
+        if (!c) return;
+        add(ConstraintType::Distance, origin(), mMatch.derived(Side::Fixed, geometry("plane", point, normal), what), true, c->lo, c->hi);
+    }
+    void translationBounds(const std::string& t, const Json& pt)
+    {
+        if (t == "line") boundBy("start plane", vec(pt["point"]), vec(pt["direction"]), coord("s"));
+        if (t == "plane") {
+            const Vec3 p = vec(pt["point"]), n = vec(pt["normal"]).normalized(), e1 = vec(pt["u_axis"]).normalized();
+            boundBy("u plane", p, e1, coord("u"));
+            boundBy("v plane", p, n.cross(e1), coord("v"));
+        }
+        if (t == "r3")
+            for (int k = 0; k < 3; ++k) boundBy(std::string(1, "xyz"[k]) + " plane", Vec3::Zero(), Vec3::Unit(k), coord(std::string(1, "xyz"[k]).c_str()));
+        if (t == "circle") {
+            const Coordinate* phi = coord("phi");
+            if (phi && !phi->fullCircle())
+                add(ConstraintType::Angle, origin(),
+                    mMatch.derived(Side::Fixed, geometry("line", vec(pt["center"]), vec(pt["phi_zero"])), "arc reference"), true,
+                    phi->lo, phi->hi, "arc");
         }
     }
 
@@ -281,6 +336,7 @@ private:
     // Grasp: the constrained object's axis is the fixed object's; an axial range; a spin range.
     void cylindrical()
     {
+        mRef = rot(mP["reference_rotation"]);
         const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
         const Mat3 R0 = rot(mP["reference_rotation"]);
         GeometryRef cl = mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "grasp axis");
@@ -296,12 +352,13 @@ private:
         const double base = nf.dot(p - qf), s = nf.dot(a);
         GeometryRef cpl = planeAcross(Side::Constrained, dc, cp + shift * dc, "plane across the grasp axis");
         add(ConstraintType::Distance, cpl, fp, true, base + s * (h->lo + shift), base + s * (h->hi + shift));
-        spinRange(coord("theta"), R0, R0.transpose() * a);
+        spinRange(coord("theta"), R0, R0.transpose() * a, a);
     }
 
     // Pour: a point of the constrained object stays at a point of the fixed one; the tilt is bounded.
     void revolute()
     {
+        mRef = rot(mP["reference_rotation"]);
         const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
         const Mat3 R0 = rot(mP["reference_rotation"]);
         const Pose X0{R0, t0};
@@ -342,12 +399,13 @@ private:
             add(ConstraintType::Angle, GeometryRef{mC.constrainedBody, ca->name, false, *ca}, GeometryRef{mC.fixedBody, fa->name, false, *fa},
                 true, lo, hi);
         } else {
-            spinRange(th, R0, R0.transpose() * a);
+            spinRange(th, R0, R0.transpose() * a, a);
         }
     }
 
     void helical()
     {
+        mRef = rot(mP["reference_rotation"]);
         const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
         const Mat3 R0 = rot(mP["reference_rotation"]);
         add(ConstraintType::Concentric, mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "screw axis"),
@@ -364,6 +422,7 @@ private:
 
     void revoluteOnPath(bool circle)
     {
+        mRef = rot(mP["reference_rotation"]);
         const Json& path = mP["path"];
         const Vec3 a = vec(mP["axis"]), c = vec(mP["pivot_in_body"]);
         const Mat3 R0 = rot(mP["reference_rotation"]);
@@ -372,11 +431,13 @@ private:
         add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", c), "pivot"), f);
         auto [dc, df] = mMatch.directions(R0.transpose() * a, a, "spin axis");
         add(ConstraintType::Parallel, dc, df);
-        spinRange(coord("theta"), R0, R0.transpose() * a);
+        spinRange(coord("theta"), R0, R0.transpose() * a, a);
     }
 
     const NullspaceModel& mModel;
     Json mP;
+    Mat3 mRef = Mat3::Identity();      // a rotation of the nullspace: how constrained directions land
+    Vec3 mPairFixed = Vec3::UnitZ();  // the fixed direction of the last direction pair, in the fixed frame
     InferredConstraints mOut;
     Matcher mMatch;
     const InferenceContext& mC;

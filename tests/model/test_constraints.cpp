@@ -3,7 +3,10 @@
 #include "nss/constraints.h"
 #include "nss/synth.h"
 
+#include "nss/error.h"
+
 #include <gtest/gtest.h>
+#include <set>
 
 using namespace nss;
 
@@ -134,5 +137,115 @@ TEST(Constraints, EveryModelMapsToConstraints)
             EXPECT_FALSE(got.constraints.empty()) << name;
         }
         for (const auto& c : got.constraints) EXPECT_TRUE(toJson(c).contains("type")) << name;
+    }
+}
+
+namespace {
+
+// Largest offset of poses drawn from `from` from the set `to` (bounds included).
+double worstGap(const NullspaceModel& from, const NullspaceModel& to)
+{
+    Rng rng(17);
+    double worst = 0;
+    for (int i = 0; i < 1000; ++i) {
+        PoseResidual r = to.residual(from.sample(rng), true);
+        worst = std::max(worst, r.translation + 0.1 * r.rotation);
+    }
+    return worst;
+}
+
+void expectRoundTrip(const NullspaceModel& m, const InferenceContext& ctx, double tol, const std::string& what)
+{
+    auto inferred = inferConstraints(m, ctx);
+    // Through JSON too: the constraints in a skill file are all the way back needs.
+    std::vector<Constraint> back;
+    for (const auto& c : inferred.constraints) back.push_back(constraintFromJson(toJson(c)));
+    auto rebuilt = nullspaceFromConstraints(back, ctx);
+    EXPECT_EQ(rebuilt->name(), m.name()) << what;
+    EXPECT_LT(worstGap(*rebuilt, m), tol) << what << ": poses of the rebuilt set outside the original";
+    EXPECT_LT(worstGap(m, *rebuilt), tol) << what << ": poses of the original outside the rebuilt set";
+}
+
+} // namespace
+
+TEST(Constraints, TheSixSkillsRoundTripExactly)
+{
+    struct Skill
+    {
+        const char *name, *fixed, *constrained;
+        Vec3 point;
+    };
+    for (const Skill& s : {Skill{"grasp", "Cup", "Hand", Vec3::Zero()}, Skill{"place", "Table", "Bottle", Vec3::Zero()},
+                           Skill{"move", "Table", "Cup", Vec3::Zero()}, Skill{"pull", "Table", "Hand", Vec3(0.03, 0, 0.08)},
+                           Skill{"mix", "Cup", "Spoon", Vec3(0, -0.13, 0)}, Skill{"pour", "Cup", "Bottle", Vec3::Zero()}}) {
+        auto truth = skillTruth(s.name);
+        const Pose offset{Mat3::Identity(), s.point};
+        expectRoundTrip(*truth, {s.fixed, s.constrained, {}, offset, nullptr}, 1e-7, std::string(s.name) + " (derived)");
+        expectRoundTrip(*truth, {s.fixed, s.constrained, {}, offset, &objects()}, 1e-7, std::string(s.name) + " (objects)");
+    }
+}
+
+TEST(Constraints, EveryRebuildableModelRoundTripsAndTheRestSaySo)
+{
+    Rng rng(2);
+    std::normal_distribution<double> g;
+    std::vector<Pose> data;
+    for (int i = 0; i < 200; ++i)
+        data.push_back({expSO3(Vec3(0.5 * g(rng), 0.3 * g(rng), 0.4 * g(rng))), Vec3(0.1 * g(rng), 0.05 * g(rng), 0.08 * g(rng))});
+    const std::set<std::string> rebuildable = {"point×fixed", "point×oneparallel", "line×fixed", "line×oneparallel",
+                                               "plane×fixed", "plane×oneparallel", "circle×fixed", "circle×oneparallel",
+                                               "r3×fixed", "r3×oneparallel", "cylindrical", "revolute"};
+    const InferenceContext ctx{"Cup", "Hand", {}, {}, nullptr};
+    for (const auto& name : candidateModelNames()) {
+        auto m = makeModel(name);
+        m->fit(data, true);
+        m->setBoundsFrom(data);
+        if (rebuildable.count(name)) {
+            expectRoundTrip(*m, ctx, 1e-7, name);
+        } else {
+            EXPECT_THROW(nullspaceFromConstraints(inferConstraints(*m, ctx).constraints, ctx), JobError) << name;
+        }
+    }
+}
+
+TEST(Constraints, EditingTheHeightRangeMovesTheGraspsByExactlyTheEdit)
+{
+    const InferenceContext ctx{"Cup", "Hand", {}, {}, &objects()};
+    auto got = inferConstraints(*skillTruth("grasp"), ctx);
+    for (auto& c : got.constraints)
+        if (c.type == ConstraintType::Distance) {  // grasp 1 cm higher up the cup: [2, 8] cm -> [3, 9] cm
+            c.min += 0.01;
+            c.max += 0.01;
+        }
+    auto edited = nullspaceFromConstraints(got.constraints, ctx);
+    auto original = skillTruth("grasp");
+    Rng rng(5);
+    for (int i = 0; i < 500; ++i) {
+        Pose p = original->sample(rng);
+        p.t.y() += 0.01;  // the cup axis is y
+        PoseResidual r = edited->residual(p, true);
+        EXPECT_LT(r.translation, 1e-9);
+        EXPECT_LT(r.rotation, 1e-9);
+    }
+    EXPECT_GT(worstGap(*original, *edited), 0.005);  // and it did move
+}
+
+TEST(Constraints, AntiAlignedObjectGeometriesKeepTheirSense)
+{
+    // The same objects with every direction of the cup and the table reversed (a CAD file may say either).
+    ObjectLibrary flipped = objects();
+    for (auto& o : flipped.objects)
+        if (o.body == "Cup" || o.body == "Table")
+            for (auto& g : o.geometries) g.direction = -g.direction;
+    for (const char* skill : {"grasp", "move", "place", "mix"}) {
+        const std::string fixed = std::string(skill) == "grasp" || std::string(skill) == "mix" ? "Cup" : "Table";
+        const std::string constrained = std::string(skill) == "grasp" ? "Hand" : std::string(skill) == "mix" ? "Spoon" : std::string(skill) == "place" ? "Bottle" : "Cup";
+        const Pose offset{Mat3::Identity(), std::string(skill) == "mix" ? Vec3(0, -0.13, 0) : Vec3::Zero()};
+        const InferenceContext ctx{fixed, constrained, {}, offset, &flipped};
+        auto inferred = inferConstraints(*skillTruth(skill), ctx);
+        bool anyOpposite = false;
+        for (const auto& c : inferred.constraints) anyOpposite = anyOpposite || c.opposite;
+        EXPECT_EQ(anyOpposite, std::string(skill) != "move") << skill;  // move pairs two reversed geometries
+        expectRoundTrip(*skillTruth(skill), ctx, 1e-7, std::string(skill) + " (anti-aligned)");
     }
 }

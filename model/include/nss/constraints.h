@@ -30,10 +30,17 @@ struct Constraint
     GeometryRef constrained, fixed;
     bool hasValue = false;
     double min = 0, max = 0;
-    std::string about;  // Angle: "spin" when measured about the fixed geometry's axis
+    // Angle: "spin" (a turn about the preceding direction pair's fixed direction, from the fixed reference
+    // direction to the constrained one) or "arc" (the constrained point's angle about a circle's normal).
+    std::string about;
+    // Direction pairs (Parallel, Concentric, Coincident planes): the constrained direction lies on the
+    // fixed one reversed (CAD's anti-aligned mate).
+    bool opposite = false;
 };
 
 Json toJson(const Constraint& c);
+// Reads a constraint written by toJson; throws JsonFieldError naming the field.
+Constraint constraintFromJson(const Json& j);
 
 struct InferenceOptions
 {
@@ -60,5 +67,12 @@ struct InferenceContext
 // geometry is created and a note says so.
 InferredConstraints inferConstraints(const NullspaceModel& model, const InferenceContext& context,
                                      const InferenceOptions& options = {});
+
+// The way back: the nullspace a constraint set allows (for the solver, and to show the effect of an
+// edit). Handles what inference writes for the translation x rotation products of point, line, plane,
+// circle and r3 with fixed and oneparallel rotations, and the cylindrical and revolute cosets (Table I's
+// rows among them). Throws JobError naming what it cannot rebuild. Only the offsets of the context are used.
+std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints,
+                                                         const InferenceContext& context);
 
 } // namespace nss

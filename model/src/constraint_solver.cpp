@@ -1,0 +1,340 @@
+// Constraints -> nullspace: recognise what the constraints fix (a shared axis, a point on a line, parallel
+// directions...) and build the model, its bounds from the ranges; the model's own JSON reader validates it.
+#include "nss/constraints.h"
+#include "nss/error.h"
+
+#include <cmath>
+
+namespace nss {
+
+namespace {
+
+ConstraintType typeFromName(const std::string& n)
+{
+    for (auto t : {ConstraintType::Coincident, ConstraintType::Concentric, ConstraintType::Parallel, ConstraintType::Perpendicular,
+                   ConstraintType::Distance, ConstraintType::Angle})
+        if (n == constraintTypeName(t)) return t;
+    throw JsonFieldError("unknown constraint type '" + n + "'");
+}
+
+GeometryRef geometryFromJson(const Json& j, const char* side)
+{
+    if (!j.is_object()) throw JsonFieldError(std::string("'") + side + "' must be an object");
+    GeometryRef g;
+    auto str = [&](const char* k) {
+        if (!j.contains(k) || !j[k].is_string()) throw JsonFieldError(std::string(side) + ": missing string field '" + k + "'");
+        return j[k].get<std::string>();
+    };
+    g.body = str("body");
+    g.name = str("geometry");
+    g.geometry.name = g.name;
+    g.geometry.type = str("type");
+    g.derived = j.value("derived", false);
+    g.geometry.point = vec3Field(j, "point");
+    if (j.contains("direction")) g.geometry.direction = unitField(j, "direction");
+    if (j.contains("normal")) g.geometry.direction = unitField(j, "normal");
+    if (j.contains("radius")) g.geometry.radius = numberField(j, "radius");
+    return g;
+}
+
+// A geometry in its frame (the fitted frame on its body).
+struct FrameGeometry
+{
+    std::string type;
+    Vec3 point, dir;
+    double radius;
+};
+
+double lineAngle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))); }
+
+// The rotation taking c1 -> f1 exactly and c2 towards f2 (both pairs need not be unit or orthogonal).
+Mat3 triad(Vec3 c1, Vec3 c2, Vec3 f1, Vec3 f2)
+{
+    c1.normalize();
+    f1.normalize();
+    Vec3 c3 = c1.cross(c2), f3 = f1.cross(f2);
+    if (c3.norm() < 1e-9 || f3.norm() < 1e-9) return rotationBetween(c1, f1);
+    c3.normalize();
+    f3.normalize();
+    Mat3 C, F;
+    C << c1, c3.cross(c1), c3;
+    F << f1, f3.cross(f1), f3;
+    return F * C.transpose();
+}
+
+class Rebuild
+{
+public:
+    Rebuild(const std::vector<Constraint>& cs, const InferenceContext& ctx) : mCs(cs), mCtx(ctx) {}
+
+    std::unique_ptr<NullspaceModel> run()
+    {
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Concentric) return cylindrical(c);
+        if (const Constraint* hinge = findHinge()) return revolute(*hinge);
+        return product();
+    }
+
+private:
+    [[noreturn]] void unsupported(const std::string& what) const
+    {
+        throw JobError("cannot rebuild a nullspace from these constraints: " + what);
+    }
+    FrameGeometry fixedG(const GeometryRef& g) const { return inFrame(g, mCtx.fixedOffset); }
+    FrameGeometry constrainedG(const GeometryRef& g) const { return inFrame(g, mCtx.constrainedOffset); }
+    static FrameGeometry inFrame(const GeometryRef& g, const Pose& offset)
+    {
+        const Pose inv = offset.inverse();
+        return {g.geometry.type, inv * g.geometry.point, (inv.R * g.geometry.direction).normalized(), g.geometry.radius};
+    }
+    const Constraint* spin() const
+    {
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Angle && c.about == "spin") return &c;
+        return nullptr;
+    }
+    Json coordinate(const char* name, double lo, double hi) const { return {{"name", name}, {"min", lo}, {"max", hi}}; }
+    Json spinCoordinate(const char* name) const
+    {
+        const Constraint* s = spin();
+        return s ? coordinate(name, s->min, s->max) : coordinate(name, -M_PI, M_PI);
+    }
+    // The reference rotation: constrained direction dc onto the fixed df, the spin references onto each other.
+    Mat3 reference(const Vec3& dc, const Vec3& df) const
+    {
+        const Constraint* s = spin();
+        if (!s) return rotationBetween(dc.normalized(), df.normalized());
+        return triad(dc, constrainedG(s->constrained).dir, df, fixedG(s->fixed).dir);
+    }
+    static bool isOrigin(const FrameGeometry& g) { return g.type == "point" && g.point.norm() < 1e-9; }
+    // A direction pair: the constrained direction (its sense applied) that lands on the fixed one.
+    std::pair<Vec3, Vec3> pairDirs(const Constraint& c) const
+    {
+        const Vec3 dc = constrainedG(c.constrained).dir;
+        return {c.opposite ? Vec3(-dc) : dc, fixedG(c.fixed).dir};
+    }
+
+    std::unique_ptr<NullspaceModel> cylindrical(const Constraint& concentric)
+    {
+        const FrameGeometry lc = constrainedG(concentric.constrained), lf = fixedG(concentric.fixed);
+        const Constraint* dist = nullptr;
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane" && c.constrained.geometry.type == "plane") dist = &c;
+        if (!dist) unsupported("a Concentric needs a Distance range between planes across the axes (the height range)");
+        const FrameGeometry pc = constrainedG(dist->constrained), pf = fixedG(dist->fixed);
+        const auto [dc, a] = pairDirs(concentric);
+        const double s = a.dot(pf.dir);
+        if (std::abs(s) < 1e-6) unsupported("the plane of the height range is parallel to the axis");
+        // Where the fixed plane crosses the fixed axis, and the constrained plane the constrained axis.
+        const Vec3 p = lf.point + ((pf.point - lf.point).dot(pf.dir) / s) * a;
+        const double sc = dc.dot(pc.dir);
+        if (std::abs(sc) < 1e-6) unsupported("the constrained plane of the height range is parallel to its axis");
+        const Vec3 qc = lc.point + ((pc.point - lc.point).dot(pc.dir) / sc) * dc;
+        const Mat3 R0 = reference(dc, a);
+        const Vec3 t0 = p - R0 * qc;
+        Json j = {{"model", "cylindrical"},
+                  {"parameters", {{"point", vectorJson(p)}, {"axis", vectorJson(a)}, {"reference_rotation", quaternionJson(R0)},
+                                  {"reference_position", vectorJson(t0)}}},
+                  {"coordinates", {spinCoordinate("theta"), coordinate("h", std::min(dist->min / s, dist->max / s),
+                                                                     std::max(dist->min / s, dist->max / s))}}};
+        return modelFromJson(j);
+    }
+
+    const Constraint* findHinge() const
+    {
+        bool pointPair = false;
+        for (const auto& c : mCs)
+            pointPair = pointPair || (c.type == ConstraintType::Coincident && c.fixed.geometry.type == "point" &&
+                                      c.constrained.geometry.type == "point" && !isOrigin(constrainedG(c.constrained)));
+        if (!pointPair) return nullptr;
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Parallel && c.fixed.name.find("hinge") != std::string::npos) return &c;
+        return nullptr;
+    }
+
+    std::unique_ptr<NullspaceModel> revolute(const Constraint& hinge)
+    {
+        const Constraint* pt = nullptr;
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Coincident && c.fixed.geometry.type == "point") pt = &c;
+        const Vec3 Pf = fixedG(pt->fixed).point, Pc = constrainedG(pt->constrained).point;
+        const auto [ac, a] = pairDirs(hinge);
+        Mat3 R0 = reference(ac, a);
+        Json theta = spinCoordinate("theta");
+        const Constraint* tilt = nullptr;
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Angle && c.about.empty()) tilt = &c;
+        if (!spin() && tilt) {
+            // The turn over which the angle between the objects' axes rises from min to max.
+            const Vec3 dc = constrainedG(tilt->constrained).dir, df = fixedG(tilt->fixed).dir;
+            auto alpha = [&](double th) {
+                Vec3 u = rotAxis(a, th) * R0 * dc;
+                return std::atan2(u.cross(df).norm(), u.dot(df));
+            };
+            auto solve = [&](double target) {  // the rising crossing of alpha = target
+                const int n = 3600;
+                for (int k = 0; k < n; ++k) {
+                    double t1 = -M_PI + 2 * M_PI * k / n, t2 = t1 + 2 * M_PI / n;
+                    if ((alpha(t1) - target) * (alpha(t2) - target) <= 0 && alpha(t2) >= alpha(t1)) {
+                        for (int it = 0; it < 60; ++it) {
+                            double m = 0.5 * (t1 + t2);
+                            ((alpha(t1) - target) * (alpha(m) - target) <= 0 ? t2 : t1) = m;
+                        }
+                        return 0.5 * (t1 + t2);
+                    }
+                }
+                unsupported("the tilt range cannot be reached by turning about the hinge");
+            };
+            double lo = solve(tilt->min + 1e-12), hi = solve(tilt->max - 1e-12);
+            if (hi < lo) hi += 2 * M_PI;
+            theta = coordinate("theta", lo, hi);
+        }
+        const Vec3 t0 = Pf - R0 * Pc;
+        Json j = {{"model", "revolute"},
+                  {"parameters", {{"point", vectorJson(Pf)}, {"axis", vectorJson(a)}, {"reference_rotation", quaternionJson(R0)},
+                                  {"reference_position", vectorJson(t0)}}},
+                  {"coordinates", {theta}}};
+        return modelFromJson(j);
+    }
+
+    std::unique_ptr<NullspaceModel> product()
+    {
+        std::string tName = "r3", rName = "so3";
+        Json tp = Json::object(), rp = Json::object(), tCoords = Json::array(), rCoords = Json::array();
+        std::vector<std::pair<Vec3, Vec3>> parallels;  // (constrained, fixed) directions
+        const Constraint* planeMate = nullptr;
+        for (const auto& c : mCs) {
+            const FrameGeometry gc = constrainedG(c.constrained), gf = fixedG(c.fixed);
+            if (c.type == ConstraintType::Coincident && gc.type == "plane" && gf.type == "plane") {
+                planeMate = &c;
+                tName = "plane";
+                // The constrained origin stays at the height that puts its plane on the fixed one.
+                const auto [vc, vf] = pairDirs(c);
+                tp = {{"point", vectorJson(Vec3(gf.point - vc.dot(gc.point) * vf))}, {"normal", vectorJson(vf)}};
+                parallels.push_back({vc, vf});
+            } else if (c.type == ConstraintType::Coincident && isOrigin(gc)) {
+                tName = gf.type;
+                if (gf.type == "point") tp = {{"point", vectorJson(gf.point)}};
+                else if (gf.type == "line") tp = {{"point", vectorJson(gf.point)}, {"direction", vectorJson(gf.dir)}};
+                else if (gf.type == "plane") tp = {{"point", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}};
+                else if (gf.type == "circle") tp = {{"center", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}, {"radius", gf.radius}};
+                else unsupported("a point coincident with a " + gf.type);
+            } else if (c.type == ConstraintType::Parallel) {
+                parallels.push_back(pairDirs(c));
+            } else if (c.type == ConstraintType::Coincident || c.type == ConstraintType::Concentric) {
+                unsupported(std::string(constraintTypeName(c.type)) + " of a " + gc.type + " off the constrained frame's origin");
+            }
+        }
+        // Rotation: one parallel direction pair spins about the fixed direction, two fix the rotation.
+        if (parallels.size() == 1) {
+            rName = "oneparallel";
+            const auto [vc, vf] = parallels[0];
+            rp = {{"fixed_vector", vectorJson(vf)}, {"constrained_vector", vectorJson(vc)}, {"reference", quaternionJson(reference(vc, vf))}};
+            rCoords.push_back(spinCoordinate("spin"));
+        } else if (parallels.size() >= 2) {
+            rName = "fixed";
+            rp = {{"rotation", quaternionJson(triad(parallels[0].first, parallels[1].first, parallels[0].second, parallels[1].second))}};
+        }
+        // Translation bounds: signed distances of the origin from planes across the free directions.
+        std::vector<const Constraint*> bounds;
+        const Constraint* arc = nullptr;
+        for (const auto& c : mCs) {
+            if (c.type == ConstraintType::Distance && c.hasValue && c.fixed.geometry.type == "plane" && isOrigin(constrainedG(c.constrained)))
+                bounds.push_back(&c);
+            if (c.type == ConstraintType::Angle && c.about == "arc") arc = &c;
+        }
+        auto plane = [&](size_t k) { return fixedG(bounds[k]->fixed); };
+        if (tName == "line") {
+            if (bounds.size() != 1) unsupported("a point on a line needs one Distance range from a plane across the line");
+            const FrameGeometry b = plane(0);
+            Vec3 p = vec3Field(tp, "point"), d = vec3Field(tp, "direction");
+            if (d.dot(b.dir) < 0) d = -d;
+            p += ((b.point - p).dot(b.dir) / d.dot(b.dir)) * d;  // s = 0 on the bounding plane
+            tp = {{"point", vectorJson(p)}, {"direction", vectorJson(d)}};
+            tCoords.push_back(coordinate("s", bounds[0]->min, bounds[0]->max));
+        } else if (tName == "plane") {
+            if (bounds.size() != 2) unsupported("a point on a plane needs two Distance ranges from planes across it");
+            const Vec3 n = vec3Field(tp, "normal");
+            const FrameGeometry b1 = plane(0), b2 = plane(1);
+            Eigen::Matrix3d A;
+            A << n.transpose(), b1.dir.transpose(), b2.dir.transpose();
+            const Vec3 rhs(n.dot(vec3Field(tp, "point")), b1.dir.dot(b1.point), b2.dir.dot(b2.point));
+            const Vec3 p = A.fullPivLu().solve(rhs);
+            if (!b1.dir.cross(b2.dir).allFinite() || std::abs(A.determinant()) < 1e-9) unsupported("the plane's bounding planes are not independent");
+            if (std::abs(b1.dir.dot(b2.dir)) > 1e-6) unsupported("the plane's bounding planes are not perpendicular");
+            // u along b1's normal, v along b2's: (e1, e2, n) must be right-handed.
+            const double sign = n.cross(b1.dir).dot(b2.dir) > 0 ? 1 : -1;
+            tp = {{"point", vectorJson(p)}, {"normal", vectorJson(Vec3(sign * n))}, {"u_axis", vectorJson(b1.dir)}};
+            tCoords.push_back(coordinate("u", bounds[0]->min, bounds[0]->max));
+            tCoords.push_back(coordinate("v", bounds[1]->min, bounds[1]->max));
+        } else if (tName == "circle") {
+            const Vec3 n = vec3Field(tp, "normal");
+            Vec3 ref = arc ? fixedG(arc->fixed).dir : Vec3(n.unitOrthogonal());
+            tp["phi_zero"] = vectorJson(ref);
+            tCoords.push_back(arc ? coordinate("phi", arc->min, arc->max) : coordinate("phi", -M_PI, M_PI));
+        } else if (tName == "r3") {
+            if (bounds.size() != 3) unsupported("free positions need three Distance ranges from planes across x, y and z");
+            double lo[3], hi[3];
+            for (size_t k = 0; k < 3; ++k) {
+                const FrameGeometry b = plane(k);
+                int axis = -1;
+                for (int i = 0; i < 3; ++i)
+                    if (lineAngle(b.dir, Vec3::Unit(i)) < 1e-6) axis = i;
+                if (axis < 0) unsupported("the bounds of free positions must be planes across the fixed frame's axes");
+                const double sgn = b.dir[axis] > 0 ? 1 : -1, off = b.point.dot(b.dir);
+                lo[axis] = sgn > 0 ? bounds[k]->min + off : -(bounds[k]->max + off);
+                hi[axis] = sgn > 0 ? bounds[k]->max + off : -(bounds[k]->min + off);
+            }
+            for (int i = 0; i < 3; ++i) tCoords.push_back(coordinate(std::string(1, "xyz"[i]).c_str(), lo[i], hi[i]));
+        }
+        (void)planeMate;
+        if (rName == "so3") unsupported("the rotation is unconstrained: bounds of free rotations are not constraints yet");
+        Json coords = tCoords;
+        for (const auto& c : rCoords) coords.push_back(c);
+        Json j = {{"model", tName + "×" + rName}, {"parameters", {{"translation", tp}, {"rotation", rp}}}, {"coordinates", coords}};
+        try {
+            return modelFromJson(j);
+        } catch (const JsonFieldError& e) {
+            unsupported(e.what());
+        }
+    }
+
+    const std::vector<Constraint>& mCs;
+    const InferenceContext& mCtx;
+};
+
+} // namespace
+
+Constraint constraintFromJson(const Json& j)
+{
+    if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) throw JsonFieldError("a constraint needs a string 'type'");
+    Constraint c;
+    c.type = typeFromName(j["type"].get<std::string>());
+    c.constrained = geometryFromJson(j.value("constrained", Json()), "constrained");
+    c.fixed = geometryFromJson(j.value("fixed", Json()), "fixed");
+    if (j.contains("value")) {
+        c.hasValue = true;
+        c.min = c.max = numberField(j, "value");
+    } else if (j.contains("range")) {
+        const Json& r = j["range"];
+        if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+            throw JsonFieldError("'range' must be [min, max]");
+        c.hasValue = true;
+        c.min = r[0].get<double>();
+        c.max = r[1].get<double>();
+        if (!(c.min <= c.max)) throw JsonFieldError("'range' must have min <= max");
+    }
+    c.about = j.value("about", std::string());
+    const std::string sense = j.value("sense", std::string("same"));
+    if (sense != "same" && sense != "opposite") throw JsonFieldError("'sense' must be \"same\" or \"opposite\"");
+    c.opposite = sense == "opposite";
+    return c;
+}
+
+std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints, const InferenceContext& context)
+{
+    if (constraints.empty()) throw JobError("there are no constraints to rebuild a nullspace from");
+    return Rebuild(constraints, context).run();
+}
+
+} // namespace nss
