@@ -56,8 +56,26 @@ Skill readSkillFile(const std::string& path)
     } catch (const Json::exception& e) {
         throw bad(std::string("malformed skill: ") + e.what());
     }
+    try {
+        for (const auto& c : j.value("constraints", Json::array())) s.constraints.push_back(constraintFromJson(c));
+        const Json prov = j.value("provenance", Json::object());
+        for (auto [key, dst] : {std::pair{"fixed_frame", &s.fixedOffset}, std::pair{"constrained_frame", &s.constrainedOffset}}) {
+            if (!prov.contains(key) || !prov[key].contains("offset")) continue;
+            const Json& o = prov[key]["offset"];
+            *dst = Pose{rotationField(o, "rotation"), vec3Field(o, "position")};
+        }
+    } catch (const JsonFieldError& e) {
+        throw bad(std::string("constraints: ") + e.what());
+    } catch (const Json::exception& e) {
+        throw bad(std::string("malformed constraints: ") + e.what());
+    }
     s.document = std::move(j);
     return s;
+}
+
+std::unique_ptr<NullspaceModel> Skill::nullspaceFromConstraints() const
+{
+    return nss::nullspaceFromConstraints(constraints, InferenceContext{fixed, constrained, fixedOffset, constrainedOffset, nullptr});
 }
 
 } // namespace nss

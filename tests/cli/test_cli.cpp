@@ -294,3 +294,49 @@ TEST_F(Cli, SymmetricCupGeneralisesTheGraspToTheWholeCircle)
     EXPECT_EQ(std::count(sector.begin(), sector.end(), 1), 36);
     EXPECT_EQ(run("fit " + take + " --fixed Cup --constrained Hand --symmetric").status, 2);
 }
+
+TEST_F(Cli, SampleAndDistanceFollowAnEditedConstraint)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand --objects " + lib + " -o " + path("g.json")).status, 0);
+    // The operator edits the height range: grasp between 4 and 6 cm above the cup's bottom.
+    auto skill = nss::readJsonFile(path("g.json"));
+    bool edited = false;
+    for (auto& c : skill["constraints"])
+        if (c["type"] == "Distance" && c["fixed"]["geometry"] == "bottom") {
+            c["range"] = {0.04, 0.06};
+            edited = true;
+        }
+    ASSERT_TRUE(edited);
+    std::ofstream(path("edited.json")) << skill.dump(2);
+    ASSERT_EQ(run("sample " + path("edited.json") + " --from-constraints --count 400 --seed 1 -o " + path("p.csv")).status, 0);
+    std::istringstream in(slurp(path("p.csv")));
+    std::string line;
+    std::getline(in, line);
+    double lo = 1, hi = -1;
+    while (std::getline(in, line)) {
+        double y = std::stod(line.substr(line.find(',') + 1));
+        lo = std::min(lo, y + 0.05);  // height above the bottom plane (y = -5 cm in the cup frame)
+        hi = std::max(hi, y + 0.05);
+    }
+    // (The constrained quantity is the height of the hand's plane across its grasp axis; its origin sits
+    // within a fraction of a millimetre of that plane, as fitted.)
+    EXPECT_GT(lo, 0.04 - 5e-4);
+    EXPECT_LT(hi, 0.06 + 5e-4);
+    EXPECT_LT(lo, 0.042);  // and the whole edited range is used
+    EXPECT_GT(hi, 0.058);
+    // distance --from-constraints measures against the edited set: its samples are in it, the fitted
+    // skill's grasps near the rim are not.
+    Outcome d = run("distance " + path("edited.json") + " " + path("p.csv") + " --from-constraints");
+    ASSERT_EQ(d.status, 0) << d.err;
+    std::istringstream dist(d.out);
+    std::getline(dist, line);
+    while (std::getline(dist, line)) EXPECT_LT(std::stod(line.substr(0, line.find(','))), 1e-6);
+    // A constraint set that cannot be rebuilt is a failed job, not a crash.
+    for (auto& c : skill["constraints"])
+        if (c["type"] == "Concentric") c["type"] = "Perpendicular";
+    std::ofstream(path("broken.json")) << skill.dump(2);
+    Outcome broken = run("sample " + path("broken.json") + " --from-constraints --count 5");
+    EXPECT_EQ(broken.status, 1);
+    EXPECT_NE(broken.err.find("cannot rebuild"), std::string::npos) << broken.err;
+}

@@ -44,6 +44,7 @@ void emit(const std::string& output, const std::string& text)
 
 std::string formatNumber(double v)
 {
+    if (v == 0) v = 0;  // no "-0"
     char buf[32];
     auto r = std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, r.ptr);

@@ -15,6 +15,7 @@ namespace {
 struct DistanceArgs
 {
     std::string skill, poses, output;
+    bool fromConstraints = false;
 };
 
 std::vector<Pose> readPoses(const std::string& path)
@@ -47,10 +48,12 @@ std::vector<Pose> readPoses(const std::string& path)
 int runDistance(const DistanceArgs& a)
 {
     Skill s = readSkillFile(a.skill);
+    const std::unique_ptr<NullspaceModel> rebuilt = a.fromConstraints ? s.nullspaceFromConstraints() : nullptr;
+    const NullspaceModel& nullspace = rebuilt ? *rebuilt : *s.nullspace;
     std::vector<Pose> poses = readPoses(a.poses);
     std::string out = "translation_m,rotation_rad\n";
     for (const auto& p : poses) {
-        PoseResidual r = s.nullspace->residual(p, true);
+        PoseResidual r = nullspace.residual(p, true);
         out += formatNumber(r.translation) + ',' + formatNumber(r.rotation) + '\n';
     }
     emit(a.output, out);
@@ -65,6 +68,8 @@ Action addDistanceCommand(CLI::App& app)
     auto* c = app.add_subcommand("distance", "Distance of poses from a skill's nullspace (bounds included)");
     c->add_option("skill", a->skill, "SKILL.json")->required()->check(CLI::ExistingFile);
     c->add_option("poses", a->poses, "POSES.csv (header x,y,z,qx,qy,qz,qw)")->required()->check(CLI::ExistingFile);
+    c->add_flag("--from-constraints", a->fromConstraints,
+                "Use the nullspace the skill's (edited) constraints allow instead of the fitted one");
     c->add_option("-o,--output", a->output, "Write OUT.csv here (default: stdout)");
     return [a] { return runDistance(*a); };
 }

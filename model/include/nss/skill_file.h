@@ -1,5 +1,6 @@
 #pragma once
 // Skill documents (SKILL.json, INTERFACES.md): writing a fitted skill and reading one back.
+#include "nss/constraints.h"
 #include "nss/json_util.h"
 #include "nss/nullspace.h"
 
@@ -15,7 +16,12 @@ struct Skill
 {
     std::string fixed, constrained;
     std::unique_ptr<NullspaceModel> nullspace;
+    std::vector<Constraint> constraints;
+    Pose fixedOffset, constrainedOffset;  // the frames on their bodies (provenance), identity if absent
     Json document;  // the whole file as read (constraints, fit report, provenance)
+
+    // The nullspace the (possibly edited) constraints allow; throws JobError when they do not rebuild one.
+    std::unique_ptr<NullspaceModel> nullspaceFromConstraints() const;
 };
 
 // Reads and validates SKILL.json; throws InputError("FILE", line, what).
