@@ -3,6 +3,7 @@
 add_library(nss_model
   src/atomic_file.cpp
   src/constraint_inference.cpp
+  src/constraint_check.cpp
   src/constraint_solver.cpp
   src/coordinates.cpp
   src/csv_lines.cpp

@@ -4,6 +4,7 @@
 #include "nss/error.h"
 
 #include <cmath>
+#include <set>
 
 namespace nss {
 
@@ -66,6 +67,8 @@ class Rebuild
 {
 public:
     Rebuild(const std::vector<Constraint>& cs, const InferenceContext& ctx) : mCs(cs), mCtx(ctx) {}
+    // The constraints the model was built from; the others are checked against it.
+    std::set<const Constraint*> used;
 
     std::unique_ptr<NullspaceModel> run()
     {
@@ -87,20 +90,23 @@ private:
         const Pose inv = offset.inverse();
         return {g.geometry.type, inv * g.geometry.point, (inv.R * g.geometry.direction).normalized(), g.geometry.radius};
     }
-    const Constraint* spin() const
+    const Constraint* spin()
     {
         for (const auto& c : mCs)
-            if (c.type == ConstraintType::Angle && c.about == "spin") return &c;
+            if (c.type == ConstraintType::Angle && c.about == "spin") {
+                used.insert(&c);
+                return &c;
+            }
         return nullptr;
     }
     Json coordinate(const char* name, double lo, double hi) const { return {{"name", name}, {"min", lo}, {"max", hi}}; }
-    Json spinCoordinate(const char* name) const
+    Json spinCoordinate(const char* name)
     {
         const Constraint* s = spin();
         return s ? coordinate(name, s->min, s->max) : coordinate(name, -M_PI, M_PI);
     }
     // The reference rotation: constrained direction dc onto the fixed df, the spin references onto each other.
-    Mat3 reference(const Vec3& dc, const Vec3& df) const
+    Mat3 reference(const Vec3& dc, const Vec3& df)
     {
         const Constraint* s = spin();
         if (!s) return rotationBetween(dc.normalized(), df.normalized());
@@ -121,6 +127,8 @@ private:
         for (const auto& c : mCs)
             if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane" && c.constrained.geometry.type == "plane") dist = &c;
         if (!dist) unsupported("a Concentric needs a Distance range between planes across the axes (the height range)");
+        used.insert(&concentric);
+        used.insert(dist);
         const FrameGeometry pc = constrainedG(dist->constrained), pf = fixedG(dist->fixed);
         const auto [dc, a] = pairDirs(concentric);
         const double s = a.dot(pf.dir);
@@ -157,6 +165,8 @@ private:
         const Constraint* pt = nullptr;
         for (const auto& c : mCs)
             if (c.type == ConstraintType::Coincident && c.fixed.geometry.type == "point") pt = &c;
+        used.insert(pt);
+        used.insert(&hinge);
         const Vec3 Pf = fixedG(pt->fixed).point, Pc = constrainedG(pt->constrained).point;
         const auto [ac, a] = pairDirs(hinge);
         Mat3 R0 = reference(ac, a);
@@ -165,6 +175,7 @@ private:
         for (const auto& c : mCs)
             if (c.type == ConstraintType::Angle && c.about.empty()) tilt = &c;
         if (!spin() && tilt) {
+            used.insert(tilt);
             // The turn over which the angle between the objects' axes rises from min to max.
             const Vec3 dc = constrainedG(tilt->constrained).dir, df = fixedG(tilt->fixed).dir;
             auto alpha = [&](double th) {
@@ -206,13 +217,17 @@ private:
         for (const auto& c : mCs) {
             const FrameGeometry gc = constrainedG(c.constrained), gf = fixedG(c.fixed);
             if (c.type == ConstraintType::Coincident && gc.type == "plane" && gf.type == "plane") {
+                if (planeMate) continue;  // a second mate is checked against the first
                 planeMate = &c;
+                used.insert(&c);
                 tName = "plane";
                 // The constrained origin stays at the height that puts its plane on the fixed one.
                 const auto [vc, vf] = pairDirs(c);
                 tp = {{"point", vectorJson(Vec3(gf.point - vc.dot(gc.point) * vf))}, {"normal", vectorJson(vf)}};
                 parallels.push_back({vc, vf});
             } else if (c.type == ConstraintType::Coincident && isOrigin(gc)) {
+                if (tName != "r3") continue;  // the first point relation decides; the rest are checked
+                used.insert(&c);
                 tName = gf.type;
                 if (gf.type == "point") tp = {{"point", vectorJson(gf.point)}};
                 else if (gf.type == "line") tp = {{"point", vectorJson(gf.point)}, {"direction", vectorJson(gf.dir)}};
@@ -220,6 +235,8 @@ private:
                 else if (gf.type == "circle") tp = {{"center", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}, {"radius", gf.radius}};
                 else unsupported("a point coincident with a " + gf.type);
             } else if (c.type == ConstraintType::Parallel) {
+                if (parallels.size() >= 2) continue;
+                used.insert(&c);
                 parallels.push_back(pairDirs(c));
             } else if (c.type == ConstraintType::Coincident || c.type == ConstraintType::Concentric) {
                 unsupported(std::string(constraintTypeName(c.type)) + " of a " + gc.type + " off the constrained frame's origin");
@@ -243,6 +260,8 @@ private:
                 bounds.push_back(&c);
             if (c.type == ConstraintType::Angle && c.about == "arc") arc = &c;
         }
+        for (const Constraint* b : bounds) used.insert(b);
+        if (arc) used.insert(arc);
         auto plane = [&](size_t k) { return fixedG(bounds[k]->fixed); };
         if (tName == "line") {
             if (bounds.size() != 1) unsupported("a point on a line needs one Distance range from a plane across the line");
@@ -288,7 +307,10 @@ private:
             for (int i = 0; i < 3; ++i) tCoords.push_back(coordinate(std::string(1, "xyz"[i]).c_str(), lo[i], hi[i]));
         }
         (void)planeMate;
-        if (rName == "so3") unsupported("the rotation is unconstrained: bounds of free rotations are not constraints yet");
+        if (rName == "so3") {  // the rotation is free: the whole group
+            rp = {{"reference", quaternionJson(Mat3::Identity())}};
+            for (const char* w : {"wx", "wy", "wz"}) rCoords.push_back(coordinate(w, -M_PI, M_PI));
+        }
         Json coords = tCoords;
         for (const auto& c : rCoords) coords.push_back(c);
         Json j = {{"model", tName + "×" + rName}, {"parameters", {{"translation", tp}, {"rotation", rp}}}, {"coordinates", coords}};
@@ -331,10 +353,33 @@ Constraint constraintFromJson(const Json& j)
     return c;
 }
 
-std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints, const InferenceContext& context)
+std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints, const InferenceContext& context,
+                                                         std::vector<std::string>* redundant)
 {
     if (constraints.empty()) throw JobError("there are no constraints to rebuild a nullspace from");
-    return Rebuild(constraints, context).run();
+    Rebuild rebuild(constraints, context);
+    auto model = rebuild.run();
+    // The constraints it did not need must hold on it: then they are redundant; else they contradict it.
+    std::vector<std::string> conflicts;
+    Rng rng(7);
+    std::vector<Pose> samples;
+    for (int i = 0; i < 200; ++i) samples.push_back(model->sample(rng));
+    for (const auto& c : constraints) {
+        if (rebuild.used.count(&c)) continue;
+        double worst = 0;
+        for (const auto& x : samples) worst = std::max(worst, violation(c, x, context));
+        if (worst <= 1e-6) {
+            if (redundant) redundant->push_back(describe(c));
+        } else {
+            conflicts.push_back(describe(c) + " (off by up to " + std::to_string(worst) + ")");
+        }
+    }
+    if (!conflicts.empty()) {
+        std::string list;
+        for (const auto& c : conflicts) list += (list.empty() ? "" : "; ") + c;
+        throw JobError("contradictory constraints: " + list + " cannot hold together with the others");
+    }
+    return model;
 }
 
 } // namespace nss

@@ -1,7 +1,7 @@
 // A pivot point c (fixed in the constrained body) travels along a line or a circle of the fixed frame
 // while the body spins about an axis a through it: pull with the gripper turning about its own axis,
 // mix with the spoon wobbling about its shaft, when the tracked frame is not on that axis.
-//   R = Rot(a, theta) R0,   t = q(s) + R c     (q: the path; c: the pivot in the body frame)
+//   R = Rot(a, theta) R0,   t = q(s) - R c     (q: the path; c: the pivot in the body frame, X * c = q(s))
 #include "path_models.h"
 
 #include "least_squares.h"
@@ -32,7 +32,7 @@ public:
     void toCoordinates(const Pose& x, double* xi) const override
     {
         xi[1] = spinAbout(x.R * mR0.transpose(), mA);
-        const Vec3 q = x.t - rotAxis(mA, xi[1]) * mR0 * mC;
+        const Vec3 q = x.t + rotAxis(mA, xi[1]) * mR0 * mC;
         xi[0] = mCircle ? std::atan2((q - mQ).dot(mE2), (q - mQ).dot(mE1)) : (q - mQ).dot(mD);
     }
     Pose nearest(const Pose& x) const override
@@ -40,13 +40,13 @@ public:
         double c, s;
         spinCosSin(x.R * mR0.transpose(), mA, c, s);
         const Mat3 R = rotAxis(mA, c, s) * mR0;
-        const Vec3 q = x.t - R * mC;
-        return {R, q - offPath(q) + R * mC};
+        const Vec3 q = x.t + R * mC;
+        return {R, q - offPath(q) - R * mC};
     }
     Pose fromCoordinates(const double* xi) const override
     {
         const Mat3 R = rotAxis(mA, xi[1]) * mR0;
-        return {R, path(xi[0]) + R * mC};
+        return {R, path(xi[0]) - R * mC};
     }
 
     void fit(const std::vector<Pose>& samples, bool refine) override
@@ -58,11 +58,11 @@ public:
         mR0 = meanRotation(Rs.data(), Rs.size());
         mA = detail::dominantRotationAxis(Rs, mR0);
         for (auto& R : Rs) R = rotAxis(mA, spinAbout(R * mR0.transpose(), mA)) * mR0;  // onto the spin
-        // Alternate: the pivot's path through q_i = t_i - R_i c, then c by linear least squares.
+        // Alternate: the pivot's path through q_i = t_i + R_i c, then c by linear least squares.
         mC.setZero();
         for (int round = 0; round < 8; ++round) {
             std::vector<Vec3> q;
-            for (size_t i = 0; i < samples.size(); ++i) q.push_back(samples[i].t - Rs[i] * mC);
+            for (size_t i = 0; i < samples.size(); ++i) q.push_back(samples[i].t + Rs[i] * mC);
             fitPath(q);
             solvePivot(samples, Rs);
         }
@@ -153,11 +153,11 @@ private:
         Mat3 N = Mat3::Zero();
         Vec3 g = Vec3::Zero();
         for (size_t i = 0; i < samples.size(); ++i) {
-            const Vec3 q = samples[i].t - Rs[i] * mC;
+            const Vec3 q = samples[i].t + Rs[i] * mC;
             // Jacobian of offPath(q) w.r.t. c, by finite differences on the three axes.
             Mat3 J;
             const Vec3 r0 = offPath(q);
-            for (int k = 0; k < 3; ++k) J.col(k) = (offPath(q - Rs[i] * (1e-6 * Vec3::Unit(k))) - r0) / 1e-6;
+            for (int k = 0; k < 3; ++k) J.col(k) = (offPath(q + Rs[i] * (1e-6 * Vec3::Unit(k))) - r0) / 1e-6;
             N += J.transpose() * J;
             g += J.transpose() * r0;
         }

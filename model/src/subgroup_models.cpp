@@ -221,12 +221,12 @@ public:
 
     void toCoordinates(const Pose& x, double* xi) const override
     {
-        // Gauss-Newton on R: |t - p - R c|^2 + L^2 |log(R_in^T R)|^2.
+        // Gauss-Newton on R: |t - p + R c|^2 + L^2 |log(R_in^T R)|^2.
         const double L2 = mMetric.lengthScale * mMetric.lengthScale;
         Mat3 R = x.R;
         for (int it = 0; it < 4; ++it) {
-            Vec3 r = x.t - mP - R * mC;
-            Mat3 J = R * skew(mC);  // d(-R c)/d(delta) for R <- R exp(delta)
+            Vec3 r = x.t - mP + R * mC;
+            Mat3 J = -R * skew(mC);  // d(R c)/d(delta) for R <- R exp(delta)
             const Mat3 Q = x.R.transpose() * R;  // the skew part stands in for the log: same zero, cheaper
             Vec3 e = 0.5 * Vec3(Q(2, 1) - Q(1, 2), Q(0, 2) - Q(2, 0), Q(1, 0) - Q(0, 1));
             Mat3 H = J.transpose() * J + L2 * Mat3::Identity();
@@ -241,17 +241,17 @@ public:
     Pose fromCoordinates(const double* xi) const override
     {
         Mat3 R = expSO3(Vec3(xi[0], xi[1], xi[2])) * mRm;
-        return {R, mP + R * mC};
+        return {R, mP - R * mC};  // X * c = p
     }
     void fit(const std::vector<Pose>& samples, bool) override
     {
         if (samples.empty()) return;
-        // t_i = p + R_i c: linear in (p, c).
+        // X_i * c = p, i.e. t_i = p - R_i c: linear in (p, c).
         Eigen::Matrix<double, 6, 6> N = Eigen::Matrix<double, 6, 6>::Zero();
         Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
         for (const auto& s : samples) {
             Eigen::Matrix<double, 3, 6> M;
-            M << Mat3::Identity(), s.R;
+            M << Mat3::Identity(), -s.R;
             N += M.transpose() * M;
             b += M.transpose() * s.t;
         }

@@ -202,6 +202,12 @@ TEST(Constraints, EveryRebuildableModelRoundTripsAndTheRestSaySo)
         m->setBoundsFrom(data);
         if (rebuildable.count(name)) {
             expectRoundTrip(*m, ctx, 1e-7, name);
+        } else if (name.find("×so3") != std::string::npos && name.find("sphere") == std::string::npos &&
+                   name.find("cylinder") == std::string::npos) {
+            // Bounds of a free rotation are not constraints: the way back frees it entirely, a superset.
+            auto rebuilt = nullspaceFromConstraints(inferConstraints(*m, ctx).constraints, ctx);
+            EXPECT_EQ(rebuilt->name(), name);
+            EXPECT_LT(worstGap(*m, *rebuilt), 1e-7) << name;
         } else {
             EXPECT_THROW(nullspaceFromConstraints(inferConstraints(*m, ctx).constraints, ctx), JobError) << name;
         }
@@ -247,5 +253,55 @@ TEST(Constraints, AntiAlignedObjectGeometriesKeepTheirSense)
         for (const auto& c : inferred.constraints) anyOpposite = anyOpposite || c.opposite;
         EXPECT_EQ(anyOpposite, std::string(skill) != "move") << skill;  // move pairs two reversed geometries
         expectRoundTrip(*skillTruth(skill), ctx, 1e-7, std::string(skill) + " (anti-aligned)");
+    }
+}
+
+TEST(Constraints, EveryInferredConstraintHoldsOnItsModel)
+{
+    Rng rng(3);
+    std::normal_distribution<double> g;
+    std::vector<Pose> data;
+    for (int i = 0; i < 200; ++i)
+        data.push_back({expSO3(Vec3(0.5 * g(rng), 0.3 * g(rng), 0.4 * g(rng))), Vec3(0.1 * g(rng), 0.05 * g(rng), 0.08 * g(rng))});
+    for (const auto& name : candidateModelNames()) {
+        auto m = makeModel(name);
+        m->fit(data, true);
+        m->setBoundsFrom(data);
+        for (const ObjectLibrary* lib : {static_cast<const ObjectLibrary*>(nullptr), &objects()}) {
+            const InferenceContext ctx{"Cup", "Hand", {}, {}, lib};
+            auto inferred = inferConstraints(*m, ctx);
+            Rng s(9);
+            for (int i = 0; i < 200; ++i) {
+                const Pose x = m->sample(s);
+                for (const auto& c : inferred.constraints)
+                    if (!lib || c.fixed.derived) {  // matched object geometry is only within the matching tolerance
+                        ASSERT_LT(violation(c, x, ctx), 1e-6) << name << ": " << describe(c);
+                    }
+            }
+        }
+    }
+}
+
+TEST(Constraints, RedundantAndContradictoryConstraintsAreNamed)
+{
+    const InferenceContext ctx{"Table", "Bottle", {}, {}, &objects()};
+    auto got = inferConstraints(*skillTruth("place"), ctx);
+    // The bottle's bottom on the table a second time: redundant.
+    got.constraints.push_back(got.constraints.front());
+    std::vector<std::string> redundant;
+    nullspaceFromConstraints(got.constraints, ctx, &redundant);
+    ASSERT_EQ(redundant.size(), 1u);
+    EXPECT_EQ(redundant[0], "Coincident(Bottle/bottom, Table/top)");
+    // ... and also 5 cm above it: contradictory.
+    Constraint above = got.constraints.front();
+    above.fixed.name = "derived:5 cm above the top";
+    above.fixed.geometry.point.y() += 0.05;
+    got.constraints.push_back(above);
+    try {
+        nullspaceFromConstraints(got.constraints, ctx);
+        FAIL() << "a contradiction was accepted";
+    } catch (const JobError& e) {
+        EXPECT_NE(std::string(e.what()).find("contradictory constraints: Coincident(Bottle/bottom, Table/derived:5 cm above the top)"),
+                  std::string::npos) << e.what();
     }
 }

@@ -68,11 +68,19 @@ struct InferenceContext
 InferredConstraints inferConstraints(const NullspaceModel& model, const InferenceContext& context,
                                      const InferenceOptions& options = {});
 
+// How far a relative pose is from satisfying a constraint (m for positions, rad for directions; 0 when
+// it holds). Spin and arc angles are measured by the models themselves and are always 0 here.
+double violation(const Constraint& c, const Pose& relative, const InferenceContext& context);
+
 // The way back: the nullspace a constraint set allows (for the solver, and to show the effect of an
 // edit). Handles what inference writes for the translation x rotation products of point, line, plane,
 // circle and r3 with fixed and oneparallel rotations, and the cylindrical and revolute cosets (Table I's
-// rows among them). Throws JobError naming what it cannot rebuild. Only the offsets of the context are used.
+// rows among them). Constraints the model does not need are checked on it: redundant ones are listed in
+// `redundant` (if given); contradictory ones make it throw JobError naming them, as does a set it cannot
+// rebuild. Only the offsets of the context are used.
 std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints,
-                                                         const InferenceContext& context);
+                                                         const InferenceContext& context,
+                                                         std::vector<std::string>* redundant = nullptr);
+std::string describe(const Constraint& c);  // "Coincident(Bottle/bottom, Table/top)"
 
 } // namespace nss

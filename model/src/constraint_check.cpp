@@ -1,0 +1,75 @@
+// Evaluating a constraint on a relative pose: the residual of the relation it states.
+#include "nss/constraints.h"
+
+#include <cmath>
+
+namespace nss {
+
+std::string describe(const Constraint& c)
+{
+    return std::string(constraintTypeName(c.type)) + "(" + c.constrained.body + "/" + c.constrained.name + ", " + c.fixed.body +
+           "/" + c.fixed.name + ")";
+}
+
+namespace {
+
+struct G
+{
+    std::string type;
+    Vec3 p, d;
+    double r;
+};
+
+double lineAngle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))); }
+double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double toLine(const Vec3& q, const Vec3& p, const Vec3& d) { Vec3 v = q - p; return (v - v.dot(d) * d).norm(); }
+double toCircle(const Vec3& q, const G& c)
+{
+    Vec3 v = q - c.p;
+    double axial = v.dot(c.d), radial = (v - axial * c.d).norm();
+    return std::hypot(axial, radial - c.r);
+}
+double outside(double v, double lo, double hi) { return v < lo ? lo - v : v > hi ? v - hi : 0.0; }
+
+} // namespace
+
+double violation(const Constraint& c, const Pose& X, const InferenceContext& ctx)
+{
+    // Both geometries in the fixed frame, the constrained one carried by the relative pose.
+    const Pose cf = X * ctx.constrainedOffset.inverse(), ff = ctx.fixedOffset.inverse();
+    const G a{c.constrained.geometry.type, cf * c.constrained.geometry.point, (cf.R * c.constrained.geometry.direction).normalized(),
+              c.constrained.geometry.radius};
+    const G b{c.fixed.geometry.type, ff * c.fixed.geometry.point, (ff.R * c.fixed.geometry.direction).normalized(), c.fixed.geometry.radius};
+    const Vec3 da = c.opposite ? Vec3(-a.d) : a.d;
+    const bool aPoint = a.type == "point", bPoint = b.type == "point";
+    switch (c.type) {
+    case ConstraintType::Coincident:
+        if (aPoint && bPoint) return (a.p - b.p).norm();
+        if (aPoint && (b.type == "line" || b.type == "cylinder")) return toLine(a.p, b.p, b.d);
+        if (aPoint && b.type == "plane") return std::abs((a.p - b.p).dot(b.d));
+        if (aPoint && b.type == "circle") return toCircle(a.p, b);
+        if (a.type == "plane" && b.type == "plane") return std::max(angle(da, b.d), std::abs((a.p - b.p).dot(b.d)));
+        return 0;
+    case ConstraintType::Concentric: return std::max(angle(da, b.d), toLine(a.p, b.p, b.d));
+    case ConstraintType::Parallel: return angle(da, b.d);
+    case ConstraintType::Perpendicular: return std::abs(M_PI / 2 - lineAngle(a.d, b.d));
+    case ConstraintType::Distance: {
+        double d;
+        if (aPoint && b.type == "plane") d = (a.p - b.p).dot(b.d);
+        else if (aPoint && (b.type == "line" || b.type == "cylinder")) d = toLine(a.p, b.p, b.d);
+        else if (aPoint && bPoint) d = (a.p - b.p).norm();
+        else if (a.type == "plane" && b.type == "plane") {
+            // From the fixed plane to the constrained plane's point on the relation's axis (a pair of parallel
+            // planes): measured at the constrained plane's own point.
+            d = (a.p - b.p).dot(b.d);
+        } else return 0;
+        return outside(d, c.min, c.max);
+    }
+    case ConstraintType::Angle:
+        if (!c.about.empty()) return 0;  // spin and arc: angles about an axis, kept by the model's bounds
+        return outside(angle(a.d, b.d), c.min, c.max);
+    }
+    return 0;
+}
+
+} // namespace nss
