@@ -299,12 +299,13 @@ private:
         }
         if (t == "r3")
             for (int k = 0; k < 3; ++k) boundBy(std::string(1, "xyz"[k]) + " plane", Vec3::Zero(), Vec3::Unit(k), coord(std::string(1, "xyz"[k]).c_str()));
-        if (t == "circle") {
+        if (t == "circle" || t == "cylinder") {
+            const Vec3 centre = vec(pt[t == "circle" ? "center" : "point"]);
             const Coordinate* phi = coord("phi");
             if (phi && !phi->fullCircle())
-                add(ConstraintType::Angle, origin(),
-                    mMatch.derived(Side::Fixed, geometry("line", vec(pt["center"]), vec(pt["phi_zero"])), "arc reference"), true,
-                    phi->lo, phi->hi, "arc");
+                add(ConstraintType::Angle, origin(), mMatch.derived(Side::Fixed, geometry("line", centre, vec(pt["phi_zero"])), "arc reference"),
+                    true, phi->lo, phi->hi, "arc");
+            if (t == "cylinder") boundBy("plane across the axis", centre, vec(pt["axis"]), coord("h"));
         }
     }
 

@@ -214,6 +214,7 @@ private:
         Json tp = Json::object(), rp = Json::object(), tCoords = Json::array(), rCoords = Json::array();
         std::vector<std::pair<Vec3, Vec3>> parallels;  // (constrained, fixed) directions
         const Constraint* planeMate = nullptr;
+        const Constraint* cone = nullptr;
         for (const auto& c : mCs) {
             const FrameGeometry gc = constrainedG(c.constrained), gf = fixedG(c.fixed);
             if (c.type == ConstraintType::Coincident && gc.type == "plane" && gf.type == "plane") {
@@ -234,6 +235,14 @@ private:
                 else if (gf.type == "plane") tp = {{"point", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}};
                 else if (gf.type == "circle") tp = {{"center", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}, {"radius", gf.radius}};
                 else unsupported("a point coincident with a " + gf.type);
+            } else if (c.type == ConstraintType::Distance && c.hasValue && c.min == c.max && isOrigin(gc) &&
+                       (gf.type == "line" || gf.type == "cylinder") && tName == "r3") {
+                used.insert(&c);  // at a fixed distance from an axis: on a cylinder
+                tName = "cylinder";
+                tp = {{"point", vectorJson(gf.point)}, {"axis", vectorJson(gf.dir)}, {"radius", c.min}};
+            } else if (c.type == ConstraintType::Angle && c.about.empty() && c.hasValue && c.min == c.max && !cone) {
+                used.insert(&c);  // a fixed angle between directions: a cone, spun about the constrained one
+                cone = &c;
             } else if (c.type == ConstraintType::Parallel) {
                 if (parallels.size() >= 2) continue;
                 used.insert(&c);
@@ -243,7 +252,15 @@ private:
             }
         }
         // Rotation: one parallel direction pair spins about the fixed direction, two fix the rotation.
-        if (parallels.size() == 1) {
+        if (cone) {
+            if (!parallels.empty()) unsupported("an Angle between directions together with a Parallel pair");
+            rName = "oneangle";
+            const Vec3 vc = constrainedG(cone->constrained).dir, vf = fixedG(cone->fixed).dir;
+            const Mat3 A = rotAxis(vf.unitOrthogonal(), cone->min) * rotationBetween(vc, vf);
+            rp = {{"fixed_vector", vectorJson(vf)}, {"constrained_vector", vectorJson(vc)}, {"angle", cone->min}, {"reference", quaternionJson(A)}};
+            rCoords.push_back(coordinate("cone", -M_PI, M_PI));
+            rCoords.push_back(coordinate("spin", -M_PI, M_PI));
+        } else if (parallels.size() == 1) {
             rName = "oneparallel";
             const auto [vc, vf] = parallels[0];
             rp = {{"fixed_vector", vectorJson(vf)}, {"constrained_vector", vectorJson(vc)}, {"reference", quaternionJson(reference(vc, vf))}};
@@ -291,6 +308,18 @@ private:
             Vec3 ref = arc ? fixedG(arc->fixed).dir : Vec3(n.unitOrthogonal());
             tp["phi_zero"] = vectorJson(ref);
             tCoords.push_back(arc ? coordinate("phi", arc->min, arc->max) : coordinate("phi", -M_PI, M_PI));
+        } else if (tName == "cylinder") {
+            if (bounds.size() != 1) unsupported("a point on a cylinder needs one Distance range from a plane across its axis");
+            const FrameGeometry b = plane(0);
+            Vec3 p = vec3Field(tp, "point"), a = vec3Field(tp, "axis");
+            if (a.dot(b.dir) < 0) a = -a;
+            p += ((b.point - p).dot(b.dir) / a.dot(b.dir)) * a;  // h = 0 on the bounding plane
+            const double r = tp["radius"].get<double>();
+            Vec3 ref = arc ? fixedG(arc->fixed).dir : Vec3(a.unitOrthogonal());
+            if (a.dot(b.dir) < 1 - 1e-9) unsupported("the cylinder's height plane is not across its axis");
+            tp = {{"point", vectorJson(p)}, {"axis", vectorJson(a)}, {"radius", r}, {"phi_zero", vectorJson(ref)}};
+            tCoords.push_back(arc ? coordinate("phi", arc->min, arc->max) : coordinate("phi", -M_PI, M_PI));
+            tCoords.push_back(coordinate("h", bounds[0]->min, bounds[0]->max));
         } else if (tName == "r3") {
             if (bounds.size() != 3) unsupported("free positions need three Distance ranges from planes across x, y and z");
             double lo[3], hi[3];

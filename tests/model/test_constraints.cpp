@@ -193,6 +193,7 @@ TEST(Constraints, EveryRebuildableModelRoundTripsAndTheRestSaySo)
     for (int i = 0; i < 200; ++i)
         data.push_back({expSO3(Vec3(0.5 * g(rng), 0.3 * g(rng), 0.4 * g(rng))), Vec3(0.1 * g(rng), 0.05 * g(rng), 0.08 * g(rng))});
     const std::set<std::string> rebuildable = {"point×fixed", "point×oneparallel", "line×fixed", "line×oneparallel",
+                                               "cylinder×fixed", "cylinder×oneparallel",
                                                "plane×fixed", "plane×oneparallel", "circle×fixed", "circle×oneparallel",
                                                "r3×fixed", "r3×oneparallel", "cylindrical", "revolute"};
     const InferenceContext ctx{"Cup", "Hand", {}, {}, nullptr};
@@ -202,9 +203,9 @@ TEST(Constraints, EveryRebuildableModelRoundTripsAndTheRestSaySo)
         m->setBoundsFrom(data);
         if (rebuildable.count(name)) {
             expectRoundTrip(*m, ctx, 1e-7, name);
-        } else if (name.find("×so3") != std::string::npos && name.find("sphere") == std::string::npos &&
-                   name.find("cylinder") == std::string::npos) {
-            // Bounds of a free rotation are not constraints: the way back frees it entirely, a superset.
+        } else if ((name.find("×so3") != std::string::npos || name.find("×oneangle") != std::string::npos) &&
+                   name.find("sphere") == std::string::npos) {
+            // Bounds of a free rotation or a cone are not constraints: the way back frees them, a superset.
             auto rebuilt = nullspaceFromConstraints(inferConstraints(*m, ctx).constraints, ctx);
             EXPECT_EQ(rebuilt->name(), name);
             EXPECT_LT(worstGap(*m, *rebuilt), 1e-7) << name;
@@ -303,5 +304,54 @@ TEST(Constraints, RedundantAndContradictoryConstraintsAreNamed)
     } catch (const JobError& e) {
         EXPECT_NE(std::string(e.what()).find("contradictory constraints: Coincident(Bottle/bottom, Table/derived:5 cm above the top)"),
                   std::string::npos) << e.what();
+    }
+}
+
+// The paper's Table I: each geometric constraint and the transformation manifold it leaves, both ways.
+TEST(Constraints, TableOneBothWays)
+{
+    const Json up = vectorJson(Vec3::UnitY()), x = vectorJson(Vec3::UnitX());
+    const Json full = {{"name", "phi"}, {"min", -M_PI}, {"max", M_PI}};
+    auto box = [](const char* n) { return Json{{"name", n}, {"min", -0.2}, {"max", 0.2}}; };
+    auto so3 = Json{{"reference", quaternionJson(Mat3::Identity())}};
+    auto so3c = Json::array({{{"name", "wx"}, {"min", -M_PI}, {"max", M_PI}}, {{"name", "wy"}, {"min", -M_PI}, {"max", M_PI}},
+                             {{"name", "wz"}, {"min", -M_PI}, {"max", M_PI}}});
+    auto cyl = Json{{"point", vectorJson(Vec3::Zero())}, {"axis", up}, {"radius", 0.05}, {"phi_zero", x}};
+    auto plane = Json{{"point", vectorJson(Vec3(0, 0.1, 0))}, {"normal", up}, {"u_axis", x}};
+    auto onePar = Json{{"fixed_vector", up}, {"constrained_vector", up}, {"reference", quaternionJson(Mat3::Identity())}};
+    auto oneAng = Json{{"fixed_vector", up}, {"constrained_vector", up}, {"angle", 0.5}, {"reference", quaternionJson(rotAxis(Vec3::UnitX(), 0.5))}};
+    auto coords = [](std::vector<Json> a, const Json& b) {
+        Json j = Json::array();
+        for (auto& c : a) j.push_back(c);
+        for (auto& c : b) j.push_back(c);
+        return j;
+    };
+    const Json spin = Json::array({{{"name", "spin"}, {"min", -M_PI}, {"max", M_PI}}});
+    const Json cone = Json::array({{{"name", "cone"}, {"min", -M_PI}, {"max", M_PI}}, {{"name", "spin"}, {"min", -M_PI}, {"max", M_PI}}});
+    struct Row
+    {
+        const char* table;  // Table I: fixed, constrained, constraint
+        Json model;
+        std::vector<std::string> types;
+    };
+    const Json r3 = Json::object();
+    const std::vector<Row> rows = {
+        {"Line-Point Distance", {{"model", "cylinder×so3"}, {"parameters", {{"translation", cyl}, {"rotation", so3}}}, {"coordinates", coords({full, box("h")}, so3c)}}, {"Distance"}},
+        {"Line-Line Distance", {{"model", "cylinder×oneparallel"}, {"parameters", {{"translation", cyl}, {"rotation", onePar}}}, {"coordinates", coords({full, box("h")}, spin)}}, {"Distance", "Parallel"}},
+        {"Line-Line Angle", {{"model", "r3×oneangle"}, {"parameters", {{"translation", r3}, {"rotation", oneAng}}}, {"coordinates", coords({box("x"), box("y"), box("z")}, cone)}}, {"Angle"}},
+        {"Plane-Point Distance", {{"model", "plane×so3"}, {"parameters", {{"translation", plane}, {"rotation", so3}}}, {"coordinates", coords({box("u"), box("v")}, so3c)}}, {"Coincident"}},
+        {"Plane-Line Distance", {{"model", "plane×oneangle"}, {"parameters", {{"translation", plane}, {"rotation", oneAng}}}, {"coordinates", coords({box("u"), box("v")}, cone)}}, {"Coincident", "Angle"}},
+        {"Plane-Plane Distance", {{"model", "plane×oneparallel"}, {"parameters", {{"translation", plane}, {"rotation", onePar}}}, {"coordinates", coords({box("u"), box("v")}, spin)}}, {"Parallel", "Coincident"}},
+    };
+    const InferenceContext ctx{"Cup", "Hand", {}, {}, nullptr};
+    for (const auto& row : rows) {
+        auto m = modelFromJson(row.model);
+        auto got = inferConstraints(*m, ctx);
+        for (const auto& t : row.types) {
+            bool found = false;
+            for (const auto& c : got.constraints) found = found || constraintTypeName(c.type) == t;
+            EXPECT_TRUE(found) << row.table << ": no " << t;
+        }
+        expectRoundTrip(*m, ctx, 1e-7, row.table);
     }
 }
