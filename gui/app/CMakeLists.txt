@@ -6,6 +6,7 @@ add_library(nss_commands STATIC
   commands/distance_command.cpp
   commands/synth_command.cpp
   commands/mesh_fit_command.cpp
+  commands/retarget_command.cpp
 )
 target_include_directories(nss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/commands)
 target_link_libraries(nss_commands PUBLIC nss_model CLI11::CLI11)

@@ -1,5 +1,6 @@
 // Evaluating a constraint on a relative pose: the residual of the relation it states.
 #include "nss/constraints.h"
+#include "nss/error.h"
 
 #include <cmath>
 
@@ -32,6 +33,31 @@ double toCircle(const Vec3& q, const G& c)
 double outside(double v, double lo, double hi) { return v < lo ? lo - v : v > hi ? v - hi : 0.0; }
 
 } // namespace
+
+std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints, const ObjectLibrary& objects,
+                                           const std::string& oldFixed, const std::string& newFixed,
+                                           const std::string& oldConstrained, const std::string& newConstrained)
+{
+    std::vector<std::string> notes;
+    auto rebind = [&](GeometryRef& g, const std::string& from, const std::string& to) {
+        if (g.body != from) return;
+        g.body = to;
+        if (g.derived) return;
+        const ObjectDef* obj = objects.objectForBody(to);
+        if (!obj) throw InputError(objects.file, 0, "no object is bound to body '" + to + "'");
+        const Geometry* geo = obj->geometry(g.name);
+        if (!geo) throw InputError(objects.file, 0, "object '" + obj->name + "' has no geometry '" + g.name + "', which the skill uses");
+        if (geo->type != g.geometry.type)
+            throw InputError(objects.file, 0, "geometry '" + obj->name + "/" + g.name + "' is a " + geo->type + ", the skill needs a " + g.geometry.type);
+        g.geometry = *geo;
+        notes.push_back(from + "/" + g.name + " -> " + to + "/" + g.name);
+    };
+    for (auto& c : constraints) {
+        rebind(c.fixed, oldFixed, newFixed);
+        rebind(c.constrained, oldConstrained, newConstrained);
+    }
+    return notes;
+}
 
 double violation(const Constraint& c, const Pose& X, const InferenceContext& ctx)
 {

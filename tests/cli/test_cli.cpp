@@ -340,3 +340,50 @@ TEST_F(Cli, SampleAndDistanceFollowAnEditedConstraint)
     EXPECT_EQ(broken.status, 1);
     EXPECT_NE(broken.err.find("cannot rebuild"), std::string::npos) << broken.err;
 }
+
+TEST_F(Cli, RetargetTheGraspToATallerMug)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand --objects " + lib + " -o " + path("g.json")).status, 0);
+    // A mug tracked as body "Mug": 14 cm tall, its bottom 7 cm below its frame (the cup's was 5 cm).
+    auto objects = nss::readJsonFile(lib);
+    nss::Json mug;
+    for (const auto& o : objects["objects"])
+        if (o["body"] == "Cup") mug = o;
+    mug["name"] = "mug";
+    mug["body"] = "Mug";
+    for (auto& g : mug["geometries"])
+        if (g["name"] == "bottom") g["point"] = {0, -0.07, 0};
+    objects["objects"].push_back(mug);
+    std::ofstream(path("objects.json")) << objects.dump(2);
+    Outcome r = run("retarget " + path("g.json") + " --objects " + path("objects.json") + " --fixed Mug -o " + path("mug.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto s = nss::readJsonFile(path("mug.json"));
+    EXPECT_EQ(s["fixed"], "Mug");
+    EXPECT_EQ(s["constraints"][0]["fixed"]["body"], "Mug");
+    // The grasps keep their 2-8 cm above the bottom: 2 cm lower in the mug's frame than in the cup's.
+    auto heights = [&](const std::string& skill) {
+        EXPECT_EQ(run("sample " + skill + " --count 500 --seed 4 -o " + path("h.csv")).status, 0);
+        std::istringstream in(slurp(path("h.csv")));
+        std::string line;
+        std::getline(in, line);
+        double lo = 1, hi = -1;
+        while (std::getline(in, line)) {
+            double y = std::stod(line.substr(line.find(',') + 1));
+            lo = std::min(lo, y);
+            hi = std::max(hi, y);
+        }
+        return std::pair{lo, hi};
+    };
+    auto [cupLo, cupHi] = heights(path("g.json"));
+    auto [mugLo, mugHi] = heights(path("mug.json"));
+    EXPECT_NEAR(mugLo, cupLo - 0.02, 0.002);
+    EXPECT_NEAR(mugHi, cupHi - 0.02, 0.002);
+    // A mug without the geometry the skill names cannot take the skill.
+    for (auto& o : objects["objects"])
+        if (o["body"] == "Mug") o["geometries"].erase(o["geometries"].begin());  // drops "axis"
+    std::ofstream(path("objects2.json")) << objects.dump(2);
+    Outcome bad = run("retarget " + path("g.json") + " --objects " + path("objects2.json") + " --fixed Mug");
+    EXPECT_EQ(bad.status, 3);
+    EXPECT_NE(bad.err.find("no geometry 'axis'"), std::string::npos) << bad.err;
+}

@@ -18,6 +18,7 @@ Action addSampleCommand(CLI::App& app);
 Action addDistanceCommand(CLI::App& app);
 Action addSynthCommand(CLI::App& app);
 Action addMeshFitCommand(CLI::App& app);
+Action addRetargetCommand(CLI::App& app);
 
 // Parses n comma-separated numbers (locale-independent); throws std::invalid_argument naming `what`.
 std::vector<double> parseNumbers(const std::string& text, size_t n, const std::string& what);

@@ -83,4 +83,11 @@ std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Const
                                                          std::vector<std::string>* redundant = nullptr);
 std::string describe(const Constraint& c);  // "Coincident(Bottle/bottom, Table/top)"
 
+// Retargeting: the constraints' named geometries re-bound to the objects of other bodies (a wider cup),
+// by geometry name; derived geometries keep their values. Throws InputError (naming the library) when a
+// new object lacks a geometry the constraints use. Returns notes on what was re-bound.
+std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints, const ObjectLibrary& objects,
+                                           const std::string& oldFixed, const std::string& newFixed,
+                                           const std::string& oldConstrained, const std::string& newConstrained);
+
 } // namespace nss
