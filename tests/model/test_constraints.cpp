@@ -54,6 +54,20 @@ const Constraint* find(const InferredConstraints& got, ConstraintType t, const s
 
 constexpr double kDeg = M_PI / 180;
 
+// Each model fitted to a cloud of poses (which gives it valid parameters) with the cloud's extent as bounds.
+std::unique_ptr<NullspaceModel> fittedToCloud(const std::string& name, uint64_t seed)
+{
+    Rng rng(seed);
+    std::normal_distribution<double> g;
+    std::vector<Pose> data;
+    for (int i = 0; i < 200; ++i)
+        data.push_back({expSO3(Vec3(0.5 * g(rng), 0.3 * g(rng), 0.4 * g(rng))), Vec3(0.1 * g(rng), 0.05 * g(rng), 0.08 * g(rng))});
+    auto m = makeModel(name);
+    m->fit(data, true);
+    m->setBoundsFrom(data);
+    return m;
+}
+
 } // namespace
 
 TEST(Constraints, GraspIsConcentricWithAHeightRange)
@@ -122,15 +136,8 @@ TEST(Constraints, WithoutObjectsEverythingIsDerivedAndSaidSo)
 
 TEST(Constraints, EveryModelMapsToConstraints)
 {
-    Rng rng(1);
-    std::normal_distribution<double> g;
-    std::vector<Pose> data;
-    for (int i = 0; i < 200; ++i)
-        data.push_back({expSO3(Vec3(0.5 * g(rng), 0.3 * g(rng), 0.4 * g(rng))), Vec3(0.1 * g(rng), 0.05 * g(rng), 0.08 * g(rng))});
     for (const auto& name : candidateModelNames()) {
-        auto m = makeModel(name);
-        m->fit(data, true);
-        m->setBoundsFrom(data);
+        auto m = fittedToCloud(name, 1);
         InferenceContext ctx{"Cup", "Hand", {}, {}, &objects()};
         auto got = inferConstraints(*m, ctx);
         if (name != "r3×so3") {  // SE(3): nothing is constrained
@@ -259,15 +266,8 @@ TEST(Constraints, AntiAlignedObjectGeometriesKeepTheirSense)
 
 TEST(Constraints, EveryInferredConstraintHoldsOnItsModel)
 {
-    Rng rng(3);
-    std::normal_distribution<double> g;
-    std::vector<Pose> data;
-    for (int i = 0; i < 200; ++i)
-        data.push_back({expSO3(Vec3(0.5 * g(rng), 0.3 * g(rng), 0.4 * g(rng))), Vec3(0.1 * g(rng), 0.05 * g(rng), 0.08 * g(rng))});
     for (const auto& name : candidateModelNames()) {
-        auto m = makeModel(name);
-        m->fit(data, true);
-        m->setBoundsFrom(data);
+        auto m = fittedToCloud(name, 3);
         for (const ObjectLibrary* lib : {static_cast<const ObjectLibrary*>(nullptr), &objects()}) {
             const InferenceContext ctx{"Cup", "Hand", {}, {}, lib};
             auto inferred = inferConstraints(*m, ctx);
