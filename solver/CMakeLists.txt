@@ -1,5 +1,6 @@
 # Robots and (to come) the constraint solver. urdfdom stays private: only src/urdf_loader.cpp includes it.
 add_library(nss_solver
+  src/ik.cpp
   src/kinematics.cpp
   src/urdf_loader.cpp
 )

@@ -1,6 +1,7 @@
 // Our robot descriptions against the published FK test vectors; Jacobians against finite differences;
 // URDF edge cases (package URIs, mimic, missing limits, xacro, bad XML).
 #include "nss/error.h"
+#include "nss/ik.h"
 #include "nss/kinematics.h"
 
 #include <gtest/gtest.h>
@@ -154,4 +155,38 @@ TEST(Urdf, BadDescriptionsNameTheFile)
     RobotModel frozen = loadUrdf(urdf("frozen.urdf"));
     ASSERT_EQ(frozen.warnings.size(), 1u);
     EXPECT_NE(frozen.warnings[0].find("frozen"), std::string::npos);
+}
+
+TEST(Ik, RoundTripsWithinLimitsOnBothRobots)
+{
+    RobotModel ur5 = loadUrdf(robot("ur5/ur5.urdf")), icub = loadUrdf(robot("icub/icub_upper_body.urdf"));
+    std::mt19937_64 rng(21);
+    for (const auto& c : {makeChain(ur5, "base", "tool0"), makeChain(icub, "root_link", "l_hand_dh_frame"),
+                          makeChain(icub, "torso_yaw_link", "r_hand_dh_frame")}) {
+        const Eigen::VectorXd lo = c.lower(), hi = c.upper();
+        int solved = 0;
+        for (int trial = 0; trial < 200; ++trial) {
+            Eigen::VectorXd q(c.dof());
+            for (int k = 0; k < c.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+            const Pose target = forwardKinematics(c, q);
+            IkResult r = solveIk(c, target, 0.5 * (lo + hi), {});
+            if (!r.solved) continue;
+            ++solved;
+            for (int k = 0; k < c.dof(); ++k) {
+                EXPECT_GE(r.q[k], lo[k] - 1e-12);
+                EXPECT_LE(r.q[k], hi[k] + 1e-12);
+            }
+            const Pose p = forwardKinematics(c, r.q);
+            EXPECT_LE((p.t - target.t).cwiseAbs().maxCoeff(), 1e-5);
+            EXPECT_LE(logSO3(target.R * p.R.transpose()).cwiseAbs().maxCoeff(), 1e-5);
+        }
+        EXPECT_GE(solved, 199) << c.model->name << " " << c.dof();
+    }
+    // Out of reach: reported as unsolved with the remaining error, not a crash.
+    KinematicChain c = makeChain(ur5, "base", "tool0");
+    IkOptions quick;
+    quick.timeoutMs = 2;
+    IkResult far = solveIk(c, Pose{Mat3::Identity(), Vec3(3, 0, 0)}, Eigen::VectorXd::Zero(6), quick);
+    EXPECT_FALSE(far.solved);
+    EXPECT_GT(far.error, 1.0);
 }

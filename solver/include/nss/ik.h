@@ -1,0 +1,29 @@
+#pragma once
+// Inverse kinematics of a chain: joint values that put the TCP at a target pose, within joint limits.
+#include "nss/kinematics.h"
+
+#include <cstdint>
+
+namespace nss {
+
+struct IkOptions
+{
+    double tolerance = 1e-5;   // per component: position (m) and rotation vector (rad) in the base frame
+    double timeoutMs = 5;
+    int iterationsPerStart = 60;
+    uint64_t seed = 1;         // restarts draw random joint values within the limits
+};
+
+struct IkResult
+{
+    bool solved = false;
+    Eigen::VectorXd q;
+    double error = 0;      // largest component of the remaining error
+    int iterations = 0, restarts = 0;
+};
+
+// Damped Newton steps with a backtracking line search, joint limits enforced at every step, and random
+// restarts within the limits when a start stalls; time-bounded.
+IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+} // namespace nss
