@@ -17,6 +17,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(assimp 5 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)
 
 # Per-target warnings, never global flag edits.
 function(nss_warnings target)

@@ -1,9 +1,10 @@
-# Robots and (to come) the constraint solver. urdfdom stays private: only src/urdf_loader.cpp includes it.
+# Robots and the solver. urdfdom and FCL stay private: only urdf_loader.cpp and collision.cpp include them.
 add_library(nss_solver
+  src/collision.cpp
   src/ik.cpp
   src/kinematics.cpp
   src/urdf_loader.cpp
 )
 target_include_directories(nss_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(nss_solver PUBLIC nss_model PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(nss_solver PUBLIC nss_model PRIVATE urdfdom::urdfdom_model fcl)
 nss_warnings(nss_solver)

@@ -7,9 +7,10 @@ add_library(nss_commands STATIC
   commands/synth_command.cpp
   commands/mesh_fit_command.cpp
   commands/retarget_command.cpp
+  commands/solve_command.cpp
 )
 target_include_directories(nss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/commands)
-target_link_libraries(nss_commands PUBLIC nss_model CLI11::CLI11)
+target_link_libraries(nss_commands PUBLIC nss_model nss_solver CLI11::CLI11)
 target_compile_definitions(nss_commands PRIVATE NSS_VERSION="${PROJECT_VERSION}")
 nss_warnings(nss_commands)
 

@@ -14,6 +14,8 @@ KinematicChain makeChain(const RobotModel& model, const std::string& base, const
     KinematicChain c;
     c.model = &model;
     c.tcp = tcp;
+    c.baseLink = b;
+    c.tipLink = t;
     // Up from the base through fixed joints to the first ancestor of the tip, then down to the tip.
     std::vector<int> tipAncestors;
     for (int link = t;;) {

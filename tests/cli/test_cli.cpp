@@ -1,5 +1,6 @@
 // The command-line contract of INTERFACES.md, end to end: synth -> fit -> sample -> distance, exit codes,
 // one-line errors, atomic outputs.
+#include "nss/kinematics.h"
 #include "nss/mesh.h"
 #include "nss/objects.h"
 #include "nss/skill_file.h"
@@ -386,4 +387,65 @@ TEST_F(Cli, RetargetTheGraspToATallerMug)
     Outcome bad = run("retarget " + path("g.json") + " --objects " + path("objects2.json") + " --fixed Mug");
     EXPECT_EQ(bad.status, 3);
     EXPECT_NE(bad.err.find("no geometry 'axis'"), std::string::npos) << bad.err;
+}
+
+TEST_F(Cli, SolveTheGraspForTheUr5)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    const std::string urdf = std::string(NSS_ROBOTS) + "/ur5/ur5.urdf";
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand --objects " + lib + " -o " + path("g.json")).status, 0);
+    std::ofstream(path("scene.json")) << R"({"objects": [{"name": "table", "pose": [-0.55, -0.1, 0, 0, 0, 0, 1], "box": [0.6, 0.8, 0.04]}]})";
+    // The cup stands upright (its y along the robot's z) in front of the arm.
+    const std::string cup = " --fixed-pose -0.45,-0.1,0.07,0.7071068,0,0,0.7071068";
+    Outcome r = run("solve " + path("g.json") + " --robot " + urdf + " --base base --tip tool0" + cup + " --scene " + path("scene.json") +
+                    " --count 20 --seed 3 -o " + path("sol.csv"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("solved 20 of 20"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.substr(r.err.rfind("solved")), "solved 20 of 20\n");
+    // Each row: joints within limits whose FK reaches the row's pose, which lies in the skill's nullspace.
+    nss::RobotModel robot = nss::loadUrdf(urdf);
+    nss::KinematicChain chain = nss::makeChain(robot, "base", "tool0");
+    const nss::Pose fixed = nss::Pose::fromQuat(nss::Quat(0.7071068, 0.7071068, 0, 0), nss::Vec3(-0.45, -0.1, 0.07));
+    std::istringstream in(slurp(path("sol.csv")));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line.substr(0, 19), "shoulder_pan_joint,");
+    std::ofstream poses(path("reached.csv"));
+    poses << "x,y,z,qx,qy,qz,qw\n";
+    int rows = 0;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+        ASSERT_EQ(v.size(), 13u);
+        Eigen::VectorXd q(6);
+        for (int k = 0; k < 6; ++k) {
+            q[k] = v[size_t(k)];
+            EXPECT_GE(q[k], chain.lower()[k]);
+            EXPECT_LE(q[k], chain.upper()[k]);
+        }
+        nss::Pose reached = fixed.inverse() * nss::forwardKinematics(chain, q);
+        EXPECT_LT((reached.t - nss::Vec3(v[6], v[7], v[8])).norm(), 1e-9);
+        EXPECT_GT(reached.t.y(), -0.05 + 0.015);  // the hand stays above the cup's bottom plane range
+        poses.precision(17);
+        for (size_t k = 6; k < 13; ++k) poses << v[k] << (k < 12 ? "," : "\n");  // the pose columns
+        ++rows;
+    }
+    poses.close();
+    EXPECT_EQ(rows, 20);
+    Outcome d = run("distance " + path("g.json") + " " + path("reached.csv"));
+    ASSERT_EQ(d.status, 0) << d.err;
+    std::istringstream dist(d.out);
+    std::getline(dist, line);
+    while (std::getline(dist, line)) EXPECT_LT(std::stod(line.substr(0, line.find(','))), 1e-4);
+    // A cup boxed in: every pose collides, and the report names the blocking pair.
+    std::ofstream(path("boxed.json")) << R"({"objects": [{"name": "cage", "pose": [-0.45, -0.1, 0.1, 0, 0, 0, 1], "box": [0.4, 0.4, 0.3]}]})";
+    Outcome boxed = run("solve " + path("g.json") + " --robot " + urdf + " --base base --tip tool0" + cup + " --scene " + path("boxed.json") + " --count 3");
+    EXPECT_EQ(boxed.status, 1);
+    EXPECT_NE(boxed.err.find("- cage"), std::string::npos) << boxed.err;
+    EXPECT_NE(boxed.err.find("solved 0 of 3"), std::string::npos) << boxed.err;
+    // Three metres away: out of reach.
+    Outcome far = run("solve " + path("g.json") + " --robot " + urdf + " --base base --tip tool0 --fixed-pose 3,0,0,0,0,0,1 --count 1 --attempts 3");
+    EXPECT_EQ(far.status, 1);
+    EXPECT_NE(far.err.find("out of reach"), std::string::npos) << far.err;
 }

@@ -19,6 +19,7 @@ Action addDistanceCommand(CLI::App& app);
 Action addSynthCommand(CLI::App& app);
 Action addMeshFitCommand(CLI::App& app);
 Action addRetargetCommand(CLI::App& app);
+Action addSolveCommand(CLI::App& app);
 
 // Parses n comma-separated numbers (locale-independent); throws std::invalid_argument naming `what`.
 std::vector<double> parseNumbers(const std::string& text, size_t n, const std::string& what);

@@ -12,6 +12,7 @@ namespace nss {
 struct KinematicChain
 {
     const RobotModel* model = nullptr;
+    int baseLink = -1, tipLink = -1;
     Pose basePrefix;              // the common ancestor's frame in the base link's frame (fixed joints up)
     std::vector<int> joints;      // every joint on the path down from that ancestor to the tip
     std::vector<int> variables;   // model joint index of each chain variable, in chain order

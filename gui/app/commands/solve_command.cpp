@@ -1,0 +1,99 @@
+// `nullspace-studio solve`: poses from a skill's nullspace, placed in the scene, solved for a robot;
+// only solutions within joint limits, collision-free and in the nullspace are written.
+#include "cli_common.h"
+
+#include "nss/collision.h"
+#include "nss/error.h"
+#include "nss/ik.h"
+#include "nss/skill_file.h"
+
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace nss::cli {
+namespace {
+
+struct SolveArgs
+{
+    std::string skill, robot, base, tip, tcp, fixedPose, scene, output;
+    std::vector<std::string> packagePaths;
+    long count = 10;
+    unsigned long long seed = 1;
+    int attempts = 30;
+    bool fromConstraints = false;
+};
+
+int runSolve(const SolveArgs& a)
+{
+    if (a.count <= 0) throw std::invalid_argument("--count must be positive");
+    Skill skill = readSkillFile(a.skill);
+    const std::unique_ptr<NullspaceModel> rebuilt = a.fromConstraints ? skill.nullspaceFromConstraints() : nullptr;
+    const NullspaceModel& nullspace = rebuilt ? *rebuilt : *skill.nullspace;
+    const RobotModel robot = loadUrdf(a.robot, {a.packagePaths});
+    for (const auto& w : robot.warnings) std::cerr << a.robot << ": warning: " << w << "\n";
+    const Pose tcp = a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp");
+    const Pose fixedPose = parsePose(a.fixedPose, "--fixed-pose");
+    const KinematicChain chain = makeChain(robot, a.base, a.tip, tcp);
+    const std::vector<SceneObject> scene = a.scene.empty() ? std::vector<SceneObject>{} : readScene(a.scene);
+    const CollisionWorld world(chain, scene);
+
+    Rng rng(a.seed);
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    Eigen::VectorXd seed(chain.dof());
+    for (int k = 0; k < chain.dof(); ++k) seed[k] = std::isfinite(lo[k]) && std::isfinite(hi[k]) ? 0.5 * (lo[k] + hi[k]) : 0.0;
+    std::string out;
+    for (const auto& n : chain.variableNames()) out += n + ",";
+    out += "x,y,z,qx,qy,qz,qw\n";
+    std::map<std::string, long> reasons;
+    long solved = 0;
+    for (long i = 0; i < a.count; ++i) {
+        for (int attempt = 0; attempt < a.attempts; ++attempt) {
+            const Pose x = nullspace.sample(rng);
+            IkOptions o;
+            o.seed = rng();
+            IkResult r = solveIk(chain, fixedPose * x, seed, o);
+            if (!r.solved) { ++reasons["out of reach (no joint solution within the limits)"]; continue; }
+            if (auto hit = world.firstCollision(r.q)) { ++reasons["collision " + hit->first + " - " + hit->second]; continue; }
+            const Pose reached = fixedPose.inverse() * forwardKinematics(chain, r.q);
+            const PoseResidual res = nullspace.residual(reached, true);
+            if (res.translation > 1e-4 || res.rotation > 1e-4) { ++reasons["outside the skill's nullspace"]; continue; }
+            for (int k = 0; k < chain.dof(); ++k) out += formatNumber(r.q[k]) + ",";
+            Quat q = reached.quat();
+            if (q.w() < 0) q.coeffs() = -q.coeffs();
+            out += formatNumber(reached.t.x()) + "," + formatNumber(reached.t.y()) + "," + formatNumber(reached.t.z()) + "," +
+                   formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z()) + "," + formatNumber(q.w()) + "\n";
+            seed = r.q;  // the next pose starts from this one: least motion between solutions
+            ++solved;
+            break;
+        }
+    }
+    if (solved > 0) emit(a.output, out);
+    for (const auto& [why, n] : reasons) std::cerr << "rejected " << n << " sampled pose(s): " << why << "\n";
+    std::cerr << "solved " << solved << " of " << a.count << "\n";
+    return solved > 0 ? Done : JobFailed;
+}
+
+} // namespace
+
+Action addSolveCommand(CLI::App& app)
+{
+    auto a = std::make_shared<SolveArgs>();
+    auto* c = app.add_subcommand("solve", "Solve a skill's poses for a robot (joint limits, collisions, nullspace)");
+    c->add_option("skill", a->skill, "SKILL.json")->required()->check(CLI::ExistingFile);
+    c->add_option("--robot", a->robot, "Robot description (URDF)")->required()->check(CLI::ExistingFile);
+    c->add_option("--package-path", a->packagePaths, "Where package://NAME/... mesh URIs resolve (DIR/NAME/...)");
+    c->add_option("--base", a->base, "Base link of the chain")->required();
+    c->add_option("--tip", a->tip, "Tip link of the chain")->required();
+    c->add_option("--tcp", a->tcp, "x,y,z,qx,qy,qz,qw: the constrained frame in the tip link (default identity)");
+    c->add_option("--fixed-pose", a->fixedPose, "x,y,z,qx,qy,qz,qw: the fixed frame in the base link")->required();
+    c->add_option("--scene", a->scene, "SCENE.json: obstacles in the base link frame")->check(CLI::ExistingFile);
+    c->add_option("--count", a->count, "Number of solutions wanted (default 10)");
+    c->add_option("--seed", a->seed, "Random seed");
+    c->add_option("--attempts", a->attempts, "Sampled poses tried per solution before giving up (default 30)");
+    c->add_flag("--from-constraints", a->fromConstraints, "Use the nullspace of the skill's (edited) constraints");
+    c->add_option("-o,--output", a->output, "Write SOLUTIONS.csv here (default: stdout)");
+    return [a] { return runSolve(*a); };
+}
+
+} // namespace nss::cli

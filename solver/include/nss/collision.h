@@ -1,0 +1,47 @@
+#pragma once
+// Collision checking of a robot against itself and a scene of objects (FCL inside; no FCL type here).
+#include "nss/kinematics.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace nss {
+
+// An obstacle in the frame of the chain's base link: a primitive or a mesh.
+struct SceneObject
+{
+    std::string name;
+    Pose pose;
+    LinkShape shape;
+};
+
+// Reads SCENE.json: {"objects": [{"name", "pose": [x,y,z,qx,qy,qz,qw], and one of "box": [sx,sy,sz],
+// "cylinder": [radius, length], "sphere": radius, "mesh": "file" (+ "mesh_units")}]}; InputError on bad input.
+std::vector<SceneObject> readScene(const std::string& path);
+
+// The poses of every link in the root frame, for the chain's joint values (the other joints at neutral).
+std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q);
+
+class CollisionWorld
+{
+public:
+    // Pairs of links that touch at the neutral configuration (adjacent links, shared joints) are never
+    // checked against each other, as in MoveIt's "adjacent / default" disabled pairs.
+    CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene);
+    ~CollisionWorld();
+    CollisionWorld(const CollisionWorld&) = delete;
+    CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+    // The first colliding pair (link or object names) for the chain's joint values, if any.
+    std::optional<std::pair<std::string, std::string>> firstCollision(const Eigen::VectorXd& q) const;
+    size_t checkedPairs() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d;
+};
+
+} // namespace nss

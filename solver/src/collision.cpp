@@ -1,0 +1,203 @@
+// FCL is included here only.
+#include "nss/collision.h"
+
+#include "nss/error.h"
+#include "nss/json_util.h"
+#include "nss/mesh.h"
+#include "nss/skill_file.h"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+
+#include <filesystem>
+#include <map>
+
+namespace nss {
+
+std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q)
+{
+    const RobotModel& m = *chain.model;
+    std::map<int, double> values;
+    for (int k = 0; k < chain.dof(); ++k) values[chain.variables[size_t(k)]] = q[k];
+    auto valueOf = [&](const RobotJoint& j, int index) {
+        auto it = values.find(index);
+        if (j.mimic) {
+            auto mi = values.find(j.mimic->master);
+            return j.mimic->multiplier * (mi != values.end() ? mi->second : 0.0) + j.mimic->offset;
+        }
+        if (it != values.end()) return it->second;
+        if (j.limits && (j.limits->lower > 0 || j.limits->upper < 0)) return 0.5 * (j.limits->lower + j.limits->upper);
+        return 0.0;
+    };
+    std::vector<Pose> poses(m.links.size());
+    std::vector<char> done(m.links.size(), 0);
+    done[size_t(m.root)] = 1;
+    // Links in the order joints reach them (the tree is small: repeat until all are placed).
+    for (size_t pass = 0; pass < m.links.size(); ++pass)
+        for (size_t ji = 0; ji < m.joints.size(); ++ji) {
+            const RobotJoint& j = m.joints[ji];
+            if (!done[size_t(j.parentLink)] || done[size_t(j.childLink)]) continue;
+            const double v = valueOf(j, int(ji));
+            Pose motion;
+            if (j.type == JointType::Prismatic) motion.t = v * j.axis;
+            else if (j.type != JointType::Fixed) motion.R = rotAxis(j.axis, v);
+            poses[size_t(j.childLink)] = poses[size_t(j.parentLink)] * j.origin * motion;
+            done[size_t(j.childLink)] = 1;
+        }
+    return poses;
+}
+
+namespace {
+
+using FclGeometry = fcl::CollisionGeometryd;
+
+std::shared_ptr<FclGeometry> makeGeometry(const LinkShape& s, const std::string& what)
+{
+    switch (s.kind) {
+    case LinkShape::Box: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+    case LinkShape::Cylinder: return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
+    case LinkShape::Sphere: return std::make_shared<fcl::Sphered>(s.size.x());
+    case LinkShape::MeshFile: {
+        Mesh mesh = loadMesh(s.meshPath);
+        auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        bvh->beginModel();
+        for (const auto& t : mesh.triangles)
+            bvh->addTriangle(mesh.vertices[t[0]].cwiseProduct(s.meshScale), mesh.vertices[t[1]].cwiseProduct(s.meshScale),
+                             mesh.vertices[t[2]].cwiseProduct(s.meshScale));
+        bvh->endModel();
+        return bvh;
+    }
+    }
+    throw JobError("unknown shape for " + what);
+}
+
+fcl::Transform3d toFcl(const Pose& p)
+{
+    fcl::Transform3d t = fcl::Transform3d::Identity();
+    t.linear() = p.R;
+    t.translation() = p.t;
+    return t;
+}
+
+} // namespace
+
+struct CollisionWorld::Impl
+{
+    const KinematicChain* chain;
+    struct Part
+    {
+        std::string name;
+        int link = -1;  // -1: a scene object
+        Pose offset;    // shape in its link (or, for objects, in the chain base frame)
+        std::shared_ptr<FclGeometry> geometry;
+    };
+    std::vector<Part> parts;
+    std::vector<std::pair<size_t, size_t>> pairs;
+    Pose rootToBase;  // the chain's base link in the root frame
+
+    bool collide(size_t a, size_t b, const std::vector<Pose>& links) const
+    {
+        auto placed = [&](const Part& p) { return p.link >= 0 ? links[size_t(p.link)] * p.offset : rootToBase * p.offset; };
+        fcl::CollisionObjectd oa(parts[a].geometry, toFcl(placed(parts[a]))), ob(parts[b].geometry, toFcl(placed(parts[b])));
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::collide(&oa, &ob, request, result);
+        return result.isCollision();
+    }
+};
+
+CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene) : d(std::make_unique<Impl>())
+{
+    d->chain = &chain;
+    const RobotModel& m = *chain.model;
+    for (size_t l = 0; l < m.links.size(); ++l)
+        for (const auto& s : m.links[l].collisions) d->parts.push_back({m.links[l].name, int(l), s.origin, makeGeometry(s, m.links[l].name)});
+    const size_t robotParts = d->parts.size();
+    for (const auto& o : scene) d->parts.push_back({o.name, -1, o.pose * o.shape.origin, makeGeometry(o.shape, o.name)});
+    // The chain base in the root frame.
+    const Eigen::VectorXd neutral = 0.5 * (chain.lower() + chain.upper()).unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+    Eigen::VectorXd zero = Eigen::VectorXd::Zero(chain.dof());
+    for (int k = 0; k < chain.dof(); ++k)
+        if (chain.lower()[k] > 0 || chain.upper()[k] < 0) zero[k] = neutral[k];
+    const std::vector<Pose> links0 = linkPoses(chain, zero);
+    d->rootToBase = links0[size_t(chain.baseLink)];  // the base does not move with the chain
+    // Robot pairs that already touch at neutral are never checked (adjacent links); all robot-object pairs are.
+    for (size_t a = 0; a < d->parts.size(); ++a)
+        for (size_t b = a + 1; b < d->parts.size(); ++b) {
+            if (a >= robotParts && b >= robotParts) continue;
+            if (d->parts[a].link == d->parts[b].link && d->parts[a].link >= 0) continue;
+            if (a < robotParts && b < robotParts && d->collide(a, b, links0)) continue;
+            d->pairs.push_back({a, b});
+        }
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+size_t CollisionWorld::checkedPairs() const { return d->pairs.size(); }
+
+std::optional<std::pair<std::string, std::string>> CollisionWorld::firstCollision(const Eigen::VectorXd& q) const
+{
+    const std::vector<Pose> links = linkPoses(*d->chain, q);
+    for (auto [a, b] : d->pairs)
+        if (d->collide(a, b, links)) return std::pair{d->parts[a].name, d->parts[b].name};
+    return std::nullopt;
+}
+
+std::vector<SceneObject> readScene(const std::string& path)
+{
+    Json j = readJsonFile(path);
+    if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array()) throw InputError(path, 0, "a scene needs an 'objects' array");
+    std::vector<SceneObject> out;
+    for (size_t i = 0; i < j["objects"].size(); ++i) {
+        const Json& o = j["objects"][i];
+        const std::string where = "objects[" + std::to_string(i) + "]";
+        try {
+            SceneObject s;
+            s.name = o.is_object() && o.contains("name") && o["name"].is_string() ? o["name"].get<std::string>() : where;
+            if (!o.is_object() || !o.contains("pose") || !o["pose"].is_array() || o["pose"].size() != 7)
+                throw JsonFieldError("'pose' must be [x, y, z, qx, qy, qz, qw]");
+            std::vector<double> p;
+            for (const auto& v : o["pose"]) {
+                if (!v.is_number()) throw JsonFieldError("'pose' must hold numbers");
+                p.push_back(v.get<double>());
+            }
+            Quat q(p[6], p[3], p[4], p[5]);
+            if (std::abs(q.norm() - 1) > 1e-3) throw JsonFieldError("the quaternion of 'pose' must be unit");
+            s.pose = Pose::fromQuat(q, Vec3(p[0], p[1], p[2]));
+            if (o.contains("box")) {
+                s.shape.kind = LinkShape::Box;
+                s.shape.size = vec3Field(o, "box");
+            } else if (o.contains("cylinder")) {
+                const Json& c = o["cylinder"];
+                if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
+                    throw JsonFieldError("'cylinder' must be [radius, length]");
+                s.shape.kind = LinkShape::Cylinder;
+                s.shape.size = Vec3(c[0].get<double>(), c[1].get<double>(), 0);
+            } else if (o.contains("sphere")) {
+                s.shape.kind = LinkShape::Sphere;
+                s.shape.size = Vec3(numberField(o, "sphere"), 0, 0);
+            } else if (o.contains("mesh") && o["mesh"].is_string()) {
+                s.shape.kind = LinkShape::MeshFile;
+                std::filesystem::path mp(o["mesh"].get<std::string>());
+                s.shape.meshPath = mp.is_absolute() ? mp.string() : (std::filesystem::path(path).parent_path() / mp).string();
+                s.shape.meshScale = Vec3::Constant(meshUnitScale(o.value("mesh_units", std::string("m"))));
+            } else {
+                throw JsonFieldError("needs one of 'box', 'cylinder', 'sphere' or 'mesh'");
+            }
+            if ((s.shape.size.array() < 0).any()) throw JsonFieldError("sizes must not be negative");
+            out.push_back(std::move(s));
+        } catch (const JsonFieldError& e) {
+            throw InputError(path, 0, where + ": " + e.what());
+        } catch (const std::invalid_argument& e) {
+            throw InputError(path, 0, where + ": " + e.what());
+        }
+    }
+    return out;
+}
+
+} // namespace nss
