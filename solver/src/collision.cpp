@@ -99,6 +99,7 @@ struct CollisionWorld::Impl
     std::vector<Part> parts;
     std::vector<std::pair<size_t, size_t>> pairs;
     Pose rootToBase;  // the chain's base link in the root frame
+    std::vector<std::string> warnings;
 
     bool collide(size_t a, size_t b, const std::vector<Pose>& links) const
     {
@@ -116,7 +117,14 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
     d->chain = &chain;
     const RobotModel& m = *chain.model;
     for (size_t l = 0; l < m.links.size(); ++l)
-        for (const auto& s : m.links[l].collisions) d->parts.push_back({m.links[l].name, int(l), s.origin, makeGeometry(s, m.links[l].name)});
+        for (const auto& s : m.links[l].collisions) {
+            try {
+                d->parts.push_back({m.links[l].name, int(l), s.origin, makeGeometry(s, m.links[l].name)});
+            } catch (const InputError& e) {
+                // A robot mesh that cannot be read leaves that link without the shape, not the robot unusable.
+                d->warnings.push_back("link '" + m.links[l].name + "' is not checked for collisions: " + e.message());
+            }
+        }
     const size_t robotParts = d->parts.size();
     for (const auto& o : scene) d->parts.push_back({o.name, -1, o.pose * o.shape.origin, makeGeometry(o.shape, o.name)});
     // The chain base in the root frame.
@@ -139,6 +147,7 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
 CollisionWorld::~CollisionWorld() = default;
 
 size_t CollisionWorld::checkedPairs() const { return d->pairs.size(); }
+const std::vector<std::string>& CollisionWorld::warnings() const { return d->warnings; }
 
 std::optional<std::pair<std::string, std::string>> CollisionWorld::firstCollision(const Eigen::VectorXd& q) const
 {

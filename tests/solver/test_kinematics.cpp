@@ -1,6 +1,7 @@
 // Our robot descriptions against the published FK test vectors; Jacobians against finite differences;
 // URDF edge cases (package URIs, mimic, missing limits, xacro, bad XML).
 #include "nss/error.h"
+#include "nss/collision.h"
 #include "nss/ik.h"
 #include "nss/kinematics.h"
 
@@ -189,4 +190,35 @@ TEST(Ik, RoundTripsWithinLimitsOnBothRobots)
     IkResult far = solveIk(c, Pose{Mat3::Identity(), Vec3(3, 0, 0)}, Eigen::VectorXd::Zero(6), quick);
     EXPECT_FALSE(far.solved);
     EXPECT_GT(far.error, 1.0);
+}
+
+TEST(Collision, SelfAndSceneWithABrokenRobotMesh)
+{
+    // The two-link test robot's collision mesh resolves; point it at garbage and it is only skipped.
+    RobotModel m = loadUrdf(urdf("two_link.urdf"), {{urdf("pkgroot")}});
+    KinematicChain c = makeChain(m, "base", "tip");
+    CollisionWorld ok(c, {});
+    EXPECT_TRUE(ok.warnings().empty());
+    RobotModel bad = m;
+    bad.links[size_t(bad.linkIndex("arm"))].collisions[0].meshPath = urdf("bad_xml.urdf");
+    KinematicChain badChain = makeChain(bad, "base", "tip");
+    CollisionWorld broken(badChain, {});
+    ASSERT_EQ(broken.warnings().size(), 1u);
+    EXPECT_NE(broken.warnings()[0].find("'arm'"), std::string::npos);
+    // A small sphere on the wall of the arm's cup mesh (10 cm above the base, at q = 0) collides with it;
+    // one inside the hollow cup touches no surface.
+    SceneObject ball;
+    ball.name = "ball";
+    ball.pose = Pose{Mat3::Identity(), Vec3(0.04, 0, 0.1)};
+    ball.shape.kind = LinkShape::Sphere;
+    ball.shape.size = Vec3(0.01, 0, 0);
+    CollisionWorld world(c, {ball});
+    auto hit = world.firstCollision(Eigen::VectorXd::Zero(3));
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_EQ(hit->first, "arm");
+    EXPECT_EQ(hit->second, "ball");
+    ball.pose.t = Vec3(0, 0, 0.1);  // inside the hollow cup: free
+    EXPECT_FALSE(CollisionWorld(c, {ball}).firstCollision(Eigen::VectorXd::Zero(3)).has_value());
+    ball.pose.t = Vec3(0, 0, 1.0);  // far above: free
+    EXPECT_FALSE(CollisionWorld(c, {ball}).firstCollision(Eigen::VectorXd::Zero(3)).has_value());
 }

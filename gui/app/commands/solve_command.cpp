@@ -37,6 +37,7 @@ int runSolve(const SolveArgs& a)
     const KinematicChain chain = makeChain(robot, a.base, a.tip, tcp);
     const std::vector<SceneObject> scene = a.scene.empty() ? std::vector<SceneObject>{} : readScene(a.scene);
     const CollisionWorld world(chain, scene);
+    for (const auto& w : world.warnings()) std::cerr << a.robot << ": warning: " << w << "\n";
 
     Rng rng(a.seed);
     const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();

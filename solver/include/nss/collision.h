@@ -38,6 +38,7 @@ public:
     // The first colliding pair (link or object names) for the chain's joint values, if any.
     std::optional<std::pair<std::string, std::string>> firstCollision(const Eigen::VectorXd& q) const;
     size_t checkedPairs() const;
+    const std::vector<std::string>& warnings() const;  // robot meshes that could not be loaded
 
 private:
     struct Impl;
