@@ -3,6 +3,7 @@ add_library(nss_solver
   src/collision.cpp
   src/ik.cpp
   src/kinematics.cpp
+  src/skill_solver.cpp
   src/urdf_loader.cpp
 )
 target_include_directories(nss_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

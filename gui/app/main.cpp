@@ -13,7 +13,8 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", std::string("nullspace-studio ") + NSS_VERSION);
     app.require_subcommand(1);
     Action actions[] = {addFitCommand(app), addSampleCommand(app), addDistanceCommand(app), addSynthCommand(app),
-                        addMeshFitCommand(app), addRetargetCommand(app), addSolveCommand(app)};
+                        addMeshFitCommand(app), addRetargetCommand(app), addSolveCommand(app),
+                        addSequenceCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -24,7 +25,7 @@ int main(int argc, char** argv)
         std::cerr << "nullspace-studio: " << e.what() << " (see --help)\n";
         return BadUsage;
     }
-    const char* names[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve"};
+    const char* names[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve", "sequence"};
     for (size_t k = 0; k < std::size(names); ++k) {
         if (!app.got_subcommand(names[k])) continue;
         try {

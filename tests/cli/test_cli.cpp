@@ -449,3 +449,52 @@ TEST_F(Cli, SolveTheGraspForTheUr5)
     EXPECT_EQ(far.status, 1);
     EXPECT_NE(far.err.find("out of reach"), std::string::npos) << far.err;
 }
+
+TEST_F(Cli, SequenceOfSkillsOnTheUr5)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    for (auto [skill, fixed, constrained] : {std::tuple{"grasp", "Cup", "Hand"}, std::tuple{"move", "Table", "Cup"}, std::tuple{"place", "Table", "Bottle"}})
+        ASSERT_EQ(run(std::string("fit ") + NSS_DEMOS + "/" + skill + ".csv --fixed " + fixed + " --constrained " + constrained +
+                      " --objects " + lib + " -o " + path(std::string(skill) + ".json")).status, 0);
+    // Cup and table upright (their y along the robot's z) in front of the arm.
+    const std::string upright = "0.7071068, 0, 0, 0.7071068]";
+    std::ofstream(path("tea.json")) << R"({"robot": ")" << NSS_ROBOTS << R"(/ur5/ur5.urdf", "base": "base", "tip": "tool0",
+      "steps": [ {"name": "grasp the cup", "skill": "grasp.json", "fixed_pose": [-0.45, -0.1, 0.07, )" << upright << R"(},
+                 {"name": "move it", "skill": "move.json", "fixed_pose": [-0.45, -0.1, 0.0, )" << upright << R"(},
+                 {"name": "place the bottle", "skill": "place.json", "fixed_pose": [-0.45, -0.1, 0.0, )" << upright << R"(} ]})";
+    Outcome r = run("sequence " + path("tea.json") + " -o " + path("plan.csv"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("solved 3 of 3 steps"), std::string::npos) << r.err;
+    nss::RobotModel robot = nss::loadUrdf(std::string(NSS_ROBOTS) + "/ur5/ur5.urdf");
+    nss::KinematicChain chain = nss::makeChain(robot, "base", "tool0");
+    std::istringstream in(slurp(path("plan.csv")));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line.substr(0, 10), "step,name,");
+    const char* skills[] = {"grasp.json", "move.json", "place.json"};
+    const double z[] = {0.07, 0.0, 0.0};
+    int rows = 0;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+        ASSERT_EQ(cells.size(), 15u);
+        Eigen::VectorXd q(6);
+        for (int k = 0; k < 6; ++k) q[k] = std::stod(cells[size_t(2 + k)]);
+        const nss::Pose fixed = nss::Pose::fromQuat(nss::Quat(0.7071068, 0.7071068, 0, 0), nss::Vec3(-0.45, -0.1, z[rows]));
+        nss::Skill s = nss::readSkillFile(path(skills[rows]));
+        nss::PoseResidual res = s.nullspace->residual(fixed.inverse() * nss::forwardKinematics(chain, q), true);
+        EXPECT_LT(res.translation, 1e-4) << line;
+        EXPECT_LT(res.rotation, 1e-4) << line;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 3);
+    // A step out of reach fails the sequence, naming the step; no plan is written.
+    std::ofstream(path("far.json")) << R"({"robot": ")" << NSS_ROBOTS << R"(/ur5/ur5.urdf", "base": "base", "tip": "tool0",
+      "steps": [ {"name": "grasp", "skill": "grasp.json", "fixed_pose": [-0.45, -0.1, 0.07, )" << upright << R"(},
+                 {"name": "too far", "skill": "move.json", "fixed_pose": [3, 0, 0, 0, 0, 0, 1]} ]})";
+    Outcome far = run("sequence " + path("far.json") + " -o " + path("far.csv"));
+    EXPECT_EQ(far.status, 1);
+    EXPECT_NE(far.err.find("step 2 (too far) has no solution: out of reach"), std::string::npos) << far.err;
+    EXPECT_FALSE(fs::exists(path("far.csv")));
+}

@@ -5,6 +5,7 @@
 #include "nss/collision.h"
 #include "nss/error.h"
 #include "nss/ik.h"
+#include "nss/skill_solver.h"
 #include "nss/skill_file.h"
 
 #include <iostream>
@@ -12,6 +13,17 @@
 #include <memory>
 
 namespace nss::cli {
+
+std::string formatSolutionRow(const Eigen::VectorXd& q, const Pose& reached)
+{
+    std::string row;
+    for (int k = 0; k < q.size(); ++k) row += formatNumber(q[k]) + ",";
+    Quat r = reached.quat();
+    if (r.w() < 0) r.coeffs() = -r.coeffs();
+    return row + formatNumber(reached.t.x()) + "," + formatNumber(reached.t.y()) + "," + formatNumber(reached.t.z()) + "," +
+           formatNumber(r.x()) + "," + formatNumber(r.y()) + "," + formatNumber(r.z()) + "," + formatNumber(r.w()) + "\n";
+}
+
 namespace {
 
 struct SolveArgs
@@ -48,26 +60,15 @@ int runSolve(const SolveArgs& a)
     out += "x,y,z,qx,qy,qz,qw\n";
     std::map<std::string, long> reasons;
     long solved = 0;
+    SkillSolveOptions so;
+    so.attempts = a.attempts;
     for (long i = 0; i < a.count; ++i) {
-        for (int attempt = 0; attempt < a.attempts; ++attempt) {
-            const Pose x = nullspace.sample(rng);
-            IkOptions o;
-            o.seed = rng();
-            IkResult r = solveIk(chain, fixedPose * x, seed, o);
-            if (!r.solved) { ++reasons["out of reach (no joint solution within the limits)"]; continue; }
-            if (auto hit = world.firstCollision(r.q)) { ++reasons["collision " + hit->first + " - " + hit->second]; continue; }
-            const Pose reached = fixedPose.inverse() * forwardKinematics(chain, r.q);
-            const PoseResidual res = nullspace.residual(reached, true);
-            if (res.translation > 1e-4 || res.rotation > 1e-4) { ++reasons["outside the skill's nullspace"]; continue; }
-            for (int k = 0; k < chain.dof(); ++k) out += formatNumber(r.q[k]) + ",";
-            Quat q = reached.quat();
-            if (q.w() < 0) q.coeffs() = -q.coeffs();
-            out += formatNumber(reached.t.x()) + "," + formatNumber(reached.t.y()) + "," + formatNumber(reached.t.z()) + "," +
-                   formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z()) + "," + formatNumber(q.w()) + "\n";
-            seed = r.q;  // the next pose starts from this one: least motion between solutions
-            ++solved;
-            break;
-        }
+        SkillSolution s = solveSkillPose(chain, world, nullspace, fixedPose, seed, rng, so);
+        for (const auto& [why, n] : s.rejected) reasons[why] += n;
+        if (!s.solved) continue;
+        out += formatSolutionRow(s.q, s.reached);
+        seed = s.q;  // the next pose starts from this one: least motion between solutions
+        ++solved;
     }
     if (solved > 0) emit(a.output, out);
     for (const auto& [why, n] : reasons) std::cerr << "rejected " << n << " sampled pose(s): " << why << "\n";
