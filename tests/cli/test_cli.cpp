@@ -498,3 +498,23 @@ TEST_F(Cli, SequenceOfSkillsOnTheUr5)
     EXPECT_NE(far.err.find("step 2 (too far) has no solution: out of reach"), std::string::npos) << far.err;
     EXPECT_FALSE(fs::exists(path("far.csv")));
 }
+
+TEST_F(Cli, SolveTheGraspForTheICubLeftArmWithTorso)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    const std::string urdf = std::string(NSS_ROBOTS) + "/icub/icub_upper_body.urdf";
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand --objects " + lib + " -o " + path("g.json")).status, 0);
+    // The cup upright 30 cm in front of the iCub (its root: x backwards, z up), left of the midline; the
+    // demonstrator's hand frame sits in the palm frame turned half a turn about its x.
+    Outcome r = run("solve " + path("g.json") + " --robot " + urdf + " --base root_link --tip l_hand_dh_frame --tcp 0,0,0,1,0,0,0" +
+                    " --fixed-pose -0.3,-0.1,0.1,0.7071068,0,0,0.7071068 --count 10 --seed 2 -o " + path("sol.csv"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.substr(r.err.rfind("solved")), "solved 10 of 10\n");
+    std::istringstream in(slurp(path("sol.csv")));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line.substr(0, 12), "torso_pitch,");  // torso 3 + arm 7, then the pose
+    int rows = 0;
+    while (std::getline(in, line)) rows += std::count(line.begin(), line.end(), ',') == 16;
+    EXPECT_EQ(rows, 10);
+}
