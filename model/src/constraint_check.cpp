@@ -21,9 +21,6 @@ struct G
     double r;
 };
 
-double lineAngle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))); }
-double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
-double toLine(const Vec3& q, const Vec3& p, const Vec3& d) { Vec3 v = q - p; return (v - v.dot(d) * d).norm(); }
 double toCircle(const Vec3& q, const G& c)
 {
     Vec3 v = q - c.p;
@@ -71,18 +68,18 @@ double violation(const Constraint& c, const Pose& X, const InferenceContext& ctx
     switch (c.type) {
     case ConstraintType::Coincident:
         if (aPoint && bPoint) return (a.p - b.p).norm();
-        if (aPoint && (b.type == "line" || b.type == "cylinder")) return toLine(a.p, b.p, b.d);
+        if (aPoint && (b.type == "line" || b.type == "cylinder")) return distanceToLine(a.p, b.p, b.d);
         if (aPoint && b.type == "plane") return std::abs((a.p - b.p).dot(b.d));
         if (aPoint && b.type == "circle") return toCircle(a.p, b);
-        if (a.type == "plane" && b.type == "plane") return std::max(angle(da, b.d), std::abs((a.p - b.p).dot(b.d)));
+        if (a.type == "plane" && b.type == "plane") return std::max(angleBetween(da, b.d), std::abs((a.p - b.p).dot(b.d)));
         return 0;
-    case ConstraintType::Concentric: return std::max(angle(da, b.d), toLine(a.p, b.p, b.d));
-    case ConstraintType::Parallel: return angle(da, b.d);
+    case ConstraintType::Concentric: return std::max(angleBetween(da, b.d), distanceToLine(a.p, b.p, b.d));
+    case ConstraintType::Parallel: return angleBetween(da, b.d);
     case ConstraintType::Perpendicular: return std::abs(M_PI / 2 - lineAngle(a.d, b.d));
     case ConstraintType::Distance: {
         double d;
         if (aPoint && b.type == "plane") d = (a.p - b.p).dot(b.d);
-        else if (aPoint && (b.type == "line" || b.type == "cylinder")) d = toLine(a.p, b.p, b.d);
+        else if (aPoint && (b.type == "line" || b.type == "cylinder")) d = distanceToLine(a.p, b.p, b.d);
         else if (aPoint && bPoint) d = (a.p - b.p).norm();
         else if (a.type == "plane" && b.type == "plane") {
             // From the fixed plane to the constrained plane's point on the relation's axis (a pair of parallel
@@ -93,7 +90,7 @@ double violation(const Constraint& c, const Pose& X, const InferenceContext& ctx
     }
     case ConstraintType::Angle:
         if (!c.about.empty()) return 0;  // spin and arc: angles about an axis, kept by the model's bounds
-        return outside(angle(a.d, b.d), c.min, c.max);
+        return outside(angleBetween(a.d, b.d), c.min, c.max);
     }
     return 0;
 }

@@ -44,13 +44,10 @@ Json toJson(const Constraint& c)
 
 namespace {
 
-double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
-double lineAngle(const Vec3& a, const Vec3& b) { return std::min(angleBetween(a, b), angleBetween(a, -b)); }
-double pointToLine(const Vec3& q, const Vec3& p, const Vec3& a)
-{
-    Vec3 d = q - p;
-    return (d - d.dot(a) * a).norm();
-}
+// Model parameters are our own JSON: read them with the validating readers.
+Vec3 vec3Of(const Json& j) { return vec3Value(j, "parameter"); }
+Mat3 rotationOf(const Json& j) { return rotationValue(j, "parameter"); }
+
 Geometry geometry(const char* type, const Vec3& point, const Vec3& direction = Vec3::UnitZ(), double radius = 0)
 {
     Geometry g;
@@ -60,8 +57,6 @@ Geometry geometry(const char* type, const Vec3& point, const Vec3& direction = V
     g.radius = radius;
     return g;
 }
-Vec3 vec(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
-Mat3 rot(const Json& j) { return Quat(j[3].get<double>(), j[0].get<double>(), j[1].get<double>(), j[2].get<double>()).normalized().toRotationMatrix(); }
 
 // Finds, for fitted geometry in a frame, the matching geometry of the object on that frame's body.
 class Matcher
@@ -125,7 +120,7 @@ private:
         if (g.type == "point") return c.type == "point" && (c.point - g.point).norm() <= d;
         if (g.type == "line")
             return (c.type == "line" || c.type == "cylinder") && lineAngle(g.direction, c.direction) <= a &&
-                   pointToLine(c.point, g.point, g.direction) <= d;
+                   distanceToLine(c.point, g.point, g.direction) <= d;
         if (g.type == "plane")
             return c.type == "plane" && lineAngle(g.direction, c.direction) <= a &&
                    std::abs((c.point - g.point).dot(g.direction)) <= d;
@@ -233,48 +228,48 @@ private:
     {
         const Json& pt = mP["translation"];
         const Json& pr = mP["rotation"];
-        if (pr.contains("reference")) mRef = rot(pr["reference"]);
-        if (pr.contains("rotation")) mRef = rot(pr["rotation"]);
+        if (pr.contains("reference")) mRef = rotationOf(pr["reference"]);
+        if (pr.contains("rotation")) mRef = rotationOf(pr["rotation"]);
         bool planeMate = false;
-        if (t == "plane" && r == "oneparallel" && lineAngle(vec(pt["normal"]), vec(pr["fixed_vector"])) <= mO.matchAngle)
+        if (t == "plane" && r == "oneparallel" && lineAngle(vec3Of(pt["normal"]), vec3Of(pr["fixed_vector"])) <= mO.matchAngle)
             planeMate = placePlanes(pt, pr);
         if (!planeMate) {
-            if (t == "point") add(ConstraintType::Coincident, origin(), mMatch.match(Side::Fixed, geometry("point", vec(pt["point"])), "point"));
+            if (t == "point") add(ConstraintType::Coincident, origin(), mMatch.match(Side::Fixed, geometry("point", vec3Of(pt["point"])), "point"));
             if (t == "line")
                 add(ConstraintType::Coincident, origin(),
-                    mMatch.match(Side::Fixed, geometry("line", vec(pt["point"]), vec(pt["direction"])), "path line"));
+                    mMatch.match(Side::Fixed, geometry("line", vec3Of(pt["point"]), vec3Of(pt["direction"])), "path line"));
             if (t == "plane")
                 add(ConstraintType::Coincident, origin(),
-                    mMatch.match(Side::Fixed, geometry("plane", vec(pt["point"]), vec(pt["normal"])), "plane"));
+                    mMatch.match(Side::Fixed, geometry("plane", vec3Of(pt["point"]), vec3Of(pt["normal"])), "plane"));
             if (t == "circle")
                 add(ConstraintType::Coincident, origin(),
-                    mMatch.match(Side::Fixed, geometry("circle", vec(pt["center"]), vec(pt["normal"]), pt["radius"].get<double>()), "circle"));
+                    mMatch.match(Side::Fixed, geometry("circle", vec3Of(pt["center"]), vec3Of(pt["normal"]), pt["radius"].get<double>()), "circle"));
             if (t == "cylinder") {
                 double radius = pt["radius"].get<double>();
-                add(ConstraintType::Distance, origin(), mMatch.match(Side::Fixed, geometry("line", vec(pt["point"]), vec(pt["axis"])), "axis"),
+                add(ConstraintType::Distance, origin(), mMatch.match(Side::Fixed, geometry("line", vec3Of(pt["point"]), vec3Of(pt["axis"])), "axis"),
                     true, radius, radius);
             }
             if (t == "sphere") {
                 double radius = pt["radius"].get<double>();
-                add(ConstraintType::Distance, origin(), mMatch.match(Side::Fixed, geometry("point", vec(pt["center"])), "centre"), true,
+                add(ConstraintType::Distance, origin(), mMatch.match(Side::Fixed, geometry("point", vec3Of(pt["center"])), "centre"), true,
                     radius, radius);
             }
         }
         if (r == "fixed") {
-            const Mat3 R0 = rot(pr["rotation"]);
+            const Mat3 R0 = rotationOf(pr["rotation"]);
             for (int k = 0; k < 2; ++k) {
                 auto [c, f] = mMatch.directions(Vec3::Unit(k), R0 * Vec3::Unit(k), std::string("axis ") + "xy"[k]);
                 add(ConstraintType::Parallel, c, f);
             }
         } else if (r == "oneparallel") {
-            const Vec3 vc = vec(pr["constrained_vector"]), vf = vec(pr["fixed_vector"]);
+            const Vec3 vc = vec3Of(pr["constrained_vector"]), vf = vec3Of(pr["fixed_vector"]);
             if (!planeMate) {
                 auto [c, f] = mMatch.directions(vc, vf, "upright axis");
                 add(ConstraintType::Parallel, c, f);
             }
-            spinRange(coord("spin"), rot(pr["reference"]), vc, vf);
+            spinRange(coord("spin"), rotationOf(pr["reference"]), vc, vf);
         } else if (r == "oneangle") {
-            const Vec3 vc = vec(pr["constrained_vector"]), vf = vec(pr["fixed_vector"]);
+            const Vec3 vc = vec3Of(pr["constrained_vector"]), vf = vec3Of(pr["fixed_vector"]);
             auto [c, f] = mMatch.directions(vc, vf, "tilt axis");
             double th = pr["angle"].get<double>();
             add(ConstraintType::Angle, c, f, true, th, th);
@@ -291,30 +286,30 @@ private:
     }
     void translationBounds(const std::string& t, const Json& pt)
     {
-        if (t == "line") boundBy("start plane", vec(pt["point"]), vec(pt["direction"]), coord("s"));
+        if (t == "line") boundBy("start plane", vec3Of(pt["point"]), vec3Of(pt["direction"]), coord("s"));
         if (t == "plane") {
-            const Vec3 p = vec(pt["point"]), n = vec(pt["normal"]).normalized(), e1 = vec(pt["u_axis"]).normalized();
+            const Vec3 p = vec3Of(pt["point"]), n = vec3Of(pt["normal"]).normalized(), e1 = vec3Of(pt["u_axis"]).normalized();
             boundBy("u plane", p, e1, coord("u"));
             boundBy("v plane", p, n.cross(e1), coord("v"));
         }
         if (t == "r3")
             for (int k = 0; k < 3; ++k) boundBy(std::string(1, "xyz"[k]) + " plane", Vec3::Zero(), Vec3::Unit(k), coord(std::string(1, "xyz"[k]).c_str()));
         if (t == "circle" || t == "cylinder") {
-            const Vec3 centre = vec(pt[t == "circle" ? "center" : "point"]);
+            const Vec3 centre = vec3Of(pt[t == "circle" ? "center" : "point"]);
             const Coordinate* phi = coord("phi");
             if (phi && !phi->fullCircle())
-                add(ConstraintType::Angle, origin(), mMatch.derived(Side::Fixed, geometry("line", centre, vec(pt["phi_zero"])), "arc reference"),
+                add(ConstraintType::Angle, origin(), mMatch.derived(Side::Fixed, geometry("line", centre, vec3Of(pt["phi_zero"])), "arc reference"),
                     true, phi->lo, phi->hi, "arc");
-            if (t == "cylinder") boundBy("plane across the axis", centre, vec(pt["axis"]), coord("h"));
+            if (t == "cylinder") boundBy("plane across the axis", centre, vec3Of(pt["axis"]), coord("h"));
         }
     }
 
     // Place: the constrained object's plane lies on the fixed object's plane (paper: Coincident planes).
     bool placePlanes(const Json& pt, const Json& pr)
     {
-        const Vec3 p = vec(pt["point"]), n = vec(pt["normal"]).normalized();
-        Vec3 vc = vec(pr["constrained_vector"]).normalized();
-        if (vec(pr["fixed_vector"]).dot(n) < 0) vc = -vc;  // R vc = n
+        const Vec3 p = vec3Of(pt["point"]), n = vec3Of(pt["normal"]).normalized();
+        Vec3 vc = vec3Of(pr["constrained_vector"]).normalized();
+        if (vec3Of(pr["fixed_vector"]).dot(n) < 0) vc = -vc;  // R vc = n
         const ObjectDef* fixedObj = mC.objects ? mC.objects->objectForBody(mC.fixedBody) : nullptr;
         if (!fixedObj) return false;
         // Each plane of the fixed object parallel to the fitted one implies a plane on the constrained body.
@@ -337,9 +332,9 @@ private:
     // Grasp: the constrained object's axis is the fixed object's; an axial range; a spin range.
     void cylindrical()
     {
-        mRef = rot(mP["reference_rotation"]);
-        const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
-        const Mat3 R0 = rot(mP["reference_rotation"]);
+        mRef = rotationOf(mP["reference_rotation"]);
+        const Vec3 p = vec3Of(mP["point"]), a = vec3Of(mP["axis"]), t0 = vec3Of(mP["reference_position"]);
+        const Mat3 R0 = rotationOf(mP["reference_rotation"]);
         GeometryRef cl = mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "grasp axis");
         GeometryRef fl = mMatch.match(Side::Fixed, geometry("line", p, a), "axis");
         add(ConstraintType::Concentric, cl, fl);
@@ -359,9 +354,9 @@ private:
     // Pour: a point of the constrained object stays at a point of the fixed one; the tilt is bounded.
     void revolute()
     {
-        mRef = rot(mP["reference_rotation"]);
-        const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
-        const Mat3 R0 = rot(mP["reference_rotation"]);
+        mRef = rotationOf(mP["reference_rotation"]);
+        const Vec3 p = vec3Of(mP["point"]), a = vec3Of(mP["axis"]), t0 = vec3Of(mP["reference_position"]);
+        const Mat3 R0 = rotationOf(mP["reference_rotation"]);
         const Pose X0{R0, t0};
         // The hinge point: an object's point on the hinge line, else the line's point.
         Vec3 hinge = p;
@@ -371,7 +366,7 @@ private:
             for (const auto& g : obj->geometries) {
                 if (g.type != "point") continue;
                 Vec3 q = side == Side::Fixed ? mC.fixedOffset.inverse() * g.point : X0 * (mC.constrainedOffset.inverse() * g.point);
-                if (pointToLine(q, p, a) <= mO.matchDistance) { hinge = p + (q - p).dot(a) * a; break; }
+                if (distanceToLine(q, p, a) <= mO.matchDistance) { hinge = p + (q - p).dot(a) * a; break; }
             }
         }
         add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", X0.inverse() * hinge), "hinge point"),
@@ -406,9 +401,9 @@ private:
 
     void helical()
     {
-        mRef = rot(mP["reference_rotation"]);
-        const Vec3 p = vec(mP["point"]), a = vec(mP["axis"]), t0 = vec(mP["reference_position"]);
-        const Mat3 R0 = rot(mP["reference_rotation"]);
+        mRef = rotationOf(mP["reference_rotation"]);
+        const Vec3 p = vec3Of(mP["point"]), a = vec3Of(mP["axis"]), t0 = vec3Of(mP["reference_position"]);
+        const Mat3 R0 = rotationOf(mP["reference_rotation"]);
         add(ConstraintType::Concentric, mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "screw axis"),
             mMatch.match(Side::Fixed, geometry("line", p, a), "screw axis"));
         mOut.notes.push_back("helical: the turn and the advance along the axis are coupled (" +
@@ -417,18 +412,18 @@ private:
 
     void spherical()
     {
-        add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", vec(mP["constrained_point"])), "pivot"),
-            mMatch.match(Side::Fixed, geometry("point", vec(mP["point"])), "pivot"));
+        add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", vec3Of(mP["constrained_point"])), "pivot"),
+            mMatch.match(Side::Fixed, geometry("point", vec3Of(mP["point"])), "pivot"));
     }
 
     void revoluteOnPath(bool circle)
     {
-        mRef = rot(mP["reference_rotation"]);
+        mRef = rotationOf(mP["reference_rotation"]);
         const Json& path = mP["path"];
-        const Vec3 a = vec(mP["axis"]), c = vec(mP["pivot_in_body"]);
-        const Mat3 R0 = rot(mP["reference_rotation"]);
-        GeometryRef f = circle ? mMatch.match(Side::Fixed, geometry("circle", vec(path["center"]), vec(path["normal"]), path["radius"].get<double>()), "path circle")
-                               : mMatch.match(Side::Fixed, geometry("line", vec(path["point"]), vec(path["direction"])), "path line");
+        const Vec3 a = vec3Of(mP["axis"]), c = vec3Of(mP["pivot_in_body"]);
+        const Mat3 R0 = rotationOf(mP["reference_rotation"]);
+        GeometryRef f = circle ? mMatch.match(Side::Fixed, geometry("circle", vec3Of(path["center"]), vec3Of(path["normal"]), path["radius"].get<double>()), "path circle")
+                               : mMatch.match(Side::Fixed, geometry("line", vec3Of(path["point"]), vec3Of(path["direction"])), "path line");
         add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", c), "pivot"), f);
         auto [dc, df] = mMatch.directions(R0.transpose() * a, a, "spin axis");
         add(ConstraintType::Parallel, dc, df);

@@ -46,8 +46,6 @@ struct FrameGeometry
     double radius;
 };
 
-double lineAngle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))); }
-
 // The rotation taking c1 -> f1 exactly and c2 towards f2 (both pairs need not be unit or orthogonal).
 Mat3 triad(Vec3 c1, Vec3 c2, Vec3 f1, Vec3 f2)
 {

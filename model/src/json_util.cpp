@@ -38,12 +38,14 @@ static void numbers(const Json& v, const char* key, size_t n, double* out)
     }
 }
 
-Vec3 vec3Field(const Json& j, const char* key)
+Vec3 vec3Value(const Json& v, const char* what)
 {
     Vec3 r;
-    numbers(field(j, key), key, 3, r.data());
+    numbers(v, what, 3, r.data());
     return r;
 }
+
+Vec3 vec3Field(const Json& j, const char* key) { return vec3Value(field(j, key), key); }
 
 Vec3 unitField(const Json& j, const char* key)
 {
@@ -52,10 +54,12 @@ Vec3 unitField(const Json& j, const char* key)
     return r.normalized();
 }
 
-Mat3 rotationField(const Json& j, const char* key)
+Mat3 rotationField(const Json& j, const char* key) { return rotationValue(field(j, key), key); }
+
+Mat3 rotationValue(const Json& v, const char* key)
 {
     double q[4];
-    numbers(field(j, key), key, 4, q);
+    numbers(v, key, 4, q);
     Quat quat(q[3], q[0], q[1], q[2]);
     if (std::abs(quat.norm() - 1.0) > 1e-3)
         throw JsonFieldError(std::string("field '") + key + "' must be a unit quaternion [qx, qy, qz, qw]");

@@ -94,6 +94,16 @@ double spinAbout(const Mat3& Q, const Vec3& a)
     return std::atan2(B, A);
 }
 
+double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+double lineAngle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))); }
+
+double distanceToLine(const Vec3& q, const Vec3& p, const Vec3& d)
+{
+    const Vec3 v = q - p;
+    return (v - v.dot(d) * d).norm();
+}
+
 double wrapAngle(double a)
 {
     a = std::fmod(a + M_PI, 2 * M_PI);

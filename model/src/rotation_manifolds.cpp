@@ -215,7 +215,6 @@ public:
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<OneAngleRotation>(*this); }
 
 private:
-    static double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
     static double meanAngle(const std::vector<Mat3>& Rs, const Vec3& vf, const Vec3& vc)
     {
         double s = 0;

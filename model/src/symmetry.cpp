@@ -5,7 +5,8 @@
 namespace nss {
 namespace {
 
-Vec3 vec(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
+Vec3 vec3Of(const Json& j) { return vec3Value(j, "parameter"); }
+
 
 // The axis (point, direction) each periodic coordinate turns about, in the fixed frame.
 bool turnAxis(const NullspaceModel& m, const std::string& coordinate, Vec3& point, Vec3& dir)
@@ -13,16 +14,16 @@ bool turnAxis(const NullspaceModel& m, const std::string& coordinate, Vec3& poin
     const Json p = m.parameters();
     const std::string name = m.name();
     if ((name == "cylindrical" || name == "revolute") && coordinate == "theta") {
-        point = vec(p["point"]);
-        dir = vec(p["axis"]);
+        point = vec3Of(p["point"]);
+        dir = vec3Of(p["axis"]);
         return true;
     }
     if (coordinate != "phi" && coordinate != "azimuth") return false;
     if (!p.contains("translation")) return false;
     const Json& t = p["translation"];
-    if (t.contains("center") && t.contains("normal")) { point = vec(t["center"]); dir = vec(t["normal"]); return true; }  // circle
-    if (t.contains("axis") && t.contains("point")) { point = vec(t["point"]); dir = vec(t["axis"]); return true; }      // cylinder
-    if (t.contains("pole")) { point = vec(t["center"]); dir = vec(t["pole"]); return true; }                           // sphere
+    if (t.contains("center") && t.contains("normal")) { point = vec3Of(t["center"]); dir = vec3Of(t["normal"]); return true; }  // circle
+    if (t.contains("axis") && t.contains("point")) { point = vec3Of(t["point"]); dir = vec3Of(t["axis"]); return true; }      // cylinder
+    if (t.contains("pole")) { point = vec3Of(t["center"]); dir = vec3Of(t["pole"]); return true; }                           // sphere
     return false;
 }
 

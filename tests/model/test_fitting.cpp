@@ -47,7 +47,7 @@ Fitted fitSkill(const std::string& skill, uint64_t seed = 1)
 Json params(const NullspaceModel& m) { return m.toJson()["parameters"]; }
 Vec3 vec(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
 double axisError(const Vec3& a, const Vec3& b) { return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))); }
-double pointToLine(const Vec3& q, const Vec3& p, const Vec3& a) { Vec3 d = q - p; return (d - d.dot(a.normalized()) * a.normalized()).norm(); }
+double pointToLine(const Vec3& q, const Vec3& p, const Vec3& a) { return distanceToLine(q, p, a.normalized()); }
 constexpr double kDeg = M_PI / 180;
 
 // Share of poses drawn from `from` that lie within 5 mm / 3 deg of `to` (bounds included).

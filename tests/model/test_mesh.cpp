@@ -13,7 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string tmp(const std::string& name) { return (fs::temp_directory_path() / ("nss_mesh_" + std::to_string(::getpid()) + "_" + name)).string(); }
-double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 constexpr double kDeg = M_PI / 180;
 
 Mesh transformed(const Mesh& m, const Pose& p, double scale = 1)

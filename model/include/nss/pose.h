@@ -44,6 +44,11 @@ void orthonormalBasis(const Vec3& n, Vec3& e1, Vec3& e2);
 Mat3 rotationBetween(const Vec3& a, const Vec3& b);
 // Signed angle of a rotation's component about a unit axis (its "spin" about the axis).
 double spinAbout(const Mat3& Q, const Vec3& unitAxis);
+// Angle between two directions, in [0, pi]; between two lines (either sense), in [0, pi/2].
+double angleBetween(const Vec3& a, const Vec3& b);
+double lineAngle(const Vec3& a, const Vec3& b);
+// Distance of a point q from the line through p along the unit direction d.
+double distanceToLine(const Vec3& q, const Vec3& p, const Vec3& d);
 // Wrap an angle into (-pi, pi].
 double wrapAngle(double a);
 
