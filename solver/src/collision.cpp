@@ -15,42 +15,8 @@
 #include <fcl/geometry/shape/sphere.h>
 
 #include <filesystem>
-#include <map>
 
 namespace nss {
-
-std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q)
-{
-    const RobotModel& m = *chain.model;
-    std::map<int, double> values;
-    for (int k = 0; k < chain.dof(); ++k) values[chain.variables[size_t(k)]] = q[k];
-    auto valueOf = [&](const RobotJoint& j, int index) {
-        auto it = values.find(index);
-        if (j.mimic) {
-            auto mi = values.find(j.mimic->master);
-            return j.mimic->multiplier * (mi != values.end() ? mi->second : 0.0) + j.mimic->offset;
-        }
-        if (it != values.end()) return it->second;
-        if (j.limits && (j.limits->lower > 0 || j.limits->upper < 0)) return 0.5 * (j.limits->lower + j.limits->upper);
-        return 0.0;
-    };
-    std::vector<Pose> poses(m.links.size());
-    std::vector<char> done(m.links.size(), 0);
-    done[size_t(m.root)] = 1;
-    // Links in the order joints reach them (the tree is small: repeat until all are placed).
-    for (size_t pass = 0; pass < m.links.size(); ++pass)
-        for (size_t ji = 0; ji < m.joints.size(); ++ji) {
-            const RobotJoint& j = m.joints[ji];
-            if (!done[size_t(j.parentLink)] || done[size_t(j.childLink)]) continue;
-            const double v = valueOf(j, int(ji));
-            Pose motion;
-            if (j.type == JointType::Prismatic) motion.t = v * j.axis;
-            else if (j.type != JointType::Fixed) motion.R = rotAxis(j.axis, v);
-            poses[size_t(j.childLink)] = poses[size_t(j.parentLink)] * j.origin * motion;
-            done[size_t(j.childLink)] = 1;
-        }
-    return poses;
-}
 
 namespace {
 
@@ -127,12 +93,7 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
         }
     const size_t robotParts = d->parts.size();
     for (const auto& o : scene) d->parts.push_back({o.name, -1, o.pose * o.shape.origin, makeGeometry(o.shape, o.name)});
-    // The chain base in the root frame.
-    const Eigen::VectorXd neutral = 0.5 * (chain.lower() + chain.upper()).unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
-    Eigen::VectorXd zero = Eigen::VectorXd::Zero(chain.dof());
-    for (int k = 0; k < chain.dof(); ++k)
-        if (chain.lower()[k] > 0 || chain.upper()[k] < 0) zero[k] = neutral[k];
-    const std::vector<Pose> links0 = linkPoses(chain, zero);
+    const std::vector<Pose> links0 = linkPoses(chain, chain.neutral());
     d->rootToBase = links0[size_t(chain.baseLink)];  // the base does not move with the chain
     // Robot pairs that already touch at neutral are never checked (adjacent links); all robot-object pairs are.
     for (size_t a = 0; a < d->parts.size(); ++a)

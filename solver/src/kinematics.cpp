@@ -83,7 +83,7 @@ struct JointValue
     double factor = 1;
 };
 
-double neutral(const RobotJoint& j)
+double restValue(const RobotJoint& j)
 {
     if (j.limits && (j.limits->lower > 0 || j.limits->upper < 0)) return 0.5 * (j.limits->lower + j.limits->upper);
     return 0;
@@ -99,10 +99,10 @@ JointValue valueOf(const KinematicChain& c, int j, const Eigen::VectorXd& q)
     };
     if (!joint.mimic) {
         int k = variableOf(j);
-        return {k >= 0 ? q[k] : neutral(joint), k, 1};
+        return {k >= 0 ? q[k] : restValue(joint), k, 1};
     }
     const int k = variableOf(joint.mimic->master);
-    const double master = k >= 0 ? q[k] : neutral(c.model->joints[size_t(joint.mimic->master)]);
+    const double master = k >= 0 ? q[k] : restValue(c.model->joints[size_t(joint.mimic->master)]);
     return {joint.mimic->multiplier * master + joint.mimic->offset, k, joint.mimic->multiplier};
 }
 
@@ -130,6 +130,40 @@ Pose forwardKinematics(const KinematicChain& c, const Eigen::VectorXd& q)
         T = T * joint.origin * motion(joint, valueOf(c, j, q).q);
     }
     return T * c.tcp;
+}
+
+Eigen::VectorXd KinematicChain::midpoint() const
+{
+    Eigen::VectorXd lo = lower(), hi = upper(), m(dof());
+    for (int i = 0; i < dof(); ++i) m[i] = std::isfinite(lo[i]) && std::isfinite(hi[i]) ? 0.5 * (lo[i] + hi[i]) : 0.0;
+    return m;
+}
+
+Eigen::VectorXd KinematicChain::neutral() const
+{
+    Eigen::VectorXd v(dof());
+    for (int k = 0; k < dof(); ++k) v[k] = restValue(model->joints[size_t(variables[size_t(k)])]);
+    return v;
+}
+
+std::vector<Pose> linkPoses(const KinematicChain& c, const Eigen::VectorXd& q)
+{
+    checkSize(c, q);
+    const RobotModel& m = *c.model;
+    std::vector<Pose> poses(m.links.size());
+    std::vector<char> placed(m.links.size(), 0);
+    placed[size_t(m.root)] = 1;
+    // Joints reach links parent first; sweep until every link is placed (the trees are small).
+    for (bool progress = true; progress;) {
+        progress = false;
+        for (size_t ji = 0; ji < m.joints.size(); ++ji) {
+            const RobotJoint& j = m.joints[ji];
+            if (!placed[size_t(j.parentLink)] || placed[size_t(j.childLink)]) continue;
+            poses[size_t(j.childLink)] = poses[size_t(j.parentLink)] * j.origin * motion(j, valueOf(c, int(ji), q).q);
+            placed[size_t(j.childLink)] = progress = true;
+        }
+    }
+    return poses;
 }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const KinematicChain& c, const Eigen::VectorXd& q)

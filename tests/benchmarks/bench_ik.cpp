@@ -36,12 +36,6 @@ struct Stats
     }
 };
 
-Eigen::VectorXd midpoint(const KinematicChain& c)
-{
-    Eigen::VectorXd lo = c.lower(), hi = c.upper(), m(c.dof());
-    for (int i = 0; i < c.dof(); ++i) m[i] = std::isfinite(lo[i]) && std::isfinite(hi[i]) ? 0.5 * (lo[i] + hi[i]) : 0.0;
-    return m;
-}
 
 #ifdef NSS_WITH_KDL
 KDL::Frame toKdl(const Pose& p)
@@ -73,7 +67,7 @@ KDL::Chain toKdl(const KinematicChain& c)
 void run(const char* name, const KinematicChain& chain, int n)
 {
     std::mt19937_64 rng(11);
-    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper(), seed = midpoint(chain);
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper(), seed = chain.midpoint();
     std::vector<Pose> targets;
     for (int i = 0; i < n; ++i) {
         Eigen::VectorXd q(chain.dof());

@@ -64,9 +64,7 @@ int runSequence(const SequenceArgs& a)
     const CollisionWorld world(chain, scene);
 
     Rng rng(a.seed);
-    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
-    Eigen::VectorXd q(chain.dof());
-    for (int k = 0; k < chain.dof(); ++k) q[k] = std::isfinite(lo[k]) && std::isfinite(hi[k]) ? 0.5 * (lo[k] + hi[k]) : 0.0;
+    Eigen::VectorXd q = chain.midpoint();
     std::string out = "step,name,";
     for (const auto& n : chain.variableNames()) out += n + ",";
     out += "x,y,z,qx,qy,qz,qw\n";

@@ -52,9 +52,7 @@ int runSolve(const SolveArgs& a)
     for (const auto& w : world.warnings()) std::cerr << a.robot << ": warning: " << w << "\n";
 
     Rng rng(a.seed);
-    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
-    Eigen::VectorXd seed(chain.dof());
-    for (int k = 0; k < chain.dof(); ++k) seed[k] = std::isfinite(lo[k]) && std::isfinite(hi[k]) ? 0.5 * (lo[k] + hi[k]) : 0.0;
+    Eigen::VectorXd seed = chain.midpoint();
     std::string out;
     for (const auto& n : chain.variableNames()) out += n + ",";
     out += "x,y,z,qx,qy,qz,qw\n";

@@ -22,9 +22,6 @@ struct SceneObject
 // "cylinder": [radius, length], "sphere": radius, "mesh": "file" (+ "mesh_units")}]}; InputError on bad input.
 std::vector<SceneObject> readScene(const std::string& path);
 
-// The poses of every link in the root frame, for the chain's joint values (the other joints at neutral).
-std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q);
-
 class CollisionWorld
 {
 public:

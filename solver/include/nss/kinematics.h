@@ -22,6 +22,10 @@ struct KinematicChain
     // Lower/upper limits per variable (continuous joints: -inf/+inf).
     Eigen::VectorXd lower() const;
     Eigen::VectorXd upper() const;
+    // The middle of each variable's limits (0 for continuous joints): the IK protocol's seed.
+    Eigen::VectorXd midpoint() const;
+    // Each variable at rest: 0, or its limits' middle where 0 lies outside them (as the joints off the chain).
+    Eigen::VectorXd neutral() const;
 };
 
 // The base may sit beside the chain (e.g. a base_link fixed to the robot's root): fixed joints up from it to
@@ -31,6 +35,9 @@ KinematicChain makeChain(const RobotModel& model, const std::string& base, const
 
 // The TCP pose in the base link frame.
 Pose forwardKinematics(const KinematicChain& chain, const Eigen::VectorXd& q);
+// The poses of every link of the robot in the root frame, for the chain's joint values (the joints off
+// the chain at rest, mimic joints following their masters).
+std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q);
 // The geometric Jacobian in the base frame: rows (v; omega) of the TCP, one column per variable.
 Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const KinematicChain& chain, const Eigen::VectorXd& q);
 
