@@ -7,6 +7,7 @@ add_library(nss_model
   src/constraint_solver.cpp
   src/coordinates.cpp
   src/csv_lines.cpp
+  src/fit_job.cpp
   src/json_util.cpp
   src/least_squares.cpp
   src/mesh_io.cpp

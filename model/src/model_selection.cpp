@@ -183,6 +183,7 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
             c.scoredOn = n;
         }
         sel.candidates.push_back(std::move(c));
+        if (o.progress && !o.progress(double(sel.candidates.size()) / double(names.size() + 1))) throw Cancelled();
     }
 
     std::stable_sort(sel.candidates.begin(), sel.candidates.end(), [&](const CandidateFit& a, const CandidateFit& b) {

@@ -1,16 +1,12 @@
 // `nullspace-studio fit`: takes -> relative poses -> segments -> model selection -> SKILL.json.
 #include "cli_common.h"
 
-#include "nss/atomic_file.h"
 #include "nss/constraints.h"
+#include "nss/fit_job.h"
 #include "nss/error.h"
 #include "nss/model_selection.h"
 #include "nss/motive_csv.h"
 #include "nss/objects.h"
-#include "nss/relative_poses.h"
-#include "nss/segments.h"
-#include "nss/skill_file.h"
-#include "nss/symmetry.h"
 
 #include <cmath>
 #include <cstdio>
@@ -29,29 +25,6 @@ struct FitArgs
     double minInliers = 0.8;
     bool zUp = false, symmetric = false;
 };
-
-// BODY[/GEOMETRY] resolved to a body name and a frame on that body.
-struct FrameSpec
-{
-    std::string body, geometry;
-    Pose offset;
-};
-
-FrameSpec resolve(const std::string& spec, const ObjectLibrary* lib, const char* option)
-{
-    FrameSpec f;
-    auto slash = spec.rfind('/');
-    f.body = spec.substr(0, slash);
-    if (slash == std::string::npos) return f;
-    f.geometry = spec.substr(slash + 1);
-    if (!lib) throw std::invalid_argument(std::string(option) + " " + spec + ": a /GEOMETRY needs --objects OBJECTS.json");
-    const ObjectDef* obj = lib->objectForBody(f.body);
-    if (!obj) throw InputError(lib->file, 0, "no object is bound to body '" + f.body + "'");
-    const Geometry* g = obj->geometry(f.geometry);
-    if (!g) throw InputError(lib->file, 0, "object '" + obj->name + "' has no geometry '" + f.geometry + "'");
-    f.offset = g->frame();
-    return f;
-}
 
 std::string fmt(double v, int decimals)
 {
@@ -82,116 +55,42 @@ int runFit(const FitArgs& a)
     }
     std::unique_ptr<ObjectLibrary> lib;
     if (!a.objects.empty()) lib = std::make_unique<ObjectLibrary>(readObjectLibrary(a.objects));
-    FrameSpec fixed = resolve(a.fixed, lib.get(), "--fixed");
-    FrameSpec constrained = resolve(a.constrained, lib.get(), "--constrained");
-    if (point && !constrained.geometry.empty())
+    FitRequest req;
+    req.selection = sel;
+    req.objects = lib.get();
+    req.symmetric = a.symmetric;
+    if (a.symmetric && !lib) throw std::invalid_argument("--symmetric needs --objects: the symmetry is the fixed object's");
+    req.fixed = resolveFrame(a.fixed, lib.get(), "--fixed");
+    req.constrained = resolveFrame(a.constrained, lib.get(), "--constrained");
+    if (point && !req.constrained.geometry.empty())
         throw std::invalid_argument("--point and --constrained BODY/GEOMETRY both set the constrained frame: give one");
-    if (point) constrained.offset = Pose{Mat3::Identity(), *point};
-    std::vector<FrameRange> ranges;
-    if (!a.frames.empty()) ranges = parseFrameRanges(a.frames);
-    for (const auto& r : ranges)
+    if (point) req.constrained.offset = Pose{Mat3::Identity(), *point};
+    if (!a.frames.empty()) req.ranges = parseFrameRanges(a.frames);
+    for (const auto& r : req.ranges)
         if (r.take >= int(a.takes.size()))
             throw std::invalid_argument("--frames names take " + std::to_string(r.take + 1) + " but only " +
                                         std::to_string(a.takes.size()) + " were given");
 
     MotiveReadOptions readOpt;
     readOpt.zUpToYUp = a.zUp;
-    RelativePoses rel;
-    double rate = 0;
-    for (size_t t = 0; t < a.takes.size(); ++t) {
-        Recording rec = readMotiveCsv(a.takes[t], readOpt);
-        rate = std::max(rate, rec.frameRate);
-        std::vector<FrameRange> mine;
-        for (const auto& r : ranges)
-            if (r.take == int(t)) mine.push_back(r);
-        if (!ranges.empty() && mine.empty()) continue;  // ranges name other takes only
-        RelativePoses part = relativePoses(rec, int(t), fixed.body, constrained.body, mine, fixed.offset,
-                                           constrained.offset);
-        if (part.size() == 0)
-            std::cerr << a.takes[t] << ": warning: '" << fixed.body << "' and '" << constrained.body
-                      << "' are never tracked together in the chosen frames\n";
-        rel.append(part);
-    }
-    if (rate <= 0) rate = 120;
-
-    std::string segmentMode = "given";
-    std::vector<FrameRange> used = ranges;
-    if (ranges.empty()) {
-        Segmentation seg = detectSegments(rel, rate, sel);
-        segmentMode = seg.mode;
-        used = seg.ranges;
-        std::vector<char> keep(rel.size(), 0);
-        for (size_t i = 0; i < rel.size(); ++i)
-            for (const auto& r : used)
-                if (r.take == rel.take[i] && rel.frame[i] >= r.first && rel.frame[i] <= r.last) keep[i] = 1;
-        rel = rel.subset(keep);
-    }
-    Selection result = selectModel(rel.poses, sel);
-
-    Json candidates = Json::array();
-    for (const auto& c : result.candidates) candidates.push_back(candidateToJson(c));
-    const CandidateFit* best = result.best();
+    std::vector<Recording> recordings;
+    for (const auto& path : a.takes) recordings.push_back(readMotiveCsv(path, readOpt));
+    std::vector<const Recording*> takes;
+    for (const auto& r : recordings) takes.push_back(&r);
+    FitOutcome out = runFit(takes, req);
+    for (const auto& w : out.warnings) std::cerr << w << "\n";
+    const CandidateFit* best = out.best();
     if (!best) {
-        std::cerr << "nullspace-studio fit: no model explains " << fmt(100 * sel.minInlierFraction, 0)
-                  << "% of the " << rel.size() << " poses within " << fmt(sel.maxTranslation * 1000, 1) << " mm and "
-                  << fmt(sel.maxRotation * 180 / M_PI, 1) << " deg; closest: ";
-        const CandidateFit* top = &result.candidates.front();
-        for (const auto& c : result.candidates)
-            if (c.inlierFraction > top->inlierFraction) top = &c;
-        std::cerr << top->model->name() << " explains " << fmt(100 * top->inlierFraction, 1)
-                  << "% (raise --max-error or lower --min-inliers)\n";
+        std::cerr << "nullspace-studio fit: " << noModelMessage(out, sel) << "\n";
         return JobFailed;
     }
-    InferenceContext ictx{fixed.body, constrained.body, fixed.offset, constrained.offset, lib.get()};
-    Json generalised = Json::array();
-    if (a.symmetric) {
-        if (!lib) throw std::invalid_argument("--symmetric needs --objects: the symmetry is the fixed object's");
-        for (const auto& g : generaliseSymmetricTurns(*best->model, ictx))
-            generalised.push_back({{"coordinate", g.coordinate}, {"about", g.about},
-                                   {"demonstrated", {g.demonstratedMin, g.demonstratedMax}}});
-    }
-    InferredConstraints inferred = inferConstraints(*best->model, ictx);
-    Json constraintsJson = Json::array();
-    for (const auto& c : inferred.constraints) constraintsJson.push_back(toJson(c));
-    Json framesJson = Json::array(), takesJson = Json::array();
-    for (const auto& r : used) framesJson.push_back({r.first, r.last});
-    for (size_t t = 0; t < a.takes.size(); ++t) {
-        Json fr = Json::array();
-        for (const auto& r : used)
-            if (r.take == int(t)) fr.push_back({r.first, r.last});
-        takesJson.push_back({{"path", a.takes[t]}, {"frames", fr}});
-    }
-    Json skill = {
-        {"format", kSkillFormat},
-        {"version", kSkillVersion},
-        {"fixed", fixed.body},
-        {"constrained", constrained.body},
-        {"nullspace", best->model->toJson()},
-        {"constraints", constraintsJson},
-        {"fit",
-         {{"samples", rel.size()},
-          {"frames", framesJson},
-          {"segments", segmentMode},
-          {"distinct_poses", result.distinctPoses},
-          {"inlier_fraction", best->inlierFraction},
-          {"rms_translation_m", best->rmsTranslation},
-          {"rms_rotation_rad", best->rmsRotation},
-          {"p95_translation_m", best->p95Translation},
-          {"p95_rotation_rad", best->p95Rotation},
-          {"thresholds", {{"translation_m", sel.maxTranslation}, {"rotation_rad", sel.maxRotation},
-                          {"min_inlier_fraction", sel.minInlierFraction}}},
-          {"constraint_notes", inferred.notes},
-          {"generalised", generalised},
-          {"candidates", candidates}}},
-        {"provenance",
-         {{"takes", takesJson},
-          {"fixed_frame", {{"body", fixed.body}, {"geometry", fixed.geometry}, {"offset", {{"position", vectorJson(fixed.offset.t)}, {"rotation", quaternionJson(fixed.offset.R)}}}}},
-          {"constrained_frame", {{"body", constrained.body}, {"geometry", constrained.geometry},
-                                 {"offset", {{"position", vectorJson(constrained.offset.t)}, {"rotation", quaternionJson(constrained.offset.R)}}}}},
-          {"tool", std::string("nullspace-studio ") + NSS_VERSION}}}};
-    skill["nullspace"]["length_scale_m"] = sel.metric.lengthScale;
-    const std::string text = skill.dump(2) + "\n";
-    emit(a.output, text);
+    const Json skill = skillJson(out, req, a.takes, std::string("nullspace-studio ") + NSS_VERSION);
+    emit(a.output, skill.dump(2) + "\n");
+    const auto& rel = out.used;
+    const auto& used = out.segments;
+    const std::string& segmentMode = out.segmentMode;
+    const Json& generalised = skill["fit"]["generalised"];
+    const auto& inferred = out.inferred;
 
     std::cerr << "fit: " << rel.size() << " poses in " << used.size() << " segment(s) (" << segmentMode << "); "
               << best->model->name() << " (" << best->model->dof() << " DoF"

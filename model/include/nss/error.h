@@ -31,4 +31,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The operator cancelled a long job (the editor's Cancel); nothing it would have produced is kept.
+class Cancelled : public std::runtime_error
+{
+public:
+    Cancelled() : std::runtime_error("cancelled") {}
+};
+
 } // namespace nss

@@ -2,6 +2,7 @@
 // Fitting every candidate nullspace model to relative poses and choosing one (DESIGN.md 2c).
 #include "nss/nullspace.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ struct SelectionOptions
     std::vector<std::string> models;               // candidates to try; empty = all
     size_t fitSamples = 600;                       // poses used to fit (evenly spread); all are scored
     double boundsTrim = 0.01;                      // share of inliers left out at each end of a bound
+    // Called after each candidate with the share done; returning false cancels (selectModel throws
+    // Cancelled). Lets the editor show progress and stop a fit of 10^6 poses.
+    std::function<bool(double)> progress;
 };
 
 // One candidate's fit, scored on all poses. Statistics are over the poses it explains (inliers).

@@ -1,0 +1,160 @@
+#include "nss/fit_job.h"
+
+#include "nss/error.h"
+#include "nss/json_util.h"
+#include "nss/segments.h"
+#include "nss/skill_file.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace nss {
+namespace {
+
+std::string fmt(double v, int decimals)
+{
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    return b;
+}
+
+Json frameJson(const FrameSpec& f)
+{
+    return {{"body", f.body}, {"geometry", f.geometry},
+            {"offset", {{"position", vectorJson(f.offset.t)}, {"rotation", quaternionJson(f.offset.R)}}}};
+}
+
+} // namespace
+
+FrameSpec resolveFrame(const std::string& spec, const ObjectLibrary* lib, const std::string& option)
+{
+    FrameSpec f;
+    auto slash = spec.rfind('/');
+    f.body = spec.substr(0, slash);
+    if (f.body.empty()) throw std::invalid_argument(option + " '" + spec + "': no body named");
+    if (slash == std::string::npos) return f;
+    f.geometry = spec.substr(slash + 1);
+    if (!lib) throw std::invalid_argument(option + " " + spec + ": a /GEOMETRY needs an object library");
+    const ObjectDef* obj = lib->objectForBody(f.body);
+    if (!obj) throw InputError(lib->file, 0, "no object is bound to body '" + f.body + "'");
+    const Geometry* g = obj->geometry(f.geometry);
+    if (!g) throw InputError(lib->file, 0, "object '" + obj->name + "' has no geometry '" + f.geometry + "'");
+    f.offset = g->frame();
+    return f;
+}
+
+FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& req)
+{
+    FitOutcome out;
+    double rate = 0;
+    for (size_t t = 0; t < takes.size(); ++t) {
+        const Recording& rec = *takes[t];
+        rate = std::max(rate, rec.frameRate);
+        std::vector<FrameRange> mine;
+        for (const auto& r : req.ranges)
+            if (r.take == int(t)) mine.push_back(r);
+        RelativePoses all = relativePoses(rec, int(t), req.fixed.body, req.constrained.body, {}, req.fixed.offset,
+                                          req.constrained.offset);
+        if (all.size() == 0)
+            out.warnings.push_back(rec.file + ": warning: '" + req.fixed.body + "' and '" + req.constrained.body +
+                                   "' are never tracked together");
+        out.all.append(all);
+        if (!req.ranges.empty() && mine.empty()) continue;  // the ranges name other takes only
+        out.used.append(mine.empty() ? all
+                                     : relativePoses(rec, int(t), req.fixed.body, req.constrained.body, mine,
+                                                     req.fixed.offset, req.constrained.offset));
+    }
+    if (rate <= 0) rate = 120;
+
+    out.segmentMode = "given";
+    out.segments = req.ranges;
+    if (req.ranges.empty()) {
+        Segmentation seg = detectSegments(out.used, rate, req.selection);
+        out.segmentMode = seg.mode;
+        out.segments = seg.ranges;
+        std::vector<char> keep(out.used.size(), 0);
+        for (size_t i = 0; i < out.used.size(); ++i)
+            for (const auto& r : out.segments)
+                if (r.take == out.used.take[i] && out.used.frame[i] >= r.first && out.used.frame[i] <= r.last)
+                    keep[i] = 1;
+        out.used = out.used.subset(keep);
+    }
+    out.selection = selectModel(out.used.poses, req.selection);
+    CandidateFit* best = out.selection.chosen >= 0 ? &out.selection.candidates[size_t(out.selection.chosen)] : nullptr;
+    if (!best) return out;
+    InferenceContext ctx{req.fixed.body, req.constrained.body, req.fixed.offset, req.constrained.offset, req.objects};
+    if (req.symmetric) {
+        if (!req.objects) throw std::invalid_argument("the symmetry is the fixed object's: it needs an object library");
+        out.generalised = generaliseSymmetricTurns(*best->model, ctx);
+    }
+    out.inferred = inferConstraints(*best->model, ctx);
+    return out;
+}
+
+Json skillJson(const FitOutcome& o, const FitRequest& req, const std::vector<std::string>& takePaths,
+               const std::string& tool)
+{
+    const CandidateFit* best = o.best();
+    if (!best) throw JobError("no model was accepted: there is no skill to write");
+    const SelectionOptions& sel = req.selection;
+    Json candidates = Json::array(), constraints = Json::array(), generalised = Json::array();
+    for (const auto& c : o.selection.candidates) candidates.push_back(candidateToJson(c));
+    for (const auto& c : o.inferred.constraints) constraints.push_back(toJson(c));
+    for (const auto& g : o.generalised)
+        generalised.push_back({{"coordinate", g.coordinate}, {"about", g.about},
+                               {"demonstrated", {g.demonstratedMin, g.demonstratedMax}}});
+    Json frames = Json::array(), takesJson = Json::array();
+    for (const auto& r : o.segments) frames.push_back({r.first, r.last});
+    for (size_t t = 0; t < takePaths.size(); ++t) {
+        Json fr = Json::array();
+        for (const auto& r : o.segments)
+            if (r.take == int(t)) fr.push_back({r.first, r.last});
+        takesJson.push_back({{"path", takePaths[t]}, {"frames", fr}});
+    }
+    Json skill = {
+        {"format", kSkillFormat},
+        {"version", kSkillVersion},
+        {"fixed", req.fixed.body},
+        {"constrained", req.constrained.body},
+        {"nullspace", best->model->toJson()},
+        {"constraints", constraints},
+        {"fit",
+         {{"samples", o.used.size()},
+          {"frames", frames},
+          {"segments", o.segmentMode},
+          {"distinct_poses", o.selection.distinctPoses},
+          {"inlier_fraction", best->inlierFraction},
+          {"rms_translation_m", best->rmsTranslation},
+          {"rms_rotation_rad", best->rmsRotation},
+          {"p95_translation_m", best->p95Translation},
+          {"p95_rotation_rad", best->p95Rotation},
+          {"thresholds", {{"translation_m", sel.maxTranslation}, {"rotation_rad", sel.maxRotation},
+                          {"min_inlier_fraction", sel.minInlierFraction}}},
+          {"constraint_notes", o.inferred.notes},
+          {"generalised", generalised},
+          {"candidates", candidates}}},
+        {"provenance",
+         {{"takes", takesJson},
+          {"fixed_frame", frameJson(req.fixed)},
+          {"constrained_frame", frameJson(req.constrained)},
+          {"tool", tool}}}};
+    skill["nullspace"]["length_scale_m"] = sel.metric.lengthScale;
+    return skill;
+}
+
+std::string noModelMessage(const FitOutcome& o, const SelectionOptions& sel)
+{
+    std::string m = "no model explains " + fmt(100 * sel.minInlierFraction, 0) + "% of the " +
+                    std::to_string(o.used.size()) + " poses within " + fmt(sel.maxTranslation * 1000, 1) + " mm and " +
+                    fmt(sel.maxRotation * 180 / M_PI, 1) + " deg";
+    const auto& cs = o.selection.candidates;
+    if (cs.empty()) return m;
+    const CandidateFit* top = &cs.front();
+    for (const auto& c : cs)
+        if (c.inlierFraction > top->inlierFraction) top = &c;
+    return m + "; closest: " + top->model->name() + " explains " + fmt(100 * top->inlierFraction, 1) +
+           "% (raise the error limits or lower the inlier share)";
+}
+
+} // namespace nss
