@@ -26,3 +26,20 @@ nss_test(test_constraints model/test_constraints.cpp)
 nss_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli nullspace-studio)
 target_link_libraries(test_cli PRIVATE nss_solver)
+
+# The editor: QtTest suites. Widget and document tests need no display (offscreen platform); the
+# rendering tests need a GL context, so run-tests.sh runs ctest under Xvfb (they skip without one).
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+function(nss_gui_test name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE nss_gui Qt5::Test)
+  target_compile_definitions(${name} PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
+                                             NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+  nss_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 600)
+endfunction()
+nss_gui_test(test_gui_document gui/test_document.cpp)
+nss_gui_test(test_gui_render gui/test_render.cpp)

@@ -1,4 +1,4 @@
-# The nullspace-studio executable: headless commands now, the editor later (issue 5).
+# The nullspace-studio executable: the headless commands, and the editor when no command is given.
 add_library(nss_commands STATIC
   commands/cli_common.cpp
   commands/fit_command.cpp
@@ -16,7 +16,7 @@ target_compile_definitions(nss_commands PRIVATE NSS_VERSION="${PROJECT_VERSION}"
 nss_warnings(nss_commands)
 
 add_executable(nullspace-studio main.cpp)
-target_link_libraries(nullspace-studio PRIVATE nss_commands)
+target_link_libraries(nullspace-studio PRIVATE nss_commands nss_gui)
 target_compile_definitions(nullspace-studio PRIVATE NSS_VERSION="${PROJECT_VERSION}")
 nss_warnings(nullspace-studio)
 install(TARGETS nullspace-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,17 +1,45 @@
-// nullspace-studio: the command-line entry point. Headless commands run without any display.
+// nullspace-studio: with a command, runs it headless (no display needed); with no command, or with
+// files to open, starts the editor.
 #include "cli_common.h"
+#include "window/editor_app.h"
 
 #include "nss/error.h"
 
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <iterator>
+
+namespace {
+
+const char* const kCommands[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve", "sequence"};
+
+// The editor opens when no command is named: no arguments, or only existing files (a take, a
+// project...), and only where there is a display; otherwise the arguments are a command line (and a
+// bare word that is neither a command nor a file is a usage error).
+bool wantsEditor(int argc, char** argv)
+{
+    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("QT_QPA_PLATFORM");
+    if (!display) return false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a.empty() || a[0] == '-' || !std::filesystem::is_regular_file(a)) return false;
+        for (const char* c : kCommands)
+            if (a == c) return false;
+    }
+    return true;
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
     using namespace nss::cli;
+    if (wantsEditor(argc, argv)) return nss::gui::runEditor(argc, argv);
     CLI::App app{"Nullspace Studio: learn robot skills from demonstrations as geometric nullspaces"};
     app.set_version_flag("--version", std::string("nullspace-studio ") + NSS_VERSION);
     app.require_subcommand(1);
+    app.footer("Without a command (or with files to open), nullspace-studio starts the editor.");
     Action actions[] = {addFitCommand(app), addSampleCommand(app), addDistanceCommand(app), addSynthCommand(app),
                         addMeshFitCommand(app), addRetargetCommand(app), addSolveCommand(app),
                         addSequenceCommand(app)};
@@ -25,8 +53,8 @@ int main(int argc, char** argv)
         std::cerr << "nullspace-studio: " << e.what() << " (see --help)\n";
         return BadUsage;
     }
-    const char* names[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve", "sequence"};
-    for (size_t k = 0; k < std::size(names); ++k) {
+    const char* const* names = kCommands;
+    for (size_t k = 0; k < std::size(kCommands); ++k) {
         if (!app.got_subcommand(names[k])) continue;
         try {
             return actions[k]();

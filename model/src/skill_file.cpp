@@ -31,7 +31,11 @@ Json readJsonFile(const std::string& path)
 
 Skill readSkillFile(const std::string& path)
 {
-    Json j = readJsonFile(path);
+    return skillFromJson(readJsonFile(path), path);
+}
+
+Skill skillFromJson(Json j, const std::string& path)
+{
     auto bad = [&](const std::string& what) { return InputError(path, 0, what); };
     if (!j.is_object()) throw bad("a skill file must hold a JSON object");
     if (j.value("format", std::string()) != kSkillFormat)

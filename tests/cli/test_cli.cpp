@@ -63,7 +63,17 @@ TEST_F(Cli, VersionAndHelpOnEveryCommand)
         EXPECT_EQ(h.status, 0) << c;
         EXPECT_NE(h.out.find("--"), std::string::npos) << c;
     }
-    EXPECT_EQ(run("").status, 2);
+    // Without a display (a batch job, ssh), no command is a usage error, not an editor that cannot start;
+    // a word that is neither a command nor a file is one everywhere.
+    const std::string saved = std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "";
+    unsetenv("DISPLAY");
+    const char* platform = std::getenv("QT_QPA_PLATFORM");
+    const std::string savedPlatform = platform ? platform : "";
+    unsetenv("QT_QPA_PLATFORM");
+    Outcome none = run("");
+    if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+    if (!savedPlatform.empty()) setenv("QT_QPA_PLATFORM", savedPlatform.c_str(), 1);
+    EXPECT_EQ(none.status, 2);
     EXPECT_EQ(run("frobnicate").status, 2);
 }
 

@@ -26,6 +26,8 @@ struct Skill
 
 // Reads and validates SKILL.json; throws InputError("FILE", line, what).
 Skill readSkillFile(const std::string& path);
+// The same checks on a skill document already parsed (a skill inside a project file); errors name `file`.
+Skill skillFromJson(Json document, const std::string& file);
 
 // Reads a JSON file; syntax errors become InputError with the line. Shared by all our JSON readers.
 Json readJsonFile(const std::string& path);

@@ -1,0 +1,84 @@
+#include "document/fit_runner.h"
+
+#include "nss/error.h"
+
+#include <QtConcurrent>
+#include <QTimerEvent>
+
+namespace nss::gui {
+
+FitRunner::FitRunner(QObject* parent) : QObject(parent)
+{
+    qRegisterMetaType<std::shared_ptr<const nss::FitOutcome>>();
+    qRegisterMetaType<nss::FitRequest>();
+    connect(&mWatcher, &QFutureWatcher<Result>::finished, this, &FitRunner::onFinished);
+}
+
+FitRunner::~FitRunner()
+{
+    cancel();
+    wait();
+}
+
+void FitRunner::start(std::vector<std::shared_ptr<const Recording>> takes, FitRequest request,
+                      std::shared_ptr<const ObjectLibrary> objects)
+{
+    cancel();
+    wait();
+    mCancel = std::make_shared<std::atomic<bool>>(false);
+    mPercent = std::make_shared<std::atomic<int>>(0);
+    mObjects = objects;
+    request.objects = objects.get();
+    auto cancelFlag = mCancel;
+    auto percent = mPercent;
+    request.selection.progress = [cancelFlag, percent](double done) {
+        percent->store(int(100 * done));
+        return !cancelFlag->load();
+    };
+    mRequest = request;
+    mWatcher.setFuture(QtConcurrent::run([takes, request, objects]() {
+        Result r;
+        std::vector<const Recording*> raw;
+        for (const auto& t : takes) raw.push_back(t.get());
+        try {
+            r.outcome = std::make_shared<const FitOutcome>(runFit(raw, request));
+        } catch (const Cancelled&) {
+            r.cancelled = true;
+        } catch (const InputError& e) {
+            r.error = QString::fromStdString(e.message());
+        } catch (const std::exception& e) {
+            r.error = QString::fromStdString(e.what());
+        }
+        return r;
+    }));
+    emit progress(0);
+    mTimer = startTimer(50);
+}
+
+void FitRunner::cancel()
+{
+    if (mCancel) mCancel->store(true);
+}
+
+bool FitRunner::isRunning() const { return mWatcher.isRunning(); }
+
+void FitRunner::wait() { mWatcher.waitForFinished(); }
+
+void FitRunner::timerEvent(QTimerEvent*)
+{
+    if (mPercent) emit progress(mPercent->load());
+}
+
+void FitRunner::onFinished()
+{
+    if (mTimer) killTimer(mTimer);
+    mTimer = 0;
+    Result r = mWatcher.result();
+    FitRequest req = mRequest;
+    req.selection.progress = nullptr;
+    if (r.cancelled || (mCancel && mCancel->load())) emit cancelled();
+    else if (!r.error.isEmpty()) emit failed(r.error);
+    else emit finished(r.outcome, req);
+}
+
+} // namespace nss::gui

@@ -1,0 +1,140 @@
+#include "document/project_document.h"
+
+#include "nss/motive_csv.h"
+
+#include <cmath>
+#include <set>
+
+namespace nss::gui {
+
+ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent) {}
+
+void ProjectDocument::addTake(const QString& path)
+{
+    addTake(path, std::make_shared<const Recording>(readMotiveCsv(path.toStdString())));
+}
+
+void ProjectDocument::addTake(const QString& path, std::shared_ptr<const Recording> recording)
+{
+    mTakes.push_back({path, std::move(recording)});
+    if (mTakes.size() == 1) mRow = 0;
+    emit takesChanged();
+}
+
+void ProjectDocument::setObjects(const QString& path)
+{
+    setObjects(path, path.isEmpty() ? nullptr
+                                    : std::make_shared<const ObjectLibrary>(readObjectLibrary(path.toStdString())));
+}
+
+void ProjectDocument::setObjects(const QString& path, std::shared_ptr<const ObjectLibrary> library)
+{
+    mObjects = std::move(library);
+    mObjectsPath = path;
+    emit objectsChanged();
+}
+
+void ProjectDocument::clear()
+{
+    mTakes.clear();
+    mObjects.reset();
+    mObjectsPath.clear();
+    mFixed.clear();
+    mConstrained.clear();
+    mSegments.clear();
+    mThresholds = {};
+    mSkill.reset();
+    mRow = 0;
+    mUndo.clear();
+    setFilePath({});
+    emit takesChanged();
+    emit objectsChanged();
+    emit framesChanged();
+    emit segmentsChanged();
+    emit thresholdsChanged();
+    emit skillChanged();
+}
+
+std::vector<const Recording*> ProjectDocument::recordings() const
+{
+    std::vector<const Recording*> r;
+    for (const auto& t : mTakes) r.push_back(t.recording.get());
+    return r;
+}
+
+std::vector<std::string> ProjectDocument::takePaths() const
+{
+    std::vector<std::string> p;
+    for (const auto& t : mTakes) p.push_back(t.path.toStdString());
+    return p;
+}
+
+QStringList ProjectDocument::frameChoices() const
+{
+    std::set<std::string> bodies;
+    QStringList out;
+    for (const auto& t : mTakes)
+        for (const auto& b : t.recording->bodies)
+            if (bodies.insert(b.name).second) {
+                out << QString::fromStdString(b.name);
+                if (const ObjectDef* o = mObjects ? mObjects->objectForBody(b.name) : nullptr)
+                    for (const auto& g : o->geometries) out << QString::fromStdString(b.name + "/" + g.name);
+            }
+    return out;
+}
+
+FitRequest ProjectDocument::fitRequest() const
+{
+    FitRequest r;
+    r.objects = mObjects.get();
+    r.fixed = resolveFrame(mFixed.toStdString(), r.objects, "fixed frame");
+    r.constrained = resolveFrame(mConstrained.toStdString(), r.objects, "constrained frame");
+    r.ranges = mSegments;
+    r.selection.maxTranslation = mThresholds.translationMm / 1000.0;
+    r.selection.maxRotation = mThresholds.rotationDeg * M_PI / 180.0;
+    r.selection.minInlierFraction = mThresholds.minInliers;
+    return r;
+}
+
+void ProjectDocument::setCurrentRow(size_t row)
+{
+    if (mTakes.empty()) return;
+    row = std::min(row, mTakes.front().recording->frameCount() - 1);
+    if (row == mRow) return;
+    mRow = row;
+    emit currentRowChanged(row);
+}
+
+void ProjectDocument::setFilePath(const QString& p)
+{
+    if (p == mFilePath) return;
+    mFilePath = p;
+    emit filePathChanged(p);
+}
+
+void ProjectDocument::setFrames(const QString& fixed, const QString& constrained)
+{
+    mFixed = fixed;
+    mConstrained = constrained;
+    emit framesChanged();
+}
+
+void ProjectDocument::setSegments(const std::vector<FrameRange>& segments)
+{
+    mSegments = segments;
+    emit segmentsChanged();
+}
+
+void ProjectDocument::setThresholds(const Thresholds& t)
+{
+    mThresholds = t;
+    emit thresholdsChanged();
+}
+
+void ProjectDocument::setSkill(std::shared_ptr<const SkillState> skill)
+{
+    mSkill = std::move(skill);
+    emit skillChanged();
+}
+
+} // namespace nss::gui

@@ -1,0 +1,99 @@
+#include "document/skill_state.h"
+
+#include "nss/error.h"
+#include "nss/json_util.h"
+#include "nss/skill_file.h"
+
+namespace nss::gui {
+namespace {
+
+std::shared_ptr<const NullspaceModel> rebuild(const SkillState& s, std::vector<std::string>* redundant)
+{
+    return std::shared_ptr<const NullspaceModel>(nullspaceFromConstraints(s.constraints, s.context(), redundant));
+}
+
+FrameSpec frameFromJson(const Json& j, const std::string& body)
+{
+    FrameSpec f;
+    f.body = body;
+    if (!j.is_object()) return f;
+    f.geometry = j.value("geometry", std::string());
+    if (j.contains("offset")) f.offset = Pose{rotationField(j["offset"], "rotation"), vec3Field(j["offset"], "position")};
+    return f;
+}
+
+} // namespace
+
+std::shared_ptr<const SkillState> skillFromFit(std::shared_ptr<const FitOutcome> fit, const FitRequest& request,
+                                               const std::vector<std::string>& takePaths)
+{
+    auto s = std::make_shared<SkillState>();
+    s->fixed = request.fixed;
+    s->constrained = request.constrained;
+    s->fit = fit;
+    const CandidateFit* best = fit->best();
+    if (!best) return s;
+    s->constraints = fit->inferred.constraints;
+    s->fitReport = skillJson(*fit, request, takePaths, std::string("nullspace-studio ") + NSS_VERSION)["fit"];
+    try {
+        s->nullspace = rebuild(*s, &s->redundant);
+    } catch (const JobError&) {
+        s->nullspace = std::shared_ptr<const NullspaceModel>(best->model->clone());
+    }
+    return s;
+}
+
+std::shared_ptr<const SkillState> withConstraint(const SkillState& state, size_t index, const Constraint& edited)
+{
+    if (index >= state.constraints.size()) throw JobError("no constraint " + std::to_string(index + 1));
+    if (edited.hasValue && !(edited.min <= edited.max))
+        throw JobError(describe(edited) + ": the minimum lies above the maximum");
+    auto s = std::make_shared<SkillState>(state);
+    s->constraints[index] = edited;
+    s->redundant.clear();
+    s->nullspace = rebuild(*s, &s->redundant);
+    return s;
+}
+
+std::shared_ptr<const SkillState> skillFromDocument(const Json& document, const std::string& file)
+{
+    Skill skill = skillFromJson(document, file);
+    auto s = std::make_shared<SkillState>();
+    const Json prov = document.value("provenance", Json::object());
+    try {
+        s->fixed = frameFromJson(prov.value("fixed_frame", Json()), skill.fixed);
+        s->constrained = frameFromJson(prov.value("constrained_frame", Json()), skill.constrained);
+    } catch (const JsonFieldError& e) {
+        throw InputError(file, 0, std::string("skill provenance: ") + e.what());
+    }
+    s->constraints = skill.constraints;
+    s->fitReport = document.value("fit", Json::object());
+    try {
+        s->nullspace = rebuild(*s, &s->redundant);
+    } catch (const JobError&) {
+        s->nullspace = std::shared_ptr<const NullspaceModel>(std::move(skill.nullspace));
+    }
+    return s;
+}
+
+Json skillDocument(const SkillState& s)
+{
+    Json constraints = Json::array();
+    for (const auto& c : s.constraints) constraints.push_back(toJson(c));
+    auto frame = [](const FrameSpec& f) {
+        return Json{{"body", f.body}, {"geometry", f.geometry},
+                    {"offset", {{"position", vectorJson(f.offset.t)}, {"rotation", quaternionJson(f.offset.R)}}}};
+    };
+    Json doc = {{"format", kSkillFormat},
+                {"version", kSkillVersion},
+                {"fixed", s.fixed.body},
+                {"constrained", s.constrained.body},
+                {"nullspace", s.nullspace ? s.nullspace->toJson() : Json()},
+                {"constraints", constraints},
+                {"fit", s.fitReport.is_null() ? Json::object() : s.fitReport},
+                {"provenance", {{"fixed_frame", frame(s.fixed)}, {"constrained_frame", frame(s.constrained)},
+                                {"tool", std::string("nullspace-studio ") + NSS_VERSION}}}};
+    return doc;
+}
+
+} // namespace nss::gui

@@ -1,0 +1,54 @@
+#include "panels/constraint_panel.h"
+
+#include "document/project_document.h"
+#include "panels/constraint_table_model.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace nss::gui {
+
+ConstraintPanel::ConstraintPanel(ProjectDocument& doc, QWidget* parent) : QWidget(parent), mDoc(doc)
+{
+    mModel = new ConstraintTableModel(doc, this);
+    mView = new QTableView;
+    mView->setModel(mModel);
+    mView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mView->horizontalHeader()->setStretchLastSection(true);
+    mView->verticalHeader()->hide();
+    mView->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                           QAbstractItemView::AnyKeyPressed);
+    mNotes = new QLabel;
+    mNotes->setWordWrap(true);
+    mMessage = new QLabel;
+    mMessage->setWordWrap(true);
+    mMessage->setStyleSheet(QStringLiteral("color: #e06040"));
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(mView, 1);
+    layout->addWidget(mNotes);
+    layout->addWidget(mMessage);
+    connect(mModel, &ConstraintTableModel::editRejected, mMessage, &QLabel::setText);
+    connect(&mDoc, &ProjectDocument::skillChanged, this, &ConstraintPanel::refreshNotes);
+    refreshNotes();
+}
+
+QString ConstraintPanel::message() const { return mMessage->text(); }
+
+void ConstraintPanel::refreshNotes()
+{
+    mMessage->clear();
+    auto skill = mDoc.skill();
+    QStringList lines;
+    if (skill) {
+        if (skill->fit)
+            for (const auto& n : skill->fit->inferred.notes) lines << QString::fromStdString(n);
+        for (const auto& r : skill->redundant) lines << tr("Redundant: %1").arg(QString::fromStdString(r));
+        if (skill->nullspace)
+            lines << tr("Nullspace: %1, %n DoF", "", skill->nullspace->dof()).arg(QString::fromStdString(skill->nullspace->name()));
+    }
+    mNotes->setText(lines.join('\n'));
+}
+
+} // namespace nss::gui

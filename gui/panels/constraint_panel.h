@@ -1,0 +1,31 @@
+#pragma once
+// The constraint inspector: the skill's constraints (editable values and ranges) and the notes on
+// derived geometry, redundant constraints and refused edits.
+#include <QWidget>
+
+class QTableView;
+class QLabel;
+
+namespace nss::gui {
+
+class ProjectDocument;
+class ConstraintTableModel;
+
+class ConstraintPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit ConstraintPanel(ProjectDocument& doc, QWidget* parent = nullptr);
+    ConstraintTableModel* model() const { return mModel; }
+    QTableView* view() const { return mView; }
+    QString message() const;
+
+private:
+    ProjectDocument& mDoc;
+    ConstraintTableModel* mModel;
+    QTableView* mView;
+    QLabel *mNotes, *mMessage;
+    void refreshNotes();
+};
+
+} // namespace nss::gui

@@ -1,0 +1,136 @@
+#include "panels/constraint_table_model.h"
+
+#include "document/project_document.h"
+#include "undo/document_commands.h"
+
+#include "nss/error.h"
+
+#include <QColor>
+#include <QLocale>
+
+#include <cmath>
+
+namespace nss::gui {
+namespace {
+
+bool isAngle(const Constraint& c) { return c.type == ConstraintType::Angle; }
+double unitScale(const Constraint& c) { return isAngle(c) ? 180 / M_PI : 1000; }
+
+QString geometryText(const GeometryRef& g)
+{
+    return QString::fromStdString(g.body + "/" + g.name) + (g.derived ? QObject::tr(" (derived)") : QString());
+}
+
+} // namespace
+
+ConstraintTableModel::ConstraintTableModel(ProjectDocument& doc, QObject* parent) : QAbstractTableModel(parent), mDoc(doc)
+{
+    connect(&mDoc, &ProjectDocument::skillChanged, this, &ConstraintTableModel::reset);
+}
+
+void ConstraintTableModel::reset()
+{
+    beginResetModel();
+    endResetModel();
+}
+
+int ConstraintTableModel::rowCount(const QModelIndex& parent) const
+{
+    if (parent.isValid() || !mDoc.skill()) return 0;
+    return int(mDoc.skill()->constraints.size());
+}
+
+int ConstraintTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+
+QVariant ConstraintTableModel::headerData(int section, Qt::Orientation o, int role) const
+{
+    if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    switch (section) {
+    case Type: return tr("Constraint");
+    case Constrained: return tr("Constrained");
+    case Fixed: return tr("Fixed");
+    case Minimum: return tr("Min");
+    case Maximum: return tr("Max");
+    case Unit: return tr("Unit");
+    default: return {};
+    }
+}
+
+QVariant ConstraintTableModel::data(const QModelIndex& index, int role) const
+{
+    if (!index.isValid() || !mDoc.skill() || index.row() >= rowCount()) return {};
+    const Constraint& c = mDoc.skill()->constraints[size_t(index.row())];
+    if (role == Qt::DisplayRole || role == Qt::EditRole) {
+        switch (index.column()) {
+        case Type: {
+            QString t = QString::fromStdString(constraintTypeName(c.type));
+            if (!c.about.empty()) t += " (" + QString::fromStdString(c.about) + ")";
+            if (c.opposite) t += tr(", opposite");
+            return t;
+        }
+        case Constrained: return geometryText(c.constrained);
+        case Fixed: return geometryText(c.fixed);
+        case Minimum:
+        case Maximum: {
+            if (!c.hasValue) return role == Qt::EditRole ? QVariant() : QVariant(QStringLiteral("—"));
+            const double v = (index.column() == Minimum ? c.min : c.max) * unitScale(c);
+            return role == Qt::EditRole ? QVariant(v) : QVariant(QLocale().toString(v, 'f', 1));
+        }
+        case Unit: return c.hasValue ? (isAngle(c) ? tr("deg") : tr("mm")) : QString();
+        }
+    }
+    if (role == Qt::ToolTipRole) return QString::fromStdString(describe(c));
+    if (role == Qt::ForegroundRole && (index.column() == Constrained || index.column() == Fixed)) {
+        const GeometryRef& g = index.column() == Constrained ? c.constrained : c.fixed;
+        if (g.derived) return QColor(200, 150, 60);
+    }
+    return {};
+}
+
+Qt::ItemFlags ConstraintTableModel::flags(const QModelIndex& index) const
+{
+    Qt::ItemFlags f = QAbstractTableModel::flags(index);
+    if (!index.isValid() || !mDoc.skill()) return f;
+    const Constraint& c = mDoc.skill()->constraints[size_t(index.row())];
+    if ((index.column() == Minimum || index.column() == Maximum) && c.hasValue) f |= Qt::ItemIsEditable;
+    return f;
+}
+
+bool ConstraintTableModel::setData(const QModelIndex& index, const QVariant& value, int role)
+{
+    if (role != Qt::EditRole || !(flags(index) & Qt::ItemIsEditable)) return false;
+    bool ok = false;
+    const double v = value.toDouble(&ok);
+    if (!ok || !std::isfinite(v)) {
+        emit editRejected(tr("Not a number: %1").arg(value.toString()));
+        return false;
+    }
+    const Constraint& c = mDoc.skill()->constraints[size_t(index.row())];
+    const double k = unitScale(c);
+    double lo = c.min * k, hi = c.max * k;
+    if (c.min == c.max) lo = hi = v;  // a single value: editing either end sets it
+    else if (index.column() == Minimum) lo = v;
+    else hi = v;
+    return setRange(index.row(), lo, hi, false);
+}
+
+bool ConstraintTableModel::setRange(int row, double lo, double hi, bool merge)
+{
+    auto skill = mDoc.skill();
+    if (!skill || row < 0 || row >= int(skill->constraints.size())) return false;
+    Constraint c = skill->constraints[size_t(row)];
+    const double k = unitScale(c);
+    c.min = lo / k;
+    c.max = hi / k;
+    try {
+        auto edited = withConstraint(*skill, size_t(row), c);
+        mDoc.undoStack()->push(setSkillCommand(mDoc, edited, tr("Edit %1").arg(constraintTypeName(c.type)),
+                                               merge ? row : -1));
+        return true;
+    } catch (const std::exception& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+} // namespace nss::gui

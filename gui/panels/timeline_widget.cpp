@@ -1,0 +1,212 @@
+#include "panels/timeline_widget.h"
+
+#include "document/project_document.h"
+#include "undo/document_commands.h"
+
+#include <QContextMenuEvent>
+#include <QMenu>
+#include <QPainter>
+#include <QTimer>
+
+#include <cmath>
+
+namespace nss::gui {
+namespace {
+constexpr int kMargin = 10;
+}
+
+TimelineWidget::TimelineWidget(ProjectDocument& doc, QWidget* parent) : QWidget(parent), mDoc(doc)
+{
+    setMinimumHeight(48);
+    mPlay = new QTimer(this);
+    connect(mPlay, &QTimer::timeout, this, &TimelineWidget::step);
+    for (auto sig : {&ProjectDocument::takesChanged, &ProjectDocument::segmentsChanged, &ProjectDocument::framesChanged,
+                     &ProjectDocument::objectsChanged})
+        connect(&mDoc, sig, this, [this] {
+            refreshMissing();
+            update();
+        });
+    connect(&mDoc, &ProjectDocument::currentRowChanged, this, [this] { update(); });
+    setToolTip(tr("Click or drag to scrub; drag a demonstration's edge to adjust it; right-click to add or remove one"));
+}
+
+size_t TimelineWidget::rows() const
+{
+    return mDoc.takes().empty() ? 0 : mDoc.takes().front().recording->frameCount();
+}
+
+double TimelineWidget::xOfRow(size_t row) const
+{
+    const size_t n = rows();
+    if (n < 2) return kMargin;
+    return kMargin + double(row) / double(n - 1) * (width() - 2 * kMargin);
+}
+
+size_t TimelineWidget::rowAt(double x) const
+{
+    const size_t n = rows();
+    if (n < 2) return 0;
+    const double f = std::clamp((x - kMargin) / double(width() - 2 * kMargin), 0.0, 1.0);
+    return size_t(std::lround(f * double(n - 1)));
+}
+
+void TimelineWidget::refreshMissing()
+{
+    mMissing.clear();
+    if (mDoc.takes().empty()) return;
+    const Recording& rec = *mDoc.takes().front().recording;
+    auto bodyOf = [](const QString& spec) { return spec.section('/', 0, 0).toStdString(); };
+    const BodyTrack* a = rec.body(bodyOf(mDoc.fixedFrame()));
+    const BodyTrack* b = rec.body(bodyOf(mDoc.constrainedFrame()));
+    if (!a || !b) return;
+    mMissing.resize(rec.frameCount());
+    for (size_t i = 0; i < rec.frameCount(); ++i) mMissing[i] = !(a->valid(i) && b->valid(i));
+}
+
+int TimelineWidget::segmentAt(size_t row) const
+{
+    if (mDoc.takes().empty()) return -1;
+    const int64_t frame = mDoc.takes().front().recording->frames[row];
+    const auto& segs = mDoc.segments();
+    for (size_t i = 0; i < segs.size(); ++i)
+        if (segs[i].take == 0 && frame >= segs[i].first && frame <= segs[i].last) return int(i);
+    return -1;
+}
+
+void TimelineWidget::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.fillRect(rect(), palette().window());
+    const QRect band(kMargin, 6, width() - 2 * kMargin, height() - 22);
+    p.fillRect(band, palette().base());
+    const size_t n = rows();
+    if (n == 0) {
+        p.drawText(rect(), Qt::AlignCenter, tr("Open a take to see its timeline"));
+        return;
+    }
+    const Recording& rec = *mDoc.takes().front().recording;
+    // Missing data: runs of rows where the chosen bodies are not both tracked.
+    for (size_t i = 0; i < mMissing.size();) {
+        if (!mMissing[i]) { ++i; continue; }
+        size_t j = i;
+        while (j < mMissing.size() && mMissing[j]) ++j;
+        p.fillRect(QRectF(xOfRow(i), band.top(), std::max(1.0, xOfRow(j - 1) - xOfRow(i)), band.height()),
+                   QColor(120, 120, 120, 110));
+        i = j;
+    }
+    // Demonstrations.
+    for (const auto& s : mDoc.segments()) {
+        if (s.take != 0) continue;
+        auto a = rec.indexOfFrame(s.first), b = rec.indexOfFrame(s.last);
+        if (!a || !b) continue;
+        const QRectF r(xOfRow(*a), band.top() + 4, std::max(2.0, xOfRow(*b) - xOfRow(*a)), band.height() - 8);
+        p.fillRect(r, QColor(70, 140, 255, 150));
+        p.setPen(QPen(QColor(140, 190, 255), 2));
+        p.drawLine(r.topLeft(), r.bottomLeft());
+        p.drawLine(r.topRight(), r.bottomRight());
+    }
+    // Playhead and time.
+    const size_t row = std::min(mDoc.currentRow(), n - 1);
+    const double x = xOfRow(row);
+    p.setPen(QPen(QColor(255, 200, 60), 2));
+    p.drawLine(QPointF(x, band.top() - 3), QPointF(x, band.bottom() + 3));
+    p.setPen(palette().color(QPalette::Text));
+    const QString label = tr("frame %1 · %2 s · %n demonstration(s)", "", int(mDoc.segments().size()))
+                              .arg(rec.frames[row])
+                              .arg(rec.times[row], 0, 'f', 2);
+    p.drawText(QRect(kMargin, height() - 16, width() - 2 * kMargin, 16), Qt::AlignLeft | Qt::AlignVCenter, label);
+}
+
+void TimelineWidget::mousePressEvent(QMouseEvent* e)
+{
+    if (rows() == 0 || e->button() != Qt::LeftButton) return;
+    // Near a demonstration's edge (6 px): drag the edge; elsewhere: scrub.
+    const auto& segs = mDoc.segments();
+    const Recording& rec = *mDoc.takes().front().recording;
+    for (size_t i = 0; i < segs.size(); ++i) {
+        if (segs[i].take != 0) continue;
+        for (bool first : {true, false}) {
+            auto r = rec.indexOfFrame(first ? segs[i].first : segs[i].last);
+            if (r && std::abs(xOfRow(*r) - e->localPos().x()) < 6) {
+                mDrag = Drag{int(i), first};
+                ++mDragKey;
+                return;
+            }
+        }
+    }
+    mDoc.setCurrentRow(rowAt(e->localPos().x()));
+}
+
+void TimelineWidget::mouseMoveEvent(QMouseEvent* e)
+{
+    if (rows() == 0) return;
+    const size_t row = rowAt(e->localPos().x());
+    if (!mDrag) {
+        if (e->buttons() & Qt::LeftButton) mDoc.setCurrentRow(row);
+        return;
+    }
+    std::vector<FrameRange> segs = mDoc.segments();
+    FrameRange& s = segs[size_t(mDrag->segment)];
+    const int64_t frame = mDoc.takes().front().recording->frames[row];
+    if (mDrag->firstEdge) s.first = std::min(frame, s.last);
+    else s.last = std::max(frame, s.first);
+    if (s.first == mDoc.segments()[size_t(mDrag->segment)].first && s.last == mDoc.segments()[size_t(mDrag->segment)].last)
+        return;
+    mDoc.undoStack()->push(setSegmentsCommand(mDoc, segs, tr("Adjust Demonstration"), mDragKey));
+}
+
+void TimelineWidget::mouseReleaseEvent(QMouseEvent*) { mDrag.reset(); }
+
+void TimelineWidget::addSegmentAt(size_t row)
+{
+    const Recording& rec = *mDoc.takes().front().recording;
+    const size_t half = size_t(std::max(1.0, rec.frameRate * 0.5));
+    const size_t a = row > half ? row - half : 0, b = std::min(rec.frameCount() - 1, row + half);
+    std::vector<FrameRange> segs = mDoc.segments();
+    segs.push_back({0, rec.frames[a], rec.frames[b]});
+    mDoc.undoStack()->push(setSegmentsCommand(mDoc, segs, tr("Add Demonstration")));
+}
+
+void TimelineWidget::removeSegmentAt(size_t row)
+{
+    const int s = segmentAt(row);
+    if (s < 0) return;
+    std::vector<FrameRange> segs = mDoc.segments();
+    segs.erase(segs.begin() + s);
+    mDoc.undoStack()->push(setSegmentsCommand(mDoc, segs, tr("Remove Demonstration")));
+}
+
+void TimelineWidget::contextMenuEvent(QContextMenuEvent* e)
+{
+    if (rows() == 0) return;
+    const size_t row = rowAt(e->pos().x());
+    QMenu menu(this);
+    if (segmentAt(row) >= 0) menu.addAction(tr("Remove Demonstration"), this, [this, row] { removeSegmentAt(row); });
+    else menu.addAction(tr("Add Demonstration Here"), this, [this, row] { addSegmentAt(row); });
+    menu.exec(e->globalPos());
+}
+
+void TimelineWidget::setPlaying(bool on)
+{
+    if (on == isPlaying()) return;
+    if (on && rows()) {
+        const double rate = mDoc.takes().front().recording->frameRate;
+        mPlay->start(int(std::lround(1000.0 / 30)));
+        mPlay->setProperty("step", std::max(1.0, rate / 30));
+    } else {
+        mPlay->stop();
+    }
+    emit playingChanged(isPlaying());
+}
+
+bool TimelineWidget::isPlaying() const { return mPlay->isActive(); }
+
+void TimelineWidget::step()
+{
+    const size_t n = rows();
+    if (n == 0) return setPlaying(false);
+    const size_t next = mDoc.currentRow() + size_t(mPlay->property("step").toDouble());
+    mDoc.setCurrentRow(next >= n ? 0 : next);
+}
+
+} // namespace nss::gui

@@ -1,0 +1,260 @@
+#include "viewport/scene_builder.h"
+
+#include "viewport/osg_shapes.h"
+
+#include "nss/error.h"
+
+#include <osg/Geode>
+#include <osg/MatrixTransform>
+
+#include <cmath>
+#include <functional>
+
+namespace nss::gui {
+namespace {
+
+osg::Vec4 bodyColour(const std::string& name)
+{
+    static const osg::Vec4 palette[] = {{0.95f, 0.6f, 0.2f, 1}, {0.3f, 0.7f, 0.95f, 1}, {0.75f, 0.45f, 0.9f, 1},
+                                        {0.95f, 0.85f, 0.3f, 1}, {0.4f, 0.85f, 0.6f, 1}, {0.95f, 0.45f, 0.55f, 1}};
+    return palette[std::hash<std::string>{}(name) % 6];
+}
+
+const Recording* firstTake(const ProjectDocument& doc)
+{
+    return doc.takes().empty() ? nullptr : doc.takes().front().recording.get();
+}
+
+// Geometry of an object drawn in its body frame: axes as lines, planes as squares, circles as loops.
+osg::ref_ptr<osg::Geode> geometryNode(const ObjectDef& object)
+{
+    osg::ref_ptr<osg::Geode> g = new osg::Geode;
+    const osg::Vec4 colour(0.35f, 0.95f, 0.95f, 0.9f);
+    for (const auto& geo : object.geometries) {
+        const Pose f = geo.frame();
+        auto at = [&](double x, double y, double z) { return Vec3(f * Vec3(x, y, z)); };
+        if (geo.type == "line" || geo.type == "axis") {
+            const double h = geo.height > 0 ? geo.height : 0.12;
+            g->addDrawable(shapes::lines({at(0, 0, -h / 2), at(0, 0, h)}, colour, 2.f, GL_LINES));
+        } else if (geo.type == "plane") {
+            const double s = 0.05;
+            g->addDrawable(shapes::lines({at(-s, -s, 0), at(s, -s, 0), at(s, s, 0), at(-s, s, 0)}, colour, 1.5f, GL_LINE_LOOP));
+        } else if (geo.type == "circle" || geo.type == "cylinder") {
+            std::vector<Vec3> loop;
+            for (int k = 0; k < 48; ++k) {
+                const double a = 2 * M_PI * k / 48;
+                loop.push_back(at(geo.radius * std::cos(a), geo.radius * std::sin(a), 0));
+            }
+            g->addDrawable(shapes::lines(loop, colour, 1.5f, GL_LINE_LOOP));
+            if (geo.type == "cylinder") g->addDrawable(shapes::lines({at(0, 0, 0), at(0, 0, geo.height)}, colour, 2.f, GL_LINES));
+        } else if (geo.type == "point") {
+            g->addDrawable(shapes::points({at(0, 0, 0)}, {colour}, 7.f));
+        }
+    }
+    return g;
+}
+
+} // namespace
+
+SceneBuilder::SceneBuilder()
+    : mRoot(new osg::Group), mStatic(new osg::Group), mFrame(new osg::Group), mOverlay(new osg::Group)
+{
+    mRoot->addChild(mStatic);
+    mRoot->addChild(mFrame);
+    mRoot->addChild(mOverlay);
+    mOverlay->setName("overlay");
+    mRoot->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::ON);
+}
+
+const Mesh* SceneBuilder::meshFor(const ObjectLibrary& lib, const ObjectDef& object)
+{
+    const std::string path = meshPath(lib, object);
+    if (path.empty()) return nullptr;
+    auto it = mMeshCache.find(path);
+    if (it == mMeshCache.end()) {
+        Mesh m;
+        try {
+            m = loadMesh(path, MeshUnits{meshUnitScale(object.meshUnits), object.meshZUp});
+        } catch (const std::exception&) {
+            // Drawn without its mesh; the object library's check reported the file when it was opened.
+        }
+        it = mMeshCache.emplace(path, std::move(m)).first;
+    }
+    return it->second.triangles.empty() ? nullptr : &it->second;
+}
+
+void SceneBuilder::rebuildData(const ProjectDocument& doc)
+{
+    mData = {};
+    auto skill = doc.skill();
+    if (!skill) return;
+    // The skill's own frames (a loaded skill may carry offsets the document's frame names resolve to).
+    for (size_t t = 0; t < doc.takes().size(); ++t) {
+        std::vector<FrameRange> mine;
+        for (const auto& r : doc.segments())
+            if (r.take == int(t)) mine.push_back(r);
+        if (!doc.segments().empty() && mine.empty()) continue;
+        try {
+            mData.append(relativePoses(*doc.takes()[t].recording, int(t), skill->fixed.body, skill->constrained.body, mine,
+                                       skill->fixed.offset, skill->constrained.offset));
+        } catch (const std::exception&) {
+            // A take without these bodies contributes no poses.
+        }
+    }
+}
+
+void SceneBuilder::rebuildAll(const ProjectDocument& doc)
+{
+    rebuildData(doc);
+    mStatic->removeChildren(0, mStatic->getNumChildren());
+    mStatic->addChild(shapes::floorGrid(1.5, 0.1));
+    if (const Recording* rec = firstTake(doc)) {
+        osg::ref_ptr<osg::Geode> trails = new osg::Geode;
+        trails->setName("trails");
+        for (const auto& b : rec->bodies) {
+            // One strip per tracked stretch: a gap in tracking is not drawn as a jump.
+            osg::Vec4 c = bodyColour(b.name);
+            c.a() = 0.5f;
+            std::vector<Vec3> pts;
+            const size_t n = rec->frameCount(), stride = std::max<size_t>(1, n / 4000);
+            for (size_t i = 0; i <= n; i += stride) {
+                if (i < n && b.valid(i)) {
+                    pts.push_back(b.pose(i).t);
+                    continue;
+                }
+                if (pts.size() > 1) trails->addDrawable(shapes::lines(pts, c, 1.f, GL_LINE_STRIP));
+                pts.clear();
+                if (i == n) break;
+            }
+        }
+        mStatic->addChild(trails);
+    }
+    rebuildFrame(doc);
+}
+
+void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
+{
+    mFrame->removeChildren(0, mFrame->getNumChildren());
+    mFixedWorld.reset();
+    const Recording* rec = firstTake(doc);
+    if (rec && rec->frameCount()) {
+        const size_t row = std::min(doc.currentRow(), rec->frameCount() - 1);
+        for (const auto& b : rec->bodies) {
+            if (!b.valid(row)) continue;
+            osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(b.pose(row)));
+            x->setName(bodyNodeName(b.name));
+            osg::ref_ptr<osg::Geode> g = new osg::Geode;
+            g->addDrawable(shapes::axes(0.06));
+            g->addDrawable(shapes::label(b.name, bodyColour(b.name)));
+            x->addChild(g);
+            if (const ObjectDef* o = doc.objects() ? doc.objects()->objectForBody(b.name) : nullptr) {
+                if (const Mesh* m = meshFor(*doc.objects(), *o)) {
+                    osg::ref_ptr<osg::Geode> mg = new osg::Geode;
+                    osg::Vec4 c = bodyColour(b.name);
+                    c.a() = 0.85f;
+                    mg->addDrawable(shapes::mesh(*m, c));
+                    x->addChild(mg);
+                }
+                x->addChild(geometryNode(*o));
+            }
+            mFrame->addChild(x);
+        }
+        std::vector<Vec3> markers;
+        for (const auto& m : rec->markers)
+            if (m.valid(row)) markers.push_back(m.position(row));
+        if (!markers.empty()) {
+            osg::ref_ptr<osg::Geode> g = new osg::Geode;
+            g->setName("markers");
+            g->addDrawable(shapes::points(markers, {{0.85f, 0.85f, 0.85f, 1}}, 4.f));
+            mFrame->addChild(g);
+        }
+        if (auto skill = doc.skill()) {
+            if (const BodyTrack* fixed = rec->body(skill->fixed.body); fixed && fixed->valid(row))
+                mFixedWorld = fixed->pose(row) * skill->fixed.offset;
+        }
+    }
+    buildOverlay(doc);
+}
+
+void SceneBuilder::buildOverlay(const ProjectDocument& doc)
+{
+    mOverlay->removeChildren(0, mOverlay->getNumChildren());
+    mManifold.clear();
+    auto skill = doc.skill();
+    if (!skill || !skill->nullspace || !mFixedWorld) return;
+    const Pose W = *mFixedWorld;
+    const NullspaceModel& ns = *skill->nullspace;
+    osg::ref_ptr<osg::Geode> g = new osg::Geode;
+    g->setName("nullspace");
+
+    // The demonstrated poses, coloured by their residual to the (possibly edited) nullspace.
+    if (!mData.poses.empty()) {
+        const Thresholds th = doc.thresholds();
+        std::vector<Vec3> pts;
+        std::vector<osg::Vec4> colours;
+        const auto& poses = mData.poses;
+        const size_t stride = std::max<size_t>(1, poses.size() / 3000);
+        for (size_t i = 0; i < poses.size(); i += stride) {
+            const PoseResidual r = ns.residual(poses[i]);
+            const double share = std::max(r.translation / (th.translationMm / 1000), r.rotation / (th.rotationDeg * M_PI / 180));
+            pts.push_back(W * poses[i].t);
+            colours.push_back(shapes::residualColour(share));
+        }
+        g->addDrawable(shapes::points(pts, colours, 4.f));
+    }
+
+    // The manifold: the coordinates that move the position span a curve or surface (rotation-only
+    // coordinates held at their middle); drawn over their bounds.
+    const int dof = ns.dof();
+    std::vector<double> mid(size_t(std::max(dof, 1)), 0.0);
+    const auto& coords = ns.coordinates();
+    for (int k = 0; k < dof; ++k) mid[size_t(k)] = 0.5 * (coords[size_t(k)].lo + coords[size_t(k)].hi);
+    const Vec3 centre = ns.fromCoordinates(mid.data()).t;
+    std::vector<int> moving;
+    for (int k = 0; k < dof; ++k) {
+        std::vector<double> a = mid;
+        const double span = coords[size_t(k)].hi - coords[size_t(k)].lo;
+        a[size_t(k)] = coords[size_t(k)].lo + 0.9 * span;
+        std::vector<double> b = mid;
+        b[size_t(k)] = coords[size_t(k)].lo + 0.1 * span;
+        if ((ns.fromCoordinates(a.data()).t - ns.fromCoordinates(b.data()).t).norm() > 1e-5) moving.push_back(k);
+    }
+    const osg::Vec4 surfaceColour(0.3f, 0.55f, 1.0f, 0.35f), curveColour(0.35f, 0.6f, 1.0f, 1.0f);
+    auto at = [&](std::vector<double> xi) { return Vec3(W * ns.fromCoordinates(xi.data()).t); };
+    if (moving.empty()) {
+        mManifold.push_back(W * centre);
+        g->addDrawable(shapes::points(mManifold, {curveColour}, 12.f));
+    } else if (moving.size() == 1) {
+        const int k = moving[0];
+        for (int s = 0; s <= 64; ++s) {
+            std::vector<double> xi = mid;
+            xi[size_t(k)] = coords[size_t(k)].lo + (coords[size_t(k)].hi - coords[size_t(k)].lo) * s / 64;
+            mManifold.push_back(at(xi));
+        }
+        g->addDrawable(shapes::lines(mManifold, curveColour, 4.f, GL_LINE_STRIP));
+    } else {
+        const int a = moving[0], b = moving[1], n = 32;
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; j <= n; ++j) {
+                std::vector<double> xi = mid;
+                xi[size_t(a)] = coords[size_t(a)].lo + (coords[size_t(a)].hi - coords[size_t(a)].lo) * i / n;
+                xi[size_t(b)] = coords[size_t(b)].lo + (coords[size_t(b)].hi - coords[size_t(b)].lo) * j / n;
+                mManifold.push_back(at(xi));
+            }
+        g->addDrawable(shapes::surface(mManifold, n + 1, n + 1, surfaceColour));
+    }
+    mOverlay->addChild(g);
+
+    // Sampled orientations: small frames at poses drawn from the nullspace (rotation cones and arcs).
+    Rng rng(7);
+    for (int s = 0; s < 24; ++s) {
+        const Pose p = W * ns.sample(rng);
+        osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(p));
+        osg::ref_ptr<osg::Geode> f = new osg::Geode;
+        f->addDrawable(shapes::axes(0.025, 1.5f));
+        x->addChild(f);
+        mOverlay->addChild(x);
+    }
+}
+
+} // namespace nss::gui

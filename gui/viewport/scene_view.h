@@ -1,0 +1,68 @@
+#pragma once
+// The 3D view: an OpenSceneGraph viewer embedded in a QOpenGLWidget (single-threaded, repainted on
+// demand, HiDPI-aware, the default FBO set on every paint: see STYLE.md's Qt + OSG pitfalls).
+#include "nss/json_util.h"
+#include "nss/pose.h"
+
+#include <QOpenGLWidget>
+
+#include <optional>
+
+#include <osg/ref_ptr>
+
+namespace osg {
+class Group;
+class Node;
+}
+namespace osgViewer {
+class Viewer;
+class GraphicsWindowEmbedded;
+}
+namespace osgGA {
+class TrackballManipulator;
+}
+
+namespace nss::gui {
+
+class SceneView : public QOpenGLWidget
+{
+    Q_OBJECT
+public:
+    explicit SceneView(QWidget* parent = nullptr);
+    ~SceneView() override;
+
+    void setScene(osg::Node* root);
+    // Frames the camera on a point at a distance, looking from the front-top (Motive: Y up).
+    void lookAt(const Vec3& eye, const Vec3& centre);
+    void homeOn(const Vec3& centre, double radius);
+    Json cameraJson() const;
+    void setCameraJson(const Json& j);
+
+    // The widget (logical) pixel where a world point appears; nullopt when behind the camera.
+    std::optional<QPointF> project(const Vec3& world) const;
+    // The name of the first named node under a widget (logical) pixel: "body:Cup", or "" for none.
+    QString pick(const QPointF& position);
+
+signals:
+    void picked(const QString& name);
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void wheelEvent(QWheelEvent* e) override;
+
+private:
+    osg::ref_ptr<osgViewer::Viewer> mViewer;
+    osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> mWindow;
+    osg::ref_ptr<osgGA::TrackballManipulator> mManipulator;
+    QPointF mPressAt;
+    void releaseGL();
+    double ratio() const { return devicePixelRatioF(); }
+    void setViewport(int logicalWidth, int logicalHeight);
+};
+
+} // namespace nss::gui

@@ -1,0 +1,516 @@
+#include "window/main_window.h"
+
+#include "document/fit_runner.h"
+#include "panels/constraint_panel.h"
+#include "panels/fit_panel.h"
+#include "panels/takes_panel.h"
+#include "panels/timeline_widget.h"
+#include "undo/document_commands.h"
+#include "viewport/scene_builder.h"
+#include "viewport/scene_view.h"
+#include "window/preferences_dialog.h"
+
+#include "nss/error.h"
+#include "nss/skill_file.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include <fstream>
+
+namespace nss::gui {
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+QString kindOf(const QString& path)
+{
+    const QString ext = QFileInfo(path).suffix().toLower();
+    if (ext == QLatin1String("nssproj")) return QStringLiteral("project");
+    if (ext == QLatin1String("csv")) return QStringLiteral("take");
+    if (ext == QLatin1String("json")) {
+        std::ifstream in(path.toStdString());
+        std::string head(4096, '\0');
+        in.read(head.data(), long(head.size()));
+        head.resize(size_t(in.gcount()));
+        if (head.find(kSkillFormat) != std::string::npos) return QStringLiteral("skill");
+        return QStringLiteral("objects");
+    }
+    return {};
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_unique<SceneBuilder>())
+{
+    setObjectName(QStringLiteral("MainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/icons/nullspace-studio.svg")));
+    setAcceptDrops(true);
+    mRunner = new FitRunner(this);
+
+    mView = new SceneView;
+    mView->setScene(mScene->root());
+    mTimeline = new TimelineWidget(mDoc);
+    auto* play = new QPushButton;
+    play->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+    play->setCheckable(true);
+    play->setToolTip(tr("Play or pause the take (Space)"));
+    connect(play, &QPushButton::toggled, mTimeline, &TimelineWidget::setPlaying);
+    connect(mTimeline, &TimelineWidget::playingChanged, play, [play](bool on) {
+        play->setChecked(on);
+        play->setIcon(play->style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    });
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(play);
+    bottom->addWidget(mTimeline, 1);
+    auto* central = new QWidget;
+    auto* cl = new QVBoxLayout(central);
+    cl->setContentsMargins(0, 0, 0, 0);
+    cl->addWidget(mView, 1);
+    cl->addLayout(bottom);
+    setCentralWidget(central);
+
+    mTakesPanel = new TakesPanel(mDoc);
+    mFitPanel = new FitPanel(mDoc);
+    mConstraintPanel = new ConstraintPanel(mDoc);
+    auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    dock(mTakesPanel, tr("Takes and Objects"), QStringLiteral("TakesDock"), Qt::LeftDockWidgetArea);
+    dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
+    dock(mConstraintPanel, tr("Constraints"), QStringLiteral("ConstraintsDock"), Qt::RightDockWidgetArea);
+
+    mStatus = new QLabel;
+    mProgress = new QProgressBar;
+    mProgress->setMaximumWidth(180);
+    mProgress->setRange(0, 100);
+    mProgress->hide();
+    mCancel = new QPushButton(tr("Cancel"));
+    mCancel->hide();
+    statusBar()->addWidget(mStatus, 1);
+    statusBar()->addPermanentWidget(mProgress);
+    statusBar()->addPermanentWidget(mCancel);
+    connect(mCancel, &QPushButton::clicked, mRunner, &FitRunner::cancel);
+
+    // Repaint on demand: the scene is rebuilt when the document says what changed.
+    auto rebuildAll = [this] {
+        mScene->rebuildAll(mDoc);
+        mView->update();
+    };
+    auto rebuildFrame = [this] {
+        mScene->rebuildFrame(mDoc);
+        mView->update();
+    };
+    connect(&mDoc, &ProjectDocument::takesChanged, this, [this, rebuildAll] {
+        rebuildAll();
+        if (!mHomed) homeCamera();
+    });
+    connect(&mDoc, &ProjectDocument::objectsChanged, this, rebuildAll);
+    connect(&mDoc, &ProjectDocument::currentRowChanged, this, rebuildFrame);
+    auto rebuildData = [this, rebuildFrame] {
+        mScene->rebuildData(mDoc);
+        rebuildFrame();
+    };
+    connect(&mDoc, &ProjectDocument::skillChanged, this, rebuildData);
+    connect(&mDoc, &ProjectDocument::segmentsChanged, this, rebuildData);
+    connect(&mDoc, &ProjectDocument::thresholdsChanged, this, rebuildFrame);
+    connect(&mDoc, &ProjectDocument::filePathChanged, this, &MainWindow::refreshTitle);
+    connect(mDoc.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::refreshTitle);
+    connect(mView, &SceneView::picked, this, [this](const QString& name) {
+        const QString body = name.section(':', 1);
+        mTakesPanel->selectBody(body);
+        mStatus->setText(tr("Selected %1").arg(body));
+    });
+
+    connect(mFitPanel, &FitPanel::fitRequested, this, &MainWindow::startFit);
+    mRefit = new QTimer(this);
+    mRefit->setSingleShot(true);
+    mRefit->setInterval(250);
+    connect(mRefit, &QTimer::timeout, this, &MainWindow::startFit);
+    connect(mFitPanel, &FitPanel::thresholdsEditedByUser, this, [this] {
+        if (mDoc.skill() && mDoc.skill()->fit) mRefit->start();  // immediate re-selection
+    });
+    connect(mRunner, &FitRunner::progress, mProgress, &QProgressBar::setValue);
+    connect(mRunner, &FitRunner::finished, this, &MainWindow::fitFinished);
+    connect(mRunner, &FitRunner::failed, this, [this](const QString& m) {
+        mProgress->hide();
+        mCancel->hide();
+        showError(tr("The fit failed: %1").arg(m), false);
+    });
+    connect(mRunner, &FitRunner::cancelled, this, [this] {
+        mProgress->hide();
+        mCancel->hide();
+        mStatus->setText(tr("Fit cancelled"));
+    });
+
+    mAutosave = new QTimer(this);
+    mAutosave->setInterval(60 * 1000);
+    connect(mAutosave, &QTimer::timeout, this, &MainWindow::autosave);
+    mAutosave->start();
+
+    buildMenus();
+    QSettings settings;
+    resize(1400, 860);
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    mScene->rebuildAll(mDoc);
+    refreshTitle();
+    mStatus->setText(tr("Open a Motive take (File ▸ Open, or drop it here) to begin"));
+}
+
+MainWindow::~MainWindow()
+{
+    mRunner->cancel();
+    mRunner->wait();
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(style()->standardIcon(QStyle::SP_FileIcon), tr("&New Project"), this, &MainWindow::newProject,
+                    QKeySequence::New);
+    QAction* open = file->addAction(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this,
+                                    &MainWindow::openDialog, QKeySequence::Open);
+    mRecentMenu = file->addMenu(tr("Open &Recent"));
+    refreshRecent();
+    file->addSeparator();
+    QAction* save = file->addAction(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save Project"), this,
+                                    [this] { this->save(); }, QKeySequence::Save);
+    file->addAction(tr("Save Project &As…"), this, &MainWindow::saveAsDialog, QKeySequence::SaveAs);
+    file->addAction(tr("&Export Skill…"), this, &MainWindow::exportSkill, QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = mDoc.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    QAction* redo = mDoc.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("&Preferences…"), this, [this] { PreferencesDialog(this).exec(); }, QKeySequence::Preferences);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    view->addSeparator();
+    view->addAction(tr("&Reset Camera"), this, &MainWindow::homeCamera, QKeySequence(Qt::Key_Home));
+
+    QMenu* skill = menuBar()->addMenu(tr("&Skill"));
+    QAction* fit = skill->addAction(tr("&Fit"), this, &MainWindow::startFit, QKeySequence(Qt::CTRL | Qt::Key_F));
+    skill->addAction(tr("&Detect Demonstrations"), this, [this] {
+        mDoc.undoStack()->push(setSegmentsCommand(mDoc, {}, tr("Detect Demonstrations")));
+        startFit();
+    });
+    QAction* play = skill->addAction(tr("&Play"), this, [this] { mTimeline->setPlaying(!mTimeline->isPlaying()); },
+                                     QKeySequence(Qt::Key_Space));
+    play->setShortcutContext(Qt::WindowShortcut);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Nullspace Studio"), this, [this] {
+        QMessageBox::about(this, tr("About Nullspace Studio"),
+                           tr("<b>Nullspace Studio %1</b><p>Learn robot skills from human demonstrations as "
+                              "geometric nullspaces.</p>")
+                               .arg(QStringLiteral(NSS_VERSION)));
+    });
+
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("MainToolBar"));
+    bar->addAction(open);
+    bar->addAction(save);
+    bar->addSeparator();
+    bar->addAction(undo);
+    bar->addAction(redo);
+    bar->addSeparator();
+    fit->setIcon(QIcon(QStringLiteral(":/icons/fit.svg")));
+    bar->addAction(fit);
+}
+
+void MainWindow::refreshTitle()
+{
+    const QString name = mDoc.filePath().isEmpty() ? tr("Untitled") : QFileInfo(mDoc.filePath()).fileName();
+    setWindowTitle(tr("%1[*] — Nullspace Studio").arg(name));
+    setWindowModified(mDoc.isModified());
+}
+
+void MainWindow::refreshRecent()
+{
+    mRecentMenu->clear();
+    const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& f : files) mRecentMenu->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); })->setToolTip(f);
+    mRecentMenu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    QSettings s;
+    QStringList files = s.value(QStringLiteral("recentFiles")).toStringList();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    files.removeAll(abs);
+    files.prepend(abs);
+    while (files.size() > kMaxRecent) files.removeLast();
+    s.setValue(QStringLiteral("recentFiles"), files);
+    refreshRecent();
+}
+
+void MainWindow::showError(const QString& message, bool quiet)
+{
+    mLastError = message;
+    mStatus->setText(message);
+    if (!quiet) QMessageBox::warning(this, tr("Nullspace Studio"), message);
+}
+
+bool MainWindow::openFile(const QString& path, bool quiet)
+{
+    const QString kind = kindOf(path);
+    try {
+        if (kind == QLatin1String("project")) {
+            if (!quiet && !maybeSave()) return false;
+            mRunner->cancel();
+            mHomed = false;
+            ViewState v = openProject(mDoc, path);
+            if (v.camera.is_object()) {
+                mView->setCameraJson(v.camera);
+                mHomed = true;
+            }
+        } else if (kind == QLatin1String("take")) {
+            mDoc.addTake(path);
+        } else if (kind == QLatin1String("objects")) {
+            mDoc.setObjects(path);
+        } else if (kind == QLatin1String("skill")) {
+            auto skill = skillFromDocument(readJsonFile(path.toStdString()), path.toStdString());
+            auto* macro = new QUndoCommand(tr("Open Skill"));
+            setFramesCommand(mDoc, QString::fromStdString(skill->fixed.text()),
+                             QString::fromStdString(skill->constrained.text()), macro);
+            setSkillCommand(mDoc, skill, QString(), -1, macro);
+            mDoc.undoStack()->push(macro);
+        } else {
+            showError(tr("%1: not a take (.csv), object library or skill (.json), or project (.nssproj)").arg(path), quiet);
+            return false;
+        }
+    } catch (const InputError& e) {
+        showError(QString::fromStdString(e.message()), quiet);
+        return false;
+    } catch (const std::exception& e) {
+        showError(tr("%1: %2").arg(path, QString::fromStdString(e.what())), quiet);
+        return false;
+    }
+    addRecent(path);
+    mStatus->setText(tr("Opened %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+void MainWindow::openDialog()
+{
+    QSettings s;
+    const QStringList files = QFileDialog::getOpenFileNames(
+        this, tr("Open"), s.value(QStringLiteral("lastDir")).toString(),
+        tr("Nullspace Studio files (*.nssproj *.csv *.json);;Projects (*.nssproj);;Motive takes (*.csv);;"
+           "Object libraries and skills (*.json);;All files (*)"));
+    for (const QString& f : files) {
+        s.setValue(QStringLiteral("lastDir"), QFileInfo(f).absolutePath());
+        openFile(f);
+    }
+}
+
+ViewState MainWindow::viewState() const { return ViewState{mDoc.currentRow(), mView->cameraJson()}; }
+
+bool MainWindow::saveProjectAs(const QString& path)
+{
+    try {
+        saveProject(mDoc, viewState(), path);
+    } catch (const InputError& e) {
+        showError(QString::fromStdString(e.message()), false);
+        return false;
+    }
+    mDoc.setFilePath(path);
+    mDoc.undoStack()->setClean();
+    QFile::remove(autosavePath());
+    addRecent(path);
+    mStatus->setText(tr("Saved %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (mDoc.filePath().isEmpty()) {
+        saveAsDialog();
+        return !mDoc.isModified();
+    }
+    return saveProjectAs(mDoc.filePath());
+}
+
+void MainWindow::saveAsDialog()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), mDoc.filePath(), tr("Projects (*.nssproj)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".nssproj");
+    saveProjectAs(path);
+}
+
+void MainWindow::exportSkill()
+{
+    auto skill = mDoc.skill();
+    if (!skill || !skill->nullspace) return showError(tr("There is no skill to export yet: fit one first."), false);
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Skill"), QString(), tr("Skills (*.json)"));
+    if (path.isEmpty()) return;
+    const std::string text = skillDocument(*skill).dump(2) + "\n";
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
+        return showError(tr("%1: cannot write: %2").arg(path, f.errorString()), false);
+    mStatus->setText(tr("Exported %1").arg(QFileInfo(path).fileName()));
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!mDoc.isModified()) return true;
+    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                             tr("The project has unsaved changes. Save them?"),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newProject()
+{
+    if (!maybeSave()) return;
+    mRunner->cancel();
+    mDoc.clear();
+    mHomed = false;
+}
+
+void MainWindow::startFit()
+{
+    if (mDoc.takes().empty()) return showError(tr("Open a take first."), true);
+    FitRequest req;
+    try {
+        req = mDoc.fitRequest();
+    } catch (const InputError& e) {
+        return showError(QString::fromStdString(e.message()), false);
+    } catch (const std::exception& e) {
+        return showError(tr("Choose the fixed and constrained frames first (%1).").arg(QString::fromStdString(e.what())), true);
+    }
+    std::vector<std::shared_ptr<const Recording>> takes;
+    for (const auto& t : mDoc.takes()) takes.push_back(t.recording);
+    std::shared_ptr<const ObjectLibrary> objects;
+    if (mDoc.objects()) objects = std::make_shared<const ObjectLibrary>(*mDoc.objects());
+    mProgress->setValue(0);
+    mProgress->show();
+    mCancel->show();
+    mStatus->setText(tr("Fitting…"));
+    mRunner->start(std::move(takes), std::move(req), std::move(objects));
+}
+
+void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request)
+{
+    mProgress->hide();
+    mCancel->hide();
+    for (const auto& w : outcome->warnings) mStatus->setText(QString::fromStdString(w));
+    request.objects = mDoc.objects();
+    auto skill = skillFromFit(outcome, request, mDoc.takePaths());
+    auto* macro = new QUndoCommand(tr("Fit Skill"));
+    if (mDoc.segments().empty()) setSegmentsCommand(mDoc, outcome->segments, QString(), -1, macro);
+    setSkillCommand(mDoc, skill, QString(), -1, macro);
+    mDoc.undoStack()->push(macro);
+    if (const CandidateFit* best = outcome->best())
+        mStatus->setText(tr("Fitted %1 (%2 DoF) to %3 poses")
+                             .arg(QString::fromStdString(best->model->name()))
+                             .arg(best->model->dof())
+                             .arg(outcome->used.size()));
+    else
+        mStatus->setText(QString::fromStdString(noModelMessage(*outcome, request.selection)));
+}
+
+void MainWindow::homeCamera()
+{
+    if (mDoc.takes().empty()) return;
+    const Recording& rec = *mDoc.takes().front().recording;
+    Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+    for (const auto& b : rec.bodies)
+        for (size_t i = 0; i < rec.frameCount(); i += std::max<size_t>(1, rec.frameCount() / 200))
+            if (b.valid(i)) {
+                lo = lo.cwiseMin(b.pose(i).t);
+                hi = hi.cwiseMax(b.pose(i).t);
+            }
+    if (lo.x() > hi.x()) return;
+    mView->homeOn(0.5 * (lo + hi), 0.5 * (hi - lo).norm());
+    mHomed = true;
+}
+
+QString MainWindow::autosavePath()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave.nssproj");
+}
+
+void MainWindow::autosave()
+{
+    if (!mDoc.isModified() || mDoc.takes().empty()) return;
+    QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
+    try {
+        saveProject(mDoc, viewState(), autosavePath());
+    } catch (const InputError& e) {
+        mStatus->setText(tr("Autosave failed: %1").arg(QString::fromStdString(e.message())));
+    }
+}
+
+void MainWindow::offerRecovery()
+{
+    if (!QFileInfo::exists(autosavePath())) return;
+    const auto answer = QMessageBox::question(this, tr("Recover work"),
+                                              tr("Nullspace Studio did not close properly last time. Recover the "
+                                                 "autosaved project?"),
+                                              QMessageBox::Yes | QMessageBox::No);
+    if (answer == QMessageBox::Yes && openFile(autosavePath())) {
+        mDoc.setFilePath({});  // recovered work is saved under a name the operator chooses
+        mDoc.undoStack()->resetClean();
+    }
+    QFile::remove(autosavePath());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e)
+{
+    if (!maybeSave()) return e->ignore();
+    mRunner->cancel();
+    mRunner->wait();
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    QFile::remove(autosavePath());
+    e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e)
+{
+    if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e)
+{
+    for (const QUrl& url : e->mimeData()->urls())
+        if (url.isLocalFile()) openFile(url.toLocalFile());
+}
+
+} // namespace nss::gui

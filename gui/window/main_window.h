@@ -1,0 +1,91 @@
+#pragma once
+// The editor's main window: the 3D view and timeline in the centre, the takes, fit and constraint
+// panels docked, menus with shortcuts, recent files, drag and drop, autosave and recovery, and fits
+// run off the GUI thread with progress and Cancel.
+#include "document/project_document.h"
+#include "document/project_file.h"
+
+#include <QMainWindow>
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+class QMenu;
+
+namespace nss::gui {
+
+class SceneView;
+class SceneBuilder;
+class FitRunner;
+class FitPanel;
+class ConstraintPanel;
+class TimelineWidget;
+class TakesPanel;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ProjectDocument& document() { return mDoc; }
+    SceneView* sceneView() const { return mView; }
+    SceneBuilder& sceneBuilder() { return *mScene; }
+    FitPanel* fitPanel() const { return mFitPanel; }
+    ConstraintPanel* constraintPanel() const { return mConstraintPanel; }
+    TimelineWidget* timeline() const { return mTimeline; }
+    FitRunner& fitRunner() { return *mRunner; }
+
+    // Opens a take (.csv), object library or skill (.json) or project (.nssproj); errors go to a
+    // dialog (or, when `quiet`, only to lastError()). Returns whether it opened.
+    bool openFile(const QString& path, bool quiet = false);
+    bool saveProjectAs(const QString& path);
+    void startFit();
+    QString lastError() const { return mLastError; }
+    // Where autosave writes (the application data folder).
+    static QString autosavePath();
+    // Offers to recover an autosave left by a session that did not close (called once at start).
+    void offerRecovery();
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
+
+private:
+    ProjectDocument mDoc;
+    SceneView* mView;
+    std::unique_ptr<SceneBuilder> mScene;
+    FitRunner* mRunner;
+    FitPanel* mFitPanel;
+    ConstraintPanel* mConstraintPanel;
+    TimelineWidget* mTimeline;
+    TakesPanel* mTakesPanel;
+    QLabel* mStatus;
+    QProgressBar* mProgress;
+    QPushButton* mCancel;
+    QTimer *mAutosave, *mRefit;
+    QMenu* mRecentMenu;
+    QString mLastError;
+    bool mHomed = false;
+
+    void buildMenus();
+    void refreshTitle();
+    void refreshRecent();
+    void addRecent(const QString& path);
+    void showError(const QString& message, bool quiet);
+    bool maybeSave();
+    bool save();
+    void newProject();
+    void openDialog();
+    void saveAsDialog();
+    void exportSkill();
+    void autosave();
+    void fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request);
+    void homeCamera();
+    ViewState viewState() const;
+};
+
+} // namespace nss::gui

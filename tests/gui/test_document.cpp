@@ -1,0 +1,362 @@
+// The editor's document, undo commands, panels and project files, under QT_QPA_PLATFORM=offscreen:
+// open a take, fit, edit a constraint, undo/redo, save/reopen, bad files.
+#include "gui_test_main.h"
+
+#include "document/fit_runner.h"
+#include "document/project_file.h"
+#include "panels/candidate_plot.h"
+#include "panels/constraint_panel.h"
+#include "panels/constraint_table_model.h"
+#include "panels/fit_panel.h"
+#include "panels/timeline_widget.h"
+#include "window/main_window.h"
+
+#include "nss/coordinates.h"
+#include "nss/error.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QMessageBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+
+#include <fstream>
+
+using namespace nss;
+using namespace nss::gui;
+
+namespace {
+
+const QString kDemos = QStringLiteral(NSS_DEMOS);
+const QString kObjects = QStringLiteral(NSS_OBJECTS) + "/objects.json";
+
+bool waitForFit(MainWindow& w)
+{
+    QSignalSpy done(&w.fitRunner(), &FitRunner::finished);
+    QSignalSpy failed(&w.fitRunner(), &FitRunner::failed);
+    w.startFit();
+    return (done.count() || done.wait(60000)) && failed.isEmpty();
+}
+
+// Equal JSON, numbers within 1e-12 (a rotation goes through a matrix and back on reading).
+bool sameJson(const Json& a, const Json& b)
+{
+    if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>()) <= 1e-12;
+    if (a.type() != b.type() || a.size() != b.size()) return false;
+    if (a.is_object()) {
+        for (auto it = a.begin(); it != a.end(); ++it)
+            if (!b.contains(it.key()) || !sameJson(it.value(), b[it.key()])) return false;
+        return true;
+    }
+    if (a.is_array()) {
+        for (size_t i = 0; i < a.size(); ++i)
+            if (!sameJson(a[i], b[i])) return false;
+        return true;
+    }
+    return a == b;
+}
+
+int rowOf(const SkillState& s, ConstraintType t)
+{
+    for (size_t i = 0; i < s.constraints.size(); ++i)
+        if (s.constraints[i].type == t) return int(i);
+    return -1;
+}
+
+} // namespace
+
+class TestDocument : public QObject
+{
+    Q_OBJECT
+private slots:
+    void fitsTheGraspAndListsEveryCandidate();
+    void editingAConstraintMovesTheNullspaceAndUndoes();
+    void aContradictoryEditIsRefusedWithAReason();
+    void dragsMergeIntoOneUndoStep();
+    void thresholdEditReselectsAtOnce();
+    void timelineAddsAndRemovesDemonstrations();
+    void projectRoundTripsThroughSaveAndOpen();
+    void aProjectSaveThatFailsLeavesTheOldFile();
+    void badFilesGiveOneLineErrorsAndChangeNothing();
+    void aBadFileOpensAnErrorDialog();
+    void cancellingAFitKeepsTheSkill();
+};
+
+namespace {
+
+void openGrasp(MainWindow& w)
+{
+    QVERIFY2(w.openFile(kDemos + "/grasp.csv", true), qPrintable(w.lastError()));
+    QVERIFY2(w.openFile(kObjects, true), qPrintable(w.lastError()));
+    w.fitPanel()->fixedBox()->setCurrentText(QStringLiteral("Cup"));
+    w.document().setFrames(QStringLiteral("Cup"), QStringLiteral("Hand"));
+    QVERIFY(waitForFit(w));
+}
+
+} // namespace
+
+void TestDocument::fitsTheGraspAndListsEveryCandidate()
+{
+    MainWindow w;
+    openGrasp(w);
+    auto skill = w.document().skill();
+    QVERIFY(skill && skill->nullspace && skill->fit);
+    QCOMPARE(QString::fromStdString(skill->fit->best()->model->name()), QStringLiteral("cylindrical"));
+    QVERIFY(rowOf(*skill, ConstraintType::Concentric) >= 0);
+    QVERIFY(rowOf(*skill, ConstraintType::Distance) >= 0);
+    // Every candidate is listed, the chosen one among them; the plot has one bar each.
+    const int n = int(candidateModelNames().size());
+    QCOMPARE(w.fitPanel()->candidateTable()->rowCount(), n);
+    QCOMPARE(int(w.fitPanel()->plot()->bars().size()), n);
+    int chosen = 0;
+    for (const auto& b : w.fitPanel()->plot()->bars()) chosen += b.chosen;
+    QCOMPARE(chosen, 1);
+    // Detected demonstrations became the document's (editable) segments, in the same undo step.
+    QVERIFY(!w.document().segments().empty());
+    QCOMPARE(w.document().undoStack()->count(), 1);
+    w.document().undoStack()->undo();
+    QVERIFY(w.document().segments().empty());
+    QVERIFY(!w.document().skill());
+}
+
+void TestDocument::editingAConstraintMovesTheNullspaceAndUndoes()
+{
+    MainWindow w;
+    openGrasp(w);
+    auto before = w.document().skill();
+    const int row = rowOf(*before, ConstraintType::Distance);
+    ConstraintTableModel* model = w.constraintPanel()->model();
+    const Constraint old = before->constraints[size_t(row)];
+    // Raise the height range by 10 mm at both ends: every sample moves up the cup axis by that range.
+    QVERIFY(model->setRange(row, old.min * 1000 + 10, old.max * 1000 + 10, false));
+    auto after = w.document().skill();
+    QVERIFY(after != before);
+    QCOMPARE(after->constraints[size_t(row)].min, old.min + 0.010);
+    Rng rng(3);
+    const InferenceContext ctx = after->context();
+    for (int i = 0; i < 200; ++i) {
+        const Pose p = after->nullspace->sample(rng);
+        for (const auto& c : after->constraints) QVERIFY2(violation(c, p, ctx) < 1e-6, describe(c).c_str());
+    }
+    // The old range's lowest 10 mm are no longer allowed.
+    const Pose low = before->nullspace->fromCoordinates(std::vector<double>{before->nullspace->coordinates()[0].lo,
+                                                                          before->nullspace->coordinates()[1].lo}.data());
+    QVERIFY(violation(after->constraints[size_t(row)], low, ctx) > 0.005);
+    QCOMPARE(w.document().undoStack()->undoText(), QStringLiteral("Edit Distance"));
+    w.document().undoStack()->undo();
+    QVERIFY(w.document().skill() == before);
+    w.document().undoStack()->redo();
+    QVERIFY(w.document().skill() == after);
+    // Through the table as a user types: the edit role takes millimetres.
+    QVERIFY(model->setData(model->index(row, ConstraintTableModel::Maximum), old.max * 1000 + 30, Qt::EditRole));
+    QCOMPARE(w.document().skill()->constraints[size_t(row)].max, old.max + 0.030);
+}
+
+void TestDocument::aContradictoryEditIsRefusedWithAReason()
+{
+    MainWindow w;
+    openGrasp(w);
+    auto before = w.document().skill();
+    const int row = rowOf(*before, ConstraintType::Distance);
+    const int steps = w.document().undoStack()->count();
+    QSignalSpy rejected(w.constraintPanel()->model(), &ConstraintTableModel::editRejected);
+    QVERIFY(!w.constraintPanel()->model()->setRange(row, 50, 20, false));
+    QCOMPARE(rejected.count(), 1);
+    QVERIFY(w.constraintPanel()->message().contains(QStringLiteral("minimum")));
+    QCOMPARE(w.document().undoStack()->count(), steps);
+    QVERIFY(w.document().skill() == before);
+}
+
+void TestDocument::dragsMergeIntoOneUndoStep()
+{
+    MainWindow w;
+    openGrasp(w);
+    auto before = w.document().skill();
+    const int row = rowOf(*before, ConstraintType::Distance);
+    const Constraint c = before->constraints[size_t(row)];
+    const int steps = w.document().undoStack()->count();
+    for (int k = 1; k <= 5; ++k) QVERIFY(w.constraintPanel()->model()->setRange(row, c.min * 1000, c.max * 1000 + k, true));
+    QCOMPARE(w.document().undoStack()->count(), steps + 1);
+    QCOMPARE(w.document().skill()->constraints[size_t(row)].max, c.max + 0.005);
+    w.document().undoStack()->undo();
+    QVERIFY(w.document().skill() == before);
+}
+
+void TestDocument::thresholdEditReselectsAtOnce()
+{
+    MainWindow w;
+    openGrasp(w);
+    // Far too tight a position limit for the demonstrator's scatter: the 2-DoF cylindrical grasp no
+    // longer explains enough poses and a looser model is chosen, without a click.
+    QCOMPARE(QString::fromStdString(w.document().skill()->fit->best()->model->name()), QStringLiteral("cylindrical"));
+    QSignalSpy done(&w.fitRunner(), &FitRunner::finished);
+    w.fitPanel()->translationBox()->setValue(0.1);
+    QVERIFY(done.wait(60000));
+    QCOMPARE(w.document().thresholds().translationMm, 0.1);
+    const CandidateFit* best = w.document().skill()->fit->best();
+    QVERIFY(!best || best->model->dof() > 2);
+    // Undo brings back the old limit and the old choice.
+    w.document().undoStack()->undo();
+    w.document().undoStack()->undo();
+    QCOMPARE(w.document().thresholds().translationMm, 8.0);
+    QCOMPARE(QString::fromStdString(w.document().skill()->fit->best()->model->name()), QStringLiteral("cylindrical"));
+}
+
+void TestDocument::timelineAddsAndRemovesDemonstrations()
+{
+    MainWindow w;
+    openGrasp(w);
+    const auto segs = w.document().segments();
+    TimelineWidget* t = w.timeline();
+    t->resize(800, 60);
+    const Recording& rec = *w.document().takes().front().recording;
+    const size_t free = *rec.indexOfFrame(rec.frames.front());  // the take's start is an approach, not a dwell
+    t->removeSegmentAt(free);
+    QCOMPARE(w.document().segments().size(), segs.size());
+    t->addSegmentAt(free);
+    QCOMPARE(w.document().segments().size(), segs.size() + 1);
+    t->removeSegmentAt(free);
+    QCOMPARE(w.document().segments().size(), segs.size());
+    w.document().undoStack()->undo();
+    QCOMPARE(w.document().segments().size(), segs.size() + 1);
+    // Dragging an edge with the mouse is one undo step however far it goes.
+    w.document().undoStack()->undo();
+    const int steps = w.document().undoStack()->index();
+    auto first = rec.indexOfFrame(segs.front().last);
+    QVERIFY(first);
+    const QPoint at(int(std::lround(t->xOfRow(*first))), 20);
+    QTest::mousePress(t, Qt::LeftButton, {}, at);
+    for (int dx = 2; dx <= 10; dx += 2) {
+        QMouseEvent move(QEvent::MouseMove, at + QPoint(dx, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(t, &move);
+    }
+    QTest::mouseRelease(t, Qt::LeftButton, {}, at + QPoint(10, 0));
+    QCOMPARE(w.document().undoStack()->index(), steps + 1);
+    QVERIFY(w.document().segments().front().last > segs.front().last);
+}
+
+void TestDocument::projectRoundTripsThroughSaveAndOpen()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("grasp.nssproj"));
+    Json saved;
+    std::vector<Constraint> constraints;
+    {
+        MainWindow w;
+        openGrasp(w);
+        auto s = w.document().skill();
+        const int row = rowOf(*s, ConstraintType::Distance);
+        QVERIFY(w.constraintPanel()->model()->setRange(row, 25, 60, false));
+        w.document().setCurrentRow(321);
+        QVERIFY(w.saveProjectAs(path));
+        QVERIFY(!w.document().isModified());
+        saved = projectJson(w.document(), ViewState{321, Json()}, path);
+        constraints = w.document().skill()->constraints;
+    }
+    MainWindow w;
+    QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+    QCOMPARE(w.document().currentRow(), size_t(321));
+    QCOMPARE(w.document().takes().size(), size_t(1));
+    QCOMPARE(w.document().fixedFrame(), QStringLiteral("Cup"));
+    Json reopened = projectJson(w.document(), ViewState{321, Json()}, path);
+    QVERIFY2(sameJson(reopened, saved), "the reopened project differs from the saved one");
+    const auto& c = w.document().skill()->constraints;
+    QCOMPARE(c.size(), constraints.size());
+    for (size_t i = 0; i < c.size(); ++i) {
+        QCOMPARE(c[i].min, constraints[i].min);
+        QCOMPARE(c[i].max, constraints[i].max);
+    }
+    QVERIFY(w.document().skill()->nullspace);
+}
+
+void TestDocument::aProjectSaveThatFailsLeavesTheOldFile()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("p.nssproj"));
+    {
+        std::ofstream(path.toStdString()) << "previous contents\n";
+    }
+    ProjectDocument doc;
+    doc.addTake(kDemos + "/grasp.csv");
+    QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner);
+    const bool root = QFileInfo(dir.path()).isWritable();  // root ignores permissions
+    if (!root) QVERIFY_EXCEPTION_THROWN(saveProject(doc, {}, path), InputError);
+    QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    std::ifstream in(path.toStdString());
+    std::string line;
+    std::getline(in, line);
+    if (!root) QCOMPARE(QString::fromStdString(line), QStringLiteral("previous contents"));
+    // A save into a folder that does not exist fails with the file's name and touches nothing.
+    try {
+        saveProject(doc, {}, dir.filePath(QStringLiteral("missing/p.nssproj")));
+        QFAIL("saving into a missing folder succeeded");
+    } catch (const InputError& e) {
+        QVERIFY(QString::fromStdString(e.message()).contains(QStringLiteral("missing/p.nssproj")));
+    }
+}
+
+void TestDocument::badFilesGiveOneLineErrorsAndChangeNothing()
+{
+    MainWindow w;
+    openGrasp(w);
+    const Json before = projectJson(w.document(), {}, QString());
+    QTemporaryDir dir;
+    struct Case
+    {
+        QString name, text, expect;
+    };
+    const Case cases[] = {
+        {"truncated.csv", QString::fromLatin1("Format Version,1.23,Export Frame Rate,120\n"), "truncated.csv:"},
+        {"objects.json", "{\"objects\": [", "objects.json:1"},
+        {"p.nssproj", "{\"format\": \"nullspace-studio.project\", \"version\": 9}", "unsupported project version 9"},
+        {"q.nssproj", "{\"format\": \"nullspace-studio.project\", \"version\": 1, \"takes\": [{\"path\": \"nope.csv\"}]}",
+         "nope.csv"},
+        {"notes.txt", "hello", "not a take"},
+    };
+    for (const auto& c : cases) {
+        const QString path = dir.filePath(c.name);
+        {
+            std::ofstream(path.toStdString()) << c.text.toStdString();
+        }
+        QVERIFY(!w.openFile(path, true));
+        QVERIFY2(w.lastError().contains(c.expect), qPrintable(w.lastError()));
+        QVERIFY2(!w.lastError().contains('\n'), qPrintable(w.lastError()));
+        if (!c.name.endsWith(QLatin1String(".nssproj")))
+            QCOMPARE(QString::fromStdString(projectJson(w.document(), {}, QString()).dump()),
+                     QString::fromStdString(before.dump()));
+    }
+}
+
+void TestDocument::aBadFileOpensAnErrorDialog()
+{
+    MainWindow w;
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.csv"));
+    {
+        std::ofstream(path.toStdString()) << "not,a,take\n1,2\n";
+    }
+    QString shown;
+    QTimer::singleShot(0, [&] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+            shown = box->text();
+            box->accept();
+        }
+    });
+    QVERIFY(!w.openFile(path, false));
+    QVERIFY2(shown.contains(QStringLiteral("bad.csv")), qPrintable(shown));
+}
+
+void TestDocument::cancellingAFitKeepsTheSkill()
+{
+    MainWindow w;
+    openGrasp(w);
+    auto before = w.document().skill();
+    QSignalSpy cancelled(&w.fitRunner(), &FitRunner::cancelled);
+    w.startFit();
+    w.fitRunner().cancel();
+    QVERIFY(cancelled.count() || cancelled.wait(60000));
+    QVERIFY(w.document().skill() == before);
+}
+
+NSS_GUI_TEST_MAIN(TestDocument)
+#include "test_document.moc"
