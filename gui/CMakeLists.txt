@@ -22,8 +22,9 @@ foreach(qm ${NSS_QM_FILES})
   string(APPEND _qrc "  <file alias=\"${_name}\">${qm}</file>\n")
 endforeach()
 string(APPEND _qrc "</qresource></RCC>\n")
-file(GENERATE OUTPUT ${NSS_I18N_QRC} CONTENT "${_qrc}")
-set_source_files_properties(${NSS_I18N_QRC} PROPERTIES OBJECT_DEPENDS "${NSS_QM_FILES}")
+# Written at configure time so AUTORCC sees the .qm entries and runs after lrelease made them.
+file(WRITE ${NSS_I18N_QRC}.in "${_qrc}")
+configure_file(${NSS_I18N_QRC}.in ${NSS_I18N_QRC} COPYONLY)
 
 add_library(nss_gui STATIC
   document/project_document.cpp

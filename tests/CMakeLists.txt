@@ -43,3 +43,11 @@ function(nss_gui_test name)
 endfunction()
 nss_gui_test(test_gui_document gui/test_document.cpp)
 nss_gui_test(test_gui_render gui/test_render.cpp)
+# The same rendering tests at a fractional pixel ratio: catches int devicePixelRatio() and unscaled
+# mouse positions (the scene in a quarter of the view, picks missing).
+add_test(NAME test_gui_render_hidpi COMMAND test_gui_render)
+set_tests_properties(test_gui_render_hidpi PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1;QT_SCALE_FACTOR=1.5" TIMEOUT 600)
+# Every visible string translated: no unfinished entry in the committed .ts files.
+add_test(NAME translations_complete
+  COMMAND sh -c "! grep -l 'type=\"unfinished\"' ${PROJECT_SOURCE_DIR}/translations/*.ts")

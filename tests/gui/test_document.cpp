@@ -16,7 +16,9 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QMenuBar>
 #include <QMessageBox>
+#include <QTranslator>
 #include <QTableWidget>
 #include <QTemporaryDir>
 
@@ -80,6 +82,7 @@ private slots:
     void badFilesGiveOneLineErrorsAndChangeNothing();
     void aBadFileOpensAnErrorDialog();
     void cancellingAFitKeepsTheSkill();
+    void theEditorSpeaksGermanAndChinese();
 };
 
 namespace {
@@ -356,6 +359,21 @@ void TestDocument::cancellingAFitKeepsTheSkill()
     w.fitRunner().cancel();
     QVERIFY(cancelled.count() || cancelled.wait(60000));
     QVERIFY(w.document().skill() == before);
+}
+
+void TestDocument::theEditorSpeaksGermanAndChinese()
+{
+    for (auto [file, menu] : {std::pair{"nullspace-studio_de.qm", "&Datei"}, std::pair{"nullspace-studio_zh_CN.qm", "文件(&F)"}}) {
+        QTranslator t;
+        QVERIFY2(t.load(QStringLiteral(":/i18n/") + file), file);
+        QCoreApplication::installTranslator(&t);
+        {
+            MainWindow w;
+            QVERIFY(!w.menuBar()->actions().isEmpty());
+            QCOMPARE(w.menuBar()->actions().first()->text(), QString::fromUtf8(menu));
+        }
+        QCoreApplication::removeTranslator(&t);
+    }
 }
 
 NSS_GUI_TEST_MAIN(TestDocument)

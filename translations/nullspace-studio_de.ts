@@ -1,0 +1,486 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>QObject</name>
+    <message>
+        <source> (derived)</source>
+        <translation> (abgeleitet)</translation>
+    </message>
+</context>
+<context>
+    <name>Undo</name>
+    <message>
+        <source>Change Thresholds</source>
+        <translation>Schwellwerte ändern</translation>
+    </message>
+    <message>
+        <source>Choose Frames</source>
+        <translation>Koordinatensysteme wählen</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::CandidatePlot</name>
+    <message>
+        <source>No fit yet</source>
+        <translation>Noch keine Anpassung</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n candidate(s), by DoF</source>
+        <translation><numerusform>%n Kandidat, nach FG</numerusform><numerusform>%n Kandidaten, nach FG</numerusform></translation>
+    </message>
+    <message>
+        <source>required: %1%</source>
+        <translation>gefordert: %1%</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::ConstraintPanel</name>
+    <message>
+        <source>Redundant: %1</source>
+        <translation>Redundant: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Nullspace: %1, %n DoF</source>
+        <translation><numerusform>Nullraum: %1, %n FG</numerusform><numerusform>Nullraum: %1, %n FG</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::ConstraintTableModel</name>
+    <message>
+        <source>Constraint</source>
+        <translation>Bedingung</translation>
+    </message>
+    <message>
+        <source>Constrained</source>
+        <translation>Geführt</translation>
+    </message>
+    <message>
+        <source>Fixed</source>
+        <translation>Fest</translation>
+    </message>
+    <message>
+        <source>Min</source>
+        <translation>Min</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>, opposite</source>
+        <translation>, entgegengesetzt</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>Not a number: %1</source>
+        <translation>Keine Zahl: %1</translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation>%1 bearbeiten</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::FitPanel</name>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Fixed frame</source>
+        <translation>Festes System</translation>
+    </message>
+    <message>
+        <source>Constrained frame</source>
+        <translation>Geführtes System</translation>
+    </message>
+    <message>
+        <source>Position error</source>
+        <translation>Positionsfehler</translation>
+    </message>
+    <message>
+        <source>Rotation error</source>
+        <translation>Rotationsfehler</translation>
+    </message>
+    <message>
+        <source>Explained poses</source>
+        <translation>Erklärte Posen</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Anpassen</translation>
+    </message>
+    <message>
+        <source>Fit every candidate model to the relative poses and choose one (Ctrl+F)</source>
+        <translation>Alle Kandidatenmodelle an die Relativposen anpassen und eines wählen (Strg+F)</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>DoF</source>
+        <translation>FG</translation>
+    </message>
+    <message>
+        <source>Explained</source>
+        <translation>Erklärt</translation>
+    </message>
+    <message>
+        <source>RMS mm</source>
+        <translation>RMS mm</translation>
+    </message>
+    <message>
+        <source>RMS °</source>
+        <translation>RMS °</translation>
+    </message>
+    <message>
+        <source>Skill loaded from a file: fit again to see the candidates.</source>
+        <translation>Fertigkeit aus einer Datei geladen: erneut anpassen, um die Kandidaten zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1 (%2 DoF): %3% of %4 poses within the limits</source>
+        <translation>%1 (%2 FG): %3% von %4 Posen innerhalb der Grenzen</translation>
+    </message>
+    <message>
+        <source>No model explains enough poses: raise the error limits or lower the explained share.</source>
+        <translation>Kein Modell erklärt genug Posen: Fehlergrenzen erhöhen oder den erklärten Anteil senken.</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::MainWindow</name>
+    <message>
+        <source>Play or pause the take (Space)</source>
+        <translation>Aufnahme abspielen oder anhalten (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Takes and Objects</source>
+        <translation>Aufnahmen und Objekte</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Anpassen</translation>
+    </message>
+    <message>
+        <source>Constraints</source>
+        <translation>Bedingungen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Selected %1</source>
+        <translation>%1 ausgewählt</translation>
+    </message>
+    <message>
+        <source>The fit failed: %1</source>
+        <translation>Die Anpassung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Fit cancelled</source>
+        <translation>Anpassung abgebrochen</translation>
+    </message>
+    <message>
+        <source>Open a Motive take (File ▸ Open, or drop it here) to begin</source>
+        <translation>Zum Beginnen eine Motive-Aufnahme öffnen (Datei ▸ Öffnen, oder hierher ziehen)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>&amp;Neues Projekt</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>Ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Save Project</source>
+        <translation>Projekt &amp;speichern</translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As…</source>
+        <translation>Projekt speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Skill…</source>
+        <translation>Fertigkeit &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Camera</source>
+        <translation>Kamera &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Skill</source>
+        <translation>&amp;Fertigkeit</translation>
+    </message>
+    <message>
+        <source>&amp;Fit</source>
+        <translation>&amp;Anpassen</translation>
+    </message>
+    <message>
+        <source>&amp;Detect Demonstrations</source>
+        <translation>Demonstrationen &amp;erkennen</translation>
+    </message>
+    <message>
+        <source>Detect Demonstrations</source>
+        <translation>Demonstrationen erkennen</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>&amp;Abspielen</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About Nullspace Studio</source>
+        <translation>Ü&amp;ber Nullspace Studio</translation>
+    </message>
+    <message>
+        <source>About Nullspace Studio</source>
+        <translation>Über Nullspace Studio</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Nullspace Studio %1&lt;/b&gt;&lt;p&gt;Learn robot skills from human demonstrations as geometric nullspaces.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Nullspace Studio %1&lt;/b&gt;&lt;p&gt;Roboterfertigkeiten aus menschlichen Demonstrationen als geometrische Nullräume lernen.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Haupt</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <source>%1[*] — Nullspace Studio</source>
+        <translation>%1[*] — Nullspace Studio</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio</source>
+        <translation>Nullspace Studio</translation>
+    </message>
+    <message>
+        <source>Open Skill</source>
+        <translation>Fertigkeit öffnen</translation>
+    </message>
+    <message>
+        <source>%1: not a take (.csv), object library or skill (.json), or project (.nssproj)</source>
+        <translation>%1: weder Aufnahme (.csv), Objektbibliothek oder Fertigkeit (.json) noch Projekt (.nssproj)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio files (*.nssproj *.csv *.json);;Projects (*.nssproj);;Motive takes (*.csv);;Object libraries and skills (*.json);;All files (*)</source>
+        <translation>Nullspace-Studio-Dateien (*.nssproj *.csv *.json);;Projekte (*.nssproj);;Motive-Aufnahmen (*.csv);;Objektbibliotheken und Fertigkeiten (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>Projekt speichern</translation>
+    </message>
+    <message>
+        <source>Projects (*.nssproj)</source>
+        <translation>Projekte (*.nssproj)</translation>
+    </message>
+    <message>
+        <source>There is no skill to export yet: fit one first.</source>
+        <translation>Es gibt noch keine Fertigkeit zum Exportieren: zuerst eine anpassen.</translation>
+    </message>
+    <message>
+        <source>Export Skill</source>
+        <translation>Fertigkeit exportieren</translation>
+    </message>
+    <message>
+        <source>Skills (*.json)</source>
+        <translation>Fertigkeiten (*.json)</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Save them?</source>
+        <translation>Das Projekt hat ungespeicherte Änderungen. Speichern?</translation>
+    </message>
+    <message>
+        <source>Open a take first.</source>
+        <translation>Zuerst eine Aufnahme öffnen.</translation>
+    </message>
+    <message>
+        <source>Choose the fixed and constrained frames first (%1).</source>
+        <translation>Zuerst das feste und das geführte System wählen (%1).</translation>
+    </message>
+    <message>
+        <source>Fitting…</source>
+        <translation>Anpassung läuft…</translation>
+    </message>
+    <message>
+        <source>Fit Skill</source>
+        <translation>Fertigkeit anpassen</translation>
+    </message>
+    <message>
+        <source>Fitted %1 (%2 DoF) to %3 poses</source>
+        <translation>%1 (%2 FG) an %3 Posen angepasst</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Recover work</source>
+        <translation>Arbeit wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio did not close properly last time. Recover the autosaved project?</source>
+        <translation>Nullspace Studio wurde zuletzt nicht ordnungsgemäß beendet. Das automatisch gespeicherte Projekt wiederherstellen?</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>The language changes when Nullspace Studio starts again.</source>
+        <translation>Die Sprache ändert sich beim nächsten Start von Nullspace Studio.</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::TakesPanel</name>
+    <message>
+        <source>Item</source>
+        <translation>Element</translation>
+    </message>
+    <message>
+        <source>Tracked</source>
+        <translation>Verfolgt</translation>
+    </message>
+    <message>
+        <source>%1 frames, %2 Hz</source>
+        <translation>%1 Bilder, %2 Hz</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n marker(s)</source>
+        <translation><numerusform>%n Marker</numerusform><numerusform>%n Marker</numerusform></translation>
+    </message>
+    <message>
+        <source>objects</source>
+        <translation>Objekte</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::TimelineWidget</name>
+    <message>
+        <source>Click or drag to scrub; drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
+        <translation>Klicken oder ziehen zum Spulen; Rand einer Demonstration ziehen zum Anpassen; Rechtsklick zum Hinzufügen oder Entfernen</translation>
+    </message>
+    <message>
+        <source>Open a take to see its timeline</source>
+        <translation>Eine Aufnahme öffnen, um ihre Zeitleiste zu sehen</translation>
+    </message>
+    <message numerus="yes">
+        <source>frame %1 · %2 s · %n demonstration(s)</source>
+        <translation><numerusform>Bild %1 · %2 s · %n Demonstration</numerusform><numerusform>Bild %1 · %2 s · %n Demonstrationen</numerusform></translation>
+    </message>
+    <message>
+        <source>Adjust Demonstration</source>
+        <translation>Demonstration anpassen</translation>
+    </message>
+    <message>
+        <source>Add Demonstration</source>
+        <translation>Demonstration hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove Demonstration</source>
+        <translation>Demonstration entfernen</translation>
+    </message>
+    <message>
+        <source>Add Demonstration Here</source>
+        <translation>Demonstration hier hinzufügen</translation>
+    </message>
+</context>
+</TS>

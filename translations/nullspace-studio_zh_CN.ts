@@ -1,0 +1,486 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>QObject</name>
+    <message>
+        <source> (derived)</source>
+        <translation>（派生）</translation>
+    </message>
+</context>
+<context>
+    <name>Undo</name>
+    <message>
+        <source>Change Thresholds</source>
+        <translation>更改阈值</translation>
+    </message>
+    <message>
+        <source>Choose Frames</source>
+        <translation>选择坐标系</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::CandidatePlot</name>
+    <message>
+        <source>No fit yet</source>
+        <translation>尚未拟合</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n candidate(s), by DoF</source>
+        <translation><numerusform>%n 个候选，按自由度排序</numerusform></translation>
+    </message>
+    <message>
+        <source>required: %1%</source>
+        <translation>要求：%1%</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::ConstraintPanel</name>
+    <message>
+        <source>Redundant: %1</source>
+        <translation>冗余：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Nullspace: %1, %n DoF</source>
+        <translation><numerusform>零空间：%1，%n 自由度</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::ConstraintTableModel</name>
+    <message>
+        <source>Constraint</source>
+        <translation>约束</translation>
+    </message>
+    <message>
+        <source>Constrained</source>
+        <translation>受约束</translation>
+    </message>
+    <message>
+        <source>Fixed</source>
+        <translation>固定</translation>
+    </message>
+    <message>
+        <source>Min</source>
+        <translation>最小</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>, opposite</source>
+        <translation>，反向</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <source>Not a number: %1</source>
+        <translation>不是数字：%1</translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation>编辑 %1</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::FitPanel</name>
+    <message>
+        <source> mm</source>
+        <translation> 毫米</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Fixed frame</source>
+        <translation>固定坐标系</translation>
+    </message>
+    <message>
+        <source>Constrained frame</source>
+        <translation>受约束坐标系</translation>
+    </message>
+    <message>
+        <source>Position error</source>
+        <translation>位置误差</translation>
+    </message>
+    <message>
+        <source>Rotation error</source>
+        <translation>旋转误差</translation>
+    </message>
+    <message>
+        <source>Explained poses</source>
+        <translation>已解释位姿</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>拟合</translation>
+    </message>
+    <message>
+        <source>Fit every candidate model to the relative poses and choose one (Ctrl+F)</source>
+        <translation>将所有候选模型拟合到相对位姿并选择一个 (Ctrl+F)</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <source>DoF</source>
+        <translation>自由度</translation>
+    </message>
+    <message>
+        <source>Explained</source>
+        <translation>已解释</translation>
+    </message>
+    <message>
+        <source>RMS mm</source>
+        <translation>均方根 毫米</translation>
+    </message>
+    <message>
+        <source>RMS °</source>
+        <translation>均方根 °</translation>
+    </message>
+    <message>
+        <source>Skill loaded from a file: fit again to see the candidates.</source>
+        <translation>技能从文件加载：重新拟合以查看候选模型。</translation>
+    </message>
+    <message>
+        <source>%1 (%2 DoF): %3% of %4 poses within the limits</source>
+        <translation>%1（%2 自由度）：%4 个位姿中 %3% 在限值内</translation>
+    </message>
+    <message>
+        <source>No model explains enough poses: raise the error limits or lower the explained share.</source>
+        <translation>没有模型能解释足够的位姿：请提高误差限值或降低解释比例。</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::MainWindow</name>
+    <message>
+        <source>Play or pause the take (Space)</source>
+        <translation>播放或暂停录制（空格）</translation>
+    </message>
+    <message>
+        <source>Takes and Objects</source>
+        <translation>录制与物体</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>拟合</translation>
+    </message>
+    <message>
+        <source>Constraints</source>
+        <translation>约束</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Selected %1</source>
+        <translation>已选择 %1</translation>
+    </message>
+    <message>
+        <source>The fit failed: %1</source>
+        <translation>拟合失败：%1</translation>
+    </message>
+    <message>
+        <source>Fit cancelled</source>
+        <translation>拟合已取消</translation>
+    </message>
+    <message>
+        <source>Open a Motive take (File ▸ Open, or drop it here) to begin</source>
+        <translation>打开一个 Motive 录制以开始（文件 ▸ 打开，或拖放到此处）</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>新建项目(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>打开(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Save Project</source>
+        <translation>保存项目(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As…</source>
+        <translation>项目另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Skill…</source>
+        <translation>导出技能(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>首选项(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Camera</source>
+        <translation>重置相机(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Skill</source>
+        <translation>技能(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Fit</source>
+        <translation>拟合(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Detect Demonstrations</source>
+        <translation>检测演示(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Detect Demonstrations</source>
+        <translation>检测演示</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>播放(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About Nullspace Studio</source>
+        <translation>关于 Nullspace Studio(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About Nullspace Studio</source>
+        <translation>关于 Nullspace Studio</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Nullspace Studio %1&lt;/b&gt;&lt;p&gt;Learn robot skills from human demonstrations as geometric nullspaces.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Nullspace Studio %1&lt;/b&gt;&lt;p&gt;将人类演示学习为几何零空间形式的机器人技能。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>%1[*] — Nullspace Studio</source>
+        <translation>%1[*] — Nullspace Studio</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio</source>
+        <translation>Nullspace Studio</translation>
+    </message>
+    <message>
+        <source>Open Skill</source>
+        <translation>打开技能</translation>
+    </message>
+    <message>
+        <source>%1: not a take (.csv), object library or skill (.json), or project (.nssproj)</source>
+        <translation>%1：不是录制 (.csv)、物体库或技能 (.json)，也不是项目 (.nssproj)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>已打开 %1</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>打开</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio files (*.nssproj *.csv *.json);;Projects (*.nssproj);;Motive takes (*.csv);;Object libraries and skills (*.json);;All files (*)</source>
+        <translation>Nullspace Studio 文件 (*.nssproj *.csv *.json);;项目 (*.nssproj);;Motive 录制 (*.csv);;物体库和技能 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>保存项目</translation>
+    </message>
+    <message>
+        <source>Projects (*.nssproj)</source>
+        <translation>项目 (*.nssproj)</translation>
+    </message>
+    <message>
+        <source>There is no skill to export yet: fit one first.</source>
+        <translation>尚无可导出的技能：请先拟合。</translation>
+    </message>
+    <message>
+        <source>Export Skill</source>
+        <translation>导出技能</translation>
+    </message>
+    <message>
+        <source>Skills (*.json)</source>
+        <translation>技能 (*.json)</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1：无法写入：%2</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>已导出 %1</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存的更改</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Save them?</source>
+        <translation>项目有未保存的更改。是否保存？</translation>
+    </message>
+    <message>
+        <source>Open a take first.</source>
+        <translation>请先打开一个录制。</translation>
+    </message>
+    <message>
+        <source>Choose the fixed and constrained frames first (%1).</source>
+        <translation>请先选择固定和受约束坐标系（%1）。</translation>
+    </message>
+    <message>
+        <source>Fitting…</source>
+        <translation>正在拟合…</translation>
+    </message>
+    <message>
+        <source>Fit Skill</source>
+        <translation>拟合技能</translation>
+    </message>
+    <message>
+        <source>Fitted %1 (%2 DoF) to %3 poses</source>
+        <translation>已将 %1（%2 自由度）拟合到 %3 个位姿</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <source>Recover work</source>
+        <translation>恢复工作</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio did not close properly last time. Recover the autosaved project?</source>
+        <translation>Nullspace Studio 上次未正常关闭。是否恢复自动保存的项目？</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <source>System language</source>
+        <translation>系统语言</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>语言</translation>
+    </message>
+    <message>
+        <source>The language changes when Nullspace Studio starts again.</source>
+        <translation>语言将在 Nullspace Studio 下次启动时更改。</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::TakesPanel</name>
+    <message>
+        <source>Item</source>
+        <translation>项目</translation>
+    </message>
+    <message>
+        <source>Tracked</source>
+        <translation>跟踪率</translation>
+    </message>
+    <message>
+        <source>%1 frames, %2 Hz</source>
+        <translation>%1 帧，%2 Hz</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n marker(s)</source>
+        <translation><numerusform>%n 个标记点</numerusform></translation>
+    </message>
+    <message>
+        <source>objects</source>
+        <translation>物体</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::TimelineWidget</name>
+    <message>
+        <source>Click or drag to scrub; drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
+        <translation>单击或拖动以定位；拖动演示的边缘以调整；右键单击以添加或删除</translation>
+    </message>
+    <message>
+        <source>Open a take to see its timeline</source>
+        <translation>打开录制以查看其时间轴</translation>
+    </message>
+    <message numerus="yes">
+        <source>frame %1 · %2 s · %n demonstration(s)</source>
+        <translation><numerusform>第 %1 帧 · %2 秒 · %n 个演示</numerusform></translation>
+    </message>
+    <message>
+        <source>Adjust Demonstration</source>
+        <translation>调整演示</translation>
+    </message>
+    <message>
+        <source>Add Demonstration</source>
+        <translation>添加演示</translation>
+    </message>
+    <message>
+        <source>Remove Demonstration</source>
+        <translation>删除演示</translation>
+    </message>
+    <message>
+        <source>Add Demonstration Here</source>
+        <translation>在此添加演示</translation>
+    </message>
+</context>
+</TS>
