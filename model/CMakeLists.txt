@@ -21,6 +21,7 @@ add_library(nss_model
   src/path_models.cpp
   src/objects.cpp
   src/pose.cpp
+  src/project_format.cpp
   src/product_model.cpp
   src/recording.cpp
   src/relative_poses.cpp

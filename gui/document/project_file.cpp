@@ -28,22 +28,20 @@ QString resolve(const QString& projectPath, const QString& file)
 
 Json projectJson(const ProjectDocument& doc, const ViewState& view, const QString& projectPath)
 {
-    Json takes = Json::array(), segments = Json::array();
-    for (const auto& t : doc.takes()) takes.push_back({{"path", relativeTo(projectPath, t.path).toStdString()}});
-    for (const auto& s : doc.segments()) segments.push_back({{"take", s.take}, {"first", s.first}, {"last", s.last}});
+    ProjectData p;
+    for (const auto& t : doc.takes()) p.takes.push_back(relativeTo(projectPath, t.path).toStdString());
+    if (!doc.objectsPath().isEmpty()) p.objects = relativeTo(projectPath, doc.objectsPath()).toStdString();
+    p.fixed = doc.fixedFrame().toStdString();
+    p.constrained = doc.constrainedFrame().toStdString();
+    p.segments = doc.segments();
     const Thresholds th = doc.thresholds();
-    Json j = {{"format", kProjectFormat},
-              {"version", kProjectVersion},
-              {"takes", takes},
-              {"objects", doc.objectsPath().isEmpty() ? "" : relativeTo(projectPath, doc.objectsPath()).toStdString()},
-              {"fixed", doc.fixedFrame().toStdString()},
-              {"constrained", doc.constrainedFrame().toStdString()},
-              {"segments", segments},
-              {"thresholds", {{"translation_mm", th.translationMm}, {"rotation_deg", th.rotationDeg},
-                              {"min_inliers", th.minInliers}}},
-              {"skill", doc.skill() && doc.skill()->nullspace ? skillDocument(*doc.skill()) : Json()},
-              {"view", {{"row", view.row}, {"camera", view.camera}}}};
-    return j;
+    p.translationMm = th.translationMm;
+    p.rotationDeg = th.rotationDeg;
+    p.minInliers = th.minInliers;
+    if (doc.skill() && doc.skill()->nullspace) p.skill = skillDocument(*doc.skill());
+    p.row = view.row;
+    p.camera = view.camera;
+    return projectToJson(p);
 }
 
 void saveProject(const ProjectDocument& doc, const ViewState& view, const QString& path)
@@ -59,71 +57,33 @@ void saveProject(const ProjectDocument& doc, const ViewState& view, const QStrin
 ViewState openProject(ProjectDocument& doc, const QString& path)
 {
     const std::string file = path.toStdString();
-    Json j = readJsonFile(file);
-    auto bad = [&](const std::string& what) { return InputError(file, 0, what); };
-    if (!j.is_object() || j.value("format", std::string()) != kProjectFormat)
-        throw bad(std::string("not a project file: 'format' must be \"") + kProjectFormat + "\"");
-    if (!j.contains("version") || !j["version"].is_number_integer()) throw bad("missing integer field 'version'");
-    if (j["version"].get<int>() != kProjectVersion)
-        throw bad("unsupported project version " + std::to_string(j["version"].get<int>()) + " (this build reads version " +
-                  std::to_string(kProjectVersion) + ")");
+    const ProjectData p = projectFromJson(readJsonFile(file), file);
     // Everything is read first and the document replaced only at the end: a project that fails to
     // open leaves the session as it was.
-    ViewState view;
     std::vector<std::pair<QString, std::shared_ptr<const Recording>>> takes;
-    std::shared_ptr<const ObjectLibrary> objects;
-    QString objectsPath, fixed, constrained;
-    std::vector<FrameRange> segments;
-    Thresholds th;
-    std::shared_ptr<const SkillState> skill;
-    try {
-        for (const auto& t : j.at("takes")) {
-            const QString take = resolve(path, QString::fromStdString(t.at("path").get<std::string>()));
-            takes.emplace_back(take, std::make_shared<const Recording>(readMotiveCsv(take.toStdString())));
-        }
-        const std::string objectsFile = j.value("objects", std::string());
-        if (!objectsFile.empty()) {
-            objectsPath = resolve(path, QString::fromStdString(objectsFile));
-            objects = std::make_shared<const ObjectLibrary>(readObjectLibrary(objectsPath.toStdString()));
-        }
-        fixed = QString::fromStdString(j.value("fixed", std::string()));
-        constrained = QString::fromStdString(j.value("constrained", std::string()));
-        for (const auto& s : j.value("segments", Json::array())) {
-            FrameRange r{s.at("take").get<int>(), s.at("first").get<int64_t>(), s.at("last").get<int64_t>()};
-            if (r.take < 0 || r.take >= int(takes.size()) || r.first > r.last)
-                throw bad("segment " + s.dump() + " names no frames of the project's takes");
-            segments.push_back(r);
-        }
-        if (j.contains("thresholds")) {
-            const Json& t = j["thresholds"];
-            th = Thresholds{t.at("translation_mm").get<double>(), t.at("rotation_deg").get<double>(),
-                            t.at("min_inliers").get<double>()};
-            if (!(th.translationMm > 0 && th.rotationDeg > 0 && th.minInliers > 0 && th.minInliers <= 1))
-                throw bad("thresholds must be positive and min_inliers in (0, 1]");
-        }
-        if (j.contains("skill") && !j["skill"].is_null()) skill = skillFromDocument(j["skill"], file);
-        if (j.contains("view")) {
-            view.row = j["view"].value("row", size_t(0));
-            view.camera = j["view"].value("camera", Json());
-        }
-    } catch (const InputError&) {
-        throw;
-    } catch (const Json::exception& e) {
-        throw bad(std::string("malformed project: ") + e.what());
-    } catch (const std::exception& e) {
-        throw bad(e.what());
+    for (const auto& t : p.takes) {
+        const QString take = resolve(path, QString::fromStdString(t));
+        takes.emplace_back(take, std::make_shared<const Recording>(readMotiveCsv(take.toStdString())));
     }
+    std::shared_ptr<const ObjectLibrary> objects;
+    QString objectsPath;
+    if (!p.objects.empty()) {
+        objectsPath = resolve(path, QString::fromStdString(p.objects));
+        objects = std::make_shared<const ObjectLibrary>(readObjectLibrary(objectsPath.toStdString()));
+    }
+    std::shared_ptr<const SkillState> skill;
+    if (!p.skill.is_null()) skill = skillFromDocument(p.skill, file);
     doc.clear();
-    for (auto& [p, rec] : takes) doc.addTake(p, rec);
+    for (auto& [take, rec] : takes) doc.addTake(take, rec);
     doc.setObjects(objectsPath, objects);
-    doc.setFrames(fixed, constrained);
-    doc.setSegments(segments);
-    doc.setThresholds(th);
+    doc.setFrames(QString::fromStdString(p.fixed), QString::fromStdString(p.constrained));
+    doc.setSegments(p.segments);
+    doc.setThresholds(Thresholds{p.translationMm, p.rotationDeg, p.minInliers});
     doc.setSkill(skill);
     doc.undoStack()->clear();
     doc.setFilePath(path);
-    doc.setCurrentRow(view.row);
-    return view;
+    doc.setCurrentRow(p.row);
+    return ViewState{p.row, p.camera};
 }
 
 } // namespace nss::gui

@@ -3,12 +3,12 @@
 // library, frames, demonstrations, thresholds, the edited skill and the view. Saved atomically.
 #include "document/project_document.h"
 
+#include "nss/project_format.h"
+
 #include <QString>
 
 namespace nss::gui {
 
-inline constexpr const char* kProjectFormat = "nullspace-studio.project";
-inline constexpr int kProjectVersion = 1;
 
 // The view state a project remembers besides the document.
 struct ViewState

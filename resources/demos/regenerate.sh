@@ -9,3 +9,6 @@ for skill in grasp place move pull mix pour; do
 done
 "$NSS" synth objects -o "$D/../objects"
 "$NSS" synth tea --seed 2026 -o "$D/tea.csv" --truth "$D/tea.steps.json"
+# The demo project the editor opens (README): the grasp take with the objects and its fitted skill.
+"$NSS" fit "$D/grasp.csv" --fixed Cup --constrained Hand --objects "$D/../objects/objects.json" \
+    --project "$D/grasp.nssproj" 2>/dev/null

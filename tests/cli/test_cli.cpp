@@ -3,6 +3,8 @@
 #include "nss/kinematics.h"
 #include "nss/mesh.h"
 #include "nss/objects.h"
+#include "nss/error.h"
+#include "nss/project_format.h"
 #include "nss/skill_file.h"
 
 #include <cstdio>
@@ -527,4 +529,29 @@ TEST_F(Cli, SolveTheGraspForTheICubLeftArmWithTorso)
     int rows = 0;
     while (std::getline(in, line)) rows += std::count(line.begin(), line.end(), ',') == 16;
     EXPECT_EQ(rows, 10);
+}
+
+TEST_F(Cli, FitWritesAProjectTheEditorOpens)
+{
+    fs::create_directories(dir / "projects");
+    fs::create_directories(dir / "takes");
+    ASSERT_EQ(run("synth grasp --seed 5 -o " + path("takes/grasp.csv")).status, 0);
+    Outcome fit = run("fit " + path("takes/grasp.csv") + " --fixed Cup --constrained Hand --project " +
+                      path("projects/grasp.nssproj") + " -o " + path("grasp.skill.json"));
+    ASSERT_EQ(fit.status, 0) << fit.err;
+    const nss::Json j = nss::readJsonFile(path("projects/grasp.nssproj"));
+    const nss::ProjectData p = nss::projectFromJson(j, "grasp.nssproj");
+    ASSERT_EQ(p.takes.size(), 1u);
+    EXPECT_EQ(p.takes[0], "../takes/grasp.csv");  // relative to the project's folder
+    EXPECT_EQ(p.fixed, "Cup");
+    EXPECT_EQ(p.constrained, "Hand");
+    EXPECT_FALSE(p.segments.empty());
+    EXPECT_EQ(p.skill["nullspace"], nss::readJsonFile(path("grasp.skill.json"))["nullspace"]);
+    // A project that names a version this build does not read is refused with the file's name.
+    nss::Json future = j;
+    future["version"] = 2;
+    EXPECT_THROW(nss::projectFromJson(future, "f.nssproj"), nss::InputError);
+    nss::Json badSegment = j;
+    badSegment["segments"][0]["take"] = 3;
+    EXPECT_THROW(nss::projectFromJson(badSegment, "f.nssproj"), nss::InputError);
 }

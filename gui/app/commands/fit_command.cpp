@@ -2,7 +2,9 @@
 #include "cli_common.h"
 
 #include "nss/constraints.h"
+#include "nss/atomic_file.h"
 #include "nss/fit_job.h"
+#include "nss/project_format.h"
 #include "nss/error.h"
 #include "nss/model_selection.h"
 #include "nss/motive_csv.h"
@@ -10,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,7 +23,7 @@ namespace {
 struct FitArgs
 {
     std::vector<std::string> takes;
-    std::string fixed, constrained, frames, objects, point, maxError, output;
+    std::string fixed, constrained, frames, objects, point, maxError, output, project;
     std::vector<std::string> models;
     double minInliers = 0.8;
     bool zUp = false, symmetric = false;
@@ -85,7 +88,24 @@ int runFit(const FitArgs& a)
         return JobFailed;
     }
     const Json skill = skillJson(out, req, a.takes, std::string("nullspace-studio ") + NSS_VERSION);
-    emit(a.output, skill.dump(2) + "\n");
+    if (!a.project.empty()) {
+        // A project the editor opens with this fit ready: paths relative to the project's folder.
+        namespace fs = std::filesystem;
+        const fs::path dir = fs::absolute(a.project).parent_path();
+        auto rel = [&](const std::string& f) { return fs::relative(fs::absolute(f), dir).generic_string(); };
+        ProjectData p;
+        for (const auto& t : a.takes) p.takes.push_back(rel(t));
+        if (!a.objects.empty()) p.objects = rel(a.objects);
+        p.fixed = a.fixed;
+        p.constrained = a.constrained;
+        p.segments = out.segments;
+        p.translationMm = sel.maxTranslation * 1000;
+        p.rotationDeg = sel.maxRotation * 180 / M_PI;
+        p.minInliers = sel.minInlierFraction;
+        p.skill = skill;
+        writeFileAtomically(a.project, projectToJson(p).dump(2) + "\n");
+    }
+    if (a.project.empty() || !a.output.empty()) emit(a.output, skill.dump(2) + "\n");
     const auto& rel = out.used;
     const auto& used = out.segments;
     const std::string& segmentMode = out.segmentMode;
@@ -131,7 +151,8 @@ Action addFitCommand(CLI::App& app)
     c->add_flag("--z-up", a->zUp, "The take was exported Z-up: remap it to Motive's Y-up");
     c->add_flag("--symmetric", a->symmetric,
                 "Generalise turns about the fixed object's symmetry axis (its cylinder or circle) to the full circle");
-    c->add_option("-o,--output", a->output, "Write SKILL.json here (default: stdout)");
+    c->add_option("-o,--output", a->output, "Write SKILL.json here (default: stdout, unless --project is given)");
+    c->add_option("--project", a->project, "Also write an editor project (.nssproj) with the takes, objects and this fit");
     return [a] { return runFit(*a); };
 }
 
