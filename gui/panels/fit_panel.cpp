@@ -46,10 +46,12 @@ FitPanel::FitPanel(ProjectDocument& doc, QWidget* parent) : QWidget(parent), mDo
     mSummary->setWordWrap(true);
     mTable = new QTableWidget(0, 5);
     mTable->setHorizontalHeaderLabels({tr("Model"), tr("DoF"), tr("Explained"), tr("RMS mm"), tr("RMS °")});
-    mTable->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mTable->horizontalHeader()->setStretchLastSection(true);
     mTable->verticalHeader()->hide();
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    mTable->setMinimumHeight(160);
     mPlot = new CandidatePlot;
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
@@ -113,29 +115,67 @@ void FitPanel::thresholdsEdited()
     emit thresholdsEditedByUser();
 }
 
+namespace {
+
+// One row of the candidate table, from a live fit or from a skill file's fit report.
+struct CandidateRow
+{
+    QString name;
+    int dof = 0;
+    double inliers = 0, rmsT = 0, rmsR = 0;
+    bool accepted = false;
+};
+
+std::vector<CandidateRow> rowsOf(const SkillState& skill, int& chosen)
+{
+    std::vector<CandidateRow> rows;
+    chosen = -1;
+    if (skill.fit) {
+        const auto& sel = skill.fit->selection;
+        for (const auto& c : sel.candidates)
+            rows.push_back({QString::fromStdString(c.model->name()), c.model->dof(), c.inlierFraction, c.rmsTranslation,
+                            c.rmsRotation, c.accepted});
+        chosen = sel.chosen;
+        return rows;
+    }
+    // A skill from a file: its report lists the candidates in selection order; the first accepted won.
+    try {
+        for (const auto& c : skill.fitReport.value("candidates", Json::array())) {
+            rows.push_back({QString::fromStdString(c.at("model").get<std::string>()), c.at("dof").get<int>(),
+                            c.at("inlier_fraction").get<double>(), c.at("rms_translation_m").get<double>(),
+                            c.at("rms_rotation_rad").get<double>(), c.at("accepted").get<bool>()});
+            if (chosen < 0 && rows.back().accepted) chosen = int(rows.size()) - 1;
+        }
+    } catch (const Json::exception&) {
+        rows.clear();  // a report written by another tool: show no candidates rather than wrong ones
+        chosen = -1;
+    }
+    return rows;
+}
+
+} // namespace
+
 void FitPanel::refreshCandidates()
 {
     auto skill = mDoc.skill();
     mTable->setRowCount(0);
     std::vector<CandidatePlot::Bar> bars;
-    if (!skill || !skill->fit) {
+    int chosen = -1;
+    const std::vector<CandidateRow> rows = skill ? rowsOf(*skill, chosen) : std::vector<CandidateRow>{};
+    if (rows.empty()) {
         mSummary->setText(skill ? tr("Skill loaded from a file: fit again to see the candidates.") : QString());
         mPlot->setBars({}, mDoc.thresholds().minInliers);
         return;
     }
-    const auto& sel = skill->fit->selection;
-    mTable->setRowCount(int(sel.candidates.size()));
-    for (size_t i = 0; i < sel.candidates.size(); ++i) {
-        const CandidateFit& c = sel.candidates[i];
-        const bool chosen = int(i) == sel.chosen;
-        const QString name = QString::fromStdString(c.model->name());
-        const QStringList cells = {name, QString::number(c.model->dof()),
-                                   QString::number(100 * c.inlierFraction, 'f', 1) + "%",
-                                   QString::number(1000 * c.rmsTranslation, 'f', 2),
-                                   QString::number(c.rmsRotation * 180 / M_PI, 'f', 2)};
+    mTable->setRowCount(int(rows.size()));
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const CandidateRow& c = rows[i];
+        const bool isChosen = int(i) == chosen;
+        const QStringList cells = {c.name, QString::number(c.dof), QString::number(100 * c.inliers, 'f', 1) + "%",
+                                   QString::number(1000 * c.rmsT, 'f', 2), QString::number(c.rmsR * 180 / M_PI, 'f', 2)};
         for (int k = 0; k < cells.size(); ++k) {
             auto* item = new QTableWidgetItem(cells[k]);
-            if (chosen) {
+            if (isChosen) {
                 QFont f = item->font();
                 f.setBold(true);
                 item->setFont(f);
@@ -145,17 +185,17 @@ void FitPanel::refreshCandidates()
             }
             mTable->setItem(int(i), k, item);
         }
-        bars.push_back({name, c.model->dof(), c.inlierFraction, c.accepted, chosen});
+        bars.push_back({c.name, c.dof, c.inliers, c.accepted, isChosen});
     }
     mPlot->setBars(std::move(bars), mDoc.thresholds().minInliers);
-    const CandidateFit* best = sel.best();
-    mSummary->setText(best ? tr("%1 (%2 DoF): %3% of %4 poses within the limits")
-                                 .arg(QString::fromStdString(best->model->name()))
-                                 .arg(best->model->dof())
-                                 .arg(100 * best->inlierFraction, 0, 'f', 1)
-                                 .arg(skill->fit->used.size())
-                           : tr("No model explains enough poses: raise the error limits or lower the explained share."));
-    if (sel.chosen >= 0) mTable->scrollToItem(mTable->item(sel.chosen, 0));
+    const size_t poses = skill->fit ? skill->fit->used.size() : skill->fitReport.value("samples", size_t(0));
+    mSummary->setText(chosen >= 0 ? tr("%1 (%2 DoF): %3% of %4 poses within the limits")
+                                        .arg(rows[size_t(chosen)].name)
+                                        .arg(rows[size_t(chosen)].dof)
+                                        .arg(100 * rows[size_t(chosen)].inliers, 0, 'f', 1)
+                                        .arg(poses)
+                                  : tr("No model explains enough poses: raise the error limits or lower the explained share."));
+    if (chosen >= 0) mTable->scrollToItem(mTable->item(chosen, 0));
 }
 
 } // namespace nss::gui

@@ -13,11 +13,14 @@
 namespace nss::gui {
 namespace {
 
-osg::Vec4 bodyColour(const std::string& name)
+// Bodies take colours in the order the take lists them, so two bodies of a take never share one.
+osg::Vec4 bodyColour(const Recording& rec, const std::string& name)
 {
-    static const osg::Vec4 palette[] = {{0.95f, 0.6f, 0.2f, 1}, {0.3f, 0.7f, 0.95f, 1}, {0.75f, 0.45f, 0.9f, 1},
+    static const osg::Vec4 palette[] = {{0.95f, 0.6f, 0.2f, 1}, {0.55f, 0.75f, 0.95f, 1}, {0.75f, 0.45f, 0.9f, 1},
                                         {0.95f, 0.85f, 0.3f, 1}, {0.4f, 0.85f, 0.6f, 1}, {0.95f, 0.45f, 0.55f, 1}};
-    return palette[std::hash<std::string>{}(name) % 6];
+    size_t k = 0;
+    while (k < rec.bodies.size() && rec.bodies[k].name != name) ++k;
+    return palette[k % 6];
 }
 
 const Recording* firstTake(const ProjectDocument& doc)
@@ -113,8 +116,8 @@ void SceneBuilder::rebuildAll(const ProjectDocument& doc)
         trails->setName("trails");
         for (const auto& b : rec->bodies) {
             // One strip per tracked stretch: a gap in tracking is not drawn as a jump.
-            osg::Vec4 c = bodyColour(b.name);
-            c.a() = 0.5f;
+            osg::Vec4 c = bodyColour(*rec, b.name);
+            c.a() = 0.3f;
             std::vector<Vec3> pts;
             const size_t n = rec->frameCount(), stride = std::max<size_t>(1, n / 4000);
             for (size_t i = 0; i <= n; i += stride) {
@@ -145,12 +148,12 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
             x->setName(bodyNodeName(b.name));
             osg::ref_ptr<osg::Geode> g = new osg::Geode;
             g->addDrawable(shapes::axes(0.06));
-            g->addDrawable(shapes::label(b.name, bodyColour(b.name)));
+            g->addDrawable(shapes::label(b.name, bodyColour(*rec, b.name)));
             x->addChild(g);
             if (const ObjectDef* o = doc.objects() ? doc.objects()->objectForBody(b.name) : nullptr) {
                 if (const Mesh* m = meshFor(*doc.objects(), *o)) {
                     osg::ref_ptr<osg::Geode> mg = new osg::Geode;
-                    osg::Vec4 c = bodyColour(b.name);
+                    osg::Vec4 c = bodyColour(*rec, b.name);
                     c.a() = 0.85f;
                     mg->addDrawable(shapes::mesh(*m, c));
                     x->addChild(mg);
@@ -200,7 +203,7 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
             pts.push_back(W * poses[i].t);
             colours.push_back(shapes::residualColour(share));
         }
-        g->addDrawable(shapes::points(pts, colours, 4.f));
+        g->addDrawable(shapes::points(pts, colours, 5.f));
     }
 
     // The manifold: the coordinates that move the position span a curve or surface (rotation-only

@@ -27,6 +27,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -99,9 +100,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
         addDockWidget(area, d);
         return d;
     };
-    dock(mTakesPanel, tr("Takes and Objects"), QStringLiteral("TakesDock"), Qt::LeftDockWidgetArea);
-    dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
-    dock(mConstraintPanel, tr("Constraints"), QStringLiteral("ConstraintsDock"), Qt::RightDockWidgetArea);
+    QDockWidget* takesDock = dock(mTakesPanel, tr("Takes and Objects"), QStringLiteral("TakesDock"), Qt::LeftDockWidgetArea);
+    QDockWidget* fitDock = dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
+    QDockWidget* constraintsDock =
+        dock(mConstraintPanel, tr("Constraints"), QStringLiteral("ConstraintsDock"), Qt::RightDockWidgetArea);
+    resizeDocks({takesDock, fitDock}, {240, 440}, Qt::Horizontal);
+    resizeDocks({fitDock, constraintsDock}, {560, 300}, Qt::Vertical);
 
     mStatus = new QLabel;
     mProgress = new QProgressBar;
@@ -173,7 +177,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
 
     buildMenus();
     QSettings settings;
-    resize(1400, 860);
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) resize(screen->availableSize() * 0.9);
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     mScene->rebuildAll(mDoc);
@@ -295,6 +299,8 @@ bool MainWindow::openFile(const QString& path, bool quiet)
             if (v.camera.is_object()) {
                 mView->setCameraJson(v.camera);
                 mHomed = true;
+            } else {
+                homeCamera();
             }
         } else if (kind == QLatin1String("take")) {
             mDoc.addTake(path);
@@ -447,6 +453,14 @@ void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitReque
 void MainWindow::homeCamera()
 {
     if (mDoc.takes().empty()) return;
+    // With a skill: frame its fixed object and the nullspace drawn around it.
+    if (auto at = mScene->fixedFrameWorld()) {
+        double radius = 0.15;
+        for (const auto& p : mScene->manifoldPoints()) radius = std::max(radius, (p - at->t).norm());
+        mView->homeOn(at->t, std::min(radius, 1.0) * 0.8);
+        mHomed = true;
+        return;
+    }
     const Recording& rec = *mDoc.takes().front().recording;
     Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
     for (const auto& b : rec.bodies)

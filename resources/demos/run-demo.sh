@@ -25,3 +25,8 @@ fit pour Cup Bottle
 "$NSS" sample "$OUT/grasp.skill.json" --count 5 --seed 1
 "$NSS" mesh-fit resources/objects/cup.stl --name cup >/dev/null
 echo "skills written to $OUT/"
+# With a display, open the editor on the demo project (the grasp with its objects and fitted skill).
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+    echo "opening the editor on resources/demos/grasp.nssproj"
+    "$NSS" resources/demos/grasp.nssproj
+fi

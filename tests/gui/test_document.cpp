@@ -83,6 +83,7 @@ private slots:
     void aBadFileOpensAnErrorDialog();
     void cancellingAFitKeepsTheSkill();
     void theEditorSpeaksGermanAndChinese();
+    void theDemoProjectShowsItsFitReport();
 };
 
 namespace {
@@ -374,6 +375,26 @@ void TestDocument::theEditorSpeaksGermanAndChinese()
         }
         QCoreApplication::removeTranslator(&t);
     }
+}
+
+void TestDocument::theDemoProjectShowsItsFitReport()
+{
+    MainWindow w;
+    QVERIFY2(w.openFile(kDemos + "/grasp.nssproj", true), qPrintable(w.lastError()));
+    // Opened from a file, the skill has no live fit: the candidates come from its report.
+    QVERIFY(w.document().skill() && !w.document().skill()->fit);
+    QCOMPARE(w.fitPanel()->candidateTable()->rowCount(), int(candidateModelNames().size()));
+    int chosen = 0;
+    QString name;
+    for (const auto& b : w.fitPanel()->plot()->bars())
+        if (b.chosen) {
+            ++chosen;
+            name = b.name;
+        }
+    QCOMPARE(chosen, 1);
+    QCOMPARE(name, QStringLiteral("cylindrical"));
+    QCOMPARE(QString::fromStdString(w.document().skill()->nullspace->name()), QStringLiteral("cylindrical"));
+    QVERIFY(!w.document().isModified());
 }
 
 NSS_GUI_TEST_MAIN(TestDocument)

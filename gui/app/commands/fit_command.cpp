@@ -103,6 +103,12 @@ int runFit(const FitArgs& a)
         p.rotationDeg = sel.maxRotation * 180 / M_PI;
         p.minInliers = sel.minInlierFraction;
         p.skill = skill;
+        // Open at the middle of the first demonstration of the first take.
+        for (const auto& r : out.segments)
+            if (r.take == 0) {
+                if (auto row = recordings.front().indexOfFrame((r.first + r.last) / 2)) p.row = *row;
+                break;
+            }
         writeFileAtomically(a.project, projectToJson(p).dump(2) + "\n");
     }
     if (a.project.empty() || !a.output.empty()) emit(a.output, skill.dump(2) + "\n");
