@@ -41,6 +41,9 @@ add_library(nss_gui STATIC
   panels/constraint_table_model.cpp
   panels/timeline_widget.cpp
   panels/takes_panel.cpp
+  robot/robot_presets.cpp
+  robot/robot_preview.cpp
+  robot/robot_panel.cpp
   window/main_window.cpp
   window/editor_app.cpp
   window/preferences_dialog.cpp
@@ -53,7 +56,7 @@ target_include_directories(nss_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nss_gui
   PUBLIC nss_model nss_solver Qt5::Widgets Qt5::Concurrent
   PRIVATE Qt5::Svg nss_osg)
-target_compile_definitions(nss_gui PRIVATE NSS_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(nss_gui PRIVATE NSS_VERSION="${PROJECT_VERSION}" NSS_SOURCE_ROBOTS="${PROJECT_SOURCE_DIR}/robots")
 nss_warnings(nss_gui)
 
 add_subdirectory(app)

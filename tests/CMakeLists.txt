@@ -51,3 +51,10 @@ set_tests_properties(test_gui_render_hidpi PROPERTIES
 # Every visible string translated: no unfinished entry in the committed .ts files.
 add_test(NAME translations_complete
   COMMAND sh -c "! grep -l 'type=\"unfinished\"' ${PROJECT_SOURCE_DIR}/translations/*.ts")
+
+# Maintainer tool: the README's screenshots (run under xvfb-run; see docs/).
+add_executable(make_screenshots gui/make_screenshots.cpp)
+set_target_properties(make_screenshots PROPERTIES AUTOMOC ON)
+target_link_libraries(make_screenshots PRIVATE nss_gui Qt5::Test)
+target_compile_definitions(make_screenshots PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
+target_include_directories(make_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)

@@ -9,6 +9,21 @@
     </message>
 </context>
 <context>
+    <name>Robot</name>
+    <message>
+        <source>UR5 arm</source>
+        <translation>UR5-Arm</translation>
+    </message>
+    <message>
+        <source>iCub left arm</source>
+        <translation>iCub linker Arm</translation>
+    </message>
+    <message>
+        <source>iCub left arm and torso</source>
+        <translation>iCub linker Arm mit Rumpf</translation>
+    </message>
+</context>
+<context>
     <name>Undo</name>
     <message>
         <source>Change Thresholds</source>
@@ -409,6 +424,26 @@
         <source>Nullspace Studio did not close properly last time. Recover the autosaved project?</source>
         <translation>Nullspace Studio wurde zuletzt nicht ordnungsgemäß beendet. Das automatisch gespeicherte Projekt wiederherstellen?</translation>
     </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Show Floor and &amp;Trails</source>
+        <translation>Boden und &amp;Spuren zeigen</translation>
+    </message>
+    <message>
+        <source>Show &amp;Bodies and Objects</source>
+        <translation>&amp;Körper und Objekte zeigen</translation>
+    </message>
+    <message>
+        <source>Show &amp;Nullspace</source>
+        <translation>&amp;Nullraum zeigen</translation>
+    </message>
+    <message>
+        <source>Show R&amp;obot</source>
+        <translation>R&amp;oboter zeigen</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -427,6 +462,65 @@
     <message>
         <source>The language changes when Nullspace Studio starts again.</source>
         <translation>Die Sprache ändert sich beim nächsten Start von Nullspace Studio.</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::RobotPanel</name>
+    <message>
+        <source>No robot</source>
+        <translation>Kein Roboter</translation>
+    </message>
+    <message>
+        <source>Place Beside Object</source>
+        <translation>Neben das Objekt stellen</translation>
+    </message>
+    <message>
+        <source>Put the robot where the skill&apos;s fixed object stands in its workspace</source>
+        <translation>Den Roboter so aufstellen, dass das feste Objekt der Fertigkeit in seinem Arbeitsraum steht</translation>
+    </message>
+    <message>
+        <source>Sample and Solve</source>
+        <translation>Abtasten und lösen</translation>
+    </message>
+    <message>
+        <source>Sample poses from the skill where the fixed object is now and solve each for the robot</source>
+        <translation>Posen der Fertigkeit dort abtasten, wo das feste Objekt jetzt steht, und jede für den Roboter lösen</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Poses</source>
+        <translation>Posen</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Wird gelöst…</translation>
+    </message>
+    <message>
+        <source>Choose a robot to preview the skill on it.</source>
+        <translation>Einen Roboter wählen, um die Fertigkeit auf ihm zu zeigen.</translation>
+    </message>
+    <message>
+        <source>Fit a skill whose fixed body is tracked at this frame to solve it.</source>
+        <translation>Eine Fertigkeit anpassen, deren fester Körper in diesem Bild verfolgt wird, um sie zu lösen.</translation>
+    </message>
+    <message>
+        <source>Ready: sample and solve the skill&apos;s poses.</source>
+        <translation>Bereit: die Posen der Fertigkeit abtasten und lösen.</translation>
+    </message>
+    <message>
+        <source>Solved %1 of %2. Pose %3: %4</source>
+        <translation>%1 von %2 gelöst. Pose %3: %4</translation>
+    </message>
+    <message>
+        <source>solved</source>
+        <translation>gelöst</translation>
+    </message>
+    <message>
+        <source>not solved: %1</source>
+        <translation>nicht gelöst: %1</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,21 @@
     </message>
 </context>
 <context>
+    <name>Robot</name>
+    <message>
+        <source>UR5 arm</source>
+        <translation>UR5 机械臂</translation>
+    </message>
+    <message>
+        <source>iCub left arm</source>
+        <translation>iCub 左臂</translation>
+    </message>
+    <message>
+        <source>iCub left arm and torso</source>
+        <translation>iCub 左臂与躯干</translation>
+    </message>
+</context>
+<context>
     <name>Undo</name>
     <message>
         <source>Change Thresholds</source>
@@ -409,6 +424,26 @@
         <source>Nullspace Studio did not close properly last time. Recover the autosaved project?</source>
         <translation>Nullspace Studio 上次未正常关闭。是否恢复自动保存的项目？</translation>
     </message>
+    <message>
+        <source>Robot</source>
+        <translation>机器人</translation>
+    </message>
+    <message>
+        <source>Show Floor and &amp;Trails</source>
+        <translation>显示地面和轨迹(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Show &amp;Bodies and Objects</source>
+        <translation>显示刚体和物体(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Show &amp;Nullspace</source>
+        <translation>显示零空间(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Show R&amp;obot</source>
+        <translation>显示机器人(&amp;O)</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -427,6 +462,65 @@
     <message>
         <source>The language changes when Nullspace Studio starts again.</source>
         <translation>语言将在 Nullspace Studio 下次启动时更改。</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::RobotPanel</name>
+    <message>
+        <source>No robot</source>
+        <translation>无机器人</translation>
+    </message>
+    <message>
+        <source>Place Beside Object</source>
+        <translation>放置在物体旁</translation>
+    </message>
+    <message>
+        <source>Put the robot where the skill&apos;s fixed object stands in its workspace</source>
+        <translation>放置机器人，使技能的固定物体位于其工作空间内</translation>
+    </message>
+    <message>
+        <source>Sample and Solve</source>
+        <translation>采样并求解</translation>
+    </message>
+    <message>
+        <source>Sample poses from the skill where the fixed object is now and solve each for the robot</source>
+        <translation>在固定物体当前位置从技能中采样位姿，并为机器人逐一求解</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>机器人</translation>
+    </message>
+    <message>
+        <source>Poses</source>
+        <translation>位姿数</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>正在求解…</translation>
+    </message>
+    <message>
+        <source>Choose a robot to preview the skill on it.</source>
+        <translation>选择一个机器人以预览技能。</translation>
+    </message>
+    <message>
+        <source>Fit a skill whose fixed body is tracked at this frame to solve it.</source>
+        <translation>请拟合一个固定刚体在此帧被跟踪的技能以进行求解。</translation>
+    </message>
+    <message>
+        <source>Ready: sample and solve the skill&apos;s poses.</source>
+        <translation>就绪：采样并求解技能的位姿。</translation>
+    </message>
+    <message>
+        <source>Solved %1 of %2. Pose %3: %4</source>
+        <translation>已求解 %1/%2。位姿 %3：%4</translation>
+    </message>
+    <message>
+        <source>solved</source>
+        <translation>已求解</translation>
+    </message>
+    <message>
+        <source>not solved: %1</source>
+        <translation>未求解：%1</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@
 #include <osg/LineWidth>
 #include <osg/Point>
 #include <osg/PolygonMode>
+#include <osg/ShapeDrawable>
 #include <osg/LightModel>
 #include <osgText/Text>
 
@@ -120,6 +121,14 @@ osg::ref_ptr<osg::Geometry> mesh(const Mesh& m, const osg::Vec4& colour)
     g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, GLsizei(v->size())));
     if (colour.a() < 1) translucent(g->getOrCreateStateSet());
     return g;
+}
+
+osg::ref_ptr<osg::Drawable> solid(osg::Shape* shape, const osg::Vec4& colour)
+{
+    osg::ref_ptr<osg::ShapeDrawable> d = new osg::ShapeDrawable(shape);
+    d->setColor(colour);
+    if (colour.a() < 1) translucent(d->getOrCreateStateSet());
+    return d;
 }
 
 osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int cols, const osg::Vec4& colour)

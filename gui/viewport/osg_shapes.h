@@ -23,6 +23,8 @@ osg::ref_ptr<osg::Geometry> lines(const std::vector<Vec3>& points, const osg::Ve
 osg::ref_ptr<osg::Geometry> points(const std::vector<Vec3>& points, const std::vector<osg::Vec4>& colours, float size);
 // A lit triangle mesh in one colour; translucent when alpha < 1.
 osg::ref_ptr<osg::Geometry> mesh(const Mesh& mesh, const osg::Vec4& colour);
+// A lit solid primitive (box, cylinder, sphere) in one colour.
+osg::ref_ptr<osg::Drawable> solid(osg::Shape* shape, const osg::Vec4& colour);
 // A translucent surface over a rows x cols grid of points (row-major), drawn from both sides.
 osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int cols, const osg::Vec4& colour);
 // A text label that faces the camera, in screen-size pixels.

@@ -1,11 +1,13 @@
 #include "viewport/scene_builder.h"
 
 #include "viewport/osg_shapes.h"
+#include "robot/robot_preview.h"
 
 #include "nss/error.h"
 
 #include <osg/Geode>
 #include <osg/MatrixTransform>
+#include <osg/Shape>
 
 #include <cmath>
 #include <functional>
@@ -60,8 +62,11 @@ osg::ref_ptr<osg::Geode> geometryNode(const ObjectDef& object)
 } // namespace
 
 SceneBuilder::SceneBuilder()
-    : mRoot(new osg::Group), mStatic(new osg::Group), mFrame(new osg::Group), mOverlay(new osg::Group)
+    : mRoot(new osg::Group), mStatic(new osg::Group), mFrame(new osg::Group), mOverlay(new osg::Group),
+      mRobot(new osg::Group)
 {
+    mRoot->addChild(mRobot);
+    mRobot->setName("robot");
     mRoot->addChild(mStatic);
     mRoot->addChild(mFrame);
     mRoot->addChild(mOverlay);
@@ -73,17 +78,74 @@ const Mesh* SceneBuilder::meshFor(const ObjectLibrary& lib, const ObjectDef& obj
 {
     const std::string path = meshPath(lib, object);
     if (path.empty()) return nullptr;
-    auto it = mMeshCache.find(path);
+    try {
+        return meshAt(path, MeshUnits{meshUnitScale(object.meshUnits), object.meshZUp});
+    } catch (const std::exception&) {
+        return nullptr;  // an unknown unit: drawn without its mesh
+    }
+}
+
+const Mesh* SceneBuilder::meshAt(const std::string& path, const MeshUnits& units)
+{
+    const std::string key = path + "|" + std::to_string(units.scale) + (units.zUp ? "|z" : "");
+    auto it = mMeshCache.find(key);
     if (it == mMeshCache.end()) {
         Mesh m;
         try {
-            m = loadMesh(path, MeshUnits{meshUnitScale(object.meshUnits), object.meshZUp});
+            m = loadMesh(path, units);
         } catch (const std::exception&) {
-            // Drawn without its mesh; the object library's check reported the file when it was opened.
+            // Drawn without its mesh; loading the library or robot reported the file already.
         }
-        it = mMeshCache.emplace(path, std::move(m)).first;
+        it = mMeshCache.emplace(key, std::move(m)).first;
     }
     return it->second.triangles.empty() ? nullptr : &it->second;
+}
+
+void SceneBuilder::rebuildRobot()
+{
+    mRobot->removeChildren(0, mRobot->getNumChildren());
+    if (!mPreview || !mPreview->hasRobot()) return;
+    const KinematicChain& chain = *mPreview->chain();
+    const RobotModel& model = *mPreview->model();
+    const std::vector<Pose> links = linkPoses(chain, mPreview->currentJoints());
+    const Pose root = mPreview->rootPose();
+    const int cur = mPreview->current();
+    const bool failed = cur >= 0 && !mPreview->solutions()[size_t(cur)].solved;
+    const osg::Vec4 colour = failed ? osg::Vec4(0.9f, 0.35f, 0.3f, 0.9f) : osg::Vec4(0.78f, 0.8f, 0.84f, 1.f);
+    for (size_t i = 0; i < model.links.size(); ++i) {
+        for (const LinkShape& shape : model.links[i].visuals) {
+            osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(root * links[i] * shape.origin));
+            x->setName("robot:" + model.links[i].name);
+            osg::ref_ptr<osg::Geode> g = new osg::Geode;
+            switch (shape.kind) {
+            case LinkShape::Box:
+                g->addDrawable(shapes::solid(new osg::Box({0, 0, 0}, float(shape.size.x()), float(shape.size.y()), float(shape.size.z())), colour));
+                break;
+            case LinkShape::Cylinder:
+                g->addDrawable(shapes::solid(new osg::Cylinder({0, 0, 0}, float(shape.size.x()), float(shape.size.y())), colour));
+                break;
+            case LinkShape::Sphere:
+                g->addDrawable(shapes::solid(new osg::Sphere({0, 0, 0}, float(shape.size.x())), colour));
+                break;
+            case LinkShape::MeshFile:
+                if (const Mesh* m = meshAt(shape.meshPath, MeshUnits{1.0, false})) {
+                    Mesh scaled = *m;
+                    for (auto& v : scaled.vertices) v = v.cwiseProduct(shape.meshScale);
+                    g->addDrawable(shapes::mesh(scaled, colour));
+                }
+                break;
+            }
+            x->addChild(g);
+            mRobot->addChild(x);
+        }
+    }
+    // The hand frame the skill places, drawn at the tip.
+    osg::ref_ptr<osg::MatrixTransform> tcp =
+        new osg::MatrixTransform(shapes::toOsg(mPreview->basePose() * forwardKinematics(chain, mPreview->currentJoints())));
+    osg::ref_ptr<osg::Geode> axes = new osg::Geode;
+    axes->addDrawable(shapes::axes(0.08, 3.f));
+    tcp->addChild(axes);
+    mRobot->addChild(tcp);
 }
 
 void SceneBuilder::rebuildData(const ProjectDocument& doc)

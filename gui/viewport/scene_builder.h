@@ -15,14 +15,18 @@
 
 namespace nss::gui {
 
+class RobotPreview;
+
 class SceneBuilder
 {
 public:
     SceneBuilder();
     osg::Group* root() const { return mRoot.get(); }
-    // Shows or hides the nullspace overlay (View ▸ Show Nullspace).
-    void setOverlayVisible(bool on) { mOverlay->setNodeMask(on ? ~0u : 0u); }
-    bool overlayVisible() const { return mOverlay->getNodeMask() != 0; }
+    // What the View menu shows and hides.
+    enum class Layer { FloorAndTrails, Bodies, Nullspace, Robot };
+    void setLayerVisible(Layer layer, bool on) { group(layer)->setNodeMask(on ? ~0u : 0u); }
+    bool layerVisible(Layer layer) const { return group(layer)->getNodeMask() != 0; }
+    void setOverlayVisible(bool on) { setLayerVisible(Layer::Nullspace, on); }
 
     // The take, trails and meshes changed.
     void rebuildAll(const ProjectDocument& doc);
@@ -30,6 +34,11 @@ public:
     void rebuildData(const ProjectDocument& doc);
     // The current frame or the skill changed: bodies, objects and the overlay move.
     void rebuildFrame(const ProjectDocument& doc);
+
+    // The robot drawn at the preview's current joint values (null: none).
+    void setRobot(const RobotPreview* preview) { mPreview = preview; }
+    void rebuildRobot();
+    size_t robotShapeCount() const { return mRobot->getNumChildren(); }
 
     // Where the skill's frames are now (world = Motive's frame): empty when the fixed body is not tracked.
     std::optional<Pose> fixedFrameWorld() const { return mFixedWorld; }
@@ -39,13 +48,21 @@ public:
     static std::string bodyNodeName(const std::string& body) { return "body:" + body; }
 
 private:
-    osg::ref_ptr<osg::Group> mRoot, mStatic, mFrame, mOverlay;
+    osg::ref_ptr<osg::Group> mRoot, mStatic, mFrame, mOverlay, mRobot;
+    const RobotPreview* mPreview = nullptr;
     std::map<std::string, Mesh> mMeshCache;  // per resolved path ("" entries: failed to load)
     std::optional<Pose> mFixedWorld;
     std::vector<Vec3> mManifold;
     RelativePoses mData;
     void buildOverlay(const ProjectDocument& doc);
+    osg::Group* group(Layer l) const
+    {
+        return l == Layer::FloorAndTrails ? mStatic.get() : l == Layer::Bodies ? mFrame.get()
+                                        : l == Layer::Nullspace              ? mOverlay.get()
+                                                                             : mRobot.get();
+    }
     const Mesh* meshFor(const ObjectLibrary& lib, const ObjectDef& object);
+    const Mesh* meshAt(const std::string& path, const MeshUnits& units);
 };
 
 } // namespace nss::gui

@@ -5,6 +5,8 @@
 #include "panels/fit_panel.h"
 #include "panels/takes_panel.h"
 #include "panels/timeline_widget.h"
+#include "robot/robot_panel.h"
+#include "robot/robot_preview.h"
 #include "undo/document_commands.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
@@ -91,6 +93,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     setCentralWidget(central);
 
     mTakesPanel = new TakesPanel(mDoc);
+    mRobot = new RobotPreview(this);
+    mScene->setRobot(mRobot);
+    mRobotPanel = new RobotPanel(mDoc, *mRobot, *mScene);
     mFitPanel = new FitPanel(mDoc);
     mConstraintPanel = new ConstraintPanel(mDoc);
     auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea area) {
@@ -104,6 +109,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     QDockWidget* fitDock = dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
     QDockWidget* constraintsDock =
         dock(mConstraintPanel, tr("Constraints"), QStringLiteral("ConstraintsDock"), Qt::RightDockWidgetArea);
+    QDockWidget* robotDock = dock(mRobotPanel, tr("Robot"), QStringLiteral("RobotDock"), Qt::RightDockWidgetArea);
+    tabifyDockWidget(constraintsDock, robotDock);
+    constraintsDock->raise();
     resizeDocks({takesDock, fitDock}, {240, 440}, Qt::Horizontal);
     resizeDocks({fitDock, constraintsDock}, {560, 300}, Qt::Vertical);
 
@@ -143,6 +151,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     connect(&mDoc, &ProjectDocument::thresholdsChanged, this, rebuildFrame);
     connect(&mDoc, &ProjectDocument::filePathChanged, this, &MainWindow::refreshTitle);
     connect(mDoc.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::refreshTitle);
+    auto rebuildRobot = [this] {
+        mScene->rebuildRobot();
+        mView->update();
+    };
+    connect(mRobot, &RobotPreview::robotChanged, this, rebuildRobot);
+    connect(mRobot, &RobotPreview::placementChanged, this, &MainWindow::homeCamera);
+    connect(mRobot, &RobotPreview::placementChanged, this, rebuildRobot);
+    connect(mRobot, &RobotPreview::currentChanged, this, rebuildRobot);
     connect(mView, &SceneView::picked, this, [this](const QString& name) {
         const QString body = name.section(':', 1);
         mTakesPanel->selectBody(body);
@@ -187,6 +203,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
 
 MainWindow::~MainWindow()
 {
+    mRobot->cancel();
+    mRobot->wait();
     mRunner->cancel();
     mRunner->wait();
 }
@@ -220,6 +238,19 @@ void MainWindow::buildMenus()
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    view->addSeparator();
+    using Layer = SceneBuilder::Layer;
+    for (auto [layer, text] : {std::pair{Layer::FloorAndTrails, tr("Show Floor and &Trails")},
+                               std::pair{Layer::Bodies, tr("Show &Bodies and Objects")},
+                               std::pair{Layer::Nullspace, tr("Show &Nullspace")}, std::pair{Layer::Robot, tr("Show R&obot")}}) {
+        QAction* a = view->addAction(text);
+        a->setCheckable(true);
+        a->setChecked(true);
+        connect(a, &QAction::toggled, this, [this, layer = layer](bool on) {
+            mScene->setLayerVisible(layer, on);
+            mView->update();
+        });
+    }
     view->addSeparator();
     view->addAction(tr("&Reset Camera"), this, &MainWindow::homeCamera, QKeySequence(Qt::Key_Home));
 
@@ -453,6 +484,13 @@ void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitReque
 void MainWindow::homeCamera()
 {
     if (mDoc.takes().empty()) return;
+    // With a robot placed beside the fixed object: frame both.
+    if (auto at = mScene->fixedFrameWorld(); at && mRobot->hasRobot()) {
+        const Vec3 base = mRobot->basePose().t;
+        mView->homeOn(0.5 * (at->t + base), 0.5 * (at->t - base).norm() + 0.35);
+        mHomed = true;
+        return;
+    }
     // With a skill: frame its fixed object and the nullspace drawn around it.
     if (auto at = mScene->fixedFrameWorld()) {
         double radius = 0.15;

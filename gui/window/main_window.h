@@ -22,6 +22,8 @@ class FitPanel;
 class ConstraintPanel;
 class TimelineWidget;
 class TakesPanel;
+class RobotPreview;
+class RobotPanel;
 
 class MainWindow : public QMainWindow
 {
@@ -37,6 +39,8 @@ public:
     ConstraintPanel* constraintPanel() const { return mConstraintPanel; }
     TimelineWidget* timeline() const { return mTimeline; }
     FitRunner& fitRunner() { return *mRunner; }
+    RobotPreview& robotPreview() { return *mRobot; }
+    RobotPanel* robotPanel() const { return mRobotPanel; }
 
     // Opens a take (.csv), object library or skill (.json) or project (.nssproj); errors go to a
     // dialog (or, when `quiet`, only to lastError()). Returns whether it opened.
@@ -63,6 +67,8 @@ private:
     ConstraintPanel* mConstraintPanel;
     TimelineWidget* mTimeline;
     TakesPanel* mTakesPanel;
+    RobotPreview* mRobot;
+    RobotPanel* mRobotPanel;
     QLabel* mStatus;
     QProgressBar* mProgress;
     QPushButton* mCancel;

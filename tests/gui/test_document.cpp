@@ -9,6 +9,9 @@
 #include "panels/constraint_table_model.h"
 #include "panels/fit_panel.h"
 #include "panels/timeline_widget.h"
+#include "robot/robot_panel.h"
+#include "robot/robot_preview.h"
+#include "viewport/scene_builder.h"
 #include "window/main_window.h"
 
 #include "nss/coordinates.h"
@@ -19,6 +22,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QTranslator>
+#include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
 
@@ -84,6 +88,7 @@ private slots:
     void cancellingAFitKeepsTheSkill();
     void theEditorSpeaksGermanAndChinese();
     void theDemoProjectShowsItsFitReport();
+    void theRobotPreviewSolvesTheSkillWhereTheCupIs();
 };
 
 namespace {
@@ -395,6 +400,53 @@ void TestDocument::theDemoProjectShowsItsFitReport()
     QCOMPARE(name, QStringLiteral("cylindrical"));
     QCOMPARE(QString::fromStdString(w.document().skill()->nullspace->name()), QStringLiteral("cylindrical"));
     QVERIFY(!w.document().isModified());
+}
+
+void TestDocument::theRobotPreviewSolvesTheSkillWhereTheCupIs()
+{
+    MainWindow w;
+    QVERIFY2(w.openFile(kDemos + "/grasp.nssproj", true), qPrintable(w.lastError()));
+    RobotPanel* panel = w.robotPanel();
+    RobotPreview& preview = w.robotPreview();
+    auto at = w.sceneBuilder().fixedFrameWorld();
+    QVERIFY(at);
+    for (int robot = 1; robot <= 3; ++robot) {
+        QVERIFY2(panel->chooseRobot(robot), qPrintable(panel->status()));
+        QVERIFY(w.sceneBuilder().robotShapeCount() > 3);  // links drawn
+        QSignalSpy solved(&preview, &RobotPreview::solved);
+        panel->solve();
+        QVERIFY(solved.wait(60000));
+        int ok = 0;
+        const KinematicChain& chain = *preview.chain();
+        for (const auto& s : preview.solutions()) {
+            if (!s.solved) continue;
+            ++ok;
+            // The joints reach the reported pose, inside the limits, and it lies in the skill's nullspace
+            // where the cup stands in the take.
+            for (int k = 0; k < chain.dof(); ++k) {
+                QVERIFY(s.q[k] >= chain.lower()[k] - 1e-9);
+                QVERIFY(s.q[k] <= chain.upper()[k] + 1e-9);
+            }
+            const Pose world = preview.basePose() * forwardKinematics(chain, s.q);
+            const Pose relative = at->inverse() * world;
+            QVERIFY((relative.t - s.reached.t).norm() < 1e-6);
+            const PoseResidual r = w.document().skill()->nullspace->residual(relative);
+            QVERIFY2(r.translation < 1e-3 && r.rotation < 1e-3, qPrintable(preview.preset().label));
+        }
+        QVERIFY2(ok >= int(preview.solutions().size()) * 8 / 10,
+                 qPrintable(QStringLiteral("%1: %2 of %3").arg(preview.preset().label).arg(ok).arg(preview.solutions().size())));
+        QVERIFY(panel->status().contains(QStringLiteral("Solved")));
+        // Stepping through the results moves the drawn robot.
+        panel->slider()->setValue(1);
+        QCOMPARE(preview.current(), 1);
+    }
+    // Three metres away the skill is out of reach, and the panel says so.
+    preview.setBasePose(Pose{preview.basePose().R, preview.basePose().t + Vec3(3, 0, 0)});
+    QSignalSpy solved(&preview, &RobotPreview::solved);
+    panel->solve();
+    QVERIFY(solved.wait(60000));
+    for (const auto& s : preview.solutions()) QVERIFY(!s.solved);
+    QVERIFY2(panel->status().contains(QStringLiteral("out of reach")), qPrintable(panel->status()));
 }
 
 NSS_GUI_TEST_MAIN(TestDocument)

@@ -81,24 +81,32 @@ void TestRender::rendersTheSceneAndTheManifoldWhereItProjects()
     QVERIFY2(drawn > 50, qPrintable(QString::number(drawn)));
 
     // The manifold (the grasp's cylinder about the cup) drawn where SceneView::project puts it: hiding
-    // the overlay changes pixels there, and not in the view's corner.
+    // the overlay changes pixels there, and not in the view's corner. The opaque meshes that may stand
+    // in front of it are hidden for both pictures.
     const auto& manifold = mWindow->sceneBuilder().manifoldPoints();
     QVERIFY(manifold.size() > 100);
-    mWindow->sceneBuilder().setOverlayVisible(false);
+    SceneBuilder& scene = mWindow->sceneBuilder();
+    scene.setLayerVisible(SceneBuilder::Layer::Bodies, false);
+    scene.setLayerVisible(SceneBuilder::Layer::FloorAndTrails, false);
+    view->update();
+    const QImage onlyOverlay = grab();
+    scene.setOverlayVisible(false);
     view->update();
     const QImage without = grab();
-    mWindow->sceneBuilder().setOverlayVisible(true);
+    scene.setOverlayVisible(true);
+    scene.setLayerVisible(SceneBuilder::Layer::Bodies, true);
+    scene.setLayerVisible(SceneBuilder::Layer::FloorAndTrails, true);
     int near = 0, checked = 0;
     for (size_t i = 0; i < manifold.size(); i += 17) {
         auto p = view->project(manifold[i]);
         QVERIFY(p);
         if (p->x() < 5 || p->y() < 5 || p->x() > view->width() - 5 || p->y() > view->height() - 5) continue;
         ++checked;
-        near += changedShare(with, without, *p, view->devicePixelRatioF(), 2) > 0;
+        near += changedShare(onlyOverlay, without, *p, view->devicePixelRatioF(), 2) > 0;
     }
     QVERIFY(checked > 10);
-    QVERIFY2(near > 0.8 * checked, qPrintable(QStringLiteral("%1 of %2").arg(near).arg(checked)));
-    QCOMPARE(changedShare(with, without, QPointF(6, 6), view->devicePixelRatioF(), 4), 0.0);
+    QVERIFY2(near > 0.9 * checked, qPrintable(QStringLiteral("%1 of %2").arg(near).arg(checked)));
+    QCOMPARE(changedShare(onlyOverlay, without, QPointF(6, 6), view->devicePixelRatioF(), 4), 0.0);
 }
 
 void TestRender::pickingSelectsTheBodyUnderTheCursor()

@@ -1,0 +1,120 @@
+#include "robot/robot_panel.h"
+
+#include "document/project_document.h"
+#include "robot/robot_preview.h"
+#include "viewport/scene_builder.h"
+
+#include "nss/error.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace nss::gui {
+
+RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder& scene, QWidget* parent)
+    : QWidget(parent), mDoc(doc), mPreview(preview), mScene(scene)
+{
+    mRobot = new QComboBox;
+    mRobot->addItem(tr("No robot"));
+    for (const auto& p : robotPresets()) mRobot->addItem(p.label, p.id);
+    mPlace = new QPushButton(tr("Place Beside Object"));
+    mPlace->setToolTip(tr("Put the robot where the skill's fixed object stands in its workspace"));
+    mCount = new QSpinBox;
+    mCount->setRange(1, 500);
+    mCount->setValue(20);
+    mSolve = new QPushButton(tr("Sample and Solve"));
+    mSolve->setToolTip(tr("Sample poses from the skill where the fixed object is now and solve each for the robot"));
+    mSlider = new QSlider(Qt::Horizontal);
+    mSlider->setEnabled(false);
+    mStatus = new QLabel;
+    mStatus->setWordWrap(true);
+    auto* form = new QFormLayout;
+    form->addRow(tr("Robot"), mRobot);
+    form->addRow(tr("Poses"), mCount);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(mPlace);
+    buttons->addWidget(mSolve);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    layout->addWidget(mSlider);
+    layout->addWidget(mStatus);
+    layout->addStretch(1);
+
+    connect(mRobot, QOverload<int>::of(&QComboBox::activated), this, [this](int i) { chooseRobot(i); });
+    connect(mPlace, &QPushButton::clicked, this, &RobotPanel::placeBeside);
+    connect(mSolve, &QPushButton::clicked, this, &RobotPanel::solve);
+    connect(mSlider, &QSlider::valueChanged, &mPreview, &RobotPreview::setCurrent);
+    connect(&mPreview, &RobotPreview::solved, this, &RobotPanel::refresh);
+    connect(&mPreview, &RobotPreview::currentChanged, this, &RobotPanel::refresh);
+    connect(&mDoc, &ProjectDocument::skillChanged, this, &RobotPanel::refresh);
+    refresh();
+}
+
+bool RobotPanel::chooseRobot(int index)
+{
+    mRobot->setCurrentIndex(index);
+    const auto presets = robotPresets();
+    if (index <= 0 || index > int(presets.size())) return false;
+    try {
+        mPreview.setRobot(presets[size_t(index - 1)]);
+    } catch (const InputError& e) {
+        mStatus->setText(QString::fromStdString(e.message()));
+        return false;
+    } catch (const std::exception& e) {
+        mStatus->setText(QString::fromStdString(e.what()));
+        return false;
+    }
+    placeBeside();
+    return true;
+}
+
+void RobotPanel::placeBeside()
+{
+    if (auto at = mScene.fixedFrameWorld()) mPreview.placeBeside(*at);
+    refresh();
+}
+
+void RobotPanel::solve()
+{
+    auto skill = mDoc.skill();
+    auto at = mScene.fixedFrameWorld();
+    if (!mPreview.hasRobot() || !skill || !skill->nullspace || !at) return refresh();
+    mPreview.solve(skill->nullspace, *at, mCount->value());
+    mStatus->setText(tr("Solving…"));
+}
+
+QString RobotPanel::status() const { return mStatus->text(); }
+
+void RobotPanel::refresh()
+{
+    auto skill = mDoc.skill();
+    const bool ready = mPreview.hasRobot() && skill && skill->nullspace && mScene.fixedFrameWorld();
+    mPlace->setEnabled(mPreview.hasRobot() && mScene.fixedFrameWorld());
+    mSolve->setEnabled(ready);
+    const auto& sols = mPreview.solutions();
+    mSlider->blockSignals(true);
+    mSlider->setRange(0, std::max(0, int(sols.size()) - 1));
+    mSlider->setValue(std::max(0, mPreview.current()));
+    mSlider->setEnabled(sols.size() > 1);
+    mSlider->blockSignals(false);
+    if (!mPreview.hasRobot()) return mStatus->setText(tr("Choose a robot to preview the skill on it."));
+    if (!ready) return mStatus->setText(tr("Fit a skill whose fixed body is tracked at this frame to solve it."));
+    if (sols.empty()) return mStatus->setText(tr("Ready: sample and solve the skill's poses."));
+    int solved = 0;
+    for (const auto& s : sols) solved += s.solved;
+    const RobotSolution& cur = sols[size_t(std::max(0, mPreview.current()))];
+    mStatus->setText(tr("Solved %1 of %2. Pose %3: %4")
+                         .arg(solved)
+                         .arg(sols.size())
+                         .arg(mPreview.current() + 1)
+                         .arg(cur.solved ? tr("solved") : tr("not solved: %1").arg(cur.reason)));
+}
+
+} // namespace nss::gui

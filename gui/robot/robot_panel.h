@@ -1,0 +1,43 @@
+#pragma once
+// The robot panel: choose a robot, place it beside the skill's fixed object, sample and solve poses
+// of the skill, and step through them (each with its status: solved, or why not).
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace nss::gui {
+
+class ProjectDocument;
+class RobotPreview;
+class SceneBuilder;
+
+class RobotPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder& scene, QWidget* parent = nullptr);
+    QComboBox* robotBox() const { return mRobot; }
+    QSlider* slider() const { return mSlider; }
+    QString status() const;
+    // The actions behind the buttons.
+    bool chooseRobot(int index);
+    void placeBeside();
+    void solve();
+
+private:
+    ProjectDocument& mDoc;
+    RobotPreview& mPreview;
+    SceneBuilder& mScene;
+    QComboBox* mRobot;
+    QPushButton *mPlace, *mSolve;
+    QSpinBox* mCount;
+    QSlider* mSlider;
+    QLabel* mStatus;
+    void refresh();
+};
+
+} // namespace nss::gui

@@ -1,0 +1,149 @@
+#include "robot/robot_preview.h"
+
+#include "nss/skill_solver.h"
+
+#include <QtConcurrent>
+
+namespace nss::gui {
+namespace {
+
+Pose rootFromBase(const KinematicChain& chain)
+{
+    return linkPoses(chain, chain.neutral())[size_t(chain.baseLink)];
+}
+
+} // namespace
+
+RobotPreview::RobotPreview(QObject* parent) : QObject(parent)
+{
+    connect(&mWatcher, &QFutureWatcher<std::vector<RobotSolution>>::finished, this, [this] {
+        if (mCancel && mCancel->load()) return;
+        mSolutions = mWatcher.result();
+        mCurrent = mSolutions.empty() ? -1 : 0;
+        emit solved();
+        emit currentChanged(mCurrent);
+    });
+}
+
+RobotPreview::~RobotPreview()
+{
+    cancel();
+    wait();
+}
+
+void RobotPreview::setRobot(const RobotPreset& preset)
+{
+    cancel();
+    wait();
+    auto model = std::make_shared<const RobotModel>(loadUrdf(preset.urdf.toStdString()));
+    auto chain = std::make_shared<const KinematicChain>(makeChain(*model, preset.base, preset.tip, preset.tcp));
+    auto world = std::make_shared<const CollisionWorld>(*chain, std::vector<SceneObject>{});
+    mPreset = preset;
+    mModel = model;
+    mChain = chain;
+    mWorld = world;
+    mSolutions.clear();
+    mCurrent = -1;
+    emit robotChanged();
+    emit currentChanged(-1);
+}
+
+void RobotPreview::setBasePose(const Pose& p)
+{
+    mBase = p;
+    mSolutions.clear();
+    mCurrent = -1;
+    emit placementChanged();
+    emit currentChanged(-1);
+}
+
+void RobotPreview::placeBeside(const Pose& fixedWorld)
+{
+    if (!mChain) return;
+    // fixedWorld = base * fixedInBase, with fixedInBase = rootFromBase^-1 * fixedInRoot.
+    const Pose fixedInBase = rootFromBase(*mChain).inverse() * mPreset.fixedInRoot;
+    // Keep the robot upright (its z along Motive's y): only the object's heading is followed.
+    Vec3 heading = fixedWorld.R * Vec3::UnitX();
+    heading.y() = 0;
+    const double yaw = heading.norm() > 1e-6 ? std::atan2(-heading.z(), heading.x()) : 0.0;
+    const Pose level{rotAxis(Vec3::UnitY(), yaw) * rotAxis(Vec3::UnitX(), -M_PI / 2), Vec3::Zero()};
+    Pose base;
+    base.R = level.R * rootFromBase(*mChain).R;
+    base.t = fixedWorld.t - base.R * fixedInBase.t;
+    setBasePose(base);
+}
+
+Pose RobotPreview::rootPose() const
+{
+    if (!mChain) return mBase;
+    return mBase * rootFromBase(*mChain).inverse();
+}
+
+void RobotPreview::solve(std::shared_ptr<const NullspaceModel> skill, const Pose& fixedWorld, int count, unsigned seed)
+{
+    if (!mChain || !skill) return;
+    cancel();
+    wait();
+    mCancel = std::make_shared<std::atomic<bool>>(false);
+    mDone = std::make_shared<std::atomic<int>>(0);
+    auto chain = mChain;
+    auto world = mWorld;
+    auto model = mModel;
+    auto cancelFlag = mCancel;
+    auto done = mDone;
+    const Pose fixedInBase = mBase.inverse() * fixedWorld;
+    // From the last solution shown (least motion), else the middle of the limits: the rest pose of an
+    // arm hanging straight is a singularity the first IK would start from.
+    Eigen::VectorXd seedQ = mCurrent >= 0 ? currentJoints() : mChain->midpoint();
+    mWatcher.setFuture(QtConcurrent::run([=]() {
+        std::vector<RobotSolution> out;
+        Rng rng(seed);
+        Eigen::VectorXd previous = seedQ;
+        SkillSolveOptions options;
+        options.candidates = 3;  // the nearest of three feasible poses: least motion along the preview
+        for (int i = 0; i < count && !cancelFlag->load(); ++i) {
+            SkillSolution s = solveSkillPose(*chain, *world, *skill, fixedInBase, previous, rng, options);
+            RobotSolution r;
+            r.solved = s.solved;
+            r.q = s.solved ? s.q : previous;
+            r.reached = s.reached;
+            if (!s.solved) {
+                long most = 0;
+                for (const auto& [why, n] : s.rejected)
+                    if (n > most) {
+                        most = n;
+                        r.reason = QString::fromStdString(why);
+                    }
+            } else {
+                previous = s.q;
+            }
+            out.push_back(r);
+            done->store(i + 1);
+        }
+        (void)model;  // keeps the robot alive while the job runs
+        return out;
+    }));
+}
+
+void RobotPreview::cancel()
+{
+    if (mCancel) mCancel->store(true);
+}
+
+void RobotPreview::wait() { mWatcher.waitForFinished(); }
+
+void RobotPreview::setCurrent(int index)
+{
+    if (index < -1 || index >= int(mSolutions.size()) || index == mCurrent) return;
+    mCurrent = index;
+    emit currentChanged(index);
+}
+
+Eigen::VectorXd RobotPreview::currentJoints() const
+{
+    if (!mChain) return {};
+    if (mCurrent >= 0) return mSolutions[size_t(mCurrent)].q;
+    return mChain->neutral();
+}
+
+} // namespace nss::gui

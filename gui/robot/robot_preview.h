@@ -1,0 +1,83 @@
+#pragma once
+// Previewing a skill on a robot: the robot placed in the take's world, poses sampled from the skill's
+// nullspace where the fixed object is now, each solved (IK within limits, collisions, nullspace
+// membership; least motion from the previous solution), off the GUI thread. The operator steps
+// through the results; a failure says why (out of reach, the colliding pair).
+#include "robot/robot_presets.h"
+
+#include "nss/collision.h"
+#include "nss/kinematics.h"
+#include "nss/nullspace.h"
+#include "nss/robot_model.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+
+#include <atomic>
+#include <memory>
+
+namespace nss::gui {
+
+struct RobotSolution
+{
+    bool solved = false;
+    Eigen::VectorXd q;        // the joint values drawn (the previous solution when this one failed)
+    Pose reached;             // constrained frame in the fixed frame
+    QString reason;           // why it failed: the most frequent rejection
+};
+
+class RobotPreview : public QObject
+{
+    Q_OBJECT
+public:
+    explicit RobotPreview(QObject* parent = nullptr);
+    ~RobotPreview() override;
+
+    // Loads a preset's robot; throws nss::InputError for a bad URDF, std::invalid_argument for a chain.
+    void setRobot(const RobotPreset& preset);
+    bool hasRobot() const { return bool(mModel); }
+    const RobotPreset& preset() const { return mPreset; }
+    const RobotModel* model() const { return mModel.get(); }
+    const KinematicChain* chain() const { return mChain.get(); }
+
+    // The robot's base link in the world (Motive's frame).
+    Pose basePose() const { return mBase; }
+    void setBasePose(const Pose& worldFromBase);
+    // Places the robot so that a fixed object at `fixedWorld` stands at the preset's workspace spot.
+    void placeBeside(const Pose& fixedWorld);
+    // The root link in the world, for drawing links (linkPoses are in the root frame).
+    Pose rootPose() const;
+
+    // Solves `count` poses of the skill for the fixed frame at `fixedWorld` (asynchronous).
+    void solve(std::shared_ptr<const NullspaceModel> skill, const Pose& fixedWorld, int count, unsigned seed = 1);
+    void cancel();
+    void wait();
+    bool isRunning() const { return mWatcher.isRunning(); }
+
+    const std::vector<RobotSolution>& solutions() const { return mSolutions; }
+    int current() const { return mCurrent; }
+    void setCurrent(int index);
+    // The joint values drawn now: the current solution, or the chain's rest values.
+    Eigen::VectorXd currentJoints() const;
+
+signals:
+    void robotChanged();
+    void placementChanged();
+    void solved();          // new solutions are in
+    void currentChanged(int index);
+    void progress(int done, int total);
+
+private:
+    RobotPreset mPreset;
+    std::shared_ptr<const RobotModel> mModel;
+    std::shared_ptr<const KinematicChain> mChain;
+    std::shared_ptr<const CollisionWorld> mWorld;
+    Pose mBase;
+    std::vector<RobotSolution> mSolutions;
+    int mCurrent = -1;
+    QFutureWatcher<std::vector<RobotSolution>> mWatcher;
+    std::shared_ptr<std::atomic<bool>> mCancel;
+    std::shared_ptr<std::atomic<int>> mDone;
+};
+
+} // namespace nss::gui

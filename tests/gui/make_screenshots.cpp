@@ -1,0 +1,41 @@
+// Writes the README's screenshots of the editor on the demo project (a maintainer tool, not a test):
+//   xvfb-run -a build/tests/make_screenshots docs/
+// main-window.png: the grasp project as it opens; robot-preview.png: the grasp solved on the UR5.
+#include "gui_test_main.h"
+
+#include "robot/robot_panel.h"
+#include "robot/robot_preview.h"
+#include "window/main_window.h"
+
+#include <QDockWidget>
+#include <QScreen>
+
+#include <cstdio>
+
+int main(int argc, char** argv)
+{
+    QStandardPaths::setTestModeEnabled(true);
+    nss::gui::setEditorAttributes();
+    QApplication app(argc, argv);
+    const QString out = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral(".");
+    nss::gui::MainWindow w;
+    w.resize(1440, 900);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) return 1;
+    if (!w.openFile(QStringLiteral(NSS_DEMOS "/grasp.nssproj"), true)) {
+        std::fprintf(stderr, "%s\n", qPrintable(w.lastError()));
+        return 1;
+    }
+    QTest::qWait(300);
+    w.grab().save(out + QStringLiteral("/main-window.png"));
+    for (QDockWidget* d : w.findChildren<QDockWidget*>())
+        if (d->objectName() == QLatin1String("RobotDock")) d->raise();
+    w.robotPanel()->chooseRobot(1);
+    QSignalSpy solved(&w.robotPreview(), &nss::gui::RobotPreview::solved);
+    w.robotPanel()->solve();
+    if (!solved.wait(60000)) return 1;
+    w.robotPreview().setCurrent(3);
+    QTest::qWait(300);
+    w.grab().save(out + QStringLiteral("/robot-preview.png"));
+    return 0;
+}
