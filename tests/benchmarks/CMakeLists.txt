@@ -16,3 +16,10 @@ if(orocos_kdl_FOUND)
   target_link_libraries(bench_ik PRIVATE ${orocos_kdl_LIBRARIES})
   target_compile_definitions(bench_ik PRIVATE NSS_WITH_KDL)
 endif()
+
+# Skill-constrained solving with collision: feasible solutions per second (goal >= 2000/s on the UR5).
+add_executable(bench_skill_solve bench_skill_solve.cpp)
+target_link_libraries(bench_skill_solve PRIVATE nss_solver)
+target_compile_definitions(bench_skill_solve PRIVATE NSS_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
+                                                     NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
+nss_warnings(bench_skill_solve)

@@ -1,0 +1,86 @@
+// Benchmark (issue 4): skill-constrained solving with collision on one core. The grasp fitted from the
+// bundled take, the cup on a table beside an obstacle, the UR5: sampled nullspace pose -> IK within the
+// limits -> collision (robot vs. table and obstacle, self) -> nullspace membership. Reports feasible
+// solutions per second beside the same loop without collision checking (the baseline, same run).
+#include "nss/collision.h"
+#include "nss/fit_job.h"
+#include "nss/kinematics.h"
+#include "nss/motive_csv.h"
+#include "nss/robot_model.h"
+#include "nss/skill_solver.h"
+
+#include <chrono>
+#include <cstdio>
+
+using namespace nss;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Rate
+{
+    long feasible = 0, tried = 0;
+    double seconds = 0;
+};
+
+// warm: each try starts from the last feasible solution (as a preview or a sequence does), else
+// from the middle of the limits.
+Rate run(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup,
+         double budget, bool warm)
+{
+    Rate r;
+    Rng rng(11);
+    SkillSolveOptions o;
+    o.attempts = 1;  // one sampled pose per call: the rate counts every try
+    Eigen::VectorXd seed = chain.midpoint();
+    const auto start = Clock::now();
+    while ((r.seconds = std::chrono::duration<double>(Clock::now() - start).count()) < budget) {
+        const SkillSolution s = solveSkillPose(chain, world, skill, cup, seed, rng, o);
+        r.feasible += s.solved;
+        if (s.solved && warm) seed = s.q;
+        ++r.tried;
+    }
+    return r;
+}
+
+} // namespace
+
+int main()
+{
+    const Recording take = readMotiveCsv(NSS_DEMOS "/grasp.csv");
+    FitRequest req;
+    req.fixed.body = "Cup";
+    req.constrained.body = "Hand";
+    const FitOutcome fit = runFit({&take}, req);
+    const NullspaceModel& skill = *fit.best()->model;
+    const RobotModel ur5 = loadUrdf(NSS_ROBOTS "/ur5/ur5.urdf");
+    const KinematicChain chain = makeChain(ur5, "base", "tool0");
+    const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(-0.45, -0.1, 0.07));
+    auto box = [](const char* name, Vec3 at, Vec3 size) {
+        SceneObject o;
+        o.name = name;
+        o.pose = Pose{Mat3::Identity(), at};
+        o.shape.kind = LinkShape::Box;
+        o.shape.size = size;
+        return o;
+    };
+    const CollisionWorld scene(chain, {box("table", {-0.55, -0.1, -0.02}, {0.6, 0.8, 0.04}),
+                                       box("obstacle", {-0.45, 0.12, 0.15}, {0.1, 0.1, 0.3})});
+    const CollisionWorld empty(chain, {});
+    std::printf("skill: %s (%d DoF) fitted to %zu poses; scene: table + obstacle, %zu pairs checked\n",
+                skill.name().c_str(), skill.dof(), fit.used.size(), scene.checkedPairs());
+    const Rate base = run(chain, empty, skill, cup, 3.0, false);
+    const Rate full = run(chain, scene, skill, cup, 3.0, false);
+    const Rate warm = run(chain, scene, skill, cup, 3.0, true);
+    auto show = [](const char* what, const Rate& r) {
+        std::printf("  %-34s %8.0f feasible/s  (%ld of %ld sampled poses feasible, %.1f us per try)\n", what,
+                    r.feasible / r.seconds, r.feasible, r.tried, 1e6 * r.seconds / r.tried);
+    };
+    show("baseline: no obstacles", base);
+    show("with table, obstacle, self", full);
+    show("... seeded from the last solution", warm);
+    std::printf("  ratios to the baseline: with collision %.2f, seeded %.2f; goal >= 2000 feasible/s\n",
+                (full.feasible / full.seconds) / (base.feasible / base.seconds),
+                (warm.feasible / warm.seconds) / (base.feasible / base.seconds));
+    return 0;
+}
