@@ -18,6 +18,7 @@ find_package(CLI11 2.0 REQUIRED)
 find_package(assimp 5 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
+find_package(NLopt 2.6 REQUIRED)
 
 # Per-target warnings, never global flag edits.
 function(nss_warnings target)
