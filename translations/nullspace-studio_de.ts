@@ -444,6 +444,14 @@
         <source>Show R&amp;obot</source>
         <translation>R&amp;oboter zeigen</translation>
     </message>
+    <message>
+        <source>The hand follows inside the skill&apos;s nullspace</source>
+        <translation>Die Hand folgt innerhalb des Nullraums der Fertigkeit</translation>
+    </message>
+    <message>
+        <source>Cannot follow: %1</source>
+        <translation>Kann nicht folgen: %1</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>

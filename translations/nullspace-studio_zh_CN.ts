@@ -444,6 +444,14 @@
         <source>Show R&amp;obot</source>
         <translation>显示机器人(&amp;O)</translation>
     </message>
+    <message>
+        <source>The hand follows inside the skill&apos;s nullspace</source>
+        <translation>手在技能的零空间内跟随</translation>
+    </message>
+    <message>
+        <source>Cannot follow: %1</source>
+        <translation>无法跟随：%1</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>

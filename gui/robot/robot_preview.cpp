@@ -1,5 +1,6 @@
 #include "robot/robot_preview.h"
 
+#include "nss/priority_solver.h"
 #include "nss/skill_solver.h"
 
 #include <QtConcurrent>
@@ -123,6 +124,33 @@ void RobotPreview::solve(std::shared_ptr<const NullspaceModel> skill, const Pose
         (void)model;  // keeps the robot alive while the job runs
         return out;
     }));
+}
+
+RobotSolution RobotPreview::follow(const NullspaceModel& skill, const Pose& fixedWorld, const Pose& desiredWorld)
+{
+    RobotSolution r;
+    if (!mChain) return r;
+    wait();
+    Rng rng(17);
+    const Pose fixedInBase = mBase.inverse() * fixedWorld;
+    const Pose desired = fixedWorld.inverse() * desiredWorld;
+    const Eigen::VectorXd from = currentJoints();
+    const PrioritySolution s = followInNullspace(*mChain, *mWorld, skill, fixedInBase, desired, from, rng);
+    r.solved = s.solved;
+    r.q = s.solved ? s.q : from;
+    r.reached = s.reached;
+    r.reason = QString::fromStdString(s.reason);
+    if (mSolutions.empty()) mSolutions.push_back(r);
+    if (mCurrent < 0) mCurrent = 0;
+    mSolutions[size_t(mCurrent)] = r;
+    emit currentChanged(mCurrent);
+    return r;
+}
+
+Pose RobotPreview::handWorld() const
+{
+    if (!mChain) return mBase;
+    return mBase * forwardKinematics(*mChain, currentJoints());
 }
 
 void RobotPreview::cancel()

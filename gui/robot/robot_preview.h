@@ -54,6 +54,13 @@ public:
     void wait();
     bool isRunning() const { return mWatcher.isRunning(); }
 
+    // Shared control: the operator drags the hand to `desiredWorld`; the robot follows inside the
+    // skill's nullspace (nearest nullspace pose, then the nearest reachable one), from the joints shown,
+    // and the result replaces the current solution. Synchronous: a solve takes milliseconds.
+    RobotSolution follow(const NullspaceModel& skill, const Pose& fixedWorld, const Pose& desiredWorld);
+    // The hand frame (the chain's TCP) in the world for the joints shown.
+    Pose handWorld() const;
+
     const std::vector<RobotSolution>& solutions() const { return mSolutions; }
     int current() const { return mCurrent; }
     void setCurrent(int index);

@@ -145,6 +145,23 @@ std::optional<QPointF> SceneView::project(const Vec3& world) const
     return QPointF((x + 1) / 2 * width(), (1 - y) / 2 * height());
 }
 
+Vec3 SceneView::unproject(const QPointF& pos, const Vec3& reference) const
+{
+    const osg::Matrixd view = mManipulator->getInverseMatrix();
+    const osg::Matrixd inverse = osg::Matrixd::inverse(view * mViewer->getCamera()->getProjectionMatrix());
+    const double x = 2 * pos.x() / std::max(1, width()) - 1, y = 1 - 2 * pos.y() / std::max(1, height());
+    const osg::Vec3d nearP = osg::Vec3d(x, y, -1) * inverse, farP = osg::Vec3d(x, y, 1) * inverse;
+    osg::Vec3d eye, centre, up;
+    mManipulator->getTransformation(eye, centre, up);
+    osg::Vec3d normal = centre - eye;
+    normal.normalize();
+    const osg::Vec3d ref(reference.x(), reference.y(), reference.z()), dir = farP - nearP;
+    const double denom = dir * normal;
+    if (std::abs(denom) < 1e-12) return reference;
+    const osg::Vec3d hit = nearP + dir * (((ref - nearP) * normal) / denom);
+    return Vec3(hit.x(), hit.y(), hit.z());
+}
+
 QString SceneView::pick(const QPointF& pos)
 {
     const double x = pos.x() * ratio(), y = (height() - pos.y()) * ratio();
@@ -179,6 +196,11 @@ int osgButton(Qt::MouseButton b)
 void SceneView::mousePressEvent(QMouseEvent* e)
 {
     mPressAt = e->localPos();
+    if (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ControlModifier)) {
+        mDragging = true;
+        emit dragStarted(e->localPos());
+        return;
+    }
     mWindow->getEventQueue()->mouseButtonPress(float(e->localPos().x() * ratio()),
                                                float((height() - e->localPos().y()) * ratio()), osgButton(e->button()));
     update();
@@ -186,6 +208,11 @@ void SceneView::mousePressEvent(QMouseEvent* e)
 
 void SceneView::mouseReleaseEvent(QMouseEvent* e)
 {
+    if (mDragging) {
+        mDragging = false;
+        emit dragFinished();
+        return;
+    }
     mWindow->getEventQueue()->mouseButtonRelease(float(e->localPos().x() * ratio()),
                                                  float((height() - e->localPos().y()) * ratio()), osgButton(e->button()));
     if (e->button() == Qt::LeftButton && (e->localPos() - mPressAt).manhattanLength() < 4) {
@@ -197,6 +224,10 @@ void SceneView::mouseReleaseEvent(QMouseEvent* e)
 
 void SceneView::mouseMoveEvent(QMouseEvent* e)
 {
+    if (mDragging) {
+        emit dragMoved(e->localPos());
+        return;
+    }
     mWindow->getEventQueue()->mouseMotion(float(e->localPos().x() * ratio()), float((height() - e->localPos().y()) * ratio()));
     update();
 }

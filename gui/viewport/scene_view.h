@@ -42,9 +42,15 @@ public:
     std::optional<QPointF> project(const Vec3& world) const;
     // The name of the first named node under a widget (logical) pixel: "body:Cup", or "" for none.
     QString pick(const QPointF& position);
+    // The world point under a widget pixel on the plane through `reference` facing the camera.
+    Vec3 unproject(const QPointF& position, const Vec3& reference) const;
 
 signals:
     void picked(const QString& name);
+    // Ctrl+left-drag: the operator pulls something (the robot's hand) instead of turning the camera.
+    void dragStarted(const QPointF& at);
+    void dragMoved(const QPointF& at);
+    void dragFinished();
 
 protected:
     void initializeGL() override;
@@ -60,6 +66,7 @@ private:
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> mWindow;
     osg::ref_ptr<osgGA::TrackballManipulator> mManipulator;
     QPointF mPressAt;
+    bool mDragging = false;
     void releaseGL();
     double ratio() const { return devicePixelRatioF(); }
     void setViewport(int logicalWidth, int logicalHeight);

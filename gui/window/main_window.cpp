@@ -159,6 +159,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     connect(mRobot, &RobotPreview::placementChanged, this, &MainWindow::homeCamera);
     connect(mRobot, &RobotPreview::placementChanged, this, rebuildRobot);
     connect(mRobot, &RobotPreview::currentChanged, this, rebuildRobot);
+    // Shared control: Ctrl+drag pulls the robot's hand; it follows inside the skill's nullspace.
+    connect(mView, &SceneView::dragStarted, this, [this](const QPointF& at) {
+        mDragHand.reset();
+        if (!mRobot->hasRobot() || !mDoc.skill() || !mDoc.skill()->nullspace || !mScene->fixedFrameWorld()) return;
+        mDragHand = mRobot->handWorld();
+        mDragFrom = at;
+    });
+    connect(mView, &SceneView::dragMoved, this, &MainWindow::dragHand);
+    connect(mView, &SceneView::dragFinished, this, [this] { mDragHand.reset(); });
     connect(mView, &SceneView::picked, this, [this](const QString& name) {
         const QString body = name.section(':', 1);
         mTakesPanel->selectBody(body);
@@ -510,6 +519,18 @@ void MainWindow::homeCamera()
     if (lo.x() > hi.x()) return;
     mView->homeOn(0.5 * (lo + hi), 0.5 * (hi - lo).norm());
     mHomed = true;
+}
+
+void MainWindow::dragHand(const QPointF& to)
+{
+    auto fixed = mScene->fixedFrameWorld();
+    if (!mDragHand || !fixed || !mDoc.skill() || !mDoc.skill()->nullspace) return;
+    const Vec3 delta = mView->unproject(to, mDragHand->t) - mView->unproject(mDragFrom, mDragHand->t);
+    Pose desired = *mDragHand;
+    desired.t += delta;
+    const RobotSolution r = mRobot->follow(*mDoc.skill()->nullspace, *fixed, desired);
+    mStatus->setText(r.solved ? tr("The hand follows inside the skill's nullspace")
+                              : tr("Cannot follow: %1").arg(r.reason));
 }
 
 QString MainWindow::autosavePath()

@@ -7,6 +7,8 @@
 
 #include <QMainWindow>
 
+#include <optional>
+
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -76,6 +78,8 @@ private:
     QMenu* mRecentMenu;
     QString mLastError;
     bool mHomed = false;
+    std::optional<Pose> mDragHand;  // the hand where a Ctrl+drag began
+    QPointF mDragFrom;
 
     void buildMenus();
     void refreshTitle();
@@ -91,6 +95,7 @@ private:
     void autosave();
     void fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request);
     void homeCamera();
+    void dragHand(const QPointF& to);
     ViewState viewState() const;
 };
 

@@ -2,6 +2,8 @@
 // where the projection says it is, picking, and resizing. Skips only where no GL context exists.
 #include "gui_test_main.h"
 
+#include "robot/robot_panel.h"
+#include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
 #include "window/main_window.h"
@@ -20,6 +22,7 @@ private slots:
     void rendersTheSceneAndTheManifoldWhereItProjects();
     void pickingSelectsTheBodyUnderTheCursor();
     void resizingKeepsRenderingRight();
+    void draggingTheHandFollowsInsideTheNullspace();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -154,6 +157,37 @@ void TestRender::resizingKeepsRenderingRight()
     auto p = view->project(at * Vec3(0, 0.05, 0));
     QVERIFY(p);
     QCOMPARE(view->pick(*p), QStringLiteral("body:Cup"));
+}
+
+void TestRender::draggingTheHandFollowsInsideTheNullspace()
+{
+    SceneView* view = mWindow->sceneView();
+    grab();
+    RobotPanel* panel = mWindow->robotPanel();
+    RobotPreview& robot = mWindow->robotPreview();
+    QVERIFY(panel->chooseRobot(1));
+    QSignalSpy solved(&robot, &RobotPreview::solved);
+    panel->solve();
+    QVERIFY(solved.wait(60000));
+    grab();
+    const Pose fixed = *mWindow->sceneBuilder().fixedFrameWorld();
+    const Pose before = robot.handWorld();
+    auto at = view->project(before.t);
+    QVERIFY(at);
+    // Ctrl+drag the hand 40 px to the right and 20 px up: it follows, staying in the grasp's nullspace.
+    const QPoint from = at->toPoint();
+    QTest::mousePress(view, Qt::LeftButton, Qt::ControlModifier, from);
+    for (int k = 1; k <= 4; ++k) {
+        QMouseEvent move(QEvent::MouseMove, from + QPoint(10 * k, -5 * k), Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+        QApplication::sendEvent(view, &move);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::ControlModifier, from + QPoint(40, -20));
+    const RobotSolution& now = robot.solutions()[size_t(robot.current())];
+    QVERIFY2(now.solved, qPrintable(now.reason));
+    const Pose after = robot.handWorld();
+    QVERIFY((after.t - before.t).norm() > 0.005);
+    const PoseResidual r = mWindow->document().skill()->nullspace->residual(fixed.inverse() * after);
+    QVERIFY(r.translation < 1e-3 && r.rotation < 1e-2);
 }
 
 NSS_GUI_TEST_MAIN(TestRender)
