@@ -60,3 +60,8 @@ set_target_properties(make_screenshots PROPERTIES AUTOMOC ON)
 target_link_libraries(make_screenshots PRIVATE nss_gui Qt5::Test)
 target_compile_definitions(make_screenshots PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
 target_include_directories(make_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+
+# Installing: to a prefix and as a .deb (see tests/packaging/test_package.sh).
+add_test(NAME package_installs_and_runs
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(package_installs_and_runs PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
