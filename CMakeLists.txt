@@ -20,9 +20,16 @@ find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
 find_package(NLopt 2.6 REQUIRED)
 
-# Per-target warnings, never global flag edits.
+option(NSS_SANITIZE "Build our targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Per-target warnings (and sanitizers when asked), never global flag edits.
 function(nss_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(NSS_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 add_subdirectory(model)

@@ -13,6 +13,7 @@
 #include "window/preferences_dialog.h"
 
 #include "nss/error.h"
+#include "nss/motive_csv.h"
 #include "nss/skill_file.h"
 
 #include <QAction>
@@ -37,6 +38,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <QtConcurrent>
 
 #include <fstream>
 
@@ -126,6 +128,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     statusBar()->addPermanentWidget(mProgress);
     statusBar()->addPermanentWidget(mCancel);
     connect(mCancel, &QPushButton::clicked, mRunner, &FitRunner::cancel);
+    connect(mCancel, &QPushButton::clicked, this, &MainWindow::cancelLoading);
+    mLoader = new QFutureWatcher<Loaded>(this);
+    connect(mLoader, &QFutureWatcher<Loaded>::finished, this, [this] {
+        mProgress->hide();
+        mCancel->hide();
+        mProgress->setRange(0, 100);
+        if (mLoadCancelled) return;
+        const Loaded loaded = mLoader->result();
+        const std::shared_ptr<const Recording> rec = loaded.recording;
+        if (!rec) {
+            emit loadFailed(loaded.error);
+            return showError(loaded.error, false);
+        }
+        mDoc.addTake(mLoadingPath, rec);
+        addRecent(mLoadingPath);
+        mStatus->setText(tr("Opened %1").arg(QFileInfo(mLoadingPath).fileName()));
+        emit takeLoaded(mLoadingPath);
+    });
 
     // Repaint on demand: the scene is rebuilt when the document says what changed.
     auto rebuildAll = [this] {
@@ -212,6 +232,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
 
 MainWindow::~MainWindow()
 {
+    mLoadCancelled = true;
+    mLoader->waitForFinished();
     mRobot->cancel();
     mRobot->wait();
     mRunner->cancel();
@@ -343,6 +365,10 @@ bool MainWindow::openFile(const QString& path, bool quiet)
                 homeCamera();
             }
         } else if (kind == QLatin1String("take")) {
+            if (QFileInfo(path).size() > mBackgroundLoad) {
+                loadTakeInBackground(path);
+                return true;
+            }
             mDoc.addTake(path);
         } else if (kind == QLatin1String("objects")) {
             mDoc.setObjects(path);
@@ -367,6 +393,41 @@ bool MainWindow::openFile(const QString& path, bool quiet)
     addRecent(path);
     mStatus->setText(tr("Opened %1").arg(QFileInfo(path).fileName()));
     return true;
+}
+
+void MainWindow::loadTakeInBackground(const QString& path)
+{
+    cancelLoading();
+    mLoader->waitForFinished();
+    mLoadCancelled = false;
+    mLoadingPath = path;
+    mProgress->setRange(0, 0);  // busy: the reader streams without a known share done
+    mProgress->show();
+    mCancel->show();
+    mStatus->setText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+    mLoader->setFuture(QtConcurrent::run([path]() {
+        Loaded l;
+        try {
+            l.recording = std::make_shared<const Recording>(readMotiveCsv(path.toStdString()));
+        } catch (const InputError& e) {
+            l.error = QString::fromStdString(e.message());
+        } catch (const std::exception& e) {
+            l.error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
+        }
+        return l;
+    }));
+}
+
+bool MainWindow::isLoading() const { return mLoader->isRunning(); }
+
+// The reader cannot stop half-way; Cancel drops what it returns and frees the window at once.
+void MainWindow::cancelLoading()
+{
+    if (!mLoader->isRunning()) return;
+    mLoadCancelled = true;
+    mProgress->hide();
+    mCancel->hide();
+    mStatus->setText(tr("Loading cancelled"));
 }
 
 void MainWindow::openDialog()

@@ -5,6 +5,7 @@
 #include "document/project_document.h"
 #include "document/project_file.h"
 
+#include <QFutureWatcher>
 #include <QMainWindow>
 
 #include <optional>
@@ -49,7 +50,17 @@ public:
     bool openFile(const QString& path, bool quiet = false);
     bool saveProjectAs(const QString& path);
     void startFit();
-    QString lastError() const { return mLastError; }
+
+signals:
+    void takeLoaded(const QString& path);
+    void loadFailed(const QString& message);
+
+public:    QString lastError() const { return mLastError; }
+    // Takes larger than this are read off the GUI thread with a busy bar and Cancel (openFile then
+    // returns at once and takeLoaded or loadFailed follows).
+    void setBackgroundLoadThreshold(qint64 bytes) { mBackgroundLoad = bytes; }
+    bool isLoading() const;
+    void cancelLoading();
     // Where autosave writes (the application data folder).
     static QString autosavePath();
     // Offers to recover an autosave left by a session that did not close (called once at start).
@@ -77,6 +88,16 @@ private:
     QTimer *mAutosave, *mRefit;
     QMenu* mRecentMenu;
     QString mLastError;
+    qint64 mBackgroundLoad = 32 << 20;
+    struct Loaded
+    {
+        std::shared_ptr<const Recording> recording;
+        QString error;
+    };
+    QFutureWatcher<Loaded>* mLoader;
+    QString mLoadingPath;
+    bool mLoadCancelled = false;
+    void loadTakeInBackground(const QString& path);
     bool mHomed = false;
     std::optional<Pose> mDragHand;  // the hand where a Ctrl+drag began
     QPointF mDragFrom;

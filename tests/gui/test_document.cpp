@@ -89,6 +89,7 @@ private slots:
     void theEditorSpeaksGermanAndChinese();
     void theDemoProjectShowsItsFitReport();
     void theRobotPreviewSolvesTheSkillWhereTheCupIs();
+    void largeTakesLoadInTheBackground();
 };
 
 namespace {
@@ -447,6 +448,41 @@ void TestDocument::theRobotPreviewSolvesTheSkillWhereTheCupIs()
     QVERIFY(solved.wait(60000));
     for (const auto& s : preview.solutions()) QVERIFY(!s.solved);
     QVERIFY2(panel->status().contains(QStringLiteral("out of reach")), qPrintable(panel->status()));
+}
+
+void TestDocument::largeTakesLoadInTheBackground()
+{
+    MainWindow w;
+    w.setBackgroundLoadThreshold(0);  // every take counts as large
+    QSignalSpy loaded(&w, &MainWindow::takeLoaded);
+    QVERIFY(w.openFile(kDemos + "/grasp.csv", true));
+    QVERIFY(loaded.count() || loaded.wait(30000));
+    QCOMPARE(w.document().takes().size(), size_t(1));
+    // Cancel drops the take being read; the session keeps what it had.
+    QVERIFY(w.openFile(kDemos + "/move.csv", true));
+    QVERIFY(w.isLoading());
+    w.cancelLoading();
+    QTest::qWait(50);
+    while (w.isLoading()) QTest::qWait(20);
+    QTest::qWait(50);
+    QCOMPARE(w.document().takes().size(), size_t(1));
+    // A bad take read in the background still reports the file and line, and changes nothing.
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.csv"));
+    {
+        std::ofstream(bad.toStdString()) << "Format Version,1.23,Take Name,x,Export Frame Rate,120\nnot a header\n";
+    }
+    QSignalSpy failed(&w, &MainWindow::loadFailed);
+    QTimer::singleShot(0, [] {});
+    QTimer closer;
+    connect(&closer, &QTimer::timeout, [] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->accept();
+    });
+    closer.start(20);
+    QVERIFY(w.openFile(bad, true));
+    QVERIFY(failed.count() || failed.wait(30000));
+    QVERIFY2(failed.first().first().toString().contains(QStringLiteral("bad.csv")), qPrintable(failed.first().first().toString()));
+    QCOMPARE(w.document().takes().size(), size_t(1));
 }
 
 NSS_GUI_TEST_MAIN(TestDocument)
