@@ -452,6 +452,14 @@
         <source>Cannot follow: %1</source>
         <translation>Kann nicht folgen: %1</translation>
     </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>%1 wird gelesen…</translation>
+    </message>
+    <message>
+        <source>Loading cancelled</source>
+        <translation>Laden abgebrochen</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>

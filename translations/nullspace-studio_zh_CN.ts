@@ -452,6 +452,14 @@
         <source>Cannot follow: %1</source>
         <translation>无法跟随：%1</translation>
     </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>正在读取 %1…</translation>
+    </message>
+    <message>
+        <source>Loading cancelled</source>
+        <translation>已取消加载</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
