@@ -50,6 +50,7 @@ std::shared_ptr<const SkillState> withConstraint(const SkillState& state, size_t
         throw JobError(describe(edited) + ": the minimum lies above the maximum");
     auto s = std::make_shared<SkillState>(state);
     s->constraints[index] = edited;
+    propagateStandOffs(s->constraints);  // a stand-off edit moves the grasp axis with it
     s->redundant.clear();
     s->nullspace = rebuild(*s, &s->redundant);
     return s;

@@ -3,6 +3,7 @@
 #include "nss/error.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace nss {
 
@@ -53,6 +54,37 @@ std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints,
         rebind(c.fixed, oldFixed, newFixed);
         rebind(c.constrained, oldConstrained, newConstrained);
     }
+    for (auto& n : propagateStandOffs(constraints)) notes.push_back(n);
+    return notes;
+}
+
+std::vector<std::string> propagateStandOffs(std::vector<Constraint>& constraints)
+{
+    std::vector<std::string> notes;
+    for (const auto& d : constraints) {
+        if (d.type != ConstraintType::Distance || !d.hasValue || d.constrained.geometry.type != "plane" ||
+            d.fixed.geometry.type != "cylinder")
+            continue;
+        const Geometry& plane = d.constrained.geometry;
+        const Geometry& wall = d.fixed.geometry;
+        for (auto& c : constraints) {
+            if (c.type != ConstraintType::Concentric || c.constrained.body != d.constrained.body ||
+                c.fixed.body != d.fixed.body || lineAngle(c.fixed.geometry.direction, wall.direction) > 1e-6 ||
+                distanceToLine(wall.point, c.fixed.geometry.point, c.fixed.geometry.direction) > 1e-6)
+                continue;
+            Geometry& axis = c.constrained.geometry;
+            const Vec3 n = plane.direction.normalized();
+            const double now = (axis.point - plane.point).dot(n);
+            const double want = (now < 0 ? -1.0 : 1.0) * (wall.radius + 0.5 * (d.min + d.max));
+            if (std::abs(want - now) < 1e-12) continue;
+            axis.point += (want - now) * n;
+            char mm[32];
+            std::snprintf(mm, sizeof mm, "%+.1f", 1000 * (std::abs(want) - std::abs(now)));
+            notes.push_back(c.constrained.body + "/" + c.constrained.name + " moved " + mm + " mm from " +
+                            d.constrained.body + "/" + d.constrained.name + " for " + d.fixed.body + "/" + d.fixed.name +
+                            " (radius and stand-off)");
+        }
+    }
     return notes;
 }
 
@@ -81,6 +113,7 @@ double violation(const Constraint& c, const Pose& X, const InferenceContext& ctx
         if (aPoint && b.type == "plane") d = (a.p - b.p).dot(b.d);
         else if (aPoint && (b.type == "line" || b.type == "cylinder")) d = distanceToLine(a.p, b.p, b.d);
         else if (aPoint && bPoint) d = (a.p - b.p).norm();
+        else if (a.type == "plane" && b.type == "cylinder") d = std::abs((b.p - a.p).dot(a.d)) - b.r;  // stand-off from the wall
         else if (a.type == "plane" && b.type == "plane") {
             // From the fixed plane to the constrained plane's point on the relation's axis (a pair of parallel
             // planes): measured at the constrained plane's own point.

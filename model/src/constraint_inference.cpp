@@ -140,10 +140,36 @@ private:
                 return &cand;
         return nullptr;
     }
+public:
+    // The fixed object's cylinder around a line given in the body frame (a cup's wall around its axis).
+    const Geometry* coaxialCylinder(Side side, const Geometry& line) const
+    {
+        const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(side == Fixed ? mC.fixedBody : mC.constrainedBody) : nullptr;
+        if (!obj) return nullptr;
+        for (const auto& cand : obj->geometries)
+            if (cand.type == "cylinder" && cand.radius > 0 && lineAngle(cand.direction, line.direction) <= mO.matchAngle &&
+                distanceToLine(cand.point, line.point, line.direction) <= mO.matchDistance)
+                return &cand;
+        return nullptr;
+    }
+    // An object's plane that a line (body frame) runs along, at a distance: a palm beside a grasp axis.
+    const Geometry* planeAlong(Side side, const Geometry& line) const
+    {
+        const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(side == Fixed ? mC.fixedBody : mC.constrainedBody) : nullptr;
+        if (!obj) return nullptr;
+        for (const auto& cand : obj->geometries)
+            if (cand.type == "plane" && std::abs(M_PI / 2 - lineAngle(cand.direction, line.direction)) <= mO.matchAngle &&
+                std::abs((line.point - cand.point).dot(cand.direction)) > mO.matchDistance)
+                return &cand;
+        return nullptr;
+    }
+
     GeometryRef ref(Side side, const Geometry& g) const
     {
         return {side == Fixed ? mC.fixedBody : mC.constrainedBody, g.name, false, g};
     }
+
+private:
     const InferenceContext& mC;
     InferenceOptions mO;
     InferredConstraints& mOut;
@@ -338,6 +364,16 @@ private:
         GeometryRef cl = mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "grasp axis");
         GeometryRef fl = mMatch.match(Side::Fixed, geometry("line", p, a), "axis");
         add(ConstraintType::Concentric, cl, fl);
+        // Where the fixed object has a wall around the axis and the constrained one a plane beside its own
+        // axis (a palm), the radial placement is the plane's stand-off from the wall: a wider cup then
+        // moves the hand out by the difference in radius (retargeting to other dimensions).
+        if (!cl.derived && !fl.derived)
+            if (const Geometry* wall = mMatch.coaxialCylinder(Matcher::Fixed, fl.geometry))
+                if (const Geometry* palm = mMatch.planeAlong(Matcher::Constrained, cl.geometry)) {
+                    const double gap = std::abs((cl.geometry.point - palm->point).dot(palm->direction)) - wall->radius;
+                    add(ConstraintType::Distance, mMatch.ref(Matcher::Constrained, *palm), mMatch.ref(Matcher::Fixed, *wall),
+                        true, gap, gap);
+                }
         // The axial range: from a plane of the fixed object across its axis (its bottom, say) to the plane
         // across the grasp axis through the constrained frame's own origin.
         const Coordinate* h = coord("h");

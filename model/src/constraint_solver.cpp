@@ -120,7 +120,20 @@ private:
 
     std::unique_ptr<NullspaceModel> cylindrical(const Constraint& concentric)
     {
-        const FrameGeometry lc = constrainedG(concentric.constrained), lf = fixedG(concentric.fixed);
+        FrameGeometry lc = constrainedG(concentric.constrained);
+        const FrameGeometry lf = fixedG(concentric.fixed);
+        // A stand-off of a constrained plane from a fixed cylinder (palm from the cup's wall) places the
+        // constrained axis at wall radius + stand-off from that plane, on the side it already lies.
+        for (const auto& c : mCs) {
+            if (c.type != ConstraintType::Distance || c.constrained.geometry.type != "plane" ||
+                c.fixed.geometry.type != "cylinder" || !c.hasValue)
+                continue;
+            used.insert(&c);
+            const FrameGeometry plane = constrainedG(c.constrained);
+            const double now = (lc.point - plane.point).dot(plane.dir);
+            const double want = (now < 0 ? -1.0 : 1.0) * (c.fixed.geometry.radius + 0.5 * (c.min + c.max));
+            lc.point += (want - now) * plane.dir;
+        }
         const Constraint* dist = nullptr;
         for (const auto& c : mCs)
             if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane" && c.constrained.geometry.type == "plane") dist = &c;

@@ -227,7 +227,7 @@ TEST(Constraints, EditingTheHeightRangeMovesTheGraspsByExactlyTheEdit)
     const InferenceContext ctx{"Cup", "Hand", {}, {}, &objects()};
     auto got = inferConstraints(*skillTruth("grasp"), ctx);
     for (auto& c : got.constraints)
-        if (c.type == ConstraintType::Distance) {  // grasp 1 cm higher up the cup: [2, 8] cm -> [3, 9] cm
+        if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane") {  // grasp 1 cm higher up the cup: [2, 8] cm -> [3, 9] cm
             c.min += 0.01;
             c.max += 0.01;
         }
@@ -242,6 +242,57 @@ TEST(Constraints, EditingTheHeightRangeMovesTheGraspsByExactlyTheEdit)
         EXPECT_LT(r.rotation, 1e-9);
     }
     EXPECT_GT(worstGap(*original, *edited), 0.005);  // and it did move
+}
+
+namespace {
+
+// How far the hand's palm plane stands off the cup's axis, per sampled grasp.
+double palmToAxis(const Pose& handInCup, const ObjectLibrary& lib)
+{
+    const Geometry& palm = *lib.objectForBody("Hand")->geometry("palm");
+    const Vec3 p = handInCup * palm.point, n = handInCup.R * palm.direction;
+    // The cup's axis is its y axis through the origin: the plane's distance to it (the plane runs along it).
+    return std::abs(Vec3(p.x(), 0, p.z()).dot(Vec3(n.x(), 0, n.z()).normalized()));
+}
+
+} // namespace
+
+TEST(Constraints, TheGraspStandsOffTheCupWallSoAWiderCupMovesTheHandOut)
+{
+    const InferenceContext ctx{"Cup", "Hand", {}, {}, &objects()};
+    auto got = inferConstraints(*skillTruth("grasp"), ctx);
+    const Constraint* standOff = nullptr;
+    for (const auto& c : got.constraints)
+        if (c.type == ConstraintType::Distance && c.fixed.name == "wall") standOff = &c;
+    ASSERT_NE(standOff, nullptr) << "the grasp names the palm's stand-off from the cup's wall";
+    EXPECT_EQ(standOff->constrained.name, "palm");
+    EXPECT_NEAR(standOff->min, 0.025, 1e-6);  // 6.5 cm from palm to grasp axis, 4 cm wall radius
+    Rng rng(3);
+    auto original = nullspaceFromConstraints(got.constraints, ctx);
+    for (int i = 0; i < 50; ++i) EXPECT_NEAR(palmToAxis(original->sample(rng), objects()), 0.065, 1e-9);
+    // Editing the stand-off by 5 mm moves every grasp out by exactly 5 mm.
+    auto edited = got.constraints;
+    for (auto& c : edited)
+        if (&c - edited.data() == standOff - got.constraints.data()) c.min = c.max = c.min + 0.005;
+    auto out = nullspaceFromConstraints(edited, ctx);
+    for (int i = 0; i < 50; ++i) EXPECT_NEAR(palmToAxis(out->sample(rng), objects()), 0.070, 1e-9);
+    // Retargeted to a wider cup (4 -> 5 cm radius) on another body: the hand opens by the difference.
+    ObjectLibrary wider = objects();
+    ObjectDef cup = *wider.objectForBody("Cup");
+    cup.name = "wide_cup";
+    cup.body = "WideCup";
+    for (auto& g : cup.geometries)
+        if (g.name == "wall") g.radius = 0.05;
+    wider.objects.push_back(cup);
+    auto retargeted = got.constraints;
+    rebindConstraints(retargeted, wider, "Cup", "WideCup", "Hand", "Hand");
+    const InferenceContext wctx{"WideCup", "Hand", {}, {}, &wider};
+    auto wide = nullspaceFromConstraints(retargeted, wctx);
+    for (int i = 0; i < 50; ++i) {
+        const Pose p = wide->sample(rng);
+        EXPECT_NEAR(palmToAxis(p, wider), 0.075, 1e-9);
+        for (const auto& c : retargeted) EXPECT_LT(violation(c, p, wctx), 1e-9) << describe(c);
+    }
 }
 
 TEST(Constraints, AntiAlignedObjectGeometriesKeepTheirSense)

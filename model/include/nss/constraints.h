@@ -90,4 +90,10 @@ std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints,
                                            const std::string& oldFixed, const std::string& newFixed,
                                            const std::string& oldConstrained, const std::string& newConstrained);
 
+// A stand-off Distance(plane, cylinder) (a palm from a cup's wall) decides where the constrained
+// axis of a Concentric with that cylinder's axis lies: wall radius + stand-off from the plane. After a
+// re-binding or an edit changes either, this moves the Concentric's constrained axis to match (the
+// way back does the same), so every constraint keeps holding literally. Returns what it moved.
+std::vector<std::string> propagateStandOffs(std::vector<Constraint>& constraints);
+
 } // namespace nss
