@@ -15,7 +15,7 @@ ConstraintType typeFromName(const std::string& n)
     for (auto t : {ConstraintType::Coincident, ConstraintType::Concentric, ConstraintType::Parallel, ConstraintType::Perpendicular,
                    ConstraintType::Distance, ConstraintType::Angle})
         if (n == constraintTypeName(t)) return t;
-    throw JsonFieldError("unknown constraint type '" + n + "'");
+    throw JsonFieldError("unknown constraint type '" + n + "'", "type");
 }
 
 GeometryRef geometryFromJson(const Json& j, const char* side)
@@ -380,15 +380,15 @@ Constraint constraintFromJson(const Json& j)
     } else if (j.contains("range")) {
         const Json& r = j["range"];
         if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
-            throw JsonFieldError("'range' must be [min, max]");
+            throw JsonFieldError("'range' must be [min, max]", "range");
         c.hasValue = true;
         c.min = r[0].get<double>();
         c.max = r[1].get<double>();
-        if (!(c.min <= c.max)) throw JsonFieldError("'range' must have min <= max");
+        if (!(c.min <= c.max)) throw JsonFieldError("'range' must have min <= max", "range");
     }
     c.about = j.value("about", std::string());
     const std::string sense = j.value("sense", std::string("same"));
-    if (sense != "same" && sense != "opposite") throw JsonFieldError("'sense' must be \"same\" or \"opposite\"");
+    if (sense != "same" && sense != "opposite") throw JsonFieldError("'sense' must be \"same\" or \"opposite\"", "sense");
     c.opposite = sense == "opposite";
     return c;
 }

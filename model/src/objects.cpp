@@ -41,35 +41,38 @@ ObjectLibrary readObjectLibrary(const std::string& path)
     Json j = readJsonFile(path);
     ObjectLibrary lib;
     lib.file = path;
-    auto bad = [&](const std::string& what) { return InputError(path, 0, what); };
+    // Errors name the line of the value at fault (the object, its geometry, the field).
+    auto bad = [&](const std::string& what, std::vector<JsonStep> at = {}) {
+        return InputError(path, jsonFileLine(path, at), what);
+    };
     if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array())
-        throw bad("an object library needs an 'objects' array");
+        throw bad("an object library needs an 'objects' array", {"objects"});
     for (size_t i = 0; i < j["objects"].size(); ++i) {
         const Json& o = j["objects"][i];
         const std::string where = "objects[" + std::to_string(i) + "]";
         if (!o.is_object() || !o.contains("name") || !o["name"].is_string())
-            throw bad(where + ": missing string field 'name'");
+            throw bad(where + ": missing string field 'name'", {"objects", i});
         ObjectDef def;
         def.name = o["name"].get<std::string>();
         def.body = o.contains("body") && o["body"].is_string() ? o["body"].get<std::string>() : def.name;
         def.mesh = o.contains("mesh") && o["mesh"].is_string() ? o["mesh"].get<std::string>() : "";
         if (o.contains("mesh_units")) {
-            if (!o["mesh_units"].is_string()) throw bad(where + ": 'mesh_units' must be a string");
+            if (!o["mesh_units"].is_string()) throw bad(where + ": 'mesh_units' must be a string", {"objects", i, "mesh_units"});
             def.meshUnits = o["mesh_units"].get<std::string>();
             try {
                 meshUnitScale(def.meshUnits);
             } catch (const std::invalid_argument& e) {
-                throw bad(where + ": " + e.what());
+                throw bad(where + ": " + e.what(), {"objects", i, "mesh_units"});
             }
         }
         if (o.contains("mesh_up")) {
             const std::string upAxis = o["mesh_up"].is_string() ? o["mesh_up"].get<std::string>() : "";
-            if (upAxis != "y" && upAxis != "z") throw bad(where + ": 'mesh_up' must be \"y\" or \"z\"");
+            if (upAxis != "y" && upAxis != "z") throw bad(where + ": 'mesh_up' must be \"y\" or \"z\"", {"objects", i, "mesh_up"});
             def.meshZUp = upAxis == "z";
         }
-        if (lib.objectForBody(def.body)) throw bad(where + ": body '" + def.body + "' is bound to two objects");
+        if (lib.objectForBody(def.body)) throw bad(where + ": body '" + def.body + "' is bound to two objects", {"objects", i, "body"});
         const Json geoms = o.value("geometries", Json::array());
-        if (!geoms.is_array()) throw bad(where + ": 'geometries' must be an array");
+        if (!geoms.is_array()) throw bad(where + ": 'geometries' must be an array", {"objects", i, "geometries"});
         for (size_t k = 0; k < geoms.size(); ++k) {
             const Json& g = geoms[k];
             const std::string gw = where + ".geometries[" + std::to_string(k) + "]";
@@ -96,11 +99,14 @@ ObjectLibrary readObjectLibrary(const std::string& path)
                     throw JsonFieldError("unknown geometry type '" + geo.type +
                                          "' (point, line, plane, circle, cylinder, sphere)");
                 }
-                if (geo.radius < 0 || geo.height < 0) throw JsonFieldError("radius and height must not be negative");
+                if (geo.radius < 0) throw JsonFieldError("the radius must not be negative", "radius");
+                if (geo.height < 0) throw JsonFieldError("the height must not be negative", "height");
                 if (def.geometry(geo.name)) throw JsonFieldError("duplicate geometry name '" + geo.name + "'");
                 def.geometries.push_back(geo);
             } catch (const JsonFieldError& e) {
-                throw bad(gw + ": " + e.what());
+                std::vector<JsonStep> at{"objects", i, "geometries", k};
+                if (!e.field().empty()) at.emplace_back(e.field());
+                throw bad(gw + ": " + e.what(), at);
             }
         }
         lib.objects.push_back(std::move(def));

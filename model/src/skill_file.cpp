@@ -36,15 +36,19 @@ Skill readSkillFile(const std::string& path)
 
 Skill skillFromJson(Json j, const std::string& path)
 {
-    auto bad = [&](const std::string& what) { return InputError(path, 0, what); };
+    // Errors name the line of the value at fault where the document came from a file.
+    auto bad = [&](const std::string& what, std::vector<JsonStep> at = {}) {
+        return InputError(path, at.empty() ? 0 : jsonFileLine(path, at), what);
+    };
     if (!j.is_object()) throw bad("a skill file must hold a JSON object");
     if (j.value("format", std::string()) != kSkillFormat)
         throw bad(std::string("not a skill file: 'format' must be \"") + kSkillFormat + "\"");
     if (!j.contains("version") || !j["version"].is_number_integer())
-        throw bad("missing integer field 'version'");
+        throw bad("missing integer field 'version'", {"version"});
     if (j["version"].get<int>() != kSkillVersion)
         throw bad("unsupported skill version " + std::to_string(j["version"].get<int>()) + " (this build reads version " +
-                  std::to_string(kSkillVersion) + ")");
+                      std::to_string(kSkillVersion) + ")",
+                  {"version"});
     Skill s;
     try {
     for (auto [key, dst] : {std::pair{"fixed", &s.fixed}, std::pair{"constrained", &s.constrained}}) {
@@ -55,13 +59,22 @@ Skill skillFromJson(Json j, const std::string& path)
     try {
         s.nullspace = modelFromJson(j["nullspace"]);
     } catch (const JsonFieldError& e) {
-        throw bad(e.what());
+        throw bad(e.what(), {"nullspace"});
     }
     } catch (const Json::exception& e) {
         throw bad(std::string("malformed skill: ") + e.what());
     }
     try {
-        for (const auto& c : j.value("constraints", Json::array())) s.constraints.push_back(constraintFromJson(c));
+        const Json constraints = j.value("constraints", Json::array());
+        for (size_t i = 0; i < constraints.size(); ++i) {
+            try {
+                s.constraints.push_back(constraintFromJson(constraints[i]));
+            } catch (const JsonFieldError& e) {
+                std::vector<JsonStep> at{"constraints", i};
+                if (!e.field().empty()) at.emplace_back(e.field());
+                throw bad("constraints[" + std::to_string(i) + "]: " + e.what(), at);
+            }
+        }
         const Json prov = j.value("provenance", Json::object());
         for (auto [key, dst] : {std::pair{"fixed_frame", &s.fixedOffset}, std::pair{"constrained_frame", &s.constrainedOffset}}) {
             if (!prov.contains(key) || !prov[key].contains("offset")) continue;

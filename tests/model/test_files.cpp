@@ -41,17 +41,22 @@ TEST(ObjectLibrary, ReadsTheInterfaceExample)
 
 TEST(ObjectLibrary, MalformedFiles)
 {
-    expectError(readObjectLibrary, "objects/missing_direction.json", 0, "direction");
-    expectError(readObjectLibrary, "objects/unknown_type.json", 0, "torus");
+    // Values that parse but are wrong are reported at the line of the value (or of the object that
+    // lacks it), not just the file.
+    expectError(readObjectLibrary, "objects/missing_direction.json", 2, "direction");
+    expectError(readObjectLibrary, "objects/unknown_type.json", 2, "torus");
+    expectError(readObjectLibrary, "objects/negative_radius.json", 9, "must not be negative");
+    expectError(readObjectLibrary, "objects/bad_mesh_units.json", 7, "furlongs");
     expectError(readObjectLibrary, "objects/syntax_error.json", 3, "invalid JSON");
 }
 
 TEST(SkillFile, MalformedFiles)
 {
-    expectError(readSkillFile, "skills/future_version.json", 0, "unsupported skill version 7");
-    expectError(readSkillFile, "skills/zero_axis.json", 0, "axis");
-    expectError(readSkillFile, "skills/unknown_model.json", 0, "torus");
+    expectError(readSkillFile, "skills/future_version.json", 1, "unsupported skill version 7");
+    expectError(readSkillFile, "skills/zero_axis.json", 2, "axis");
+    expectError(readSkillFile, "skills/unknown_model.json", 2, "torus");
+    expectError(readSkillFile, "skills/reversed_range.json", 105, "min <= max");
     expectError(readSkillFile, "skills/syntax_error.json", 3, "invalid JSON");
-    expectError(readSkillFile, "skills/non_numeric.json", 0, "point");
+    expectError(readSkillFile, "skills/non_numeric.json", 2, "point");
     expectError(readSkillFile, "skills/does_not_exist.json", 0, "cannot open");
 }

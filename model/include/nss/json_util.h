@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace nss {
 
@@ -14,8 +15,31 @@ using Json = nlohmann::json;
 class JsonFieldError : public std::runtime_error
 {
 public:
-    using std::runtime_error::runtime_error;
+    explicit JsonFieldError(const std::string& what, std::string field = {})
+        : std::runtime_error(what), mField(std::move(field)) {}
+    // The member of the object being read that is wrong ("" when the object itself is).
+    const std::string& field() const { return mField; }
+
+private:
+    std::string mField;
 };
+
+// A step of a path into a JSON document: a member name or an array index.
+struct JsonStep
+{
+    std::string key;
+    long index = -1;  // >= 0: an array element
+    JsonStep(std::string k) : key(std::move(k)) {}
+    JsonStep(const char* k) : key(k) {}
+    JsonStep(size_t i) : index(long(i)) {}
+};
+
+// The line (1-based) where the value at `path` starts in JSON text, or where its deepest existing
+// ancestor starts when part of the path is missing; 0 when the text is not JSON. For FILE:LINE
+// errors about values that parse but are wrong.
+long jsonLine(const std::string& text, const std::vector<JsonStep>& path);
+// The same for a file (read again: errors are rare, documents small).
+long jsonFileLine(const std::string& file, const std::vector<JsonStep>& path);
 
 Json vectorJson(const Vec3& v);
 Json quaternionJson(const Mat3& R);  // as a quaternion [qx, qy, qz, qw]
