@@ -555,3 +555,14 @@ TEST_F(Cli, FitWritesAProjectTheEditorOpens)
     badSegment["segments"][0]["take"] = 3;
     EXPECT_THROW(nss::projectFromJson(badSegment, "f.nssproj"), nss::InputError);
 }
+
+TEST_F(Cli, InferIsFitWithObjects)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    Outcome r = run("infer " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand --objects " + lib +
+                    " -o " + path("g.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nss::Skill s = nss::readSkillFile(path("g.json"));
+    ASSERT_FALSE(s.constraints.empty());
+    EXPECT_EQ(nss::describe(s.constraints.front()), "Concentric(Hand/grasp_axis, Cup/axis)");
+}

@@ -145,6 +145,7 @@ Action addFitCommand(CLI::App& app)
 {
     auto a = std::make_shared<FitArgs>();
     auto* c = app.add_subcommand("fit", "Fit a skill nullspace to the relative poses of two tracked bodies");
+    c->alias("infer");  // `infer --objects ...`: the same job, named for the constraints it writes
     c->add_option("takes", a->takes, "Motive CSV takes (several pool their demonstrations)")->required()->check(CLI::ExistingFile);
     c->add_option("--fixed", a->fixed, "Fixed BODY[/GEOMETRY]")->required();
     c->add_option("--constrained", a->constrained, "Constrained BODY[/GEOMETRY]")->required();
