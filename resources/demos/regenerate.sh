@@ -12,3 +12,11 @@ done
 # The demo project the editor opens (README): the grasp take with the objects and its fitted skill.
 "$NSS" fit "$D/grasp.csv" --fixed Cup --constrained Hand --objects "$D/../objects/objects.json" \
     --project "$D/grasp.nssproj" 2>/dev/null
+# The tea-making task's skills (resources/tasks/tea), fitted from the bundled demonstrations.
+T="$D/../tasks/tea/skills"
+mkdir -p "$T"
+for spec in "grasp Cup Hand" "pull Table Hand/pinch_point" "pour Cup Bottle" "place Table Bottle" \
+            "mix Cup Spoon/tip" "move Table Cup"; do
+    set -- $spec
+    "$NSS" fit "$D/$1.csv" --fixed "$2" --constrained "$3" --objects "$D/../objects/objects.json" -o "$T/$1.skill.json" 2>/dev/null
+done

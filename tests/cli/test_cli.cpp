@@ -566,3 +566,17 @@ TEST_F(Cli, InferIsFitWithObjects)
     ASSERT_FALSE(s.constraints.empty());
     EXPECT_EQ(nss::describe(s.constraints.front()), "Concentric(Hand/grasp_axis, Cup/axis)");
 }
+
+TEST_F(Cli, TheBundledTeaTaskSolvesOnTheUr5)
+{
+    const std::string tea = std::string(NSS_DEMOS) + "/../tasks/tea/tea.ur5.json";
+    Outcome r = run("sequence " + tea + " -o " + path("plan.csv"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("solved 9 of 9 steps"), std::string::npos) << r.err;
+    std::istringstream in(slurp(path("plan.csv")));
+    std::string line;
+    int rows = 0;
+    std::getline(in, line);
+    while (std::getline(in, line)) ++rows;
+    EXPECT_EQ(rows, 9);
+}

@@ -76,7 +76,15 @@ int runSequence(const SequenceArgs& a)
         const std::string name = step.value("name", where);
         Skill skill = readSkillFile(pathOf(step, "skill"));
         const Pose fixedPose = poseField(step, "fixed_pose", a.sequence, where);
-        SkillSolution s = solveSkillPose(chain, world, *skill.nullspace, fixedPose, q, rng, so);
+        // A step may hold an object: its constrained frame (the bottle, the spoon's tip) in the tip link.
+        std::unique_ptr<KinematicChain> held;
+        std::unique_ptr<CollisionWorld> heldWorld;
+        if (step.contains("tcp")) {
+            held = std::make_unique<KinematicChain>(makeChain(robot, base, tip, tcp * poseField(step, "tcp", a.sequence, where)));
+            heldWorld = std::make_unique<CollisionWorld>(*held, scene);
+        }
+        const KinematicChain& stepChain = held ? *held : chain;
+        SkillSolution s = solveSkillPose(stepChain, heldWorld ? *heldWorld : world, *skill.nullspace, fixedPose, q, rng, so);
         if (!s.solved) {
             std::string why;
             for (const auto& [reason, n] : s.rejected) why += (why.empty() ? "" : "; ") + reason + " (" + std::to_string(n) + ")";
@@ -97,7 +105,7 @@ Action addSequenceCommand(CLI::App& app)
 {
     auto a = std::make_shared<SequenceArgs>();
     auto* c = app.add_subcommand("sequence", "Solve a skill sequence for a robot, each step from the previous one");
-    c->add_option("sequence", a->sequence, "SEQUENCE.json: robot, base, tip, [tcp], [scene], steps [{name, skill, fixed_pose}]")
+    c->add_option("sequence", a->sequence, "SEQUENCE.json: robot, base, tip, [tcp], [scene], steps [{name, skill, fixed_pose, [tcp: a held object in the hand frame]}]")
         ->required()->check(CLI::ExistingFile);
     c->add_option("--seed", a->seed, "Random seed");
     c->add_option("-o,--output", a->output, "Write the plan (CSV, one row per step) here (default: stdout)");
