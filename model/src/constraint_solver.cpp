@@ -73,6 +73,7 @@ public:
         for (const auto& c : mCs)
             if (c.type == ConstraintType::Concentric) return cylindrical(c);
         if (const Constraint* hinge = findHinge()) return revolute(*hinge);
+        if (const Constraint* pivot = findPivot()) return spherical(*pivot);
         return product();
     }
 
@@ -156,6 +157,35 @@ private:
                                   {"reference_position", vectorJson(t0)}}},
                   {"coordinates", {spinCoordinate("theta"), coordinate("h", std::min(dist->min / s, dist->max / s),
                                                                      std::max(dist->min / s, dist->max / s))}}};
+        return modelFromJson(j);
+    }
+
+    // A point of the constrained object held at a point of the fixed one, with nothing on the
+    // directions: a ball joint (the spherical coset).
+    const Constraint* findPivot() const
+    {
+        const Constraint* pivot = nullptr;
+        for (const auto& c : mCs) {
+            if (c.type == ConstraintType::Coincident && c.fixed.geometry.type == "point" && c.constrained.geometry.type == "point" &&
+                !isOrigin(constrainedG(c.constrained)))
+                pivot = &c;
+            if (c.type == ConstraintType::Parallel || c.type == ConstraintType::Concentric ||
+                c.type == ConstraintType::Perpendicular || c.type == ConstraintType::Angle)
+                return nullptr;
+        }
+        return pivot;
+    }
+
+    // The rotation about the pivot is free; demonstrated bounds on it are not constraints, so the way back
+    // gives the whole ball (a superset of a bounded fit, as for so3).
+    std::unique_ptr<NullspaceModel> spherical(const Constraint& pivot)
+    {
+        used.insert(&pivot);
+        Json j = {{"model", "spherical"},
+                  {"parameters", {{"point", vectorJson(fixedG(pivot.fixed).point)},
+                                  {"constrained_point", vectorJson(constrainedG(pivot.constrained).point)},
+                                  {"reference_rotation", quaternionJson(Mat3::Identity())}}},
+                  {"coordinates", {coordinate("wx", -M_PI, M_PI), coordinate("wy", -M_PI, M_PI), coordinate("wz", -M_PI, M_PI)}}};
         return modelFromJson(j);
     }
 
@@ -251,6 +281,12 @@ private:
                 used.insert(&c);  // at a fixed distance from an axis: on a cylinder
                 tName = "cylinder";
                 tp = {{"point", vectorJson(gf.point)}, {"axis", vectorJson(gf.dir)}, {"radius", c.min}};
+            } else if (c.type == ConstraintType::Distance && c.hasValue && c.min == c.max && isOrigin(gc) &&
+                       gf.type == "point" && tName == "r3") {
+                used.insert(&c);  // at a fixed distance from a point: on a sphere
+                tName = "sphere";
+                tp = {{"center", vectorJson(gf.point)}, {"pole", vectorJson(Vec3::UnitZ())}, {"radius", c.min},
+                      {"azimuth_zero", vectorJson(Vec3::UnitX())}};
             } else if (c.type == ConstraintType::Angle && c.about.empty() && c.hasValue && c.min == c.max && !cone) {
                 used.insert(&c);  // a fixed angle between directions: a cone, spun about the constrained one
                 cone = &c;
@@ -345,6 +381,10 @@ private:
                 hi[axis] = sgn > 0 ? bounds[k]->max + off : -(bounds[k]->min + off);
             }
             for (int i = 0; i < 3; ++i) tCoords.push_back(coordinate(std::string(1, "xyz"[i]).c_str(), lo[i], hi[i]));
+        } else if (tName == "sphere") {
+            // Where on the sphere was demonstrated is not a constraint: the way back gives the whole sphere.
+            tCoords.push_back(coordinate("polar", 0, M_PI));
+            tCoords.push_back(coordinate("azimuth", -M_PI, M_PI));
         }
         (void)planeMate;
         if (rName == "so3") {  // the rotation is free: the whole group

@@ -210,9 +210,10 @@ TEST(Constraints, EveryRebuildableModelRoundTripsAndTheRestSaySo)
         m->setBoundsFrom(data);
         if (rebuildable.count(name)) {
             expectRoundTrip(*m, ctx, 1e-7, name);
-        } else if ((name.find("×so3") != std::string::npos || name.find("×oneangle") != std::string::npos) &&
-                   name.find("sphere") == std::string::npos) {
-            // Bounds of a free rotation or a cone are not constraints: the way back frees them, a superset.
+        } else if (name.find("×so3") != std::string::npos || name.find("×oneangle") != std::string::npos ||
+                   name.find("sphere×") == 0 || name == "spherical") {
+            // Bounds of a free rotation, a cone or of the place on a sphere are not constraints: the way
+            // back frees them, a superset that holds every pose of the fitted model.
             auto rebuilt = nullspaceFromConstraints(inferConstraints(*m, ctx).constraints, ctx);
             EXPECT_EQ(rebuilt->name(), name);
             EXPECT_LT(worstGap(*m, *rebuilt), 1e-7) << name;

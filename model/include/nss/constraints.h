@@ -74,10 +74,12 @@ double violation(const Constraint& c, const Pose& relative, const InferenceConte
 
 // The way back: the nullspace a constraint set allows (for the solver, and to show the effect of an
 // edit). Handles what inference writes for the translation x rotation products of point, line, plane,
-// circle and r3 with fixed and oneparallel rotations, and the cylindrical and revolute cosets (Table I's
-// rows among them). Constraints the model does not need are checked on it: redundant ones are listed in
-// `redundant` (if given); contradictory ones make it throw JobError naming them, as does a set it cannot
-// rebuild. Only the offsets of the context are used.
+// circle, cylinder, sphere and r3 with every rotation, and the cylindrical, revolute and spherical
+// cosets (Table I's rows among them); bounds that are not constraints (of a free rotation, a cone, the
+// place on a sphere, the turn about a ball joint) come back free, a superset. Constraints the model
+// does not need are checked on it: redundant ones are listed in `redundant` (if given);
+// contradictory ones make it throw JobError naming them, as does a set it cannot rebuild (helical
+// and revolute-on-a-path skills today). Only the offsets of the context are used.
 std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints,
                                                          const InferenceContext& context,
                                                          std::vector<std::string>* redundant = nullptr);

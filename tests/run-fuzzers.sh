@@ -1,0 +1,37 @@
+#!/bin/sh
+# Builds the libFuzzer targets with clang (core only, ASan+UBSan) and runs each for a bounded time
+# on a seed corpus made from our fixtures; regressions under tests/fuzz/regressions/TARGET are
+# replayed first. A crash leaves its input as build-fuzz/crash-* : copy it into the regressions.
+# Usage: sh tests/run-fuzzers.sh [SECONDS per target, default 30]
+set -eu
+cd "$(dirname "$0")/.."
+SECONDS_EACH=${1:-30}
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNSS_FUZZ=ON \
+    -DNSS_BUILD_EDITOR=OFF -DNSS_BUILD_BENCHMARKS=OFF -DBUILD_TESTING=OFF >/dev/null
+cmake --build build-fuzz
+seeds() {  # target, then fixture globs
+    t=$1; shift
+    dir=build-fuzz/corpus/$t
+    mkdir -p "$dir"
+    for f in "$@"; do [ -f "$f" ] && cp "$f" "$dir/"; done
+    echo "$dir"
+}
+run() {  # target corpus
+    t=$1
+    reg=tests/fuzz/regressions/$t
+    if [ -d "$reg" ] && [ -n "$(ls "$reg")" ]; then
+        ./build-fuzz/tests/fuzz/$t "$reg"/* >/dev/null 2>&1 || { echo "regression fails: $t"; ./build-fuzz/tests/fuzz/$t "$reg"/*; exit 1; }
+    fi
+    echo "fuzzing $t for ${SECONDS_EACH}s"
+    (cd build-fuzz && ./tests/fuzz/$t -max_total_time="$SECONDS_EACH" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+        -print_final_stats=1 "../$2" 2>&1 | grep -E "stat::number_of_executed_units|ERROR|SUMMARY|Test unit written" || true)
+    if ls build-fuzz/crash-* build-fuzz/leak-* build-fuzz/timeout-* >/dev/null 2>&1; then
+        echo "FAIL: $t found an input that breaks it (build-fuzz/crash-*)"; exit 1
+    fi
+}
+run fuzz_motive_csv "$(seeds fuzz_motive_csv tests/data/motive/*.csv)"
+run fuzz_skill_file "$(seeds fuzz_skill_file tests/data/skills/*.json resources/tasks/tea/skills/*.json)"
+run fuzz_object_library "$(seeds fuzz_object_library tests/data/objects/*.json resources/objects/objects.json)"
+run fuzz_project "$(seeds fuzz_project resources/demos/grasp.nssproj)"
+run fuzz_urdf "$(seeds fuzz_urdf tests/data/urdf/*.urdf robots/ur5/ur5.urdf)"
+echo "fuzzers clean"

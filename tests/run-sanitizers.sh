@@ -1,0 +1,13 @@
+#!/bin/sh
+# The whole suite again with AddressSanitizer + UndefinedBehaviorSanitizer on our code (core, solver,
+# editor and their tests), under Xvfb like run-tests.sh. Expects run-tests.sh's packages installed.
+set -eu
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNSS_SANITIZE=ON -DNSS_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan
+# Leaks inside the system's GL, X and Qt plugin libraries are not ours: suppressed by library.
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export NSS_REQUIRE_GL=1 LIBGL_ALWAYS_SOFTWARE=1
+xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build-asan --output-on-failure -j2 -E package_installs_and_runs
