@@ -60,6 +60,7 @@ set_target_properties(make_screenshots PROPERTIES AUTOMOC ON)
 target_link_libraries(make_screenshots PRIVATE nss_gui Qt5::Test)
 target_compile_definitions(make_screenshots PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
 target_include_directories(make_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+nss_warnings(make_screenshots)
 
 # Installing: to a prefix and as a .deb (see tests/packaging/test_package.sh).
 add_test(NAME package_installs_and_runs

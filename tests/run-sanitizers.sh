@@ -5,9 +5,14 @@ set -eu
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNSS_SANITIZE=ON -DNSS_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan
-# Leaks inside the system's GL, X and Qt plugin libraries are not ours: suppressed by library.
+# Leaks inside system libraries (assimp, Qt's platform plugins...) are not ours: suppressed by library.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export NSS_REQUIRE_GL=1 LIBGL_ALWAYS_SOFTWARE=1
-xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build-asan --output-on-failure -j2 -E package_installs_and_runs
+xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build-asan --output-on-failure -j2 \
+    -E "package_installs_and_runs|test_gui_render"
+# The rendering tests: every ASan and UBSan check, but no leak report: Mesa's llvmpipe allocates from
+# JIT code that LeakSanitizer cannot unwind through (and so cannot attribute or suppress).
+ASAN_OPTIONS="detect_leaks=0:strict_string_checks=1" \
+    xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build-asan --output-on-failure -R test_gui_render

@@ -170,7 +170,9 @@ TEST(Ik, RoundTripsWithinLimitsOnBothRobots)
             Eigen::VectorXd q(c.dof());
             for (int k = 0; k < c.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
             const Pose target = forwardKinematics(c, q);
-            IkResult r = solveIk(c, target, 0.5 * (lo + hi), {});
+            IkOptions generous;  // correctness here; speed is bench_ik's (and sanitizers slow it down)
+            generous.timeoutMs = 100;
+            IkResult r = solveIk(c, target, 0.5 * (lo + hi), generous);
             if (!r.solved) continue;
             ++solved;
             for (int k = 0; k < c.dof(); ++k) {
