@@ -209,7 +209,8 @@ private:
         used.insert(pt);
         used.insert(&hinge);
         const Vec3 Pf = fixedG(pt->fixed).point, Pc = constrainedG(pt->constrained).point;
-        const auto [ac, a] = pairDirs(hinge);
+        const auto dirs = pairDirs(hinge);
+        const Vec3 ac = dirs.first, a = dirs.second;  // plain names: lambdas below capture them
         Mat3 R0 = reference(ac, a);
         Json theta = spinCoordinate("theta");
         const Constraint* tilt = nullptr;

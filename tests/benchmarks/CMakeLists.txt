@@ -23,3 +23,11 @@ target_link_libraries(bench_skill_solve PRIVATE nss_solver)
 target_compile_definitions(bench_skill_solve PRIVATE NSS_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
                                                      NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
 nss_warnings(bench_skill_solve)
+
+# The editor's response to a constraint edit (goal < 50 ms).
+if(TARGET nss_gui)
+  add_executable(bench_edit bench_edit.cpp)
+  target_link_libraries(bench_edit PRIVATE nss_gui)
+  target_compile_definitions(bench_edit PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
+  nss_warnings(bench_edit)
+endif()
