@@ -59,7 +59,9 @@ public:
 
     void toCoordinates(const Pose& x, double* xi) const override
     {
-        const auto [A, B, c] = angleCost(x);
+        const auto cost = angleCost(x);
+        // Plain copies: lambdas below capture them (structured bindings cannot be captured before C++20).
+        const double A = cost.A, B = cost.B, c = cost.c;
         double theta = std::atan2(B, A);
         if (mKind == Helical && std::abs(mPitch) > 1e-12) {
             auto f = [&](double t) { return std::pow(c - mPitch * t, 2) - A * std::cos(t) - B * std::sin(t); };
