@@ -26,6 +26,18 @@ Json readJsonFile(const std::string& path)
         std::string what = e.what();
         auto at = what.find("parse error");
         throw InputError(path, line, "invalid JSON: " + (at == std::string::npos ? what : what.substr(at)));
+    } catch (const Json::exception& e) {
+        // A number too large for a double (found by fuzzing): the parser names the text, not where it
+        // is, so the line is that of its first occurrence.
+        std::string what = e.what();
+        long line = 0;
+        const auto q1 = what.find('\''), q2 = what.rfind('\'');
+        if (q1 != std::string::npos && q2 > q1) {
+            const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
+            if (at != std::string::npos) line = 1 + long(std::count(text.begin(), text.begin() + long(at), '\n'));
+        }
+        const auto msg = what.find("number overflow");
+        throw InputError(path, line, "invalid JSON: " + (msg == std::string::npos ? what : what.substr(msg)));
     }
 }
 

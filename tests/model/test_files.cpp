@@ -48,6 +48,8 @@ TEST(ObjectLibrary, MalformedFiles)
     expectError(readObjectLibrary, "objects/negative_radius.json", 9, "must not be negative");
     expectError(readObjectLibrary, "objects/bad_mesh_units.json", 7, "furlongs");
     expectError(readObjectLibrary, "objects/syntax_error.json", 3, "invalid JSON");
+    // A number no double holds (found by fuzzing: it escaped as an unexpected exception).
+    expectError(readObjectLibrary, "objects/number_overflow.json", 2, "number overflow");
 }
 
 TEST(SkillFile, MalformedFiles)
