@@ -9,6 +9,7 @@ SECONDS_EACH=${1:-30}
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNSS_FUZZ=ON \
     -DNSS_BUILD_EDITOR=OFF -DNSS_BUILD_BENCHMARKS=OFF -DBUILD_TESTING=OFF >/dev/null
 cmake --build build-fuzz
+rm -f build-fuzz/crash-* build-fuzz/leak-* build-fuzz/timeout-* build-fuzz/oom-*
 seeds() {  # target, then fixture globs
     t=$1; shift
     dir=build-fuzz/corpus/$t
@@ -25,9 +26,9 @@ run() {  # target corpus
     echo "fuzzing $t for ${SECONDS_EACH}s"
     (cd build-fuzz && ./tests/fuzz/$t -max_total_time="$SECONDS_EACH" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
         -print_final_stats=1 "../$2" 2>&1 | grep -E "stat::number_of_executed_units|ERROR|SUMMARY|Test unit written" || true)
-    if ls build-fuzz/crash-* build-fuzz/leak-* build-fuzz/timeout-* >/dev/null 2>&1; then
-        echo "FAIL: $t found an input that breaks it (build-fuzz/crash-*)"; exit 1
-    fi
+    for f in build-fuzz/crash-* build-fuzz/leak-* build-fuzz/timeout-* build-fuzz/oom-*; do
+        if [ -e "$f" ]; then echo "FAIL: $t found an input that breaks it: $f"; exit 1; fi
+    done
 }
 run fuzz_motive_csv "$(seeds fuzz_motive_csv tests/data/motive/*.csv)"
 run fuzz_skill_file "$(seeds fuzz_skill_file tests/data/skills/*.json resources/tasks/tea/skills/*.json)"

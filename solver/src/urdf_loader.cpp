@@ -188,8 +188,20 @@ RobotModel loadUrdf(const std::string& path, const UrdfOptions& options)
             mimicOf[name] = j->mimic->joint_name;
             rj.mimic = Mimic{-1, j->mimic->multiplier, j->mimic->offset};
         }
+        if (model.links[size_t(rj.childLink)].parentJoint >= 0 || rj.childLink == rj.parentLink)
+            throw InputError(path, 0, "joint '" + name + "': link '" + j->child_link_name + "' has two parents");
         model.links[size_t(rj.childLink)].parentJoint = int(model.joints.size());
         model.joints.push_back(std::move(rj));
+    }
+    // A tree: walking up from any link reaches the root (a loop would make every chain walk forever;
+    // found by fuzzing).
+    for (size_t l = 0; l < model.links.size(); ++l) {
+        int link = int(l);
+        for (size_t steps = 0; model.links[size_t(link)].parentJoint >= 0; ++steps) {
+            if (steps > model.links.size())
+                throw InputError(path, 0, "the joints make a loop through link '" + model.links[l].name + "': a URDF must be a tree");
+            link = model.joints[size_t(model.links[size_t(link)].parentJoint)].parentLink;
+        }
     }
     for (auto& j : model.joints) {
         if (!j.mimic) continue;

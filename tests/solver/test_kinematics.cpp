@@ -142,7 +142,8 @@ TEST(Urdf, BadDescriptionsNameTheFile)
     };
     for (const Case& k : {Case{"missing_effort.urdf", "not a valid URDF"}, Case{"floating.urdf", "floating"},
                           Case{"bad_mimic.urdf", "nobody"}, Case{"bad_xml.urdf", "not a valid URDF"},
-                          Case{"arm.urdf.xacro", "xacro"}, Case{"nothing_here.urdf", "cannot open"}}) {
+                          Case{"arm.urdf.xacro", "xacro"}, Case{"nothing_here.urdf", "cannot open"},
+                          Case{"loop.urdf", ""}}) {
         try {
             loadUrdf(urdf(k.file));
             ADD_FAILURE() << k.file << " was accepted";
