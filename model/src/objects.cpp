@@ -36,9 +36,24 @@ std::string meshPath(const ObjectLibrary& lib, const ObjectDef& object)
     return p.is_absolute() ? p.string() : (std::filesystem::path(lib.file).parent_path() / p).string();
 }
 
+namespace {
+ObjectLibrary objectLibraryFrom(const Json& j, const std::string& path);
+}
+
 ObjectLibrary readObjectLibrary(const std::string& path)
 {
-    Json j = readJsonFile(path);
+    const Json j = readJsonFile(path);
+    // A value of the wrong JSON type anywhere is a bad file, not an escaped exception (found by fuzzing).
+    try {
+        return objectLibraryFrom(j, path);
+    } catch (const Json::exception& e) {
+        throw InputError(path, 0, std::string("malformed object library: ") + e.what());
+    }
+}
+
+namespace {
+ObjectLibrary objectLibraryFrom(const Json& j, const std::string& path)
+{
     ObjectLibrary lib;
     lib.file = path;
     // Errors name the line of the value at fault (the object, its geometry, the field).
@@ -113,5 +128,6 @@ ObjectLibrary readObjectLibrary(const std::string& path)
     }
     return lib;
 }
+} // namespace
 
 } // namespace nss

@@ -26,7 +26,7 @@ Json projectToJson(const ProjectData& p)
 ProjectData projectFromJson(const Json& j, const std::string& file)
 {
     auto bad = [&](const std::string& what) { return InputError(file, 0, what); };
-    if (!j.is_object() || j.value("format", std::string()) != kProjectFormat)
+    if (!j.is_object() || !j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != kProjectFormat)
         throw bad(std::string("not a project file: 'format' must be \"") + kProjectFormat + "\"");
     if (!j.contains("version") || !j["version"].is_number_integer()) throw bad("missing integer field 'version'");
     if (j["version"].get<int>() != kProjectVersion)

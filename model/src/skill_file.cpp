@@ -46,7 +46,23 @@ Skill readSkillFile(const std::string& path)
     return skillFromJson(readJsonFile(path), path);
 }
 
+namespace {
+Skill skillFromJsonChecked(Json j, const std::string& path);
+}
+
 Skill skillFromJson(Json j, const std::string& path)
+{
+    // A value of the wrong JSON type anywhere (an object where a string belongs...) is a bad file, not
+    // an escaped exception (found by fuzzing).
+    try {
+        return skillFromJsonChecked(std::move(j), path);
+    } catch (const Json::exception& e) {
+        throw InputError(path, 0, std::string("malformed skill: ") + e.what());
+    }
+}
+
+namespace {
+Skill skillFromJsonChecked(Json j, const std::string& path)
 {
     // Errors name the line of the value at fault where the document came from a file.
     auto bad = [&](const std::string& what, std::vector<JsonStep> at = {}) {
@@ -101,6 +117,7 @@ Skill skillFromJson(Json j, const std::string& path)
     s.document = std::move(j);
     return s;
 }
+} // namespace
 
 std::unique_ptr<NullspaceModel> Skill::nullspaceFromConstraints() const
 {

@@ -59,6 +59,7 @@ TEST(SkillFile, MalformedFiles)
     expectError(readSkillFile, "skills/unknown_model.json", 2, "torus");
     expectError(readSkillFile, "skills/reversed_range.json", 105, "min <= max");
     expectError(readSkillFile, "skills/syntax_error.json", 3, "invalid JSON");
+    expectError(readSkillFile, "skills/format_object.json", 0, "malformed skill");  // found by fuzzing
     expectError(readSkillFile, "skills/non_numeric.json", 2, "point");
     expectError(readSkillFile, "skills/does_not_exist.json", 0, "cannot open");
 }
