@@ -81,10 +81,6 @@ Json skillDocument(const SkillState& s)
 {
     Json constraints = Json::array();
     for (const auto& c : s.constraints) constraints.push_back(toJson(c));
-    auto frame = [](const FrameSpec& f) {
-        return Json{{"body", f.body}, {"geometry", f.geometry},
-                    {"offset", {{"position", vectorJson(f.offset.t)}, {"rotation", quaternionJson(f.offset.R)}}}};
-    };
     Json doc = {{"format", kSkillFormat},
                 {"version", kSkillVersion},
                 {"fixed", s.fixed.body},
@@ -92,7 +88,7 @@ Json skillDocument(const SkillState& s)
                 {"nullspace", s.nullspace ? s.nullspace->toJson() : Json()},
                 {"constraints", constraints},
                 {"fit", s.fitReport.is_null() ? Json::object() : s.fitReport},
-                {"provenance", {{"fixed_frame", frame(s.fixed)}, {"constrained_frame", frame(s.constrained)},
+                {"provenance", {{"fixed_frame", frameSpecJson(s.fixed)}, {"constrained_frame", frameSpecJson(s.constrained)},
                                 {"tool", std::string("nullspace-studio ") + NSS_VERSION}}}};
     return doc;
 }

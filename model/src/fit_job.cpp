@@ -19,13 +19,13 @@ std::string fmt(double v, int decimals)
     return b;
 }
 
-Json frameJson(const FrameSpec& f)
+} // namespace
+
+Json frameSpecJson(const FrameSpec& f)
 {
     return {{"body", f.body}, {"geometry", f.geometry},
             {"offset", {{"position", vectorJson(f.offset.t)}, {"rotation", quaternionJson(f.offset.R)}}}};
 }
-
-} // namespace
 
 FrameSpec resolveFrame(const std::string& spec, const ObjectLibrary* lib, const std::string& option)
 {
@@ -136,8 +136,8 @@ Json skillJson(const FitOutcome& o, const FitRequest& req, const std::vector<std
           {"candidates", candidates}}},
         {"provenance",
          {{"takes", takesJson},
-          {"fixed_frame", frameJson(req.fixed)},
-          {"constrained_frame", frameJson(req.constrained)},
+          {"fixed_frame", frameSpecJson(req.fixed)},
+          {"constrained_frame", frameSpecJson(req.constrained)},
           {"tool", tool}}}};
     skill["nullspace"]["length_scale_m"] = sel.metric.lengthScale;
     return skill;

@@ -24,6 +24,9 @@ struct FrameSpec
 // body without an object or an object without the geometry is an InputError naming the library.
 FrameSpec resolveFrame(const std::string& spec, const ObjectLibrary* objects, const std::string& option);
 
+// A frame as SKILL.json's provenance writes it: body, geometry and offset.
+Json frameSpecJson(const FrameSpec& f);
+
 struct FitRequest
 {
     FrameSpec fixed, constrained;
