@@ -49,7 +49,12 @@ std::shared_ptr<const SkillState> withConstraint(const SkillState& state, size_t
     if (edited.hasValue && !(edited.min <= edited.max))
         throw JobError(describe(edited) + ": the minimum lies above the maximum");
     auto s = std::make_shared<SkillState>(state);
+    const double leadBefore = state.constraints[index].lead;
     s->constraints[index] = edited;
+    if (leadBefore != 0 && edited.lead != leadBefore) {  // a new thread: the height range follows the lead
+        s->constraints[index].lead = leadBefore;
+        setScrewLead(s->constraints, index, edited.lead);
+    }
     propagateStandOffs(s->constraints);  // a stand-off edit moves the grasp axis with it
     s->redundant.clear();
     s->nullspace = rebuild(*s, &s->redundant);

@@ -14,6 +14,8 @@ namespace nss::gui {
 namespace {
 
 bool isAngle(const Constraint& c) { return c.type == ConstraintType::Angle; }
+// A screw's Concentric shows and edits its lead (mm per turn) in the value columns.
+bool isScrew(const Constraint& c) { return c.type == ConstraintType::Concentric && c.lead != 0; }
 double unitScale(const Constraint& c) { return isAngle(c) ? 180 / M_PI : 1000; }
 
 QString geometryText(const GeometryRef& g)
@@ -72,14 +74,25 @@ QVariant ConstraintTableModel::data(const QModelIndex& index, int role) const
         case Fixed: return geometryText(c.fixed);
         case Minimum:
         case Maximum: {
+            if (isScrew(c)) return role == Qt::EditRole ? QVariant(1000 * c.lead) : QVariant(QLocale().toString(1000 * c.lead, 'f', 2));
             if (!c.hasValue) return role == Qt::EditRole ? QVariant() : QVariant(QStringLiteral("—"));
             const double v = (index.column() == Minimum ? c.min : c.max) * unitScale(c);
             return role == Qt::EditRole ? QVariant(v) : QVariant(QLocale().toString(v, 'f', 1));
         }
-        case Unit: return c.hasValue ? (isAngle(c) ? tr("deg") : tr("mm")) : QString();
+        case Unit:
+            if (isScrew(c)) return tr("mm/turn");
+            return c.hasValue ? (isAngle(c) ? tr("deg") : tr("mm")) : QString();
         }
     }
-    if (role == Qt::ToolTipRole) return QString::fromStdString(describe(c));
+    if (role == Qt::ToolTipRole) {
+        QString tip = QString::fromStdString(describe(c));
+        if (isScrew(c)) tip += "\n" + tr("A screw: the turn and the advance along the axis are coupled by the lead.");
+        if (!c.scalesWith.empty())
+            tip += "\n" + tr("The range is a share of the height of %1/%2 (%3 mm): it scales with a taller or shorter object.")
+                               .arg(QString::fromStdString(c.fixed.body), QString::fromStdString(c.scalesWith))
+                               .arg(QLocale().toString(1000 * c.scaleHeight, 'f', 1));
+        return tip;
+    }
     if (role == Qt::ForegroundRole && (index.column() == Constrained || index.column() == Fixed)) {
         const GeometryRef& g = index.column() == Constrained ? c.constrained : c.fixed;
         if (g.derived) return QColor(200, 150, 60);
@@ -92,7 +105,7 @@ Qt::ItemFlags ConstraintTableModel::flags(const QModelIndex& index) const
     Qt::ItemFlags f = QAbstractTableModel::flags(index);
     if (!index.isValid() || !mDoc.skill()) return f;
     const Constraint& c = mDoc.skill()->constraints[size_t(index.row())];
-    if ((index.column() == Minimum || index.column() == Maximum) && c.hasValue) f |= Qt::ItemIsEditable;
+    if ((index.column() == Minimum || index.column() == Maximum) && (c.hasValue || isScrew(c))) f |= Qt::ItemIsEditable;
     return f;
 }
 
@@ -106,6 +119,15 @@ bool ConstraintTableModel::setData(const QModelIndex& index, const QVariant& val
         return false;
     }
     const Constraint& c = mDoc.skill()->constraints[size_t(index.row())];
+    if (isScrew(c)) {
+        if (v == 0) {
+            emit editRejected(tr("A screw needs a lead other than 0 mm per turn"));
+            return false;
+        }
+        Constraint screw = c;
+        screw.lead = v / 1000;
+        return replaceConstraint(index.row(), screw, false);
+    }
     const double k = unitScale(c);
     double lo = c.min * k, hi = c.max * k;
     if (c.min == c.max) lo = hi = v;  // a single value: editing either end sets it
@@ -122,6 +144,12 @@ bool ConstraintTableModel::setRange(int row, double lo, double hi, bool merge)
     const double k = unitScale(c);
     c.min = lo / k;
     c.max = hi / k;
+    return replaceConstraint(row, c, merge);
+}
+
+bool ConstraintTableModel::replaceConstraint(int row, const Constraint& c, bool merge)
+{
+    auto skill = mDoc.skill();
     try {
         auto edited = withConstraint(*skill, size_t(row), c);
         mDoc.undoStack()->push(setSkillCommand(mDoc, edited, tr("Edit %1").arg(constraintTypeName(c.type)),

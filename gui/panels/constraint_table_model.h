@@ -4,6 +4,10 @@
 // refused and editRejected says why.
 #include <QAbstractTableModel>
 
+namespace nss {
+struct Constraint;
+}
+
 namespace nss::gui {
 
 class ProjectDocument;
@@ -29,6 +33,7 @@ signals:
     void editRejected(const QString& why);
 
 private:
+    bool replaceConstraint(int row, const Constraint& c, bool merge);
     ProjectDocument& mDoc;
     void reset();
 };

@@ -30,6 +30,25 @@ double toCircle(const Vec3& q, const G& c)
 }
 double outside(double v, double lo, double hi) { return v < lo ? lo - v : v > hi ? v - hi : 0.0; }
 
+// A range that is a share of the fixed object's height follows the new object's height.
+void scaleWithHeight(Constraint& c, const ObjectLibrary& objects, std::vector<std::string>& notes)
+{
+    const ObjectDef* obj = objects.objectForBody(c.fixed.body);
+    const Geometry* geo = obj ? obj->geometry(c.scalesWith) : nullptr;
+    if (!geo || !(geo->height > 0))
+        throw InputError(objects.file, 0, "the range of " + describe(c) + " scales with the height of '" + c.scalesWith + "', which object '" +
+                                              (obj ? obj->name : c.fixed.body) + "' does not give");
+    if (geo->height == c.scaleHeight) return;
+    const double f = geo->height / c.scaleHeight;
+    c.min *= f;
+    c.max *= f;
+    char what[160];
+    std::snprintf(what, sizeof what, " range scaled x%.3g with the height of %s/%s (%.1f -> %.1f mm)", f, c.fixed.body.c_str(),
+                  c.scalesWith.c_str(), 1000 * c.scaleHeight, 1000 * geo->height);
+    c.scaleHeight = geo->height;
+    notes.push_back(describe(c) + what);
+}
+
 } // namespace
 
 std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints, const ObjectLibrary& objects,
@@ -51,8 +70,10 @@ std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints,
         notes.push_back(from + "/" + g.name + " -> " + to + "/" + g.name);
     };
     for (auto& c : constraints) {
+        const bool moved = c.fixed.body == oldFixed && oldFixed != newFixed;
         rebind(c.fixed, oldFixed, newFixed);
         rebind(c.constrained, oldConstrained, newConstrained);
+        if (moved && !c.scalesWith.empty()) scaleWithHeight(c, objects, notes);
     }
     for (auto& n : propagateStandOffs(constraints)) notes.push_back(n);
     return notes;
@@ -86,6 +107,34 @@ std::vector<std::string> propagateStandOffs(std::vector<Constraint>& constraints
         }
     }
     return notes;
+}
+
+void setScrewLead(std::vector<Constraint>& constraints, size_t screw, double lead)
+{
+    Constraint& c = constraints.at(screw);
+    if (c.type != ConstraintType::Concentric || c.lead == 0) throw JobError(describe(c) + " is not a screw");
+    if (lead == 0 || !std::isfinite(lead)) throw JobError("a screw needs a finite lead other than 0");
+    const Constraint* turn = nullptr;
+    Constraint* height = nullptr;
+    for (auto& d : constraints) {
+        if (d.type == ConstraintType::Angle && d.about == "spin") turn = &d;
+        if (d.type == ConstraintType::Distance && d.hasValue && d.constrained.geometry.type == "plane" && d.fixed.geometry.type == "plane" &&
+            d.fixed.body == c.fixed.body)
+            height = &d;
+    }
+    if (!turn || !height) throw JobError(describe(c) + " needs a turn range (a spin Angle) and a height range (a Distance between planes)");
+    // The height Distance grows with the turn where the lead advances along its plane's normal.
+    const double s = height->fixed.geometry.direction.dot(c.fixed.geometry.direction) < 0 ? -1.0 : 1.0;
+    const double seated = s * c.lead > 0 ? height->max : height->min;
+    const double span = std::abs(lead) / (2 * M_PI) * (turn->max - turn->min);
+    c.lead = lead;
+    if (s * lead > 0) {
+        height->min = seated - span;
+        height->max = seated;
+    } else {
+        height->min = seated;
+        height->max = seated + span;
+    }
 }
 
 double violation(const Constraint& c, const Pose& X, const InferenceContext& ctx)

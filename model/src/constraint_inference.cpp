@@ -39,6 +39,11 @@ Json toJson(const Constraint& c)
     }
     if (!c.about.empty()) j["about"] = c.about;
     if (c.opposite) j["sense"] = "opposite";
+    if (c.lead != 0) {
+        j["lead"] = c.lead;
+        j["lead_unit"] = "m/turn";
+    }
+    if (!c.scalesWith.empty()) j["scales_with"] = {{"geometry", c.scalesWith}, {"height", c.scaleHeight}};
     return j;
 }
 
@@ -358,32 +363,54 @@ private:
     // Grasp: the constrained object's axis is the fixed object's; an axial range; a spin range.
     void cylindrical()
     {
+        const Coordinate* h = coord("h");
+        screwAxis(0, h->lo, h->hi);
+    }
+
+    // A screw (a lid on a jar): as the grasp, with the advance along the axis coupled to the turn.
+    void helical()
+    {
+        const double pitch = mP["pitch_m_per_rad"].get<double>();
+        const Coordinate* th = coord("theta");
+        screwAxis(2 * M_PI * pitch, pitch * th->lo, pitch * th->hi);
+    }
+
+    // The shared axis (a Concentric, with the screw's lead), the palm's stand-off, the axial range
+    // [hLo, hHi] of the model's own axis point and the spin range.
+    void screwAxis(double lead, double hLo, double hHi)
+    {
         mRef = rotationOf(mP["reference_rotation"]);
         const Vec3 p = vec3Of(mP["point"]), a = vec3Of(mP["axis"]), t0 = vec3Of(mP["reference_position"]);
         const Mat3 R0 = rotationOf(mP["reference_rotation"]);
-        GeometryRef cl = mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "grasp axis");
-        GeometryRef fl = mMatch.match(Side::Fixed, geometry("line", p, a), "axis");
+        GeometryRef cl = mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a),
+                                      lead != 0 ? "screw axis" : "grasp axis");
+        GeometryRef fl = mMatch.match(Side::Fixed, geometry("line", p, a), lead != 0 ? "screw axis" : "axis");
         add(ConstraintType::Concentric, cl, fl);
+        mOut.constraints.back().lead = lead;
         // Where the fixed object has a wall around the axis and the constrained one a plane beside its own
         // axis (a palm), the radial placement is the plane's stand-off from the wall: a wider cup then
         // moves the hand out by the difference in radius (retargeting to other dimensions).
-        if (!cl.derived && !fl.derived)
-            if (const Geometry* wall = mMatch.coaxialCylinder(Matcher::Fixed, fl.geometry))
-                if (const Geometry* palm = mMatch.planeAlong(Matcher::Constrained, cl.geometry)) {
-                    const double gap = std::abs((cl.geometry.point - palm->point).dot(palm->direction)) - wall->radius;
-                    add(ConstraintType::Distance, mMatch.ref(Matcher::Constrained, *palm), mMatch.ref(Matcher::Fixed, *wall),
-                        true, gap, gap);
-                }
+        const Geometry* wall = fl.derived ? nullptr : mMatch.coaxialCylinder(Matcher::Fixed, fl.geometry);
+        if (!cl.derived && wall)
+            if (const Geometry* palm = mMatch.planeAlong(Matcher::Constrained, cl.geometry)) {
+                const double gap = std::abs((cl.geometry.point - palm->point).dot(palm->direction)) - wall->radius;
+                add(ConstraintType::Distance, mMatch.ref(Matcher::Constrained, *palm), mMatch.ref(Matcher::Fixed, *wall),
+                    true, gap, gap);
+            }
         // The axial range: from a plane of the fixed object across its axis (its bottom, say) to the plane
         // across the grasp axis through the constrained frame's own origin.
-        const Coordinate* h = coord("h");
         GeometryRef fp = planeAcross(Side::Fixed, a, p, "plane across the axis");
         const Vec3 nf = mC.fixedOffset.inverse().R * fp.geometry.direction, qf = mC.fixedOffset.inverse() * fp.geometry.point;
         const Vec3 cp = R0.transpose() * (p - t0), dc = R0.transpose() * a;
         const double shift = -cp.dot(dc);  // from the axis point to the foot of the frame origin
         const double base = nf.dot(p - qf), s = nf.dot(a);
         GeometryRef cpl = planeAcross(Side::Constrained, dc, cp + shift * dc, "plane across the grasp axis");
-        add(ConstraintType::Distance, cpl, fp, true, base + s * (h->lo + shift), base + s * (h->hi + shift));
+        add(ConstraintType::Distance, cpl, fp, true, base + s * (hLo + shift), base + s * (hHi + shift));
+        // Measured from an end of the object along its wall, the range is a share of the object's height.
+        if (!fp.derived && wall && wall->height > 0) {
+            mOut.constraints.back().scalesWith = wall->name;
+            mOut.constraints.back().scaleHeight = wall->height;
+        }
         spinRange(coord("theta"), R0, R0.transpose() * a, a);
     }
 
@@ -435,17 +462,6 @@ private:
         }
     }
 
-    void helical()
-    {
-        mRef = rotationOf(mP["reference_rotation"]);
-        const Vec3 p = vec3Of(mP["point"]), a = vec3Of(mP["axis"]), t0 = vec3Of(mP["reference_position"]);
-        const Mat3 R0 = rotationOf(mP["reference_rotation"]);
-        add(ConstraintType::Concentric, mMatch.match(Side::Constrained, geometry("line", R0.transpose() * (p - t0), R0.transpose() * a), "screw axis"),
-            mMatch.match(Side::Fixed, geometry("line", p, a), "screw axis"));
-        mOut.notes.push_back("helical: the turn and the advance along the axis are coupled (" +
-                             std::to_string(mP["pitch_m_per_rad"].get<double>() * 2 * M_PI * 1000) + " mm per turn)");
-    }
-
     void spherical()
     {
         add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", vec3Of(mP["constrained_point"])), "pivot"),
@@ -460,10 +476,20 @@ private:
         const Mat3 R0 = rotationOf(mP["reference_rotation"]);
         GeometryRef f = circle ? mMatch.match(Side::Fixed, geometry("circle", vec3Of(path["center"]), vec3Of(path["normal"]), path["radius"].get<double>()), "path circle")
                                : mMatch.match(Side::Fixed, geometry("line", vec3Of(path["point"]), vec3Of(path["direction"])), "path line");
-        add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", c), "pivot"), f);
+        const GeometryRef pivot = mMatch.match(Side::Constrained, geometry("point", c), "pivot");
+        add(ConstraintType::Coincident, pivot, f);
         auto [dc, df] = mMatch.directions(R0.transpose() * a, a, "spin axis");
         add(ConstraintType::Parallel, dc, df);
         spinRange(coord("theta"), R0, R0.transpose() * a, a);
+        // How far the pivot travelled: along the line from a plane across it, or the arc about the circle.
+        if (!circle) {
+            const Coordinate* s = coord("s");
+            add(ConstraintType::Distance, pivot, mMatch.derived(Side::Fixed, geometry("plane", vec3Of(path["point"]), vec3Of(path["direction"])), "start plane"),
+                true, s->lo, s->hi);
+        } else if (const Coordinate* phi = coord("phi"); phi && !phi->fullCircle()) {
+            add(ConstraintType::Angle, pivot, mMatch.derived(Side::Fixed, geometry("line", vec3Of(path["center"]), vec3Of(path["phi_zero"])), "arc reference"),
+                true, phi->lo, phi->hi, "arc");
+        }
     }
 
     const NullspaceModel& mModel;

@@ -4,6 +4,7 @@
 #include "nss/error.h"
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace nss {
@@ -74,6 +75,7 @@ public:
             if (c.type == ConstraintType::Concentric) return cylindrical(c);
         if (const Constraint* hinge = findHinge()) return revolute(*hinge);
         if (const Constraint* pivot = findPivot()) return spherical(*pivot);
+        if (const Constraint* onPath = findPathPivot()) return revoluteOnPath(*onPath);
         return product();
     }
 
@@ -151,12 +153,100 @@ private:
         if (std::abs(sc) < 1e-6) unsupported("the constrained plane of the height range is parallel to its axis");
         const Vec3 qc = lc.point + ((pc.point - lc.point).dot(pc.dir) / sc) * dc;
         const Mat3 R0 = reference(dc, a);
+        if (concentric.lead != 0) return helical(concentric, *dist, p, a, R0, qc, s);
         const Vec3 t0 = p - R0 * qc;
         Json j = {{"model", "cylindrical"},
                   {"parameters", {{"point", vectorJson(p)}, {"axis", vectorJson(a)}, {"reference_rotation", quaternionJson(R0)},
                                   {"reference_position", vectorJson(t0)}}},
                   {"coordinates", {spinCoordinate("theta"), coordinate("h", std::min(dist->min / s, dist->max / s),
                                                                      std::max(dist->min / s, dist->max / s))}}};
+        return modelFromJson(j);
+    }
+
+    // A screw: the turn's range (the spin Angle) and the lead give the advance; the height Distance says
+    // where along the axis the turn starts, and its extent must be the lead's advance over the turn.
+    // p: where the height planes' zero is on the fixed axis a; qc: the constrained axis point; s: the
+    // height per unit along a.
+    std::unique_ptr<NullspaceModel> helical(const Constraint& screw, const Constraint& dist, const Vec3& p, const Vec3& a,
+                                            const Mat3& R0, const Vec3& qc, double s)
+    {
+        const Constraint* turn = spin();
+        if (!turn) unsupported("a screw (a Concentric with a lead) needs the range of its turn (a spin Angle)");
+        const double pitch = screw.lead / (2 * M_PI);
+        const double hLo = std::min(dist.min / s, dist.max / s), hHi = std::max(dist.min / s, dist.max / s);
+        const double advance = std::abs(pitch) * (turn->max - turn->min);
+        if (std::abs(advance - (hHi - hLo)) > 1e-9 + 1e-6 * advance) {
+            char what[200];
+            std::snprintf(what, sizeof what, "the lead of %s (%.3g mm per turn) over the turn of %s advances %.4g mm, but %s spans %.4g mm",
+                          describe(screw).c_str(), 1000 * screw.lead, describe(*turn).c_str(), 1000 * advance,
+                          describe(dist).c_str(), 1000 * (hHi - hLo));
+            throw JobError(std::string("contradictory constraints: ") + what);
+        }
+        // The constrained axis point at the start of the turn: the low end for a thread advancing along a.
+        const Vec3 p0 = p + ((pitch > 0 ? hLo : hHi) - pitch * turn->min) * a;
+        Json j = {{"model", "helical"},
+                  {"parameters", {{"point", vectorJson(p0)}, {"axis", vectorJson(a)}, {"reference_rotation", quaternionJson(R0)},
+                                  {"reference_position", vectorJson(Vec3(p0 - R0 * qc))}, {"pitch_m_per_rad", pitch}}},
+                  {"coordinates", {coordinate("theta", turn->min, turn->max)}}};
+        return modelFromJson(j);
+    }
+
+    // A point of the constrained object (not its frame's origin) on a line or circle of the fixed one,
+    // with a Parallel spin axis: a revolute joint whose pivot travels along the path.
+    const Constraint* findPathPivot() const
+    {
+        const Constraint* on = nullptr;
+        bool parallel = false;
+        for (const auto& c : mCs) {
+            if (c.type == ConstraintType::Coincident && c.constrained.geometry.type == "point" &&
+                (c.fixed.geometry.type == "line" || c.fixed.geometry.type == "circle") && !isOrigin(constrainedG(c.constrained)))
+                on = &c;
+            parallel = parallel || c.type == ConstraintType::Parallel;
+        }
+        return parallel ? on : nullptr;
+    }
+
+    std::unique_ptr<NullspaceModel> revoluteOnPath(const Constraint& on)
+    {
+        used.insert(&on);
+        const Constraint* par = nullptr;
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Parallel && !par) par = &c;
+        used.insert(par);
+        const FrameGeometry pivot = constrainedG(on.constrained), path = fixedG(on.fixed);
+        const auto dirs = pairDirs(*par);
+        const Mat3 R0 = reference(dirs.first, dirs.second);
+        const Json theta = spinCoordinate("theta");
+        // The extent along the path: a Distance of the same pivot from a plane across the line, or its arc.
+        const Constraint* extent = nullptr;
+        for (const auto& c : mCs)
+            if ((c.type == ConstraintType::Distance && c.hasValue && c.fixed.geometry.type == "plane" &&
+                 c.constrained.name == on.constrained.name && c.constrained.body == on.constrained.body) ||
+                (c.type == ConstraintType::Angle && c.about == "arc"))
+                extent = &c;
+        if (extent) used.insert(extent);
+        Json pathJson, along;
+        if (path.type == "line") {
+            if (!extent || extent->type != ConstraintType::Distance)
+                unsupported("a pivot on a line needs a Distance range of the pivot from a plane across the line");
+            const FrameGeometry b = fixedG(extent->fixed);
+            Vec3 d = path.dir;
+            if (d.dot(b.dir) < 0) d = -d;
+            if (d.dot(b.dir) < 1 - 1e-9) unsupported("the plane bounding the pivot's travel is not across its line");
+            const Vec3 q = path.point + ((b.point - path.point).dot(b.dir) / d.dot(b.dir)) * d;  // s = 0 on the plane
+            pathJson = {{"point", vectorJson(q)}, {"direction", vectorJson(d)}};
+            along = coordinate("s", extent->min, extent->max);
+        } else {
+            const bool arc = extent && extent->type == ConstraintType::Angle;
+            const Vec3 zero = arc ? fixedG(extent->fixed).dir : Vec3(path.dir.unitOrthogonal());
+            pathJson = {{"center", vectorJson(path.point)}, {"normal", vectorJson(path.dir)}, {"radius", path.radius},
+                        {"phi_zero", vectorJson(zero)}};
+            along = arc ? coordinate("phi", extent->min, extent->max) : coordinate("phi", -M_PI, M_PI);
+        }
+        Json j = {{"model", path.type == "line" ? "revolute-on-line" : "revolute-on-circle"},
+                  {"parameters", {{"path", pathJson}, {"axis", vectorJson(dirs.second)}, {"reference_rotation", quaternionJson(R0)},
+                                  {"pivot_in_body", vectorJson(pivot.point)}}},
+                  {"coordinates", {along, theta}}};
         return modelFromJson(j);
     }
 
@@ -431,6 +521,18 @@ Constraint constraintFromJson(const Json& j)
     const std::string sense = j.value("sense", std::string("same"));
     if (sense != "same" && sense != "opposite") throw JsonFieldError("'sense' must be \"same\" or \"opposite\"", "sense");
     c.opposite = sense == "opposite";
+    if (j.contains("lead")) {
+        if (c.type != ConstraintType::Concentric) throw JsonFieldError("only a Concentric has a 'lead'", "lead");
+        c.lead = numberField(j, "lead");
+    }
+    if (j.contains("scales_with")) {
+        const Json& s = j["scales_with"];
+        if (!s.is_object() || !s.contains("geometry") || !s["geometry"].is_string())
+            throw JsonFieldError("'scales_with' needs a string 'geometry'", "scales_with");
+        c.scalesWith = s["geometry"].get<std::string>();
+        c.scaleHeight = numberField(s, "height");
+        if (!(c.scaleHeight > 0)) throw JsonFieldError("'scales_with' needs a positive 'height'", "scales_with");
+    }
     return c;
 }
 

@@ -65,19 +65,32 @@ public:
         double theta = std::atan2(B, A);
         if (mKind == Helical && std::abs(mPitch) > 1e-12) {
             auto f = [&](double t) { return std::pow(c - mPitch * t, 2) - A * std::cos(t) - B * std::sin(t); };
-            // Newton from the revolute angle, staying on the reference turn: with a small pitch, jumping
-            // to another turn would absorb axial scatter into whole turns.
-            double t = theta;
-            for (int it = 0; it < 12; ++it) {
-                double g = -2 * mPitch * (c - mPitch * t) + A * std::sin(t) - B * std::cos(t);
-                double h = 2 * mPitch * mPitch + A * std::cos(t) + B * std::sin(t);
-                if (h <= 1e-12) break;
-                double next = std::clamp(t - g / h, theta - M_PI, theta + M_PI);
-                bool done = std::abs(next - t) < 1e-12;
-                t = next;
-                if (done) break;
-            }
-            if (f(t) < f(theta)) theta = t;
+            // Newton from a start on the revolute angle's circle, staying within half a turn of it.
+            auto newton = [&](double start) {
+                double t = start;
+                for (int it = 0; it < 12; ++it) {
+                    double g = -2 * mPitch * (c - mPitch * t) + A * std::sin(t) - B * std::cos(t);
+                    double h = 2 * mPitch * mPitch + A * std::cos(t) + B * std::sin(t);
+                    if (h <= 1e-12) break;
+                    double next = std::clamp(t - g / h, start - M_PI, start + M_PI);
+                    bool done = std::abs(next - t) < 1e-12;
+                    t = next;
+                    if (done) break;
+                }
+                return f(t) < f(start) ? t : start;
+            };
+            // On the reference turn, so that a fit cannot trade axial scatter for whole turns; a thread known
+            // to run over more than a turn: the nearest of the turns within its bounds.
+            const double base = theta;
+            theta = newton(base);
+            const Coordinate& turn = mCoords[0];
+            if (turn.hi - turn.lo > 2 * M_PI)
+                for (int k = -64; k <= 64; ++k) {
+                    const double start = base + 2 * M_PI * k;
+                    if (start < turn.lo - M_PI || start > turn.hi + M_PI) continue;
+                    const double t = newton(start);
+                    if (f(t) < f(theta)) theta = t;
+                }
         }
         xi[0] = theta;
         if (mKind == Cylindrical) xi[1] = c;

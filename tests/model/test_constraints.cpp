@@ -202,7 +202,8 @@ TEST(Constraints, EveryRebuildableModelRoundTripsAndTheRestSaySo)
     const std::set<std::string> rebuildable = {"point×fixed", "point×oneparallel", "line×fixed", "line×oneparallel",
                                                "cylinder×fixed", "cylinder×oneparallel",
                                                "plane×fixed", "plane×oneparallel", "circle×fixed", "circle×oneparallel",
-                                               "r3×fixed", "r3×oneparallel", "cylindrical", "revolute"};
+                                               "r3×fixed", "r3×oneparallel", "cylindrical", "revolute", "helical",
+                                               "revolute-on-line", "revolute-on-circle"};
     const InferenceContext ctx{"Cup", "Hand", {}, {}, nullptr};
     for (const auto& name : candidateModelNames()) {
         auto m = makeModel(name);
@@ -218,7 +219,7 @@ TEST(Constraints, EveryRebuildableModelRoundTripsAndTheRestSaySo)
             EXPECT_EQ(rebuilt->name(), name);
             EXPECT_LT(worstGap(*m, *rebuilt), 1e-7) << name;
         } else {
-            EXPECT_THROW(nullspaceFromConstraints(inferConstraints(*m, ctx).constraints, ctx), JobError) << name;
+            ADD_FAILURE() << name << " has no way back from its constraints";
         }
     }
 }
@@ -406,4 +407,105 @@ TEST(Constraints, TableOneBothWays)
         }
         expectRoundTrip(*m, ctx, 1e-7, row.table);
     }
+}
+
+namespace {
+
+// A screw: the lid turns down the jar's thread, 4 mm per turn, over one and a half turns.
+std::unique_ptr<NullspaceModel> screwOnModel()
+{
+    Json j = {{"model", "helical"},
+              {"parameters", {{"point", {0.0, 0.0, 0.0}}, {"axis", {0.0, 1.0, 0.0}}, {"reference_rotation", {0.0, 0.0, 0.0, 1.0}},
+                              {"reference_position", {0.0, 0.08, 0.0}}, {"pitch_m_per_rad", -0.004 / (2 * M_PI)}}},
+              {"coordinates", {{{"name", "theta"}, {"min", 0.0}, {"max", 3 * M_PI}}}}};
+    return modelFromJson(j);
+}
+
+} // namespace
+
+TEST(Constraints, AScrewIsAConcentricWithALeadAndItsEditsMoveTheThread)
+{
+    const InferenceContext ctx{"Cup", "Hand", {}, {}, nullptr};
+    auto got = inferConstraints(*screwOnModel(), ctx);
+    Constraint* screw = nullptr;
+    for (auto& c : got.constraints)
+        if (c.type == ConstraintType::Concentric) screw = &c;
+    ASSERT_NE(screw, nullptr);
+    EXPECT_NEAR(screw->lead, -0.004, 1e-12) << "metres along the fixed axis per turn about it";
+    EXPECT_EQ(toJson(*screw).value("lead", 0.0), screw->lead);
+    expectRoundTrip(*screwOnModel(), ctx, 1e-7, "screw");
+    // A finer thread (2 mm per turn) over the same turn: the lid ends where it did, travelling half as far.
+    std::vector<Constraint> finer = got.constraints;
+    setScrewLead(finer, size_t(screw - got.constraints.data()), -0.002);
+    auto edited = nullspaceFromConstraints(finer, ctx);
+    EXPECT_EQ(edited->name(), "helical");
+    auto extent = [](const NullspaceModel& m) {
+        double lo = 1, hi = -1;
+        Rng rng(4);
+        for (int i = 0; i < 2000; ++i) {
+            const double y = m.sample(rng).t.y();
+            lo = std::min(lo, y);
+            hi = std::max(hi, y);
+        }
+        return std::make_pair(lo, hi);
+    };
+    const auto before = extent(*screwOnModel()), after = extent(*edited);
+    EXPECT_NEAR(before.second - before.first, 0.006, 1e-5);  // 1.5 turns x 4 mm
+    EXPECT_NEAR(after.second - after.first, 0.003, 1e-5);
+    EXPECT_NEAR(after.first, before.first, 1e-5) << "the lid ends seated where it was (it advances down the axis)";
+    // A lead that does not fit the height range and the turn is named, not silently re-fitted.
+    std::vector<Constraint> clash = got.constraints;
+    for (auto& c : clash)
+        if (c.type == ConstraintType::Concentric) c.lead = -0.002;
+    try {
+        nullspaceFromConstraints(clash, ctx);
+        ADD_FAILURE() << "a lead contradicting the height range was accepted";
+    } catch (const JobError& e) {
+        EXPECT_NE(std::string(e.what()).find("lead"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("Distance("), std::string::npos) << e.what();
+    }
+}
+
+TEST(Constraints, ATallerCupScalesTheGraspHeightRange)
+{
+    const InferenceContext ctx{"Cup", "Hand", {}, {}, &objects()};
+    auto got = inferConstraints(*skillTruth("grasp"), ctx);
+    const Constraint* height = nullptr;
+    for (const auto& c : got.constraints)
+        if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane") height = &c;
+    ASSERT_NE(height, nullptr);
+    EXPECT_EQ(height->scalesWith, "wall") << "the range is a share of the cup's height";
+    EXPECT_NEAR(height->scaleHeight, 0.1, 1e-9);
+    EXPECT_EQ(constraintFromJson(toJson(*height)).scalesWith, "wall");
+    const double lo = height->min, hi = height->max;
+    // The same cup, half as tall again, on another body: the grasp band is half as tall again.
+    ObjectLibrary taller = objects();
+    ObjectDef cup = *taller.objectForBody("Cup");
+    cup.name = "tall_cup";
+    cup.body = "TallCup";
+    for (auto& g : cup.geometries) {
+        if (g.name == "wall") g.height = 0.15;
+        if (g.type == "plane" || g.type == "point" || g.type == "circle") g.point *= 1.5;  // bottom, top, rim, pour point
+    }
+    taller.objects.push_back(cup);
+    auto retargeted = got.constraints;
+    const auto notes = rebindConstraints(retargeted, taller, "Cup", "TallCup", "Hand", "Hand");
+    bool said = false;
+    for (const auto& n : notes) said = said || n.find("height") != std::string::npos;
+    EXPECT_TRUE(said) << "the re-binding says it scaled the range";
+    for (const auto& c : retargeted)
+        if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane") {
+            EXPECT_NEAR(c.min, 1.5 * lo, 1e-12);
+            EXPECT_NEAR(c.max, 1.5 * hi, 1e-12);
+            EXPECT_NEAR(c.scaleHeight, 0.15, 1e-12);
+        }
+    // A cup of the same height keeps the range as it was.
+    auto same = got.constraints;
+    ObjectLibrary wider = objects();
+    ObjectDef wide = *wider.objectForBody("Cup");
+    wide.body = "WideCup";
+    wider.objects.push_back(wide);
+    rebindConstraints(same, wider, "Cup", "WideCup", "Hand", "Hand");
+    for (const auto& c : same)
+        if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane") EXPECT_EQ(c.min, lo);
 }

@@ -36,6 +36,15 @@ struct Constraint
     // Direction pairs (Parallel, Concentric, Coincident planes): the constrained direction lies on the
     // fixed one reversed (CAD's anti-aligned mate).
     bool opposite = false;
+    // Concentric: a screw (CAD's screw mate). Metres of advance along the fixed axis per turn about it
+    // (right-handed, negative for a left-hand advance); 0 for none. It couples the spin Angle's range with
+    // the height Distance's: the way back checks that they agree.
+    double lead = 0;
+    // Distance ranges along an object's axis: the range is a share of the fixed object's height, the
+    // `height` of its geometry `scalesWith` (its value when the range was written is `scaleHeight`).
+    // Re-binding to an object of another height scales the range with it.
+    std::string scalesWith;
+    double scaleHeight = 0;
 };
 
 Json toJson(const Constraint& c);
@@ -74,20 +83,21 @@ double violation(const Constraint& c, const Pose& relative, const InferenceConte
 
 // The way back: the nullspace a constraint set allows (for the solver, and to show the effect of an
 // edit). Handles what inference writes for the translation x rotation products of point, line, plane,
-// circle, cylinder, sphere and r3 with every rotation, and the cylindrical, revolute and spherical
-// cosets (Table I's rows among them); bounds that are not constraints (of a free rotation, a cone, the
-// place on a sphere, the turn about a ball joint) come back free, a superset. Constraints the model
-// does not need are checked on it: redundant ones are listed in `redundant` (if given);
-// contradictory ones make it throw JobError naming them, as does a set it cannot rebuild (helical
-// and revolute-on-a-path skills today). Only the offsets of the context are used.
+// circle, cylinder, sphere and r3 with every rotation, the cylindrical, helical, revolute and spherical
+// cosets (Table I's rows among them) and a revolute joint whose pivot runs on a line or a circle; bounds
+// that are not constraints (of a free rotation, a cone, the place on a sphere, the turn about a ball
+// joint) come back free, a superset. Constraints the model does not need are checked on it: redundant
+// ones are listed in `redundant` (if given); contradictory ones make it throw JobError naming them, as
+// does a set it cannot rebuild (saying what is missing). Only the offsets of the context are used.
 std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints,
                                                          const InferenceContext& context,
                                                          std::vector<std::string>* redundant = nullptr);
 std::string describe(const Constraint& c);  // "Coincident(Bottle/bottom, Table/top)"
 
 // Retargeting: the constraints' named geometries re-bound to the objects of other bodies (a wider cup),
-// by geometry name; derived geometries keep their values. Throws InputError (naming the library) when a
-// new object lacks a geometry the constraints use. Returns notes on what was re-bound.
+// by geometry name; derived geometries keep their values; ranges that scale with an object's height
+// scale with the new one's. Throws InputError (naming the library) when a new object lacks a geometry
+// the constraints use. Returns notes on what was re-bound.
 std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints, const ObjectLibrary& objects,
                                            const std::string& oldFixed, const std::string& newFixed,
                                            const std::string& oldConstrained, const std::string& newConstrained);
@@ -97,5 +107,10 @@ std::vector<std::string> rebindConstraints(std::vector<Constraint>& constraints,
 // re-binding or an edit changes either, this moves the Concentric's constrained axis to match (the
 // way back does the same), so every constraint keeps holding literally. Returns what it moved.
 std::vector<std::string> propagateStandOffs(std::vector<Constraint>& constraints);
+
+// A new lead for the screw constraints[screw] (a Concentric with a lead): the height Distance across its
+// axis keeps where the turn ends (the lid seated) and spans the new lead's advance over the same turn.
+// Throws JobError when the set has no turn range or height range for the screw.
+void setScrewLead(std::vector<Constraint>& constraints, size_t screw, double lead);
 
 } // namespace nss
