@@ -44,6 +44,13 @@ function(nss_gui_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 600)
 endfunction()
 nss_gui_test(test_gui_document gui/test_document.cpp)
+# Saves a project over and over until test_gui_document kills it (atomic saves under SIGKILL).
+add_executable(save_until_killed gui/save_until_killed.cpp)
+target_link_libraries(save_until_killed PRIVATE nss_gui)
+target_include_directories(save_until_killed PRIVATE ${PROJECT_SOURCE_DIR}/gui)
+nss_warnings(save_until_killed)
+target_compile_definitions(test_gui_document PRIVATE NSS_SAVE_HELPER="$<TARGET_FILE:save_until_killed>")
+add_dependencies(test_gui_document save_until_killed)
 nss_gui_test(test_gui_render gui/test_render.cpp)
 # The same rendering tests at a fractional pixel ratio: catches int devicePixelRatio() and unscaled
 # mouse positions (the scene in a quarter of the view, picks missing).

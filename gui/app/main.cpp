@@ -5,6 +5,7 @@
 
 #include "nss/error.h"
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -35,6 +36,9 @@ bool wantsEditor(int argc, char** argv)
 int main(int argc, char** argv)
 {
     using namespace nss::cli;
+    // A file-size limit (or quota) makes writes fail with EFBIG, reported like a full disk, instead of
+    // the signal killing the program with a half-written temporary file.
+    std::signal(SIGXFSZ, SIG_IGN);
     if (wantsEditor(argc, argv)) return nss::gui::runEditor(argc, argv);
     CLI::App app{"Nullspace Studio: learn robot skills from demonstrations as geometric nullspaces"};
     app.set_version_flag("--version", std::string("nullspace-studio ") + NSS_VERSION);

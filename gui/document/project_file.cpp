@@ -44,14 +44,24 @@ Json projectJson(const ProjectDocument& doc, const ViewState& view, const QStrin
     return projectToJson(p);
 }
 
-void saveProject(const ProjectDocument& doc, const ViewState& view, const QString& path)
+void saveTextFile(const QString& path, const std::string& text)
 {
-    const std::string text = projectJson(doc, view, path).dump(2) + "\n";
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         throw InputError(path.toStdString(), 0, "cannot write: " + f.errorString().toStdString());
-    if (f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
-        throw InputError(path.toStdString(), 0, "cannot write: " + f.errorString().toStdString());
+    // QSaveFile buffers: a write that fails on a full disk shows only at the flush, and commit() would
+    // still put the short file in place (found with a file-size limit). Flush first, then commit.
+    if (f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.flush()) {
+        const std::string why = f.errorString().toStdString();
+        f.cancelWriting();
+        throw InputError(path.toStdString(), 0, "cannot write: " + why);
+    }
+    if (!f.commit()) throw InputError(path.toStdString(), 0, "cannot write: " + f.errorString().toStdString());
+}
+
+void saveProject(const ProjectDocument& doc, const ViewState& view, const QString& path)
+{
+    saveTextFile(path, jsonText(projectJson(doc, view, path)));
 }
 
 ViewState openProject(ProjectDocument& doc, const QString& path)

@@ -20,6 +20,8 @@ struct ViewState
 // Writes through QSaveFile: an interrupted or failed save leaves the previous file as it was.
 // Throws nss::InputError naming the file when it cannot be written.
 void saveProject(const ProjectDocument& doc, const ViewState& view, const QString& path);
+// Writes text atomically (QSaveFile, flushed before it replaces the file); InputError naming the file.
+void saveTextFile(const QString& path, const std::string& text);
 // The document as the project file's JSON (also what autosave writes).
 Json projectJson(const ProjectDocument& doc, const ViewState& view, const QString& projectPath);
 

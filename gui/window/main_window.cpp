@@ -29,7 +29,6 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
@@ -484,10 +483,11 @@ void MainWindow::exportSkill()
     if (!skill || !skill->nullspace) return showError(tr("There is no skill to export yet: fit one first."), false);
     const QString path = QFileDialog::getSaveFileName(this, tr("Export Skill"), QString(), tr("Skills (*.json)"));
     if (path.isEmpty()) return;
-    const std::string text = skillDocument(*skill).dump(2) + "\n";
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
-        return showError(tr("%1: cannot write: %2").arg(path, f.errorString()), false);
+    try {
+        saveTextFile(path, jsonText(skillDocument(*skill)));
+    } catch (const InputError& e) {
+        return showError(QString::fromStdString(e.message()), false);
+    }
     mStatus->setText(tr("Exported %1").arg(QFileInfo(path).fileName()));
 }
 

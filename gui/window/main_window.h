@@ -55,7 +55,8 @@ signals:
     void takeLoaded(const QString& path);
     void loadFailed(const QString& message);
 
-public:    QString lastError() const { return mLastError; }
+public:
+    QString lastError() const { return mLastError; }
     // Takes larger than this are read off the GUI thread with a busy bar and Cancel (openFile then
     // returns at once and takeLoaded or loadFailed follows).
     void setBackgroundLoadThreshold(qint64 bytes) { mBackgroundLoad = bytes; }

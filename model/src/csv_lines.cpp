@@ -1,10 +1,16 @@
 #include "csv_lines.h"
 
+#include "nss/error.h"
+
+#include <algorithm>
 #include <cstring>
 
 namespace nss::detail {
 
-LineReader::LineReader(FILE* f, size_t chunk) : mFile(f), mBuf(chunk) {}
+LineReader::LineReader(FILE* f, std::string path, size_t chunk, size_t maxLine)
+    : mFile(f), mPath(std::move(path)), mMaxLine(maxLine), mBuf(std::min(chunk, maxLine))
+{
+}
 
 bool LineReader::fill()
 {
@@ -14,7 +20,11 @@ bool LineReader::fill()
         mEnd -= mPos;
         mPos = 0;
     }
-    if (mEnd == mBuf.size()) mBuf.resize(mBuf.size() * 2);  // a line longer than the buffer
+    if (mEnd == mBuf.size()) {  // a line longer than the buffer
+        if (mBuf.size() >= mMaxLine)
+            throw InputError(mPath, mLine + 1, "line is longer than " + std::to_string(mMaxLine >> 20) + " MB: not a text take");
+        mBuf.resize(std::min(mBuf.size() * 2, mMaxLine));
+    }
     size_t n = std::fread(mBuf.data() + mEnd, 1, mBuf.size() - mEnd, mFile);
     if (n == 0) mEof = true;
     mEnd += n;

@@ -7,11 +7,12 @@
 
 namespace nss::detail {
 
-// Reads a file line by line through a large buffer; lines are views valid until the next call.
+// Reads a file line by line through a large buffer; lines are views valid until the next call. A line
+// longer than maxLine (a binary file, a take cut into one line) is an InputError naming `path`.
 class LineReader
 {
 public:
-    explicit LineReader(FILE* f, size_t chunk = size_t(8) << 20);
+    LineReader(FILE* f, std::string path, size_t chunk = size_t(8) << 20, size_t maxLine = size_t(64) << 20);
     // Next line without its "\r\n" / "\n"; false at end of file.
     bool next(std::string_view& line);
     long lineNumber() const { return mLine; }
@@ -22,6 +23,8 @@ public:
 private:
     bool fill();
     FILE* mFile;
+    std::string mPath;
+    size_t mMaxLine;
     std::vector<char> mBuf;
     size_t mPos = 0, mEnd = 0, mConsumed = 0;
     long mLine = 0;

@@ -9,6 +9,18 @@ namespace nss {
 
 Json vectorJson(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
+std::string jsonText(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
+
+bool validUtf8(const std::string& s)
+{
+    try {
+        (void)Json(s).dump();
+        return true;
+    } catch (const Json::type_error&) {
+        return false;
+    }
+}
+
 Json quaternionJson(const Mat3& R)
 {
     Quat q(R);

@@ -9,7 +9,14 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <new>
+#include <set>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace nss {
 namespace {
@@ -73,6 +80,8 @@ private:
     void parseHeaderLine(std::string_view line, Recording& rec);
     Layout parseColumnRows(const std::vector<std::vector<std::string>>& rows, const std::vector<long>& lineNos,
                            Recording& rec);
+    void keepOnlyWanted(Layout& layout, Recording& rec, long line) const;
+    void reserveOrRefuse(Recording& rec, size_t expectedFrames, long line) const;
     void parseDataRow(std::string_view line, long lineNo, const Layout& layout, Recording& rec);
 
     std::string mPath;
@@ -312,7 +321,7 @@ Recording Reader::read()
 
     Recording rec;
     rec.file = mPath;
-    LineReader lines(f.get());
+    LineReader lines(f.get(), mPath);
     std::string_view line;
     if (!lines.next(line)) fail(0, "empty file: not a Motive CSV take");
     if (line.size() >= 3 && static_cast<unsigned char>(line[0]) == 0xEF) line.remove_prefix(3);  // UTF-8 BOM
@@ -334,6 +343,7 @@ Recording Reader::read()
     if (rows.size() < 4)
         fail(lineNos.back(), "expected the Type, Name, ID, Component and Axis rows before the data");
     Layout layout = parseColumnRows(rows, lineNos, rec);
+    keepOnlyWanted(layout, rec, lineNos.back());
     mRow.assign(layout.columns, kNaN);
 
     // Reserve from the size of the first rows so the tracks never reallocate on big takes.
@@ -350,10 +360,7 @@ Recording Reader::read()
         if (!reserved && rec.frames.size() == 64) {
             reserved = true;
             double perRow = double(lines.bytesConsumed() - firstDataByte) / 64.0;
-            size_t expect = size_t(double(fileSize - firstDataByte) / perRow * 1.02) + 64;
-            rec.frames.reserve(expect); rec.times.reserve(expect); rec.lines.reserve(expect);
-            for (auto& b : rec.bodies) b.data.reserve(7 * expect);
-            for (auto& m : rec.markers) m.xyz.reserve(3 * expect);
+            reserveOrRefuse(rec, size_t(double(fileSize - firstDataByte) / perRow * 1.02) + 64, lines.lineNumber());
         }
     }
     if (rec.frames.empty()) fail(lines.lineNumber(), "take has no data rows");
@@ -363,9 +370,86 @@ Recording Reader::read()
 
 } // namespace
 
+size_t availableMemory()
+{
+    size_t avail = SIZE_MAX;
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    size_t kb = 0;
+    while (meminfo >> key >> kb) {
+        if (key == "MemAvailable:") {
+            avail = kb * 1024;
+            break;
+        }
+        meminfo.ignore(64, '\n');
+    }
+    rlimit lim{};
+    if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) {
+        size_t pages = 0;
+        std::ifstream("/proc/self/statm") >> pages;
+        const size_t used = pages * size_t(sysconf(_SC_PAGESIZE));
+        avail = std::min(avail, size_t(lim.rlim_cur) > used ? size_t(lim.rlim_cur) - used : 0);
+    }
+    return avail;
+}
+
+void Reader::keepOnlyWanted(Layout& layout, Recording& rec, long line) const
+{
+    if (!mOpt.markers) {
+        layout.markers.clear();
+        rec.markers.clear();
+    }
+    if (mOpt.bodies.empty()) return;
+    const std::set<std::string> wanted(mOpt.bodies.begin(), mOpt.bodies.end());
+    for (const auto& name : wanted) {
+        bool found = false;
+        for (const auto& b : rec.bodies) found = found || b.name == name;
+        if (!found) {
+            std::string have;
+            for (const auto& b : rec.bodies) have += (have.empty() ? "'" : ", '") + b.name + "'";
+            fail(line, "no rigid body '" + name + "' in the take (it has: " + (have.empty() ? "none" : have) + ")");
+        }
+    }
+    std::vector<BodyTrack> kept;
+    std::vector<BodyColumns> columns;
+    for (auto bc : layout.bodies) {
+        if (!wanted.count(rec.bodies[bc.track].name)) continue;
+        kept.push_back(std::move(rec.bodies[bc.track]));
+        bc.track = kept.size() - 1;
+        columns.push_back(bc);
+    }
+    rec.bodies = std::move(kept);
+    layout.bodies = std::move(columns);
+}
+
+// Reserves the tracks for the expected frames so they never reallocate, unless they would not fit.
+void Reader::reserveOrRefuse(Recording& rec, size_t expect, long line) const
+{
+    size_t perFrame = sizeof(int64_t) + sizeof(double) + sizeof(long);
+    perFrame += 7 * sizeof(double) * rec.bodies.size();
+    perFrame += 3 * sizeof(double) * rec.markers.size();
+    const double need = double(expect) * double(perFrame);
+    const size_t budget = mOpt.memoryBudget ? mOpt.memoryBudget : availableMemory();
+    if (need > double(budget)) {
+        char what[320];
+        std::snprintf(what, sizeof what,
+                      "the take needs about %.2f GB of memory (%zu frames, %zu rigid bodies, %zu markers) and %.2f GB are available: "
+                      "split the take, or export only the bodies needed without markers",
+                      need / 1e9, expect, rec.bodies.size(), rec.markers.size(), double(budget) / 1e9);
+        fail(line, what);
+    }
+    rec.frames.reserve(expect); rec.times.reserve(expect); rec.lines.reserve(expect);
+    for (auto& b : rec.bodies) b.data.reserve(7 * expect);
+    for (auto& m : rec.markers) m.xyz.reserve(3 * expect);
+}
+
 Recording readMotiveCsv(const std::string& path, const MotiveReadOptions& options)
 {
-    return Reader(path, options).read();
+    try {
+        return Reader(path, options).read();
+    } catch (const std::bad_alloc&) {
+        throw InputError(path, 0, "ran out of memory reading the take: split it, or export only the bodies needed without markers");
+    }
 }
 
 } // namespace nss

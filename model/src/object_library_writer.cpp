@@ -68,7 +68,7 @@ void writeBundledObjects(const std::string& dir)
     Json hand = Json::array({plane("palm", Vec3::Zero(), Vec3::UnitZ()), line("grasp_axis", Vec3(0, 0, 0.065), up),
                              point("pinch_point", Vec3(0.03, 0, 0.08))});
     add("hand", "Hand", "hand.stl", hand);
-    writeFileAtomically(dir + "/objects.json", Json({{"objects", objects}}).dump(2) + "\n");
+    writeFileAtomically(dir + "/objects.json", jsonText(Json({{"objects", objects}})));
 }
 
 } // namespace nss

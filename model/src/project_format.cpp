@@ -8,6 +8,11 @@ namespace nss {
 
 Json projectToJson(const ProjectData& p)
 {
+    // A project refers to its files by name: one that JSON cannot hold exactly could not be opened again.
+    for (const auto& f : p.takes)
+        if (!validUtf8(f)) throw InputError(f, 0, "the file name is not valid UTF-8, so a project cannot refer to it: rename the file");
+    if (!validUtf8(p.objects))
+        throw InputError(p.objects, 0, "the file name is not valid UTF-8, so a project cannot refer to it: rename the file");
     Json takes = Json::array(), segments = Json::array();
     for (const auto& t : p.takes) takes.push_back({{"path", t}});
     for (const auto& s : p.segments) segments.push_back({{"take", s.take}, {"first", s.first}, {"last", s.last}});

@@ -5,6 +5,7 @@
 #include "nss/objects.h"
 #include "nss/error.h"
 #include "nss/project_format.h"
+#include "nss/json_util.h"
 #include "nss/skill_file.h"
 
 #include <cstdio>
@@ -42,9 +43,9 @@ protected:
         ss << in.rdbuf();
         return ss.str();
     }
-    Outcome run(const std::string& args) const
+    Outcome run(const std::string& args, const std::string& prefix = "") const
     {
-        std::string cmd = std::string(NSS_EXE) + " " + args + " >" + path("stdout.txt") + " 2>" + path("stderr.txt") + " </dev/null";
+        std::string cmd = prefix + std::string(NSS_EXE) + " " + args + " >" + path("stdout.txt") + " 2>" + path("stderr.txt") + " </dev/null";
         int st = std::system(cmd.c_str());
         return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(path("stdout.txt")), slurp(path("stderr.txt"))};
     }
@@ -579,4 +580,53 @@ TEST_F(Cli, TheBundledTeaTaskSolvesOnTheUr5)
     std::getline(in, line);
     while (std::getline(in, line)) ++rows;
     EXPECT_EQ(rows, 9);
+}
+
+TEST_F(Cli, FileNamesThatAreNotUtf8AreUsedAndNeverBreakTheJson)
+{
+    const std::string take = path("take-\xff.csv"), skill = path("skill-\xfe.json");
+    ASSERT_EQ(run("synth grasp -o '" + take + "'").status, 0);
+    Outcome fit = run("fit '" + take + "' --fixed Cup --constrained Hand -o '" + skill + "'");
+    EXPECT_EQ(fit.status, 0) << fit.err;
+    EXPECT_NE(fit.err.find("not valid UTF-8"), std::string::npos) << fit.err;
+    const nss::Json doc = nss::Json::parse(slurp(skill));  // valid JSON, the name shown with U+FFFD
+    EXPECT_NE(doc.dump().find("take-\xef\xbf\xbd.csv"), std::string::npos);
+    EXPECT_EQ(run("sample '" + skill + "' --count 3").status, 0);
+    // A project refers to its takes by name: one JSON cannot hold is refused, and nothing is written.
+    Outcome proj = run("fit '" + take + "' --fixed Cup --constrained Hand --project " + path("p.nssproj"));
+    EXPECT_EQ(proj.status, 3) << proj.err;
+    EXPECT_EQ(proj.err.rfind(take + ": ", 0), 0u) << proj.err;
+    EXPECT_FALSE(fs::exists(path("p.nssproj")));
+}
+
+TEST_F(Cli, ATwoGigabyteTakeUnderAMemoryLimitIsRefusedNotKilled)
+{
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: an address-space limit cannot apply";
+#else
+    // A real take padded with zeros to 2 GB (sparse), fitted with 1 GB of address space.
+    const std::string take = path("huge.csv");
+    ASSERT_EQ(run("synth grasp -o " + take).status, 0);
+    fs::resize_file(take, size_t(2) << 30);
+    std::ofstream(path("keep.json")) << "previous\n";
+    Outcome r = run("fit " + take + " --fixed Cup --constrained Hand -o " + path("keep.json"), "prlimit --as=1073741824 ");
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_EQ(r.err.rfind(take + ":", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("GB are available"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(slurp(path("keep.json")), "previous\n");
+#endif
+}
+
+TEST_F(Cli, AFullDiskIsAnErrorAndTheOldOutputStays)
+{
+    // A file-size limit makes every write past 1 kB fail, as a full disk does.
+    ASSERT_EQ(run("synth grasp -o " + path("g.csv")).status, 0);
+    std::ofstream(path("keep.json")) << "previous\n";
+    Outcome r = run("fit " + path("g.csv") + " --fixed Cup --constrained Hand -o " + path("keep.json"), "prlimit --fsize=1024 ");
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_NE(r.err.find(path("keep.json") + ": cannot write: File too large"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(path("keep.json")), "previous\n");
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
 }

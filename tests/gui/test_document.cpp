@@ -26,7 +26,14 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 
+#include <QAbstractButton>
+#include <QProcess>
+#include <QThread>
+
+#include <csignal>
 #include <fstream>
+#include <random>
+#include <sys/resource.h>
 
 using namespace nss;
 using namespace nss::gui;
@@ -83,6 +90,7 @@ private slots:
     void timelineAddsAndRemovesDemonstrations();
     void projectRoundTripsThroughSaveAndOpen();
     void aProjectSaveThatFailsLeavesTheOldFile();
+    void aSaveKilledMidWayLeavesAWholeFileAndRecoveryOffersIt();
     void badFilesGiveOneLineErrorsAndChangeNothing();
     void aBadFileOpensAnErrorDialog();
     void cancellingAFitKeepsTheSkill();
@@ -283,19 +291,43 @@ void TestDocument::aProjectSaveThatFailsLeavesTheOldFile()
 {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("p.nssproj"));
+    auto firstLine = [&] {
+        std::ifstream in(path.toStdString());
+        std::string line;
+        std::getline(in, line);
+        return QString::fromStdString(line);
+    };
     {
         std::ofstream(path.toStdString()) << "previous contents\n";
     }
     ProjectDocument doc;
     doc.addTake(kDemos + "/grasp.csv");
+    // A full disk: writes past 200 bytes fail (RLIMIT_FSIZE, its signal ignored, as ENOSPC would).
+    {
+        const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit old{};
+        getrlimit(RLIMIT_FSIZE, &old);
+        rlimit small = old;
+        small.rlim_cur = 200;
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+        QString refused = QStringLiteral("(saved)");
+        try {
+            saveProject(doc, {}, path);
+        } catch (const InputError& e) {
+            refused = QString::fromStdString(e.message());
+        }
+        setrlimit(RLIMIT_FSIZE, &old);
+        std::signal(SIGXFSZ, oldHandler);
+        QVERIFY2(refused.startsWith(path + ": cannot write"), qPrintable(refused));
+        QCOMPARE(firstLine(), QStringLiteral("previous contents"));
+    }
+    // A read-only place: a folder without write permission, or (root ignores permissions) /proc.
     QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner);
-    const bool root = QFileInfo(dir.path()).isWritable();  // root ignores permissions
-    if (!root) QVERIFY_EXCEPTION_THROWN(saveProject(doc, {}, path), InputError);
+    const bool root = QFileInfo(dir.path()).isWritable();
+    const QString readOnly = root ? QStringLiteral("/proc/nss-test.nssproj") : path;
+    QVERIFY_EXCEPTION_THROWN(saveProject(doc, {}, readOnly), InputError);
     QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
-    std::ifstream in(path.toStdString());
-    std::string line;
-    std::getline(in, line);
-    if (!root) QCOMPARE(QString::fromStdString(line), QStringLiteral("previous contents"));
+    QCOMPARE(firstLine(), QStringLiteral("previous contents"));
     // A save into a folder that does not exist fails with the file's name and touches nothing.
     try {
         saveProject(doc, {}, dir.filePath(QStringLiteral("missing/p.nssproj")));
@@ -303,6 +335,49 @@ void TestDocument::aProjectSaveThatFailsLeavesTheOldFile()
     } catch (const InputError& e) {
         QVERIFY(QString::fromStdString(e.message()).contains(QStringLiteral("missing/p.nssproj")));
     }
+}
+
+void TestDocument::aSaveKilledMidWayLeavesAWholeFileAndRecoveryOffersIt()
+{
+    // A process saving the project and its autosave over and over, killed (SIGKILL) at random moments:
+    // each file is always a whole project, the last one saved or the one before.
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("p.nssproj")), autosave = MainWindow::autosavePath();
+    QDir().mkpath(QFileInfo(autosave).absolutePath());
+    std::mt19937 rng(11);
+    for (int round = 0; round < 10; ++round) {
+        QProcess saver;
+        saver.start(QStringLiteral(NSS_SAVE_HELPER), {kDemos + "/grasp.nssproj", project, autosave});
+        QVERIFY2(saver.waitForReadyRead(30000), qPrintable(saver.readAllStandardError()));
+        QThread::usleep(1000 * (rng() % 120));
+        saver.kill();
+        QVERIFY(saver.waitForFinished(10000));
+        QCOMPARE(saver.exitStatus(), QProcess::CrashExit);  // killed while saving, not finished
+        for (const QString& f : {project, autosave}) {
+            ProjectDocument doc;
+            try {
+                openProject(doc, f);
+            } catch (const InputError& e) {
+                QFAIL(qPrintable(QStringLiteral("round %1: %2").arg(round).arg(QString::fromStdString(e.message()))));
+            }
+            QCOMPARE(doc.takes().size(), size_t(1));
+            QVERIFY(doc.skill() && doc.skill()->nullspace);
+        }
+    }
+    // The next start offers the killed session's autosave, and recovers it.
+    MainWindow w;
+    QString offered;
+    QTimer::singleShot(0, [&] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+            offered = box->text();
+            box->button(QMessageBox::Yes)->click();
+        }
+    });
+    w.offerRecovery();
+    QVERIFY2(offered.contains(QStringLiteral("Recover")), qPrintable(offered));
+    QCOMPARE(w.document().takes().size(), size_t(1));
+    QVERIFY(w.document().skill());
+    QVERIFY(!QFileInfo::exists(autosave));
 }
 
 void TestDocument::badFilesGiveOneLineErrorsAndChangeNothing()

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 using namespace nss;
 
@@ -126,5 +127,100 @@ TEST(MotiveCsv, WriterRoundTrip)
             EXPECT_LT((back.bodies[b].pose(f).t - r.bodies[b].pose(f).t).norm(), 1e-8);
             EXPECT_LT(rotationAngle(back.bodies[b].pose(f).R, r.bodies[b].pose(f).R), 1e-5);
         }
+    std::filesystem::remove(path);
+}
+
+namespace {
+
+// A take of two bodies and `markers` markers moving a little, written with our writer.
+std::string writeTake(const std::string& name, size_t frames, size_t markers)
+{
+    Recording rec;
+    rec.frameRate = 120;
+    for (const char* b : {"Cup", "Hand"}) {
+        BodyTrack t;
+        t.name = b;
+        t.id = std::to_string(rec.bodies.size() + 1);
+        t.type = "Rigid Body";
+        rec.bodies.push_back(t);
+    }
+    for (size_t m = 0; m < markers; ++m) rec.markers.push_back({"Hand:M" + std::to_string(m), "", "Marker", {}});
+    for (size_t f = 0; f < frames; ++f) {
+        rec.frames.push_back(int64_t(f));
+        rec.times.push_back(double(f) / 120);
+        rec.lines.push_back(0);
+        for (auto& b : rec.bodies) {
+            const double s = 0.001 * double(f);
+            const double v[7] = {0, std::sin(s), 0, std::cos(s), 0.1 * s, 0.2, double(&b - rec.bodies.data())};
+            b.data.insert(b.data.end(), v, v + 7);
+        }
+        for (auto& m : rec.markers) {
+            const double v[3] = {0.01 * double(f % 7), 0.3, 0.1};
+            m.xyz.insert(m.xyz.end(), v, v + 3);
+        }
+    }
+    const std::string path = (std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()) + ".csv")).string();
+    writeMotiveCsv(path, rec);
+    return path;
+}
+
+} // namespace
+
+TEST(MotiveCsv, ATakeThatWouldNotFitInMemoryIsRefusedWithWhatItNeeds)
+{
+    const std::string path = writeTake("big_take", 3000, 40);
+    MotiveReadOptions small;
+    small.memoryBudget = 1 << 20;  // 3000 frames x (2 bodies + 40 markers) need ~3.4 MB
+    try {
+        readMotiveCsv(path, small);
+        ADD_FAILURE() << "a take needing more than the budget was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.message().rfind(path + ":", 0), 0u) << e.message();
+        EXPECT_NE(e.message().find("needs about"), std::string::npos) << e.message();
+        EXPECT_NE(e.message().find("40 markers"), std::string::npos) << e.message();
+        EXPECT_EQ(e.message().find('\n'), std::string::npos);
+    }
+    // Only the body a fit needs, without markers: a fraction of the take, within the same budget, the
+    // same numbers as a full read.
+    MotiveReadOptions lean = small;
+    lean.bodies = {"Hand"};
+    lean.markers = false;
+    const Recording part = readMotiveCsv(path, lean);
+    const Recording all = readMotiveCsv(path);
+    ASSERT_EQ(part.bodies.size(), 1u);
+    EXPECT_TRUE(part.markers.empty());
+    EXPECT_EQ(part.bodies[0].name, "Hand");
+    EXPECT_EQ(part.bodies[0].data, all.bodies[1].data);
+    EXPECT_EQ(part.frames, all.frames);
+    // A body the take does not have is named, with the ones it has.
+    lean.bodies = {"Bottle"};
+    try {
+        readMotiveCsv(path, lean);
+        ADD_FAILURE() << "a missing body was not reported";
+    } catch (const InputError& e) {
+        EXPECT_NE(e.message().find("no rigid body 'Bottle' in the take (it has: 'Cup', 'Hand')"), std::string::npos) << e.message();
+    }
+    std::filesystem::remove(path);
+}
+
+TEST(MotiveCsv, ATwoGigabyteFileIsRefusedOrReadWithinBoundedMemory)
+{
+    // A real take padded to 2 GB with zeros (sparse: no disk used): either the memory check refuses it,
+    // or the reader meets the padding as a line too long to be text. Never an allocation of 2 GB for a line.
+    const std::string path = writeTake("two_gb", 200, 0);
+    std::filesystem::resize_file(path, size_t(2) << 30);
+    for (size_t budget : {size_t(0), size_t(100) << 20}) {
+        MotiveReadOptions o;
+        o.memoryBudget = budget;
+        try {
+            readMotiveCsv(path, o);
+            ADD_FAILURE() << "the padded take was accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.message().rfind(path + ":", 0), 0u) << e.message();
+            if (budget) EXPECT_NE(e.message().find("needs about"), std::string::npos) << e.message();
+            else EXPECT_TRUE(e.message().find("longer than 64 MB") != std::string::npos ||
+                             e.message().find("needs about") != std::string::npos) << e.message();
+        }
+    }
     std::filesystem::remove(path);
 }

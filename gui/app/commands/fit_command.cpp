@@ -76,12 +76,16 @@ int runFit(const FitArgs& a)
 
     MotiveReadOptions readOpt;
     readOpt.zUpToYUp = a.zUp;
+    readOpt.bodies = {req.fixed.body, req.constrained.body};  // a fit holds only its two bodies in memory
+    readOpt.markers = false;
     std::vector<Recording> recordings;
     for (const auto& path : a.takes) recordings.push_back(readMotiveCsv(path, readOpt));
     std::vector<const Recording*> takes;
     for (const auto& r : recordings) takes.push_back(&r);
     FitOutcome out = runFit(takes, req);
     for (const auto& w : out.warnings) std::cerr << w << "\n";
+    for (const auto& t : a.takes)
+        if (!validUtf8(t)) std::cerr << t << ": warning: the name is not valid UTF-8; the skill's provenance shows it with U+FFFD\n";
     const CandidateFit* best = out.best();
     if (!best) {
         std::cerr << "nullspace-studio fit: " << noModelMessage(out, sel) << "\n";
@@ -109,9 +113,9 @@ int runFit(const FitArgs& a)
                 if (auto row = recordings.front().indexOfFrame((r.first + r.last) / 2)) p.row = *row;
                 break;
             }
-        writeFileAtomically(a.project, projectToJson(p).dump(2) + "\n");
+        writeFileAtomically(a.project, jsonText(projectToJson(p)));
     }
-    if (a.project.empty() || !a.output.empty()) emit(a.output, skill.dump(2) + "\n");
+    if (a.project.empty() || !a.output.empty()) emit(a.output, jsonText(skill));
     const auto& rel = out.used;
     const auto& used = out.segments;
     const std::string& segmentMode = out.segmentMode;

@@ -59,7 +59,7 @@ int runMeshFit(const MeshFitArgs& a)
         std::cerr << line;
     }
     if (!a.name.empty()) out["name"] = a.name;
-    const std::string text = out.dump(2) + "\n";
+    const std::string text = jsonText(out);
     emit(a.output, text);
     return Done;
 }

@@ -35,7 +35,7 @@ int runRetarget(const RetargetArgs& a)
     for (const auto& c : cs) cj.push_back(toJson(c));
     doc["constraints"] = cj;
     doc["retargeted"] = {{"from", a.skill}, {"objects", a.objects}, {"rebound", notes}, {"redundant", redundant}};
-    emit(a.output, doc.dump(2) + "\n");
+    emit(a.output, jsonText(doc));
     for (const auto& n : notes) std::cerr << "retarget: " << n << "\n";
     return Done;
 }

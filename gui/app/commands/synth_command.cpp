@@ -39,7 +39,7 @@ int runTea(const SynthArgs& a)
             if (s.constrainedPoint) j["constrained_point"] = vectorJson(*s.constrainedPoint);
             steps.push_back(j);
         }
-        writeFileAtomically(a.truth, Json({{"task", seq.task}, {"steps", steps}}).dump(2) + "\n");
+        writeFileAtomically(a.truth, jsonText(Json({{"task", seq.task}, {"steps", steps}})));
     }
     std::cerr << "synth: tea making: " << seq.recording.frameCount() << " frames, " << seq.steps.size() << " steps\n";
     return Done;
@@ -76,7 +76,7 @@ int runSynth(const SynthArgs& a)
         for (auto [f, l] : take.approaches) app.push_back({f, l});
         t["segments"] = seg;
         t["approaches"] = app;
-        writeFileAtomically(a.truth, t.dump(2) + "\n");
+        writeFileAtomically(a.truth, jsonText(t));
     }
     std::cerr << "synth: " << a.skill << ": " << take.recording.frameCount() << " frames, " << take.segments.size()
               << " demonstrations, " << take.fixedBody << " (fixed) / " << take.constrainedBody << " (constrained)\n";

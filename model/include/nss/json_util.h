@@ -41,6 +41,11 @@ long jsonLine(const std::string& text, const std::vector<JsonStep>& path);
 // The same for a file (read again: errors are rare, documents small).
 long jsonFileLine(const std::string& file, const std::vector<JsonStep>& path);
 
+// The text of a document as we write it (indent 2, newline at the end). Strings that are not valid
+// UTF-8 (a file name in another encoding) are written with U+FFFD in place of the bad bytes.
+std::string jsonText(const Json& j);
+bool validUtf8(const std::string& s);
+
 Json vectorJson(const Vec3& v);
 Json quaternionJson(const Mat3& R);  // as a quaternion [qx, qy, qz, qw]
 Vec3 vec3Field(const Json& j, const char* key);

@@ -3,6 +3,7 @@
 #include "nss/recording.h"
 
 #include <string>
+#include <vector>
 
 namespace nss {
 
@@ -10,7 +11,17 @@ struct MotiveReadOptions
 {
     // Motive's global frame is Y-up; a take exported Z-up can be remapped to Y-up here.
     bool zUpToYUp = false;
+    // Keep only these rigid bodies (empty: all) and, if false, no markers: a fit of two bodies from a take
+    // with many assets holds a fraction of it in memory. Every cell is still checked.
+    std::vector<std::string> bodies;
+    bool markers = true;
+    // Refuse a take whose tracks would not fit in this many bytes (0: what the machine has available,
+    // within the process's address-space limit), with an InputError saying what it needs.
+    size_t memoryBudget = 0;
 };
+
+// Bytes of memory this process can still take: MemAvailable, within RLIMIT_AS (SIZE_MAX if unknown).
+size_t availableMemory();
 
 // Reads a take. Throws InputError("FILE", line, what) on anything malformed.
 Recording readMotiveCsv(const std::string& path, const MotiveReadOptions& options = {});
