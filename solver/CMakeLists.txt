@@ -6,6 +6,7 @@ add_library(nss_solver
   src/kinematics.cpp
   src/priority_solver.cpp
   src/skill_solver.cpp
+  src/task_sequence.cpp
   src/urdf_loader.cpp
 )
 target_include_directories(nss_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -37,6 +37,7 @@ function(nss_gui_test name)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE nss_gui Qt5::Test)
   target_compile_definitions(${name} PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
+                                             NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks"
                                              NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   nss_warnings(${name})
@@ -65,7 +66,8 @@ add_test(NAME translations_complete
 add_executable(make_screenshots gui/make_screenshots.cpp)
 set_target_properties(make_screenshots PROPERTIES AUTOMOC ON)
 target_link_libraries(make_screenshots PRIVATE nss_gui Qt5::Test)
-target_compile_definitions(make_screenshots PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
+target_compile_definitions(make_screenshots PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
+                                                   NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks")
 target_include_directories(make_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 nss_warnings(make_screenshots)
 

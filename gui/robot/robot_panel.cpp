@@ -7,6 +7,7 @@
 #include "nss/error.h"
 
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -30,6 +31,8 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mCount->setValue(20);
     mSolve = new QPushButton(tr("Sample and Solve"));
     mSolve->setToolTip(tr("Sample poses from the skill where the fixed object is now and solve each for the robot"));
+    mTask = new QPushButton(tr("Open Task…"));
+    mTask->setToolTip(tr("Open a task sequence (the tea making: skills in order on a robot) and play its steps"));
     mSlider = new QSlider(Qt::Horizontal);
     mSlider->setEnabled(false);
     mStatus = new QLabel;
@@ -43,6 +46,7 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(buttons);
+    layout->addWidget(mTask);
     layout->addWidget(mSlider);
     layout->addWidget(mStatus);
     layout->addStretch(1);
@@ -50,6 +54,10 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     connect(mRobot, QOverload<int>::of(&QComboBox::activated), this, [this](int i) { chooseRobot(i); });
     connect(mPlace, &QPushButton::clicked, this, &RobotPanel::placeBeside);
     connect(mSolve, &QPushButton::clicked, this, &RobotPanel::solve);
+    connect(mTask, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Task"), QString(), tr("Task sequences (*.json)"));
+        if (!path.isEmpty()) openTask(path);
+    });
     connect(mSlider, &QSlider::valueChanged, &mPreview, &RobotPreview::setCurrent);
     connect(&mPreview, &RobotPreview::solved, this, &RobotPanel::refresh);
     connect(&mPreview, &RobotPreview::currentChanged, this, &RobotPanel::refresh);
@@ -90,6 +98,23 @@ void RobotPanel::solve()
     mStatus->setText(tr("Solving…"));
 }
 
+bool RobotPanel::openTask(const QString& path)
+{
+    try {
+        auto task = std::make_shared<const TaskSequence>(readTaskSequence(path.toStdString()));
+        mPreview.playTask(task);
+    } catch (const InputError& e) {
+        mStatus->setText(QString::fromStdString(e.message()));
+        return false;
+    } catch (const std::exception& e) {
+        mStatus->setText(tr("%1: %2").arg(path, QString::fromStdString(e.what())));
+        return false;
+    }
+    mRobot->setCurrentIndex(0);  // the task brings its own robot
+    mStatus->setText(tr("Solving the task's %1 steps…").arg(mPreview.task()->steps.size()));
+    return true;
+}
+
 QString RobotPanel::status() const { return mStatus->text(); }
 
 void RobotPanel::refresh()
@@ -105,6 +130,20 @@ void RobotPanel::refresh()
     mSlider->setEnabled(sols.size() > 1);
     mSlider->blockSignals(false);
     if (!mPreview.hasRobot()) return mStatus->setText(tr("Choose a robot to preview the skill on it."));
+    if (const TaskSequence* task = mPreview.task()) {
+        if (mPreview.isRunning() || sols.empty()) return;
+        int solved = 0;
+        for (const auto& s : sols) solved += s.solved;
+        const int i = std::max(0, mPreview.current());
+        const RobotSolution& cur = sols[size_t(i)];
+        mStatus->setText(tr("Task: %1 of %2 steps solved. Step %3, %4: %5")
+                             .arg(solved)
+                             .arg(task->steps.size())
+                             .arg(i + 1)
+                             .arg(QString::fromStdString(task->steps[size_t(i)].name))
+                             .arg(cur.solved ? tr("solved") : tr("not solved: %1").arg(cur.reason)));
+        return;
+    }
     if (!ready) return mStatus->setText(tr("Fit a skill whose fixed body is tracked at this frame to solve it."));
     if (sols.empty()) return mStatus->setText(tr("Ready: sample and solve the skill's poses."));
     int solved = 0;

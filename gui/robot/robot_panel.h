@@ -27,13 +27,16 @@ public:
     bool chooseRobot(int index);
     void placeBeside();
     void solve();
+    // Loads a task sequence (SEQUENCE.json, as `nullspace-studio sequence` reads) and solves its steps;
+    // the slider then steps through them. False (and the reason in the status) on a bad file.
+    bool openTask(const QString& path);
 
 private:
     ProjectDocument& mDoc;
     RobotPreview& mPreview;
     SceneBuilder& mScene;
     QComboBox* mRobot;
-    QPushButton *mPlace, *mSolve;
+    QPushButton *mPlace, *mSolve, *mTask;
     QSpinBox* mCount;
     QSlider* mSlider;
     QLabel* mStatus;

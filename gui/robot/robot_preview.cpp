@@ -34,9 +34,17 @@ RobotPreview::~RobotPreview()
 
 void RobotPreview::setRobot(const RobotPreset& preset)
 {
+    load(preset, {});
+    mTask.reset();
+    emit robotChanged();
+    emit currentChanged(-1);
+}
+
+void RobotPreview::load(const RobotPreset& preset, const UrdfOptions& options)
+{
     cancel();
     wait();
-    auto model = std::make_shared<const RobotModel>(loadUrdf(preset.urdf.toStdString()));
+    auto model = std::make_shared<const RobotModel>(loadUrdf(preset.urdf.toStdString(), options));
     auto chain = std::make_shared<const KinematicChain>(makeChain(*model, preset.base, preset.tip, preset.tcp));
     auto world = std::make_shared<const CollisionWorld>(*chain, std::vector<SceneObject>{});
     mPreset = preset;
@@ -45,8 +53,46 @@ void RobotPreview::setRobot(const RobotPreset& preset)
     mWorld = world;
     mSolutions.clear();
     mCurrent = -1;
+}
+
+void RobotPreview::playTask(std::shared_ptr<const TaskSequence> task)
+{
+    RobotPreset preset;
+    preset.id = QStringLiteral("task:") + QString::fromStdString(task->file);
+    preset.label = QString::fromStdString(task->file);
+    preset.urdf = QString::fromStdString(task->robotFile);
+    preset.base = task->base;
+    preset.tip = task->tip;
+    preset.tcp = task->tcp;
+    UrdfOptions options;
+    options.packagePaths = task->packagePaths;
+    load(preset, options);
+    mTask = task;
+    mBase = Pose{rotAxis(Vec3::UnitX(), -M_PI / 2), Vec3::Zero()};  // the base's z up Motive's y
     emit robotChanged();
+    emit placementChanged();
     emit currentChanged(-1);
+    mCancel = std::make_shared<std::atomic<bool>>(false);
+    mDone = std::make_shared<std::atomic<int>>(0);
+    auto model = mModel;
+    auto cancelFlag = mCancel;
+    auto done = mDone;
+    mWatcher.setFuture(QtConcurrent::run([=]() {
+        TaskSolveOptions o;
+        o.cancel = cancelFlag.get();
+        o.stopAtFailure = false;  // show every step: the ones after a failure start from the last joints
+        o.progress = [done](size_t n) { done->store(int(n)); };
+        std::vector<RobotSolution> out;
+        for (const TaskStepResult& r : solveTaskSequence(*task, *model, o)) {
+            RobotSolution s;
+            s.solved = r.solved;
+            s.q = r.q;
+            s.reached = r.reached;
+            s.reason = QString::fromStdString(r.reason);
+            out.push_back(s);
+        }
+        return out;
+    }));
 }
 
 void RobotPreview::setBasePose(const Pose& p)
@@ -85,6 +131,10 @@ void RobotPreview::solve(std::shared_ptr<const NullspaceModel> skill, const Pose
     if (!mChain || !skill) return;
     cancel();
     wait();
+    if (mTask) {  // back to the skill on the hand's own chain
+        mTask.reset();
+        emit robotChanged();
+    }
     mCancel = std::make_shared<std::atomic<bool>>(false);
     mDone = std::make_shared<std::atomic<int>>(0);
     auto chain = mChain;
@@ -108,16 +158,8 @@ void RobotPreview::solve(std::shared_ptr<const NullspaceModel> skill, const Pose
             r.solved = s.solved;
             r.q = s.solved ? s.q : previous;
             r.reached = s.reached;
-            if (!s.solved) {
-                long most = 0;
-                for (const auto& [why, n] : s.rejected)
-                    if (n > most) {
-                        most = n;
-                        r.reason = QString::fromStdString(why);
-                    }
-            } else {
-                previous = s.q;
-            }
+            if (!s.solved) r.reason = QString::fromStdString(mostFrequentRejection(s));
+            else previous = s.q;
             out.push_back(r);
             done->store(i + 1);
         }

@@ -9,6 +9,7 @@
 #include "nss/kinematics.h"
 #include "nss/nullspace.h"
 #include "nss/robot_model.h"
+#include "nss/task_sequence.h"
 
 #include <QFutureWatcher>
 #include <QObject>
@@ -48,6 +49,12 @@ public:
     // The root link in the world, for drawing links (linkPoses are in the root frame).
     Pose rootPose() const;
 
+    // A task sequence (the tea making): its robot loaded and stood upright at the world's origin, its
+    // steps solved in order off the GUI thread (each from the previous step); the solutions are then
+    // the steps. Throws like setRobot. Loading a robot or solving a skill leaves the task.
+    void playTask(std::shared_ptr<const TaskSequence> task);
+    const TaskSequence* task() const { return mTask.get(); }
+
     // Solves `count` poses of the skill for the fixed frame at `fixedWorld` (asynchronous).
     void solve(std::shared_ptr<const NullspaceModel> skill, const Pose& fixedWorld, int count, unsigned seed = 1);
     void cancel();
@@ -75,7 +82,9 @@ signals:
     void progress(int done, int total);
 
 private:
+    void load(const RobotPreset& preset, const UrdfOptions& options);
     RobotPreset mPreset;
+    std::shared_ptr<const TaskSequence> mTask;
     std::shared_ptr<const RobotModel> mModel;
     std::shared_ptr<const KinematicChain> mChain;
     std::shared_ptr<const CollisionWorld> mWorld;

@@ -101,6 +101,30 @@ const Mesh* SceneBuilder::meshAt(const std::string& path, const MeshUnits& units
     return it->second.triangles.empty() ? nullptr : &it->second;
 }
 
+osg::ref_ptr<osg::Geode> SceneBuilder::shapeGeode(const LinkShape& shape, const osg::Vec4& colour)
+{
+    osg::ref_ptr<osg::Geode> g = new osg::Geode;
+    switch (shape.kind) {
+    case LinkShape::Box:
+        g->addDrawable(shapes::solid(new osg::Box({0, 0, 0}, float(shape.size.x()), float(shape.size.y()), float(shape.size.z())), colour));
+        break;
+    case LinkShape::Cylinder:
+        g->addDrawable(shapes::solid(new osg::Cylinder({0, 0, 0}, float(shape.size.x()), float(shape.size.y())), colour));
+        break;
+    case LinkShape::Sphere:
+        g->addDrawable(shapes::solid(new osg::Sphere({0, 0, 0}, float(shape.size.x())), colour));
+        break;
+    case LinkShape::MeshFile:
+        if (const Mesh* m = meshAt(shape.meshPath, MeshUnits{1.0, false})) {
+            Mesh scaled = *m;
+            for (auto& v : scaled.vertices) v = v.cwiseProduct(shape.meshScale);
+            g->addDrawable(shapes::mesh(scaled, colour));
+        }
+        break;
+    }
+    return g;
+}
+
 void SceneBuilder::rebuildRobot()
 {
     mRobot->removeChildren(0, mRobot->getNumChildren());
@@ -116,36 +140,52 @@ void SceneBuilder::rebuildRobot()
         for (const LinkShape& shape : model.links[i].visuals) {
             osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(root * links[i] * shape.origin));
             x->setName("robot:" + model.links[i].name);
-            osg::ref_ptr<osg::Geode> g = new osg::Geode;
-            switch (shape.kind) {
-            case LinkShape::Box:
-                g->addDrawable(shapes::solid(new osg::Box({0, 0, 0}, float(shape.size.x()), float(shape.size.y()), float(shape.size.z())), colour));
-                break;
-            case LinkShape::Cylinder:
-                g->addDrawable(shapes::solid(new osg::Cylinder({0, 0, 0}, float(shape.size.x()), float(shape.size.y())), colour));
-                break;
-            case LinkShape::Sphere:
-                g->addDrawable(shapes::solid(new osg::Sphere({0, 0, 0}, float(shape.size.x())), colour));
-                break;
-            case LinkShape::MeshFile:
-                if (const Mesh* m = meshAt(shape.meshPath, MeshUnits{1.0, false})) {
-                    Mesh scaled = *m;
-                    for (auto& v : scaled.vertices) v = v.cwiseProduct(shape.meshScale);
-                    g->addDrawable(shapes::mesh(scaled, colour));
-                }
-                break;
-            }
-            x->addChild(g);
+            x->addChild(shapeGeode(shape, colour));
             mRobot->addChild(x);
         }
     }
     // The hand frame the skill places, drawn at the tip.
-    osg::ref_ptr<osg::MatrixTransform> tcp =
-        new osg::MatrixTransform(shapes::toOsg(mPreview->basePose() * forwardKinematics(chain, mPreview->currentJoints())));
+    const Pose hand = mPreview->basePose() * forwardKinematics(chain, mPreview->currentJoints());
+    osg::ref_ptr<osg::MatrixTransform> tcp = new osg::MatrixTransform(shapes::toOsg(hand));
     osg::ref_ptr<osg::Geode> axes = new osg::Geode;
     axes->addDrawable(shapes::axes(0.08, 3.f));
     tcp->addChild(axes);
     mRobot->addChild(tcp);
+    if (const TaskSequence* task = mPreview->task()) addTask(*task, cur, hand);
+}
+
+// A task's scene (its table, obstacles) and, for the step shown, where its fixed object stands and
+// the object the hand holds, with the step's name.
+void SceneBuilder::addTask(const TaskSequence& task, int step, const Pose& hand)
+{
+    const Pose base = mPreview->basePose();
+    for (const SceneObject& o : task.scene) {
+        osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(base * o.pose * o.shape.origin));
+        x->setName("scene:" + o.name);
+        x->addChild(shapeGeode(o.shape, osg::Vec4(0.72f, 0.58f, 0.42f, 0.55f)));
+        mRobot->addChild(x);
+    }
+    if (step < 0 || step >= int(task.steps.size())) return;
+    const TaskStep& s = task.steps[size_t(step)];
+    osg::ref_ptr<osg::MatrixTransform> fixed = new osg::MatrixTransform(shapes::toOsg(base * s.fixedPose));
+    fixed->setName("step:fixed");
+    osg::ref_ptr<osg::Geode> g = new osg::Geode;
+    g->addDrawable(shapes::axes(0.12, 3.f));
+    g->addDrawable(shapes::label(s.name, osg::Vec4(1.f, 0.9f, 0.5f, 1.f)));
+    fixed->addChild(g);
+    mRobot->addChild(fixed);
+    // The held object's frame (a bottle's lip, the spoon's tip), joined to the hand.
+    const Pose held = hand * s.held;
+    if ((held.t - hand.t).norm() > 1e-6) {
+        osg::ref_ptr<osg::Geode> h = new osg::Geode;
+        h->addDrawable(shapes::lines({hand.t, held.t}, osg::Vec4(1.f, 0.9f, 0.5f, 1.f), 2.f, GL_LINES));
+        mRobot->addChild(h);
+        osg::ref_ptr<osg::MatrixTransform> hx = new osg::MatrixTransform(shapes::toOsg(held));
+        osg::ref_ptr<osg::Geode> ha = new osg::Geode;
+        ha->addDrawable(shapes::axes(0.05, 2.f));
+        hx->addChild(ha);
+        mRobot->addChild(hx);
+    }
 }
 
 void SceneBuilder::rebuildData(const ProjectDocument& doc)

@@ -6,7 +6,10 @@
 #include "document/project_document.h"
 
 #include "nss/mesh.h"
+#include "nss/robot_model.h"
+#include "nss/task_sequence.h"
 
+#include <osg/Geode>
 #include <osg/Group>
 
 #include <map>
@@ -55,6 +58,8 @@ private:
     std::vector<Vec3> mManifold;
     RelativePoses mData;
     void buildOverlay(const ProjectDocument& doc);
+    osg::ref_ptr<osg::Geode> shapeGeode(const LinkShape& shape, const osg::Vec4& colour);
+    void addTask(const TaskSequence& task, int step, const Pose& hand);
     osg::Group* group(Layer l) const
     {
         return l == Layer::FloorAndTrails ? mStatic.get() : l == Layer::Bodies ? mFrame.get()

@@ -2,6 +2,18 @@
 
 namespace nss {
 
+std::string mostFrequentRejection(const SkillSolution& s)
+{
+    std::string why;
+    long most = 0;
+    for (const auto& [reason, n] : s.rejected)
+        if (n > most) {
+            most = n;
+            why = reason;
+        }
+    return why;
+}
+
 SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                              const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o)
 {

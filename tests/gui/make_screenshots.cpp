@@ -1,6 +1,7 @@
 // Writes the README's screenshots of the editor on the demo project (a maintainer tool, not a test):
 //   xvfb-run -a build/tests/make_screenshots docs/
-// main-window.png: the grasp project as it opens; robot-preview.png: the grasp solved on the UR5.
+// main-window.png: the grasp project as it opens; robot-preview.png: the grasp solved on the UR5;
+// tea-task.png: the tea-making task on the UR5, at its pouring step.
 #include "gui_test_main.h"
 
 #include "robot/robot_panel.h"
@@ -9,6 +10,7 @@
 
 #include <QDockWidget>
 #include <QScreen>
+#include <QSlider>
 
 #include <cstdio>
 
@@ -37,5 +39,10 @@ int main(int argc, char** argv)
     w.robotPreview().setCurrent(3);
     QTest::qWait(300);
     w.grab().save(out + QStringLiteral("/robot-preview.png"));
+    QSignalSpy taskSolved(&w.robotPreview(), &nss::gui::RobotPreview::solved);
+    if (!w.robotPanel()->openTask(QStringLiteral(NSS_TASKS "/tea/tea.ur5.json")) || !taskSolved.wait(60000)) return 1;
+    w.robotPanel()->slider()->setValue(2);
+    QTest::qWait(300);
+    w.grab().save(out + QStringLiteral("/tea-task.png"));
     return 0;
 }

@@ -97,6 +97,7 @@ private slots:
     void theEditorSpeaksGermanAndChinese();
     void theDemoProjectShowsItsFitReport();
     void theRobotPreviewSolvesTheSkillWhereTheCupIs();
+    void theTeaTaskPlaysStepByStep();
     void largeTakesLoadInTheBackground();
 };
 
@@ -476,6 +477,41 @@ void TestDocument::theDemoProjectShowsItsFitReport()
     QCOMPARE(name, QStringLiteral("cylindrical"));
     QCOMPARE(QString::fromStdString(w.document().skill()->nullspace->name()), QStringLiteral("cylindrical"));
     QVERIFY(!w.document().isModified());
+}
+
+void TestDocument::theTeaTaskPlaysStepByStep()
+{
+    MainWindow w;
+    RobotPanel* panel = w.robotPanel();
+    RobotPreview& preview = w.robotPreview();
+    QSignalSpy solved(&preview, &RobotPreview::solved);
+    QVERIFY2(panel->openTask(QStringLiteral(NSS_TASKS) + "/tea/tea.ur5.json"), qPrintable(panel->status()));
+    QVERIFY(solved.wait(120000));
+    const TaskSequence& task = *preview.task();
+    QCOMPARE(preview.solutions().size(), task.steps.size());
+    QCOMPARE(panel->slider()->maximum(), int(task.steps.size()) - 1);
+    QVERIFY2(panel->status().contains(QStringLiteral("9 of 9 steps solved")), qPrintable(panel->status()));
+    // Each step's joints put the step's constrained frame (the hand, or what it holds) in its skill's
+    // nullspace where the step's fixed object stands.
+    for (size_t i = 0; i < task.steps.size(); ++i) {
+        panel->slider()->setValue(int(i));
+        QCOMPARE(preview.current(), int(i));
+        QVERIFY2(panel->status().contains(QString::fromStdString(task.steps[i].name)), qPrintable(panel->status()));
+        const RobotSolution& s = preview.solutions()[i];
+        const KinematicChain chain = stepChain(task, *preview.model(), task.steps[i]);
+        const Pose relative = task.steps[i].fixedPose.inverse() * forwardKinematics(chain, s.q);
+        const PoseResidual r = task.steps[i].skill->residual(relative);
+        QVERIFY2(r.translation < 1e-3 && r.rotation < 1e-3, task.steps[i].name.c_str());
+    }
+    QVERIFY(w.sceneBuilder().robotShapeCount() > 8);  // the robot, the task's table, the step's frames
+    // A task file that is not one says so and leaves the panel usable.
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.json"));
+    {
+        std::ofstream(bad.toStdString()) << "{\"robot\": \"r.urdf\", \"steps\": []}\n";
+    }
+    QVERIFY(!panel->openTask(bad));
+    QVERIFY2(panel->status().startsWith(bad + ": "), qPrintable(panel->status()));
 }
 
 void TestDocument::theRobotPreviewSolvesTheSkillWhereTheCupIs()

@@ -2,19 +2,14 @@
 // the robot starting from the previous step's joints, choosing the feasible pose nearest to them.
 #include "cli_common.h"
 
-#include "nss/collision.h"
 #include "nss/error.h"
-#include "nss/skill_file.h"
-#include "nss/skill_solver.h"
+#include "nss/task_sequence.h"
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 namespace nss::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct SequenceArgs
 {
@@ -22,80 +17,32 @@ struct SequenceArgs
     unsigned long long seed = 1;
 };
 
-Pose poseField(const Json& j, const char* key, const std::string& file, const std::string& where)
-{
-    if (!j.contains(key) || !j[key].is_array() || j[key].size() != 7)
-        throw InputError(file, 0, where + ": '" + key + "' must be [x, y, z, qx, qy, qz, qw]");
-    std::string text;
-    for (const auto& v : j[key]) {
-        if (!v.is_number()) throw InputError(file, 0, where + ": '" + key + "' must hold numbers");
-        text += (text.empty() ? "" : ",") + formatNumber(v.get<double>());
-    }
-    try {
-        return parsePose(text, where + "." + key);
-    } catch (const std::invalid_argument& e) {
-        throw InputError(file, 0, e.what());
-    }
-}
-
 int runSequence(const SequenceArgs& a)
 {
-    const Json seq = readJsonFile(a.sequence);
-    const fs::path dir = fs::path(a.sequence).parent_path();
-    auto pathOf = [&](const Json& j, const char* key) {
-        if (!j.contains(key) || !j[key].is_string()) throw InputError(a.sequence, 0, std::string("missing string field '") + key + "'");
-        fs::path p(j[key].get<std::string>());
-        return (p.is_absolute() ? p : dir / p).string();
-    };
-    if (!seq.is_object() || !seq.contains("steps") || !seq["steps"].is_array() || seq["steps"].empty())
-        throw InputError(a.sequence, 0, "a sequence needs a non-empty 'steps' array");
+    const TaskSequence task = readTaskSequence(a.sequence);
     UrdfOptions uo;
-    for (const auto& p : seq.value("package_paths", Json::array()))
-        if (p.is_string()) uo.packagePaths.push_back((dir / p.get<std::string>()).string());
-    const RobotModel robot = loadUrdf(pathOf(seq, "robot"), uo);
-    const Pose tcp = seq.contains("tcp") ? poseField(seq, "tcp", a.sequence, "sequence") : Pose{};
-    std::string base, tip;
-    for (auto [key, dst] : {std::pair{"base", &base}, std::pair{"tip", &tip}}) {
-        if (!seq.contains(key) || !seq[key].is_string()) throw InputError(a.sequence, 0, std::string("missing string field '") + key + "'");
-        *dst = seq[key].get<std::string>();
-    }
-    const KinematicChain chain = makeChain(robot, base, tip, tcp);
-    const std::vector<SceneObject> scene = seq.contains("scene") ? readScene(pathOf(seq, "scene")) : std::vector<SceneObject>{};
-    const CollisionWorld world(chain, scene);
-
-    Rng rng(a.seed);
-    Eigen::VectorXd q = chain.midpoint();
+    uo.packagePaths = task.packagePaths;
+    const RobotModel robot = loadUrdf(task.robotFile, uo);
+    const KinematicChain chain = makeChain(robot, task.base, task.tip, task.tcp);
+    TaskSolveOptions options;
+    options.seed = a.seed;
+    const std::vector<TaskStepResult> plan = solveTaskSequence(task, robot, options);
     std::string out = "step,name,";
     for (const auto& n : chain.variableNames()) out += n + ",";
     out += "x,y,z,qx,qy,qz,qw\n";
-    SkillSolveOptions so;
-    so.candidates = 5;  // least motion: the nearest of five feasible poses
-    for (size_t i = 0; i < seq["steps"].size(); ++i) {
-        const Json& step = seq["steps"][i];
-        const std::string where = "steps[" + std::to_string(i) + "]";
-        const std::string name = step.value("name", where);
-        Skill skill = readSkillFile(pathOf(step, "skill"));
-        const Pose fixedPose = poseField(step, "fixed_pose", a.sequence, where);
-        // A step may hold an object: its constrained frame (the bottle, the spoon's tip) in the tip link.
-        std::unique_ptr<KinematicChain> held;
-        std::unique_ptr<CollisionWorld> heldWorld;
-        if (step.contains("tcp")) {
-            held = std::make_unique<KinematicChain>(makeChain(robot, base, tip, tcp * poseField(step, "tcp", a.sequence, where)));
-            heldWorld = std::make_unique<CollisionWorld>(*held, scene);
-        }
-        const KinematicChain& stepChain = held ? *held : chain;
-        SkillSolution s = solveSkillPose(stepChain, heldWorld ? *heldWorld : world, *skill.nullspace, fixedPose, q, rng, so);
-        if (!s.solved) {
+    for (size_t i = 0; i < plan.size(); ++i) {
+        const TaskStepResult& r = plan[i];
+        const std::string& name = task.steps[i].name;
+        if (!r.solved) {
             std::string why;
-            for (const auto& [reason, n] : s.rejected) why += (why.empty() ? "" : "; ") + reason + " (" + std::to_string(n) + ")";
+            for (const auto& [reason, n] : r.rejected) why += (why.empty() ? "" : "; ") + reason + " (" + std::to_string(n) + ")";
             throw JobError("step " + std::to_string(i + 1) + " (" + name + ") has no solution: " + why);
         }
-        std::cerr << "step " << i + 1 << " (" << name << "): joints moved " << formatNumber((s.q - q).norm()) << " rad\n";
-        q = s.q;
-        out += std::to_string(i + 1) + "," + name + "," + formatSolutionRow(s.q, s.reached);
+        std::cerr << "step " << i + 1 << " (" << name << "): joints moved " << formatNumber(r.motion) << " rad\n";
+        out += std::to_string(i + 1) + "," + name + "," + formatSolutionRow(r.q, r.reached);
     }
     emit(a.output, out);
-    std::cerr << "solved " << seq["steps"].size() << " of " << seq["steps"].size() << " steps\n";
+    std::cerr << "solved " << plan.size() << " of " << task.steps.size() << " steps\n";
     return Done;
 }
 

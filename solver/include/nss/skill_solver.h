@@ -26,6 +26,9 @@ struct SkillSolution
     std::map<std::string, long> rejected;  // why sampled poses failed, counted
 };
 
+// Why a solve failed, in one phrase: the most frequent reason its sampled poses were rejected.
+std::string mostFrequentRejection(const SkillSolution& s);
+
 SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                              const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& options = {});
 

@@ -1,0 +1,68 @@
+#pragma once
+// A task as skills in order (the paper's tea making): the robot, its chain, a scene, and steps, each a
+// skill where its fixed object stands (and the object the hand holds); solved step by step, each from
+// the previous step's joints, choosing the feasible pose nearest to them. Used by `sequence` and the
+// editor's task playback.
+#include "nss/collision.h"
+#include "nss/kinematics.h"
+#include "nss/nullspace.h"
+#include "nss/robot_model.h"
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nss {
+
+struct TaskStep
+{
+    std::string name;
+    std::string skillFile;
+    std::shared_ptr<const NullspaceModel> skill;
+    Pose fixedPose;  // the skill's fixed frame in the chain's base frame
+    Pose held;       // the constrained frame in the hand frame (the tcp): a bottle, a spoon tip
+};
+
+struct TaskSequence
+{
+    std::string file;
+    std::string robotFile, base, tip;
+    std::vector<std::string> packagePaths;
+    Pose tcp;                        // the hand frame in the tip link
+    std::vector<SceneObject> scene;  // in the base frame
+    std::vector<TaskStep> steps;
+};
+
+// Reads SEQUENCE.json: robot, base, tip, [tcp], [scene], [package_paths], steps [{name, skill,
+// fixed_pose, [tcp]}], paths relative to the file; every skill is read. InputError (FILE:LINE) on bad input.
+TaskSequence readTaskSequence(const std::string& path);
+
+struct TaskStepResult
+{
+    bool solved = false;
+    Eigen::VectorXd q;   // the step's joints (the previous step's when it failed)
+    Pose reached;        // the constrained frame in the fixed frame
+    double motion = 0;   // |q - previous step's q|
+    std::string reason;  // why not: the most frequent rejection
+    std::map<std::string, long> rejected;  // every reason, counted
+};
+
+struct TaskSolveOptions
+{
+    unsigned long long seed = 1;
+    int candidates = 5;                             // least motion: the nearest of five feasible poses
+    const std::atomic<bool>* cancel = nullptr;      // stops between steps
+    std::function<void(size_t done)> progress;      // after each step
+    bool stopAtFailure = true;                      // a plan is only as good as its first failing step
+};
+
+// Solves the steps in order from the chain's joint-limit midpoint. Results for the steps tried.
+std::vector<TaskStepResult> solveTaskSequence(const TaskSequence& task, const RobotModel& robot, const TaskSolveOptions& options = {});
+
+// The chain of a step (the hand's tcp, times the held object's frame when it holds one).
+KinematicChain stepChain(const TaskSequence& task, const RobotModel& robot, const TaskStep& step);
+
+} // namespace nss

@@ -1,0 +1,128 @@
+// Task sequences: reading SEQUENCE.json and solving its steps in order.
+#include "nss/task_sequence.h"
+
+#include "nss/error.h"
+#include "nss/skill_file.h"
+#include "nss/skill_solver.h"
+
+#include <cmath>
+#include <filesystem>
+
+namespace nss {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SequenceReader
+{
+public:
+    explicit SequenceReader(const std::string& path) : mPath(path), mDir(fs::path(path).parent_path()) {}
+
+    TaskSequence read()
+    {
+        const Json seq = readJsonFile(mPath);
+        TaskSequence t;
+        t.file = mPath;
+        if (!seq.is_object()) fail({}, "a sequence must be a JSON object");
+        if (!seq.contains("steps") || !seq["steps"].is_array() || seq["steps"].empty())
+            fail({}, "a sequence needs a non-empty 'steps' array");
+        t.robotFile = pathOf(seq, "robot", {});
+        t.base = text(seq, "base", {});
+        t.tip = text(seq, "tip", {});
+        if (seq.contains("package_paths")) {
+            if (!seq["package_paths"].is_array()) fail({"package_paths"}, "'package_paths' must be an array of folders");
+            for (const auto& p : seq["package_paths"]) {
+                if (!p.is_string()) fail({"package_paths"}, "'package_paths' must be an array of folders");
+                t.packagePaths.push_back((mDir / p.get<std::string>()).string());
+            }
+        }
+        if (seq.contains("tcp")) t.tcp = pose(seq, "tcp", {});
+        if (seq.contains("scene")) t.scene = readScene(pathOf(seq, "scene", {}));
+        for (size_t i = 0; i < seq["steps"].size(); ++i) {
+            const Json& s = seq["steps"][i];
+            const std::vector<JsonStep> at = {"steps", i};
+            if (!s.is_object()) fail(at, "a step must be an object");
+            TaskStep step;
+            step.name = s.contains("name") && s["name"].is_string() ? s["name"].get<std::string>() : "step " + std::to_string(i + 1);
+            step.skillFile = pathOf(s, "skill", at);
+            step.skill = std::shared_ptr<const NullspaceModel>(readSkillFile(step.skillFile).nullspace.release());
+            step.fixedPose = pose(s, "fixed_pose", at);
+            if (s.contains("tcp")) step.held = pose(s, "tcp", at);
+            t.steps.push_back(std::move(step));
+        }
+        return t;
+    }
+
+private:
+    [[noreturn]] void fail(std::vector<JsonStep> at, const std::string& what) const
+    {
+        throw InputError(mPath, at.empty() ? 0 : jsonFileLine(mPath, at), what);
+    }
+    std::string text(const Json& j, const char* key, std::vector<JsonStep> at) const
+    {
+        at.emplace_back(key);
+        if (!j.contains(key) || !j[key].is_string()) fail(at, std::string("missing string field '") + key + "'");
+        return j[key].get<std::string>();
+    }
+    std::string pathOf(const Json& j, const char* key, const std::vector<JsonStep>& at) const
+    {
+        const fs::path p(text(j, key, at));
+        return (p.is_absolute() ? p : mDir / p).string();
+    }
+    Pose pose(const Json& j, const char* key, std::vector<JsonStep> at) const
+    {
+        at.emplace_back(key);
+        const Json& v = j[key];
+        if (!v.is_array() || v.size() != 7) fail(at, std::string("'") + key + "' must be [x, y, z, qx, qy, qz, qw]");
+        double x[7];
+        for (size_t k = 0; k < 7; ++k) {
+            if (!v[k].is_number()) fail(at, std::string("'") + key + "' must hold numbers");
+            x[k] = v[k].get<double>();
+            if (!std::isfinite(x[k])) fail(at, std::string("'") + key + "' must hold finite numbers");
+        }
+        const Quat q(x[6], x[3], x[4], x[5]);
+        if (std::abs(q.norm() - 1) > 1e-3) fail(at, std::string("'") + key + "': the quaternion is not of unit length");
+        return Pose::fromQuat(q.normalized(), Vec3(x[0], x[1], x[2]));
+    }
+
+    std::string mPath;
+    fs::path mDir;
+};
+
+} // namespace
+
+TaskSequence readTaskSequence(const std::string& path) { return SequenceReader(path).read(); }
+
+KinematicChain stepChain(const TaskSequence& task, const RobotModel& robot, const TaskStep& step)
+{
+    return makeChain(robot, task.base, task.tip, task.tcp * step.held);
+}
+
+std::vector<TaskStepResult> solveTaskSequence(const TaskSequence& task, const RobotModel& robot, const TaskSolveOptions& options)
+{
+    std::vector<TaskStepResult> out;
+    Rng rng(options.seed);
+    Eigen::VectorXd q = makeChain(robot, task.base, task.tip, task.tcp).midpoint();
+    SkillSolveOptions so;
+    so.candidates = options.candidates;
+    for (const auto& step : task.steps) {
+        if (options.cancel && options.cancel->load()) break;
+        const KinematicChain chain = stepChain(task, robot, step);
+        const CollisionWorld world(chain, task.scene);
+        const SkillSolution s = solveSkillPose(chain, world, *step.skill, step.fixedPose, q, rng, so);
+        TaskStepResult r;
+        r.solved = s.solved;
+        r.q = s.solved ? s.q : q;
+        r.reached = s.reached;
+        r.motion = (r.q - q).norm();
+        r.reason = s.solved ? std::string() : mostFrequentRejection(s);
+        r.rejected = s.rejected;
+        q = r.q;
+        out.push_back(std::move(r));
+        if (options.progress) options.progress(out.size());
+        if (!s.solved && options.stopAtFailure) break;
+    }
+    return out;
+}
+
+} // namespace nss
