@@ -42,7 +42,10 @@
     </message>
     <message numerus="yes">
         <source>%n candidate(s), by DoF</source>
-        <translation><numerusform>%n Kandidat, nach FG</numerusform><numerusform>%n Kandidaten, nach FG</numerusform></translation>
+        <translation>
+            <numerusform>%n Kandidat, nach FG</numerusform>
+            <numerusform>%n Kandidaten, nach FG</numerusform>
+        </translation>
     </message>
     <message>
         <source>required: %1%</source>
@@ -57,7 +60,10 @@
     </message>
     <message numerus="yes">
         <source>Nullspace: %1, %n DoF</source>
-        <translation><numerusform>Nullraum: %1, %n FG</numerusform><numerusform>Nullraum: %1, %n FG</numerusform></translation>
+        <translation>
+            <numerusform>Nullraum: %1, %n FG</numerusform>
+            <numerusform>Nullraum: %1, %n FG</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -105,6 +111,22 @@
     <message>
         <source>Edit %1</source>
         <translation>%1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>mm/turn</source>
+        <translation>mm/Umdrehung</translation>
+    </message>
+    <message>
+        <source>A screw: the turn and the advance along the axis are coupled by the lead.</source>
+        <translation>Eine Schraube: Drehung und Vorschub entlang der Achse sind über die Steigung gekoppelt.</translation>
+    </message>
+    <message>
+        <source>The range is a share of the height of %1/%2 (%3 mm): it scales with a taller or shorter object.</source>
+        <translation>Der Bereich ist ein Anteil der Höhe von %1/%2 (%3 mm): Er skaliert mit einem höheren oder niedrigeren Objekt.</translation>
+    </message>
+    <message>
+        <source>A screw needs a lead other than 0 mm per turn</source>
+        <translation>Eine Schraube braucht eine Steigung ungleich 0 mm pro Umdrehung</translation>
     </message>
 </context>
 <context>
@@ -377,10 +399,6 @@
         <translation>Fertigkeiten (*.json)</translation>
     </message>
     <message>
-        <source>%1: cannot write: %2</source>
-        <translation>%1: kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -538,6 +556,34 @@
         <source>not solved: %1</source>
         <translation>nicht gelöst: %1</translation>
     </message>
+    <message>
+        <source>Open Task…</source>
+        <translation>Aufgabe öffnen…</translation>
+    </message>
+    <message>
+        <source>Open a task sequence (the tea making: skills in order on a robot) and play its steps</source>
+        <translation>Eine Aufgabenfolge öffnen (das Teekochen: Fertigkeiten nacheinander auf einem Roboter) und ihre Schritte abspielen</translation>
+    </message>
+    <message>
+        <source>Open Task</source>
+        <translation>Aufgabe öffnen</translation>
+    </message>
+    <message>
+        <source>Task sequences (*.json)</source>
+        <translation>Aufgabenfolgen (*.json)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Solving the task&apos;s %1 steps…</source>
+        <translation>Die %1 Schritte der Aufgabe werden gelöst…</translation>
+    </message>
+    <message>
+        <source>Task: %1 of %2 steps solved. Step %3, %4: %5</source>
+        <translation>Aufgabe: %1 von %2 Schritten gelöst. Schritt %3, %4: %5</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TakesPanel</name>
@@ -555,7 +601,10 @@
     </message>
     <message numerus="yes">
         <source>%n marker(s)</source>
-        <translation><numerusform>%n Marker</numerusform><numerusform>%n Marker</numerusform></translation>
+        <translation>
+            <numerusform>%n Marker</numerusform>
+            <numerusform>%n Marker</numerusform>
+        </translation>
     </message>
     <message>
         <source>objects</source>
@@ -574,7 +623,10 @@
     </message>
     <message numerus="yes">
         <source>frame %1 · %2 s · %n demonstration(s)</source>
-        <translation><numerusform>Bild %1 · %2 s · %n Demonstration</numerusform><numerusform>Bild %1 · %2 s · %n Demonstrationen</numerusform></translation>
+        <translation>
+            <numerusform>Bild %1 · %2 s · %n Demonstration</numerusform>
+            <numerusform>Bild %1 · %2 s · %n Demonstrationen</numerusform>
+        </translation>
     </message>
     <message>
         <source>Adjust Demonstration</source>

@@ -42,7 +42,9 @@
     </message>
     <message numerus="yes">
         <source>%n candidate(s), by DoF</source>
-        <translation><numerusform>%n 个候选，按自由度排序</numerusform></translation>
+        <translation>
+            <numerusform>%n 个候选，按自由度排序</numerusform>
+        </translation>
     </message>
     <message>
         <source>required: %1%</source>
@@ -57,7 +59,9 @@
     </message>
     <message numerus="yes">
         <source>Nullspace: %1, %n DoF</source>
-        <translation><numerusform>零空间：%1，%n 自由度</numerusform></translation>
+        <translation>
+            <numerusform>零空间：%1，%n 自由度</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -105,6 +109,22 @@
     <message>
         <source>Edit %1</source>
         <translation>编辑 %1</translation>
+    </message>
+    <message>
+        <source>mm/turn</source>
+        <translation>毫米/圈</translation>
+    </message>
+    <message>
+        <source>A screw: the turn and the advance along the axis are coupled by the lead.</source>
+        <translation>螺旋：转动与沿轴的前进由导程耦合。</translation>
+    </message>
+    <message>
+        <source>The range is a share of the height of %1/%2 (%3 mm): it scales with a taller or shorter object.</source>
+        <translation>该范围是 %1/%2 高度（%3 毫米）的比例：随更高或更矮的物体缩放。</translation>
+    </message>
+    <message>
+        <source>A screw needs a lead other than 0 mm per turn</source>
+        <translation>螺旋需要不为每圈 0 毫米的导程</translation>
     </message>
 </context>
 <context>
@@ -377,10 +397,6 @@
         <translation>技能 (*.json)</translation>
     </message>
     <message>
-        <source>%1: cannot write: %2</source>
-        <translation>%1：无法写入：%2</translation>
-    </message>
-    <message>
         <source>Exported %1</source>
         <translation>已导出 %1</translation>
     </message>
@@ -538,6 +554,34 @@
         <source>not solved: %1</source>
         <translation>未求解：%1</translation>
     </message>
+    <message>
+        <source>Open Task…</source>
+        <translation>打开任务…</translation>
+    </message>
+    <message>
+        <source>Open a task sequence (the tea making: skills in order on a robot) and play its steps</source>
+        <translation>打开任务序列（泡茶：机器人上按顺序执行的技能）并逐步播放</translation>
+    </message>
+    <message>
+        <source>Open Task</source>
+        <translation>打开任务</translation>
+    </message>
+    <message>
+        <source>Task sequences (*.json)</source>
+        <translation>任务序列 (*.json)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Solving the task&apos;s %1 steps…</source>
+        <translation>正在求解任务的 %1 个步骤…</translation>
+    </message>
+    <message>
+        <source>Task: %1 of %2 steps solved. Step %3, %4: %5</source>
+        <translation>任务：已求解 %2 个步骤中的 %1 个。第 %3 步，%4：%5</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TakesPanel</name>
@@ -555,7 +599,9 @@
     </message>
     <message numerus="yes">
         <source>%n marker(s)</source>
-        <translation><numerusform>%n 个标记点</numerusform></translation>
+        <translation>
+            <numerusform>%n 个标记点</numerusform>
+        </translation>
     </message>
     <message>
         <source>objects</source>
@@ -574,7 +620,9 @@
     </message>
     <message numerus="yes">
         <source>frame %1 · %2 s · %n demonstration(s)</source>
-        <translation><numerusform>第 %1 帧 · %2 秒 · %n 个演示</numerusform></translation>
+        <translation>
+            <numerusform>第 %1 帧 · %2 秒 · %n 个演示</numerusform>
+        </translation>
     </message>
     <message>
         <source>Adjust Demonstration</source>
