@@ -584,6 +584,22 @@
         <source>Task: %1 of %2 steps solved. Step %3, %4: %5</source>
         <translation>Aufgabe: %1 von %2 Schritten gelöst. Schritt %3, %4: %5</translation>
     </message>
+    <message>
+        <source>Load URDF…</source>
+        <translation>URDF laden…</translation>
+    </message>
+    <message>
+        <source>Load URDF</source>
+        <translation>URDF laden</translation>
+    </message>
+    <message>
+        <source>Robot descriptions (*.urdf)</source>
+        <translation>Roboterbeschreibungen (*.urdf)</translation>
+    </message>
+    <message>
+        <source>Tip link (the hand)</source>
+        <translation>Endglied (die Hand)</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TakesPanel</name>

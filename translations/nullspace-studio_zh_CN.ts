@@ -582,6 +582,22 @@
         <source>Task: %1 of %2 steps solved. Step %3, %4: %5</source>
         <translation>任务：已求解 %2 个步骤中的 %1 个。第 %3 步，%4：%5</translation>
     </message>
+    <message>
+        <source>Load URDF…</source>
+        <translation>加载 URDF…</translation>
+    </message>
+    <message>
+        <source>Load URDF</source>
+        <translation>加载 URDF</translation>
+    </message>
+    <message>
+        <source>Robot descriptions (*.urdf)</source>
+        <translation>机器人描述 (*.urdf)</translation>
+    </message>
+    <message>
+        <source>Tip link (the hand)</source>
+        <translation>末端连杆（手）</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TakesPanel</name>

@@ -9,6 +9,7 @@
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QInputDialog>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -24,6 +25,7 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mRobot = new QComboBox;
     mRobot->addItem(tr("No robot"));
     for (const auto& p : robotPresets()) mRobot->addItem(p.label, p.id);
+    mRobot->addItem(tr("Load URDF…"));
     mPlace = new QPushButton(tr("Place Beside Object"));
     mPlace->setToolTip(tr("Put the robot where the skill's fixed object stands in its workspace"));
     mCount = new QSpinBox;
@@ -65,13 +67,36 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     refresh();
 }
 
+int RobotPanel::loadItem() const { return mRobot->count() - 1; }
+
 bool RobotPanel::chooseRobot(int index)
 {
+    if (index == loadItem()) {  // the last item asks for a file
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load URDF"), QString(), tr("Robot descriptions (*.urdf)"));
+        if (path.isEmpty()) return false;
+        std::string tip;
+        try {
+            const auto tips = tipCandidates(nss::loadUrdf(path.toStdString()));
+            if (tips.size() > 1) {
+                QStringList items;
+                for (const auto& t : tips) items << QString::fromStdString(t);
+                bool ok = false;
+                const QString chosen = QInputDialog::getItem(this, tr("Load URDF"), tr("Tip link (the hand)"), items, 0, false, &ok);
+                if (!ok) return false;
+                tip = chosen.toStdString();
+            }
+        } catch (const InputError& e) {
+            mStatus->setText(QString::fromStdString(e.message()));
+            return false;
+        }
+        return loadUrdf(path, tip);
+    }
     mRobot->setCurrentIndex(index);
     const auto presets = robotPresets();
-    if (index <= 0 || index > int(presets.size())) return false;
+    if (index <= 0 || index >= loadItem()) return false;
+    const RobotPreset& preset = index <= int(presets.size()) ? presets[size_t(index - 1)] : mLoaded[size_t(index - 1) - presets.size()];
     try {
-        mPreview.setRobot(presets[size_t(index - 1)]);
+        mPreview.setRobot(preset);
     } catch (const InputError& e) {
         mStatus->setText(QString::fromStdString(e.message()));
         return false;
@@ -81,6 +106,23 @@ bool RobotPanel::chooseRobot(int index)
     }
     placeBeside();
     return true;
+}
+
+bool RobotPanel::loadUrdf(const QString& path, const std::string& tip)
+{
+    RobotPreset preset;
+    try {
+        preset = presetFromUrdf(path, tip);
+    } catch (const InputError& e) {
+        mStatus->setText(QString::fromStdString(e.message()));
+        return false;
+    } catch (const std::exception& e) {
+        mStatus->setText(QString::fromStdString(e.what()));
+        return false;
+    }
+    mLoaded.push_back(preset);
+    mRobot->insertItem(loadItem(), preset.label + QStringLiteral(" (") + QString::fromStdString(preset.tip) + QStringLiteral(")"), preset.id);
+    return chooseRobot(loadItem() - 1);
 }
 
 void RobotPanel::placeBeside()

@@ -1,7 +1,11 @@
 #pragma once
 // The robot panel: choose a robot, place it beside the skill's fixed object, sample and solve poses
 // of the skill, and step through them (each with its status: solved, or why not).
+#include "robot/robot_presets.h"
+
 #include <QWidget>
+
+#include <vector>
 
 class QComboBox;
 class QLabel;
@@ -30,6 +34,9 @@ public:
     // Loads a task sequence (SEQUENCE.json, as `nullspace-studio sequence` reads) and solves its steps;
     // the slider then steps through them. False (and the reason in the status) on a bad file.
     bool openTask(const QString& path);
+    // Loads any URDF as the robot (the chain from its root to `tip`, empty: the longest chain's end),
+    // adds it to the robot list and places it beside the object. False (reason in the status) on error.
+    bool loadUrdf(const QString& path, const std::string& tip = {});
 
 private:
     ProjectDocument& mDoc;
@@ -40,6 +47,8 @@ private:
     QSpinBox* mCount;
     QSlider* mSlider;
     QLabel* mStatus;
+    std::vector<RobotPreset> mLoaded;  // URDFs loaded by the operator, after the presets in the list
+    int loadItem() const;
     void refresh();
 };
 

@@ -4,7 +4,13 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include "nss/coordinates.h"
+#include "nss/kinematics.h"
+
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <stdexcept>
 
 namespace nss::gui {
 
@@ -34,6 +40,54 @@ std::vector<RobotPreset> robotPresets()
          dir + QStringLiteral("/icub/icub_upper_body.urdf"), "root_link", "l_hand_dh_frame", palm,
          Pose{upright, Vec3(-0.3, -0.1, 0.1)}},
     };
+}
+
+std::vector<std::string> tipCandidates(const RobotModel& model)
+{
+    // Movable joints from the root down to each link.
+    std::vector<std::pair<int, std::string>> leaves;
+    for (size_t l = 0; l < model.links.size(); ++l) {
+        bool parent = false;
+        for (const auto& j : model.joints) parent = parent || j.parentLink == int(l);
+        if (parent) continue;
+        int movable = 0;
+        for (int j = model.links[l].parentJoint; j >= 0; j = model.links[size_t(model.joints[size_t(j)].parentLink)].parentJoint)
+            movable += model.joints[size_t(j)].type != JointType::Fixed && !model.joints[size_t(j)].mimic;
+        if (movable > 0) leaves.push_back({movable, model.links[l].name});
+    }
+    std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<std::string> out;
+    for (const auto& [n, name] : leaves) out.push_back(name);
+    return out;
+}
+
+RobotPreset presetFromUrdf(const QString& path, const std::string& tip)
+{
+    const RobotModel model = loadUrdf(path.toStdString());
+    const std::vector<std::string> tips = tipCandidates(model);
+    if (tips.empty()) throw std::invalid_argument(path.toStdString() + ": the robot has no movable joints to solve for");
+    RobotPreset p;
+    p.id = QStringLiteral("urdf:") + path;
+    p.label = QFileInfo(path).fileName();
+    p.urdf = path;
+    p.base = model.links[size_t(model.root)].name;
+    p.tip = tip.empty() ? tips.front() : tip;
+    const KinematicChain chain = makeChain(model, p.base, p.tip);
+    // Where the tip reaches at mid range: the median distance of random configurations' tips.
+    Rng rng(3);
+    std::vector<Vec3> reach;
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    for (int i = 0; i < 400; ++i) {
+        Eigen::VectorXd q(chain.dof());
+        for (int k = 0; k < chain.dof(); ++k) {
+            const double a = std::isfinite(lo[k]) ? lo[k] : -M_PI, b = std::isfinite(hi[k]) ? hi[k] : M_PI;
+            q[k] = std::uniform_real_distribution<double>(a, b)(rng);
+        }
+        reach.push_back(forwardKinematics(chain, q).t);
+    }
+    std::sort(reach.begin(), reach.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
+    p.fixedInRoot = Pose{rotAxis(Vec3::UnitX(), M_PI / 2), reach[reach.size() / 2]};
+    return p;
 }
 
 } // namespace nss::gui

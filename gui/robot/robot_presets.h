@@ -3,6 +3,7 @@
 // hand frame the demonstrator's hand maps to, and a spot in its workspace where a skill's fixed
 // object sits when the robot is placed beside it.
 #include "nss/pose.h"
+#include "nss/robot_model.h"
 
 #include <QString>
 
@@ -23,5 +24,13 @@ struct RobotPreset
 // else the source tree's (a build that is not installed).
 QString robotsDirectory();
 std::vector<RobotPreset> robotPresets();
+
+// A preset for any URDF: the chain from the root link to `tip` (empty: the link at the end of the
+// longest chain of movable joints), the hand frame at the tip, and the fixed object placed where
+// the tip reaches at mid range. Throws nss::InputError for a bad URDF, std::invalid_argument for a
+// tip that is not a link or a robot without movable joints.
+RobotPreset presetFromUrdf(const QString& path, const std::string& tip = {});
+// The links that end a chain of movable joints (candidates for the tip), the longest chain first.
+std::vector<std::string> tipCandidates(const RobotModel& model);
 
 } // namespace nss::gui

@@ -210,7 +210,14 @@ private:
     void add(ConstraintType t, GeometryRef c, GeometryRef f, bool hasValue = false, double lo = 0, double hi = 0,
              std::string about = "")
     {
-        Constraint k{t, std::move(c), std::move(f), hasValue, std::min(lo, hi), std::max(lo, hi), std::move(about), false};
+        Constraint k;
+        k.type = t;
+        k.constrained = std::move(c);
+        k.fixed = std::move(f);
+        k.hasValue = hasValue;
+        k.min = std::min(lo, hi);
+        k.max = std::max(lo, hi);
+        k.about = std::move(about);
         if ((t == ConstraintType::Parallel || t == ConstraintType::Concentric || t == ConstraintType::Coincident) &&
             directed(k.constrained) && directed(k.fixed)) {
             const Vec3 dc = mC.constrainedOffset.inverse().R * k.constrained.geometry.direction;

@@ -10,6 +10,7 @@
 #include "panels/fit_panel.h"
 #include "panels/timeline_widget.h"
 #include "robot/robot_panel.h"
+#include "robot/robot_presets.h"
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
 #include "window/main_window.h"
@@ -98,6 +99,7 @@ private slots:
     void theDemoProjectShowsItsFitReport();
     void theRobotPreviewSolvesTheSkillWhereTheCupIs();
     void theTeaTaskPlaysStepByStep();
+    void anyUrdfLoadsAsTheRobot();
     void largeTakesLoadInTheBackground();
 };
 
@@ -477,6 +479,39 @@ void TestDocument::theDemoProjectShowsItsFitReport()
     QCOMPARE(name, QStringLiteral("cylindrical"));
     QCOMPARE(QString::fromStdString(w.document().skill()->nullspace->name()), QStringLiteral("cylindrical"));
     QVERIFY(!w.document().isModified());
+}
+
+void TestDocument::anyUrdfLoadsAsTheRobot()
+{
+    MainWindow w;
+    QVERIFY2(w.openFile(kDemos + "/grasp.nssproj", true), qPrintable(w.lastError()));
+    RobotPanel* panel = w.robotPanel();
+    RobotPreview& preview = w.robotPreview();
+    // The iCub's description has many chain ends: the longest (an arm with the torso) comes first.
+    const auto tips = tipCandidates(loadUrdf((robotsDirectory() + "/icub/icub_upper_body.urdf").toStdString()));
+    QVERIFY(tips.size() >= 2);
+    // A UR5 loaded as a plain URDF (no preset): its chain found, placed within reach, the grasp solved.
+    const int items = panel->robotBox()->count();
+    QVERIFY2(panel->loadUrdf(robotsDirectory() + "/ur5/ur5.urdf"), qPrintable(panel->status()));
+    QCOMPARE(panel->robotBox()->count(), items + 1);
+    QCOMPARE(preview.chain()->dof(), 6);
+    QVERIFY(w.sceneBuilder().robotShapeCount() > 3);
+    QSignalSpy solved(&preview, &RobotPreview::solved);
+    panel->solve();
+    QVERIFY(solved.wait(60000));
+    int ok = 0;
+    for (const auto& s : preview.solutions()) ok += s.solved;
+    QVERIFY2(ok >= int(preview.solutions().size()) * 8 / 10, qPrintable(panel->status()));
+    qInfo("%s, tip %s: %s", qPrintable(preview.preset().label), preview.preset().tip.c_str(), qPrintable(panel->status()));
+    // A file that is not a robot is named in the panel, and the robot shown stays.
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.urdf"));
+    {
+        std::ofstream(bad.toStdString()) << "<robot name='x'><link name='a'/><joint name='j' type='revolute'>\n";
+    }
+    QVERIFY(!panel->loadUrdf(bad));
+    QVERIFY2(panel->status().contains(QStringLiteral("bad.urdf")), qPrintable(panel->status()));
+    QCOMPARE(preview.chain()->dof(), 6);
 }
 
 void TestDocument::theTeaTaskPlaysStepByStep()

@@ -506,6 +506,9 @@ TEST(Constraints, ATallerCupScalesTheGraspHeightRange)
     wide.body = "WideCup";
     wider.objects.push_back(wide);
     rebindConstraints(same, wider, "Cup", "WideCup", "Hand", "Hand");
-    for (const auto& c : same)
-        if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane") EXPECT_EQ(c.min, lo);
+    for (const auto& c : same) {
+        if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane") {
+            EXPECT_EQ(c.min, lo);
+        }
+    }
 }

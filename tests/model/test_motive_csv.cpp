@@ -217,9 +217,12 @@ TEST(MotiveCsv, ATwoGigabyteFileIsRefusedOrReadWithinBoundedMemory)
             ADD_FAILURE() << "the padded take was accepted";
         } catch (const InputError& e) {
             EXPECT_EQ(e.message().rfind(path + ":", 0), 0u) << e.message();
-            if (budget) EXPECT_NE(e.message().find("needs about"), std::string::npos) << e.message();
-            else EXPECT_TRUE(e.message().find("longer than 64 MB") != std::string::npos ||
-                             e.message().find("needs about") != std::string::npos) << e.message();
+            if (budget) {
+                EXPECT_NE(e.message().find("needs about"), std::string::npos) << e.message();
+            } else {
+                EXPECT_TRUE(e.message().find("longer than 64 MB") != std::string::npos ||
+                            e.message().find("needs about") != std::string::npos) << e.message();
+            }
         }
     }
     std::filesystem::remove(path);
