@@ -573,10 +573,6 @@
         <translation>Aufgabenfolgen (*.json)</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
         <source>Solving the task&apos;s %1 steps…</source>
         <translation>Die %1 Schritte der Aufgabe werden gelöst…</translation>
     </message>

@@ -571,10 +571,6 @@
         <translation>任务序列 (*.json)</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
         <source>Solving the task&apos;s %1 steps…</source>
         <translation>正在求解任务的 %1 个步骤…</translation>
     </message>

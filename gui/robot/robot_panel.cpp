@@ -18,6 +18,24 @@
 #include <QVBoxLayout>
 
 namespace nss::gui {
+namespace {
+
+// Runs f; an error (a bad file names itself) goes to the status line instead. True when f ran through.
+template <class F>
+bool tryOrSay(QLabel* status, F&& f)
+{
+    try {
+        f();
+        return true;
+    } catch (const InputError& e) {
+        status->setText(QString::fromStdString(e.message()));
+    } catch (const std::exception& e) {
+        status->setText(QString::fromStdString(e.what()));
+    }
+    return false;
+}
+
+} // namespace
 
 RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder& scene, QWidget* parent)
     : QWidget(parent), mDoc(doc), mPreview(preview), mScene(scene)
@@ -74,20 +92,16 @@ bool RobotPanel::chooseRobot(int index)
     if (index == loadItem()) {  // the last item asks for a file
         const QString path = QFileDialog::getOpenFileName(this, tr("Load URDF"), QString(), tr("Robot descriptions (*.urdf)"));
         if (path.isEmpty()) return false;
+        std::vector<std::string> tips;
+        if (!tryOrSay(mStatus, [&] { tips = tipCandidates(nss::loadUrdf(path.toStdString())); })) return false;
         std::string tip;
-        try {
-            const auto tips = tipCandidates(nss::loadUrdf(path.toStdString()));
-            if (tips.size() > 1) {
-                QStringList items;
-                for (const auto& t : tips) items << QString::fromStdString(t);
-                bool ok = false;
-                const QString chosen = QInputDialog::getItem(this, tr("Load URDF"), tr("Tip link (the hand)"), items, 0, false, &ok);
-                if (!ok) return false;
-                tip = chosen.toStdString();
-            }
-        } catch (const InputError& e) {
-            mStatus->setText(QString::fromStdString(e.message()));
-            return false;
+        if (tips.size() > 1) {
+            QStringList items;
+            for (const auto& t : tips) items << QString::fromStdString(t);
+            bool ok = false;
+            const QString chosen = QInputDialog::getItem(this, tr("Load URDF"), tr("Tip link (the hand)"), items, 0, false, &ok);
+            if (!ok) return false;
+            tip = chosen.toStdString();
         }
         return loadUrdf(path, tip);
     }
@@ -95,15 +109,7 @@ bool RobotPanel::chooseRobot(int index)
     const auto presets = robotPresets();
     if (index <= 0 || index >= loadItem()) return false;
     const RobotPreset& preset = index <= int(presets.size()) ? presets[size_t(index - 1)] : mLoaded[size_t(index - 1) - presets.size()];
-    try {
-        mPreview.setRobot(preset);
-    } catch (const InputError& e) {
-        mStatus->setText(QString::fromStdString(e.message()));
-        return false;
-    } catch (const std::exception& e) {
-        mStatus->setText(QString::fromStdString(e.what()));
-        return false;
-    }
+    if (!tryOrSay(mStatus, [&] { mPreview.setRobot(preset); })) return false;
     placeBeside();
     return true;
 }
@@ -111,15 +117,7 @@ bool RobotPanel::chooseRobot(int index)
 bool RobotPanel::loadUrdf(const QString& path, const std::string& tip)
 {
     RobotPreset preset;
-    try {
-        preset = presetFromUrdf(path, tip);
-    } catch (const InputError& e) {
-        mStatus->setText(QString::fromStdString(e.message()));
-        return false;
-    } catch (const std::exception& e) {
-        mStatus->setText(QString::fromStdString(e.what()));
-        return false;
-    }
+    if (!tryOrSay(mStatus, [&] { preset = presetFromUrdf(path, tip); })) return false;
     mLoaded.push_back(preset);
     mRobot->insertItem(loadItem(), preset.label + QStringLiteral(" (") + QString::fromStdString(preset.tip) + QStringLiteral(")"), preset.id);
     return chooseRobot(loadItem() - 1);
@@ -142,16 +140,8 @@ void RobotPanel::solve()
 
 bool RobotPanel::openTask(const QString& path)
 {
-    try {
-        auto task = std::make_shared<const TaskSequence>(readTaskSequence(path.toStdString()));
-        mPreview.playTask(task);
-    } catch (const InputError& e) {
-        mStatus->setText(QString::fromStdString(e.message()));
+    if (!tryOrSay(mStatus, [&] { mPreview.playTask(std::make_shared<const TaskSequence>(readTaskSequence(path.toStdString()))); }))
         return false;
-    } catch (const std::exception& e) {
-        mStatus->setText(tr("%1: %2").arg(path, QString::fromStdString(e.what())));
-        return false;
-    }
     mRobot->setCurrentIndex(0);  // the task brings its own robot
     mStatus->setText(tr("Solving the task's %1 steps…").arg(mPreview.task()->steps.size()));
     return true;
