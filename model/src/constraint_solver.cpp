@@ -123,20 +123,14 @@ private:
 
     std::unique_ptr<NullspaceModel> cylindrical(const Constraint& concentric)
     {
-        FrameGeometry lc = constrainedG(concentric.constrained);
+        const FrameGeometry lc = constrainedG(concentric.constrained);
         const FrameGeometry lf = fixedG(concentric.fixed);
-        // A stand-off of a constrained plane from a fixed cylinder (palm from the cup's wall) places the
-        // constrained axis at wall radius + stand-off from that plane, on the side it already lies.
-        for (const auto& c : mCs) {
-            if (c.type != ConstraintType::Distance || c.constrained.geometry.type != "plane" ||
-                c.fixed.geometry.type != "cylinder" || !c.hasValue)
-                continue;
-            used.insert(&c);
-            const FrameGeometry plane = constrainedG(c.constrained);
-            const double now = (lc.point - plane.point).dot(plane.dir);
-            const double want = (now < 0 ? -1.0 : 1.0) * (c.fixed.geometry.radius + 0.5 * (c.min + c.max));
-            lc.point += (want - now) * plane.dir;
-        }
+        // A stand-off of a constrained plane from a fixed cylinder (palm from the cup's wall) has already
+        // placed the constrained axis (propagateStandOffs, before the rebuild): it is part of the model.
+        for (const auto& c : mCs)
+            if (c.type == ConstraintType::Distance && c.constrained.geometry.type == "plane" &&
+                c.fixed.geometry.type == "cylinder" && c.hasValue)
+                used.insert(&c);
         const Constraint* dist = nullptr;
         for (const auto& c : mCs)
             if (c.type == ConstraintType::Distance && c.fixed.geometry.type == "plane" && c.constrained.geometry.type == "plane") dist = &c;
@@ -540,14 +534,18 @@ std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Const
                                                          std::vector<std::string>* redundant)
 {
     if (constraints.empty()) throw JobError("there are no constraints to rebuild a nullspace from");
-    Rebuild rebuild(constraints, context);
+    // Stand-offs decide where the constrained axis of a Concentric lies (one computation, shared with
+    // edits and re-binding); the rebuild then reads the axis as it is.
+    std::vector<Constraint> placed = constraints;
+    propagateStandOffs(placed);
+    Rebuild rebuild(placed, context);
     auto model = rebuild.run();
     // The constraints it did not need must hold on it: then they are redundant; else they contradict it.
     std::vector<std::string> conflicts;
     Rng rng(7);
     std::vector<Pose> samples;
     for (int i = 0; i < 200; ++i) samples.push_back(model->sample(rng));
-    for (const auto& c : constraints) {
+    for (const auto& c : placed) {
         if (rebuild.used.count(&c)) continue;
         double worst = 0;
         for (const auto& x : samples) worst = std::max(worst, violation(c, x, context));
