@@ -553,6 +553,18 @@ void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitReque
 
 void MainWindow::homeCamera()
 {
+    // A task played on a robot: frame the robot and where its steps' objects stand.
+    if (const TaskSequence* task = mRobot->task()) {
+        const Pose base = mRobot->basePose();
+        Vec3 centre = base.t;
+        for (const auto& s : task->steps) centre += (base * s.fixedPose).t;
+        centre /= double(task->steps.size() + 1);
+        double radius = (base.t - centre).norm();
+        for (const auto& s : task->steps) radius = std::max(radius, ((base * s.fixedPose).t - centre).norm());
+        mView->homeOn(centre, radius + 0.4);
+        mHomed = true;
+        return;
+    }
     if (mDoc.takes().empty()) return;
     // With a robot placed beside the fixed object: frame both.
     if (auto at = mScene->fixedFrameWorld(); at && mRobot->hasRobot()) {
