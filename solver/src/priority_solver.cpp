@@ -1,6 +1,7 @@
 #include "nss/priority_solver.h"
 
 #include "nss/ik.h"
+#include "nss/skill_solver.h"
 
 #include <nlopt.h>
 
@@ -12,6 +13,7 @@ namespace nss {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+const char* const kOutOfReach = "out of reach (no joint solution within the limits reaches the skill's nullspace)";
 
 // The pieces NLopt's callbacks need.
 struct Problem
@@ -105,7 +107,7 @@ PrioritySolution optimise(const Problem& p, const Eigen::VectorXd& start, const 
     const double distance = std::sqrt(r.translation * r.translation +
                                       p.o->lengthScale * p.o->lengthScale * r.rotation * r.rotation);
     if (distance > 2 * p.o->nullspaceTolerance) {
-        s.reason = "out of reach (no joint solution within the limits reaches the skill's nullspace)";
+        s.reason = kOutOfReach;
         return s;
     }
     if (auto hit = world.firstCollision(x)) {
@@ -124,7 +126,7 @@ PrioritySolution solveFrom(Problem& p, const CollisionWorld& world, Rng& rng, co
     const PrioritySolveOptions& o = *p.o;
     PrioritySolution best;
     double bestCost = std::numeric_limits<double>::infinity();
-    std::map<std::string, int> reasons;
+    std::map<std::string, long> reasons;
     auto consider = [&](const Eigen::VectorXd& from) {
         const double left = o.timeoutMs - elapsedMs();
         if (left <= 0) return;
@@ -148,18 +150,13 @@ PrioritySolution solveFrom(Problem& p, const CollisionWorld& world, Rng& rng, co
         ik.timeoutMs = std::min(5.0, std::max(0.5, o.timeoutMs - elapsedMs()));
         const IkResult r = solveIk(*p.chain, p.fixedInverse.inverse() * p.skill->sample(rng), p.previous, ik);
         if (!r.solved) {
-            ++reasons["out of reach (no joint solution within the limits reaches the skill's nullspace)"];
+            ++reasons[kOutOfReach];
             continue;
         }
         consider(r.q);
     }
     if (!best.solved) {
-        int most = 0;
-        for (const auto& [why, count] : reasons)
-            if (count > most) {
-                most = count;
-                best.reason = why;
-            }
+        best.reason = mostFrequentReason(reasons);
         if (best.reason.empty()) best.reason = "no start within the time limit";
         best.q = p.previous;
     }

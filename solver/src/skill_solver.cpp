@@ -2,11 +2,11 @@
 
 namespace nss {
 
-std::string mostFrequentRejection(const SkillSolution& s)
+std::string mostFrequentReason(const std::map<std::string, long>& counts)
 {
     std::string why;
     long most = 0;
-    for (const auto& [reason, n] : s.rejected)
+    for (const auto& [reason, n] : counts)
         if (n > most) {
             most = n;
             why = reason;

@@ -26,8 +26,9 @@ struct SkillSolution
     std::map<std::string, long> rejected;  // why sampled poses failed, counted
 };
 
-// Why a solve failed, in one phrase: the most frequent reason its sampled poses were rejected.
-std::string mostFrequentRejection(const SkillSolution& s);
+// Why a solve failed, in one phrase: the most frequent of the counted reasons ("" when none).
+std::string mostFrequentReason(const std::map<std::string, long>& counts);
+inline std::string mostFrequentRejection(const SkillSolution& s) { return mostFrequentReason(s.rejected); }
 
 SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                              const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& options = {});
