@@ -55,20 +55,6 @@ void ProjectDocument::clear()
     emit skillChanged();
 }
 
-std::vector<const Recording*> ProjectDocument::recordings() const
-{
-    std::vector<const Recording*> r;
-    for (const auto& t : mTakes) r.push_back(t.recording.get());
-    return r;
-}
-
-std::vector<std::string> ProjectDocument::takePaths() const
-{
-    std::vector<std::string> p;
-    for (const auto& t : mTakes) p.push_back(t.path.toStdString());
-    return p;
-}
-
 QStringList ProjectDocument::frameChoices() const
 {
     std::set<std::string> bodies;

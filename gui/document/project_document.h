@@ -47,8 +47,6 @@ public:
     void clear();
 
     const std::vector<Take>& takes() const { return mTakes; }
-    std::vector<const Recording*> recordings() const;
-    std::vector<std::string> takePaths() const;
     const ObjectLibrary* objects() const { return mObjects.get(); }
     QString objectsPath() const { return mObjectsPath; }
     // Every tracked body of every take, and BODY/GEOMETRY for bodies with an object.

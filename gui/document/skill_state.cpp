@@ -24,8 +24,7 @@ FrameSpec frameFromJson(const Json& j, const std::string& body)
 
 } // namespace
 
-std::shared_ptr<const SkillState> skillFromFit(std::shared_ptr<const FitOutcome> fit, const FitRequest& request,
-                                               const std::vector<std::string>& takePaths)
+std::shared_ptr<const SkillState> skillFromFit(std::shared_ptr<const FitOutcome> fit, const FitRequest& request)
 {
     auto s = std::make_shared<SkillState>();
     s->fixed = request.fixed;
@@ -34,7 +33,7 @@ std::shared_ptr<const SkillState> skillFromFit(std::shared_ptr<const FitOutcome>
     const CandidateFit* best = fit->best();
     if (!best) return s;
     s->constraints = fit->inferred.constraints;
-    s->fitReport = skillJson(*fit, request, takePaths, std::string("nullspace-studio ") + NSS_VERSION)["fit"];
+    s->fitReport = fitReportJson(*fit, request);
     try {
         s->nullspace = rebuild(*s, &s->redundant);
     } catch (const JobError&) {

@@ -27,9 +27,8 @@ struct SkillState
 };
 
 // The state of a finished fit: its constraints rebuilt into a nullspace (the fitted model itself where
-// they do not rebuild one, e.g. a helical skill).
-std::shared_ptr<const SkillState> skillFromFit(std::shared_ptr<const FitOutcome> fit, const FitRequest& request,
-                                               const std::vector<std::string>& takePaths);
+// they do not rebuild one).
+std::shared_ptr<const SkillState> skillFromFit(std::shared_ptr<const FitOutcome> fit, const FitRequest& request);
 
 // The state with constraint `index` replaced. Throws JobError (naming the constraints) when the edited
 // set contradicts itself or no longer describes a nullspace; the caller keeps the old state then.

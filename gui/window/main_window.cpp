@@ -537,7 +537,7 @@ void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitReque
     mCancel->hide();
     for (const auto& w : outcome->warnings) mStatus->setText(QString::fromStdString(w));
     request.objects = mDoc.objects();
-    auto skill = skillFromFit(outcome, request, mDoc.takePaths());
+    auto skill = skillFromFit(outcome, request);
     auto* macro = new QUndoCommand(tr("Fit Skill"));
     if (mDoc.segments().empty()) setSegmentsCommand(mDoc, outcome->segments, QString(), -1, macro);
     setSkillCommand(mDoc, skill, QString(), -1, macro);

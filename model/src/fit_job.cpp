@@ -92,20 +92,39 @@ FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& 
     return out;
 }
 
-Json skillJson(const FitOutcome& o, const FitRequest& req, const std::vector<std::string>& takePaths,
-               const std::string& tool)
+Json fitReportJson(const FitOutcome& o, const FitRequest& req)
 {
     const CandidateFit* best = o.best();
     if (!best) throw JobError("no model was accepted: there is no skill to write");
     const SelectionOptions& sel = req.selection;
-    Json candidates = Json::array(), constraints = Json::array(), generalised = Json::array();
+    Json candidates = Json::array(), generalised = Json::array(), frames = Json::array();
     for (const auto& c : o.selection.candidates) candidates.push_back(candidateToJson(c));
-    for (const auto& c : o.inferred.constraints) constraints.push_back(toJson(c));
     for (const auto& g : o.generalised)
         generalised.push_back({{"coordinate", g.coordinate}, {"about", g.about},
                                {"demonstrated", {g.demonstratedMin, g.demonstratedMax}}});
-    Json frames = Json::array(), takesJson = Json::array();
     for (const auto& r : o.segments) frames.push_back({r.first, r.last});
+    return {{"samples", o.used.size()},
+            {"frames", frames},
+            {"segments", o.segmentMode},
+            {"distinct_poses", o.selection.distinctPoses},
+            {"inlier_fraction", best->inlierFraction},
+            {"rms_translation_m", best->rmsTranslation},
+            {"rms_rotation_rad", best->rmsRotation},
+            {"p95_translation_m", best->p95Translation},
+            {"p95_rotation_rad", best->p95Rotation},
+            {"thresholds", {{"translation_m", sel.maxTranslation}, {"rotation_rad", sel.maxRotation},
+                            {"min_inlier_fraction", sel.minInlierFraction}}},
+            {"constraint_notes", o.inferred.notes},
+            {"generalised", generalised},
+            {"candidates", candidates}};
+}
+
+Json skillJson(const FitOutcome& o, const FitRequest& req, const std::vector<std::string>& takePaths,
+               const std::string& tool)
+{
+    const Json fit = fitReportJson(o, req);  // throws when no model was accepted
+    Json constraints = Json::array(), takesJson = Json::array();
+    for (const auto& c : o.inferred.constraints) constraints.push_back(toJson(c));
     for (size_t t = 0; t < takePaths.size(); ++t) {
         Json fr = Json::array();
         for (const auto& r : o.segments)
@@ -117,29 +136,15 @@ Json skillJson(const FitOutcome& o, const FitRequest& req, const std::vector<std
         {"version", kSkillVersion},
         {"fixed", req.fixed.body},
         {"constrained", req.constrained.body},
-        {"nullspace", best->model->toJson()},
+        {"nullspace", o.best()->model->toJson()},
         {"constraints", constraints},
-        {"fit",
-         {{"samples", o.used.size()},
-          {"frames", frames},
-          {"segments", o.segmentMode},
-          {"distinct_poses", o.selection.distinctPoses},
-          {"inlier_fraction", best->inlierFraction},
-          {"rms_translation_m", best->rmsTranslation},
-          {"rms_rotation_rad", best->rmsRotation},
-          {"p95_translation_m", best->p95Translation},
-          {"p95_rotation_rad", best->p95Rotation},
-          {"thresholds", {{"translation_m", sel.maxTranslation}, {"rotation_rad", sel.maxRotation},
-                          {"min_inlier_fraction", sel.minInlierFraction}}},
-          {"constraint_notes", o.inferred.notes},
-          {"generalised", generalised},
-          {"candidates", candidates}}},
+        {"fit", fit},
         {"provenance",
          {{"takes", takesJson},
           {"fixed_frame", frameSpecJson(req.fixed)},
           {"constrained_frame", frameSpecJson(req.constrained)},
           {"tool", tool}}}};
-    skill["nullspace"]["length_scale_m"] = sel.metric.lengthScale;
+    skill["nullspace"]["length_scale_m"] = req.selection.metric.lengthScale;
     return skill;
 }
 

@@ -54,6 +54,9 @@ struct FitOutcome
 // not an error: best() is null and the candidates say how close each came.
 FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& request);
 
+// The fit report of an outcome with an accepted model (the SKILL.json's "fit" section): samples,
+// demonstrations, residuals, thresholds, every candidate. Throws JobError when none was accepted.
+Json fitReportJson(const FitOutcome& outcome, const FitRequest& request);
 // The SKILL.json document of an outcome with an accepted model (INTERFACES.md), with its provenance.
 Json skillJson(const FitOutcome& outcome, const FitRequest& request, const std::vector<std::string>& takePaths,
                const std::string& tool);
