@@ -92,8 +92,9 @@ bool RobotPanel::chooseRobot(int index)
     if (index == loadItem()) {  // the last item asks for a file
         const QString path = QFileDialog::getOpenFileName(this, tr("Load URDF"), QString(), tr("Robot descriptions (*.urdf)"));
         if (path.isEmpty()) return false;
-        std::vector<std::string> tips;
-        if (!tryOrSay(mStatus, [&] { tips = tipCandidates(nss::loadUrdf(path.toStdString())); })) return false;
+        RobotModel model;
+        if (!tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString()); })) return false;
+        const std::vector<std::string> tips = tipCandidates(model);
         std::string tip;
         if (tips.size() > 1) {
             QStringList items;
@@ -103,7 +104,7 @@ bool RobotPanel::chooseRobot(int index)
             if (!ok) return false;
             tip = chosen.toStdString();
         }
-        return loadUrdf(path, tip);
+        return addUrdf(path, model, tip);
     }
     mRobot->setCurrentIndex(index);
     const auto presets = robotPresets();
@@ -116,8 +117,14 @@ bool RobotPanel::chooseRobot(int index)
 
 bool RobotPanel::loadUrdf(const QString& path, const std::string& tip)
 {
+    RobotModel model;
+    return tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString()); }) && addUrdf(path, model, tip);
+}
+
+bool RobotPanel::addUrdf(const QString& path, const RobotModel& model, const std::string& tip)
+{
     RobotPreset preset;
-    if (!tryOrSay(mStatus, [&] { preset = presetFromUrdf(path, tip); })) return false;
+    if (!tryOrSay(mStatus, [&] { preset = presetFromUrdf(path, model, tip); })) return false;
     mLoaded.push_back(preset);
     mRobot->insertItem(loadItem(), preset.label + QStringLiteral(" (") + QString::fromStdString(preset.tip) + QStringLiteral(")"), preset.id);
     return chooseRobot(loadItem() - 1);

@@ -49,6 +49,7 @@ private:
     QLabel* mStatus;
     std::vector<RobotPreset> mLoaded;  // URDFs loaded by the operator, after the presets in the list
     int loadItem() const;
+    bool addUrdf(const QString& path, const RobotModel& model, const std::string& tip);
     void refresh();
 };
 

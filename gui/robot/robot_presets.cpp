@@ -61,9 +61,8 @@ std::vector<std::string> tipCandidates(const RobotModel& model)
     return out;
 }
 
-RobotPreset presetFromUrdf(const QString& path, const std::string& tip)
+RobotPreset presetFromUrdf(const QString& path, const RobotModel& model, const std::string& tip)
 {
-    const RobotModel model = loadUrdf(path.toStdString());
     const std::vector<std::string> tips = tipCandidates(model);
     if (tips.empty()) throw std::invalid_argument(path.toStdString() + ": the robot has no movable joints to solve for");
     RobotPreset p;

@@ -25,11 +25,11 @@ struct RobotPreset
 QString robotsDirectory();
 std::vector<RobotPreset> robotPresets();
 
-// A preset for any URDF: the chain from the root link to `tip` (empty: the link at the end of the
-// longest chain of movable joints), the hand frame at the tip, and the fixed object placed where
-// the tip reaches at mid range. Throws nss::InputError for a bad URDF, std::invalid_argument for a
-// tip that is not a link or a robot without movable joints.
-RobotPreset presetFromUrdf(const QString& path, const std::string& tip = {});
+// A preset for the URDF at `path` (already read as `model`): the chain from the root link to `tip`
+// (empty: the link at the end of the longest chain of movable joints), the hand frame at the tip, and
+// the fixed object placed where the tip reaches at mid range. Throws std::invalid_argument for a tip
+// that is not a link or a robot without movable joints.
+RobotPreset presetFromUrdf(const QString& path, const RobotModel& model, const std::string& tip = {});
 // The links that end a chain of movable joints (candidates for the tip), the longest chain first.
 std::vector<std::string> tipCandidates(const RobotModel& model);
 
