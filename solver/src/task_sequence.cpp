@@ -72,6 +72,7 @@ private:
     Pose pose(const Json& j, const char* key, std::vector<JsonStep> at) const
     {
         at.emplace_back(key);
+        if (!j.contains(key)) fail(at, std::string("missing field '") + key + "' ([x, y, z, qx, qy, qz, qw])");
         const Json& v = j[key];
         if (!v.is_array() || v.size() != 7) fail(at, std::string("'") + key + "' must be [x, y, z, qx, qy, qz, qw]");
         double x[7];

@@ -510,6 +510,13 @@ TEST_F(Cli, SequenceOfSkillsOnTheUr5)
     EXPECT_EQ(far.status, 1);
     EXPECT_NE(far.err.find("step 2 (too far) has no solution: out of reach"), std::string::npos) << far.err;
     EXPECT_FALSE(fs::exists(path("far.csv")));
+    // A step without its fixed pose is a bad file naming the step's line.
+    std::ofstream(path("nopose.json")) << R"({"robot": ")" << NSS_ROBOTS << R"(/ur5/ur5.urdf", "base": "base", "tip": "tool0",
+      "steps": [
+        {"name": "grasp", "skill": "grasp.json"} ]})";
+    Outcome nopose = run("sequence " + path("nopose.json"));
+    EXPECT_EQ(nopose.status, 3);
+    EXPECT_EQ(nopose.err, path("nopose.json") + ":3: missing field 'fixed_pose' ([x, y, z, qx, qy, qz, qw])\n");
 }
 
 TEST_F(Cli, SolveTheGraspForTheICubLeftArmWithTorso)
