@@ -45,6 +45,7 @@ function(nss_gui_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 600)
 endfunction()
 nss_gui_test(test_gui_document gui/test_document.cpp)
+nss_gui_test(test_gui_handles gui/test_handles.cpp)
 # Saves a project over and over until test_gui_document kills it (atomic saves under SIGKILL).
 add_executable(save_until_killed gui/save_until_killed.cpp)
 target_link_libraries(save_until_killed PRIVATE nss_gui)
