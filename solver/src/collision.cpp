@@ -7,6 +7,7 @@
 #include "nss/skill_file.h"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -64,17 +65,21 @@ struct CollisionWorld::Impl
     };
     std::vector<Part> parts;
     std::vector<std::pair<size_t, size_t>> pairs;
+    std::vector<size_t> moving;  // pairs (indices into `pairs`) with a part the chain's variables move
     Pose rootToBase;  // the chain's base link in the root frame
     std::vector<std::string> warnings;
 
     bool collide(size_t a, size_t b, const std::vector<Pose>& links) const
     {
-        auto placed = [&](const Part& p) { return p.link >= 0 ? links[size_t(p.link)] * p.offset : rootToBase * p.offset; };
-        fcl::CollisionObjectd oa(parts[a].geometry, toFcl(placed(parts[a]))), ob(parts[b].geometry, toFcl(placed(parts[b])));
+        fcl::CollisionObjectd oa(parts[a].geometry, toFcl(placed(parts[a], links))), ob(parts[b].geometry, toFcl(placed(parts[b], links)));
         fcl::CollisionRequestd request;
         fcl::CollisionResultd result;
         fcl::collide(&oa, &ob, request, result);
         return result.isCollision();
+    }
+    Pose placed(const Part& p, const std::vector<Pose>& links) const
+    {
+        return p.link >= 0 ? links[size_t(p.link)] * p.offset : rootToBase * p.offset;
     }
 };
 
@@ -103,6 +108,18 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
             if (a < robotParts && b < robotParts && d->collide(a, b, links0)) continue;
             d->pairs.push_back({a, b});
         }
+    // A part moves when a chain variable lies on its link's way up to the root.
+    std::vector<char> moves(m.links.size(), 0);
+    for (size_t l = 0; l < m.links.size(); ++l) {
+        const Eigen::Matrix<double, 3, Eigen::Dynamic> J = pointJacobian(chain, chain.neutral(), links0, int(l), links0[l].t + Vec3(0.3, 0.2, 0.1));
+        moves[l] = J.norm() > 0;
+    }
+    for (size_t k = 0; k < d->pairs.size(); ++k) {
+        const auto& pa = d->parts[d->pairs[k].first];
+        const auto& pb = d->parts[d->pairs[k].second];
+        if ((pa.link >= 0 && moves[size_t(pa.link)]) || (pb.link >= 0 && moves[size_t(pb.link)])) d->moving.push_back(k);
+    }
+    for (auto& p : d->parts) p.geometry->computeLocalAABB();
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -117,6 +134,70 @@ std::optional<std::pair<std::string, std::string>> CollisionWorld::firstCollisio
         if (d->collide(a, b, links)) return std::pair{d->parts[a].name, d->parts[b].name};
     return std::nullopt;
 }
+
+std::vector<CollisionWorld::Clearance> CollisionWorld::clearances(const Eigen::VectorXd& q, double within) const
+{
+    const KinematicChain& chain = *d->chain;
+    const std::vector<Pose> links = linkPoses(chain, q);
+    std::vector<Clearance> out;
+    out.reserve(d->moving.size());
+    for (size_t k : d->moving) {
+        const auto [a, b] = d->pairs[k];
+        const Impl::Part &pa = d->parts[a], &pb = d->parts[b];
+        const Pose ta = d->placed(pa, links), tb = d->placed(pb, links);
+        Clearance c;
+        c.gradient = Eigen::VectorXd::Zero(chain.dof());
+        c.self = pa.link >= 0 && pb.link >= 0;
+        // Bounding spheres first: most pairs are far apart.
+        const Vec3 ca = ta * pa.geometry->aabb_center, cb = tb * pb.geometry->aabb_center;
+        const double apart = (ca - cb).norm() - pa.geometry->aabb_radius - pb.geometry->aabb_radius;
+        if (apart > within) {
+            c.distance = within;
+            out.push_back(c);
+            continue;
+        }
+        fcl::CollisionObjectd oa(pa.geometry, toFcl(ta)), ob(pb.geometry, toFcl(tb));
+        // d grows along n (from A's point to B's) as the points move apart: the gradient is n.(J_B - J_A).
+        Vec3 n = Vec3::Zero(), pA, pB;
+        fcl::CollisionRequestd creq(16, true);  // libccd's contacts carry their depth
+        fcl::CollisionResultd cres;
+        fcl::collide(&oa, &ob, creq, cres);
+        if (!cres.isCollision()) {
+            // Apart. (Unsigned: FCL's signed distance of a penetrating pair asserts on zero-depth contacts,
+            // and at a touch its two solvers may disagree. GST_INDEP at a tight tolerance: libccd's
+            // distances are too noisy to differentiate.)
+            fcl::DistanceRequestd request;
+            request.enable_nearest_points = true;
+            request.gjk_solver_type = fcl::GST_INDEP;
+            request.distance_tolerance = 1e-10;
+            fcl::DistanceResultd result;
+            fcl::distance(&oa, &ob, request, result);
+            c.distance = std::max(0.0, result.min_distance);
+            pA = result.nearest_points[0];
+            pB = result.nearest_points[1];
+            if ((pB - pA).norm() > 1e-12) n = (pB - pA) / (pB - pA).norm();
+        } else {
+            // Penetrating: the deepest contact, its normal from A to B.
+            c.distance = 0;
+            for (size_t i = 0; i < cres.numContacts(); ++i) {
+                const fcl::Contactd& contact = cres.getContact(i);
+                if (-contact.penetration_depth < c.distance || n.isZero()) {
+                    c.distance = -std::max(0.0, contact.penetration_depth);
+                    n = contact.normal;
+                    pA = pB = contact.pos;
+                }
+            }
+        }
+        if (!n.isZero()) {
+            if (pb.link >= 0) c.gradient += pointJacobian(chain, q, links, pb.link, pB).transpose() * n;
+            if (pa.link >= 0) c.gradient -= pointJacobian(chain, q, links, pa.link, pA).transpose() * n;
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+size_t CollisionWorld::clearanceCount() const { return d->moving.size(); }
 
 std::vector<SceneObject> readScene(const std::string& path)
 {

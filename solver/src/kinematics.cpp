@@ -166,6 +166,28 @@ std::vector<Pose> linkPoses(const KinematicChain& c, const Eigen::VectorXd& q)
     return poses;
 }
 
+Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& c, const Eigen::VectorXd& q,
+                                                       const std::vector<Pose>& links, int link, const Vec3& point)
+{
+    checkSize(c, q);
+    const RobotModel& m = *c.model;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, c.dof());
+    // Up from the link to the root: each joint on the way that a variable drives moves the point.
+    for (int l = link, guard = 0; l >= 0 && l != m.root && guard < int(m.links.size()); ++guard) {
+        const int j = m.links[size_t(l)].parentJoint;
+        if (j < 0) break;
+        const RobotJoint& joint = m.joints[size_t(j)];
+        const JointValue v = valueOf(c, j, q);
+        if (joint.type != JointType::Fixed && v.variable >= 0) {
+            const Pose& child = links[size_t(joint.childLink)];  // the joint's frame after its motion
+            const Vec3 z = child.R * joint.axis;
+            J.col(v.variable) += v.factor * (joint.type == JointType::Prismatic ? z : Vec3(z.cross(point - child.t)));
+        }
+        l = joint.parentLink;
+    }
+    return J;
+}
+
 Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const KinematicChain& c, const Eigen::VectorXd& q)
 {
     checkSize(c, q);

@@ -79,6 +79,29 @@ double nullspaceConstraint(unsigned n, const double* x, double* grad, void* data
     return halfSquaredDistance(p, q, nearest, reached, grad) - 0.5 * tol * tol;
 }
 
+// The checks every local solve ends with: in the nullspace (else out of reach), free of collisions.
+PrioritySolution checked(const Problem& p, const Eigen::VectorXd& x, const CollisionWorld& world)
+{
+    PrioritySolution s;
+    s.q = x;
+    s.reached = relativeOf(p, x);
+    const PoseResidual r = p.skill->residual(s.reached);
+    const double distance = std::sqrt(r.translation * r.translation +
+                                      p.o->lengthScale * p.o->lengthScale * r.rotation * r.rotation);
+    if (distance > 2 * p.o->nullspaceTolerance) {
+        s.reason = kOutOfReach;
+        return s;
+    }
+    if (auto hit = world.firstCollision(x)) {
+        s.reason = "collision " + hit->first + " - " + hit->second;
+        return s;
+    }
+    s.solved = true;
+    s.motion = (x - p.previous).norm();
+    return s;
+}
+
+// One local solve from `start`: the nullspace as a distance inequality, collisions checked after.
 PrioritySolution optimise(const Problem& p, const Eigen::VectorXd& start, const CollisionWorld& world, double timeoutMs)
 {
     const KinematicChain& chain = *p.chain;
@@ -100,23 +123,146 @@ PrioritySolution optimise(const Problem& p, const Eigen::VectorXd& start, const 
     double f = 0;
     nlopt_optimize(opt, x.data(), &f);  // any result code: the checks below decide
     nlopt_destroy(opt);
-    PrioritySolution s;
-    s.q = x;
-    s.reached = relativeOf(p, x);
-    const PoseResidual r = p.skill->residual(s.reached);
-    const double distance = std::sqrt(r.translation * r.translation +
-                                      p.o->lengthScale * p.o->lengthScale * r.rotation * r.rotation);
-    if (distance > 2 * p.o->nullspaceTolerance) {
-        s.reason = kOutOfReach;
-        return s;
+    return checked(p, x, world);
+}
+
+// Steering around an obstacle: the variables are the joints and the nullspace's coordinates xi, tied by
+// six equalities (the reached pose is the nullspace's pose at xi), so that moving along the nullspace is
+// a direction the linearised problem sees (a distance to the nullspace has no gradient on it); every
+// pair's clearance stays above the margin (priority 1), least motion and posture as the objective.
+struct AroundProblem
+{
+    const Problem* p;
+    const CollisionWorld* world;
+    unsigned n, m;       // joints, coordinates
+    double penalty = 0;  // > 0: the clearances as a penalty in the objective instead of constraints
+};
+
+// A pair's required clearance: the margin from scene objects; links of one robot may run close by
+// design (a wrist), they only must not touch.
+double required(const AroundProblem& a, const CollisionWorld::Clearance& c) { return c.self ? 0.0 : a.p->o->collisionMargin; }
+
+double aroundObjective(unsigned, const double* x, double* grad, void* data)
+{
+    const AroundProblem& a = *static_cast<const AroundProblem*>(data);
+    if (grad) std::fill(grad + a.n, grad + a.n + a.m, 0.0);
+    double f = objective(a.n, x, grad, const_cast<Problem*>(a.p));
+    if (a.penalty > 0)
+        for (const auto& c : a.world->clearances(toEigen(x, a.n), a.p->o->collisionMargin + 0.05)) {
+            const double short_ = required(a, c) - c.distance;
+            if (short_ <= 0) continue;
+            f += a.penalty * short_ * short_;
+            if (grad)
+                for (unsigned k = 0; k < a.n; ++k) grad[k] -= 2 * a.penalty * short_ * c.gradient[k];
+        }
+    return f;
+}
+
+void poseError(const AroundProblem& a, const double* x, double* r)
+{
+    const Pose reached = relativeOf(*a.p, toEigen(x, a.n));
+    const Pose target = a.p->skill->fromCoordinates(x + a.n);
+    const Vec3 dt = reached.t - target.t, dw = a.p->o->lengthScale * logSO3(reached.R * target.R.transpose());
+    for (int i = 0; i < 3; ++i) {
+        r[i] = dt[i];
+        r[3 + i] = dw[i];
     }
-    if (auto hit = world.firstCollision(x)) {
-        s.reason = "collision " + hit->first + " - " + hit->second;
-        return s;
+}
+
+void aroundPose(unsigned six, double* result, unsigned, const double* x, double* grad, void* data)
+{
+    const AroundProblem& a = *static_cast<const AroundProblem*>(data);
+    const unsigned nz = a.n + a.m;
+    poseError(a, x, result);
+    if (!grad) return;
+    // In q: the Jacobian taken to the fixed frame (the rotation error's own Jacobian is near 1 at a solution).
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> J = jacobian(*a.p->chain, toEigen(x, a.n));
+    const Mat3& B = a.p->baseToFixed;
+    for (unsigned k = 0; k < a.n; ++k) {
+        const Vec3 v = B * J.block<3, 1>(0, k), w = a.p->o->lengthScale * (B * J.block<3, 1>(3, k));
+        for (int i = 0; i < 3; ++i) {
+            grad[i * nz + k] = v[i];
+            grad[(3 + i) * nz + k] = w[i];
+        }
     }
-    s.solved = true;
-    s.motion = (x - p.previous).norm();
-    return s;
+    // In xi: central differences of the nullspace's chart.
+    std::vector<double> z(x, x + nz);
+    double rp[6], rm[6];
+    for (unsigned j = 0; j < a.m; ++j) {
+        const double h = 1e-6, keep = z[a.n + j];
+        z[a.n + j] = keep + h;
+        poseError(a, z.data(), rp);
+        z[a.n + j] = keep - h;
+        poseError(a, z.data(), rm);
+        z[a.n + j] = keep;
+        for (unsigned i = 0; i < six; ++i) grad[i * nz + a.n + j] = (rp[i] - rm[i]) / (2 * h);
+    }
+}
+
+void aroundClearances(unsigned pairs, double* result, unsigned, const double* x, double* grad, void* data)
+{
+    const AroundProblem& a = *static_cast<const AroundProblem*>(data);
+    const auto c = a.world->clearances(toEigen(x, a.n), a.p->o->collisionMargin + 0.05);
+    const unsigned nz = a.n + a.m;
+    for (unsigned i = 0; i < pairs; ++i) {
+        result[i] = required(a, c[i]) - c[i].distance;
+        if (!grad) continue;
+        for (unsigned k = 0; k < nz; ++k) grad[i * nz + k] = k < a.n ? -c[i].gradient[k] : 0.0;
+    }
+}
+
+// One solve in (q, xi) from z; with a penalty the clearances are pushed up in the objective (the
+// linearised constraints of a deep penetration are often incompatible), without they are constraints.
+void solveInCoordinates(AroundProblem& a, Eigen::VectorXd& z, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                        double penalty, double timeoutMs)
+{
+    const unsigned nz = a.n + a.m;
+    a.penalty = penalty;
+    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, nz);
+    nlopt_set_lower_bounds(opt, lo.data());
+    nlopt_set_upper_bounds(opt, hi.data());
+    nlopt_set_min_objective(opt, aroundObjective, &a);
+    const double poseTol[6] = {1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-7};
+    nlopt_add_equality_mconstraint(opt, 6, aroundPose, &a, poseTol);
+    const unsigned pairs = penalty > 0 ? 0 : unsigned(a.world->clearanceCount());
+    const std::vector<double> pairTol(pairs, 1e-6);
+    if (pairs) nlopt_add_inequality_mconstraint(opt, pairs, aroundClearances, &a, pairTol.data());
+    nlopt_set_xtol_rel(opt, 1e-8);
+    nlopt_set_maxeval(opt, 300);
+    nlopt_set_maxtime(opt, std::max(1e-4, timeoutMs / 1000));
+    double f = 0;
+    nlopt_optimize(opt, z.data(), &f);  // any result code: the checks decide
+    nlopt_destroy(opt);
+}
+
+PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, const CollisionWorld& world, double timeoutMs)
+{
+    const auto began = Clock::now();
+    const KinematicChain& chain = *p.chain;
+    const NullspaceModel& skill = *p.skill;
+    AroundProblem a{&p, &world, unsigned(chain.dof()), unsigned(skill.dof())};
+    if (a.m == 0) return checked(p, start, world);  // a single pose: nothing to move along
+    const unsigned nz = a.n + a.m;
+    Eigen::VectorXd lo(nz), hi(nz), z(nz);
+    const Eigen::VectorXd jl = chain.lower(), ju = chain.upper();
+    std::vector<double> xi(a.m);
+    skill.toCoordinates(relativeOf(p, start), xi.data());
+    for (unsigned k = 0; k < a.n; ++k) {
+        lo[k] = std::isfinite(jl[k]) ? jl[k] : -HUGE_VAL;
+        hi[k] = std::isfinite(ju[k]) ? ju[k] : HUGE_VAL;
+        z[k] = std::clamp(start[k], lo[k], hi[k]);
+    }
+    for (unsigned j = 0; j < a.m; ++j) {
+        const Coordinate& c = skill.coordinates()[j];
+        lo[a.n + j] = c.lo;
+        hi[a.n + j] = c.hi;
+        z[a.n + j] = std::clamp(xi[j], c.lo, c.hi);
+    }
+    // Out of the obstacle first (penalty), then the margin held as constraints from there.
+    solveInCoordinates(a, z, lo, hi, 1e4, timeoutMs / 2);
+    const double left = timeoutMs - std::chrono::duration<double, std::milli>(Clock::now() - began).count();
+    if (left > 0) solveInCoordinates(a, z, lo, hi, 0, left);
+    return checked(p, z.head(a.n), world);
 }
 
 PrioritySolution solveFrom(Problem& p, const CollisionWorld& world, Rng& rng, const std::vector<Eigen::VectorXd>& firstStarts)
@@ -131,6 +277,12 @@ PrioritySolution solveFrom(Problem& p, const CollisionWorld& world, Rng& rng, co
         const double left = o.timeoutMs - elapsedMs();
         if (left <= 0) return;
         PrioritySolution s = optimise(p, from, world, left);
+        // The nearest optimum collides: solve again from it with the clearances as constraints, which
+        // steers the arm around the obstacle inside the nullspace; if that fails, the pair is the reason.
+        if (!s.solved && s.reason.rfind("collision ", 0) == 0 && o.timeoutMs - elapsedMs() > 0) {
+            PrioritySolution around = solveAround(p, s.q, world, o.timeoutMs - elapsedMs());
+            if (around.solved) s = around;
+        }
         if (!s.solved) {
             ++reasons[s.reason];
             return;

@@ -132,3 +132,86 @@ TEST_F(Ur5, ABlockedOrDistantSkillSaysWhy)
     EXPECT_FALSE(out.solved);
     EXPECT_NE(out.reason.find("out of reach"), std::string::npos) << out.reason;
 }
+
+TEST_F(Ur5, ClearancesAndTheirGradientsMatchFiniteDifferences)
+{
+    // A post beside the arm: some pairs apart, some penetrating, over random joint values.
+    SceneObject post;
+    post.name = "post";
+    post.pose = Pose{Mat3::Identity(), Vec3(-0.3, 0.1, 0.3)};
+    post.shape.kind = LinkShape::Box;
+    post.shape.size = Vec3(0.08, 0.08, 0.6);
+    const CollisionWorld world(chain, {post});
+    ASSERT_GT(world.clearanceCount(), 6u);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int apart = 0, inside = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        Eigen::VectorXd q = chain.midpoint();
+        for (int k = 0; k < chain.dof(); ++k) q[k] += 1.5 * u(rng);
+        const auto c = world.clearances(q, 0.2);
+        ASSERT_EQ(c.size(), world.clearanceCount());
+        for (size_t i = 0; i < c.size(); ++i) {
+            // (deep inside, the way out is any face's: only shallow penetrations are checked)
+            if (c[i].distance >= 0.2 || std::abs(c[i].distance) < 0.002 || c[i].distance < -0.03) continue;
+            Eigen::VectorXd fd(chain.dof());
+            const double h = 1e-5;
+            for (int k = 0; k < chain.dof(); ++k) {
+                Eigen::VectorXd a = q, b = q;
+                a[k] += h;
+                b[k] -= h;
+                fd[k] = (world.clearances(a, 0.2)[i].distance - world.clearances(b, 0.2)[i].distance) / (2 * h);
+            }
+            // Apart: the exact gradient. Penetrating: FCL gives one contact point for both bodies, so the
+            // depth's gradient is approximate, but it points the way out.
+            if (c[i].distance > 0)
+                EXPECT_LT((fd - c[i].gradient).norm(), 5e-3 * std::max(1.0, fd.norm())) << "pair " << i << " at " << c[i].distance;
+            else
+                EXPECT_GT(fd.dot(c[i].gradient), 0.95 * fd.norm() * c[i].gradient.norm()) << "pair " << i << " at " << c[i].distance;
+            (c[i].distance > 0 ? apart : inside)++;
+        }
+    }
+    EXPECT_GT(apart, 50);
+    EXPECT_GT(inside, 5);
+}
+
+TEST_F(Ur5, AnObstaclePushedIntoTheArmIsAvoidedInsideTheSolve)
+{
+    auto grasp = fitted("grasp.csv", "Cup", "Hand");
+    const PrioritySolution free = solvePrioritised(chain, CollisionWorld(chain, {}), *grasp, cup, chain.midpoint(), rng);
+    ASSERT_TRUE(free.solved);
+    // A post beside the forearm where it stands now, pushed sideways towards it 3 mm at a time (an
+    // operator dragging it), to 1 cm past where it would touch the arm that stood still.
+    const std::vector<Pose> links = linkPoses(chain, free.q);
+    const int forearm = robot.linkIndex("forearm_link");
+    const Pose shape = links[size_t(forearm)] * robot.links[size_t(forearm)].collisions.at(0).origin;
+    const Vec3 side = -(shape.R * Vec3::UnitZ()).cross(Vec3::UnitZ()).normalized();  // across the forearm, level
+    SceneObject post;
+    post.name = "post";
+    post.shape.kind = LinkShape::Box;
+    post.shape.size = Vec3(0.05, 0.05, 0.5);
+    auto at = [&](double d) {
+        post.pose = Pose{Mat3::Identity(), shape.t + d * side};
+        return post;
+    };
+    double touch = 0.3;
+    while (touch > 0 && !CollisionWorld(chain, {at(touch)}).firstCollision(free.q)) touch -= 0.001;
+    ASSERT_GT(touch, 0.0);
+    // Each step from the last solution alone (no sampled starts): the optimisation itself steers around.
+    PrioritySolveOptions o;
+    o.sampledStarts = 0;
+    o.timeoutMs = 100;
+    Eigen::VectorXd q = free.q;
+    for (double d = touch + 0.02; d >= touch - 0.01; d -= 0.003) {
+        const CollisionWorld world(chain, {at(d)});
+        const PrioritySolution s = solvePrioritised(chain, world, *grasp, cup, q, rng, o);
+        expectFeasible(s, *grasp, cup);
+        ASSERT_FALSE(world.firstCollision(s.q).has_value()) << "post at " << d;
+        q = s.q;
+    }
+    const CollisionWorld last(chain, {post});
+    EXPECT_TRUE(last.firstCollision(free.q).has_value());  // the arm had to move
+    double nearest = 1e9;
+    for (const auto& c : last.clearances(q, 0.1))
+        if (!c.self) nearest = std::min(nearest, c.distance);
+    EXPECT_GT(nearest, o.collisionMargin - 1e-4);
+}

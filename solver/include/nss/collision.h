@@ -34,6 +34,18 @@ public:
 
     // The first colliding pair (link or object names) for the chain's joint values, if any.
     std::optional<std::pair<std::string, std::string>> firstCollision(const Eigen::VectorXd& q) const;
+    // How far apart each checked pair is that the chain's variables move (negative: how deep they
+    // penetrate), with its gradient in the variables: one entry per such pair, in a fixed order, so that a
+    // solver can keep them as inequality constraints (distance >= margin). Pairs farther apart than
+    // `within` (by their bounding spheres) report `within` and a zero gradient.
+    struct Clearance
+    {
+        double distance = 0;
+        Eigen::VectorXd gradient;
+        bool self = false;  // two links of the robot (else a link and a scene object)
+    };
+    std::vector<Clearance> clearances(const Eigen::VectorXd& q, double within) const;
+    size_t clearanceCount() const;  // clearances()'s size
     size_t checkedPairs() const;
     const std::vector<std::string>& warnings() const;  // robot meshes that could not be loaded
 

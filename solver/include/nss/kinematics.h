@@ -38,6 +38,10 @@ Pose forwardKinematics(const KinematicChain& chain, const Eigen::VectorXd& q);
 // The poses of every link of the robot in the root frame, for the chain's joint values (the joints off
 // the chain at rest, mimic joints following their masters).
 std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q);
+// The linear Jacobian, in the root frame, of a point fixed to `link` (at `pointInRoot` now) for the chain's
+// variables; `links` are linkPoses(chain, q). Zero columns for variables that do not move the link.
+Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& chain, const Eigen::VectorXd& q,
+                                                       const std::vector<Pose>& links, int link, const Vec3& pointInRoot);
 // The geometric Jacobian in the base frame: rows (v; omega) of the TCP, one column per variable.
 Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const KinematicChain& chain, const Eigen::VectorXd& q);
 

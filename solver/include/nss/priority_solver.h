@@ -1,8 +1,9 @@
 #pragma once
 // The iterative part of the hybrid solver (paper Sec. III-E) with NLopt: the skill's constraints
 // stay what they are, a set — any joint solution whose pose lies in the nullspace is a goal — and
-// the priorities are (1) joint limits (bounds) and collisions (checked; a colliding optimum is
-// replaced by the next start), (2) the nullspace as an inequality (distance <= tolerance), (3) a
+// the priorities are (1) joint limits (bounds) and collisions (every pair's distance >= a margin, as
+// inequalities with their distance gradients; a final exact check), (2) the nullspace as an inequality
+// (distance <= tolerance), (3) a
 // preferred posture and least motion from the previous solution as the objective. Starts come from
 // the previous solution and from sampled nullspace poses solved by IK (the exact sampler).
 #include "nss/collision.h"
@@ -19,6 +20,7 @@ struct PrioritySolveOptions
     double lengthScale = 0.1;          // metres per radian in that distance
     double motionWeight = 1.0;         // (3): |q - previous|^2
     double postureWeight = 0.05;       // (3): |q - posture|^2
+    double collisionMargin = 0.005;    // (1): the robot at least this far from scene objects (m); its links apart
     Eigen::VectorXd posture;           // empty: the middle of the joint limits
     int sampledStarts = 6;             // starts from sampled poses, besides the previous solution
     double timeoutMs = 30;             // for the whole solve
