@@ -46,6 +46,7 @@ add_library(nss_gui STATIC
   robot/robot_preview.cpp
   robot/robot_panel.cpp
   window/main_window.cpp
+  window/view_drag.cpp
   window/editor_app.cpp
   window/preferences_dialog.cpp
   ${PROJECT_SOURCE_DIR}/resources/editor.qrc

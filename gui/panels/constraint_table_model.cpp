@@ -149,16 +149,9 @@ bool ConstraintTableModel::setRange(int row, double lo, double hi, bool merge)
 
 bool ConstraintTableModel::replaceConstraint(int row, const Constraint& c, bool merge)
 {
-    auto skill = mDoc.skill();
-    try {
-        auto edited = withConstraint(*skill, size_t(row), c);
-        mDoc.undoStack()->push(setSkillCommand(mDoc, edited, tr("Edit %1").arg(constraintTypeName(c.type)),
-                                               merge ? row : -1));
-        return true;
-    } catch (const std::exception& e) {
-        emit editRejected(QString::fromStdString(e.what()));
-        return false;
-    }
+    const QString refused = pushConstraintEdit(mDoc, size_t(row), c, merge ? row : -1);
+    if (!refused.isEmpty()) emit editRejected(refused);
+    return refused.isEmpty();
 }
 
 } // namespace nss::gui

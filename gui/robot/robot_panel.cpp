@@ -53,6 +53,10 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mSolve->setToolTip(tr("Sample poses from the skill where the fixed object is now and solve each for the robot"));
     mTask = new QPushButton(tr("Open Task…"));
     mTask->setToolTip(tr("Open a task sequence (the tea making: skills in order on a robot) and play its steps"));
+    mAddObstacle = new QPushButton(tr("Add Obstacle"));
+    mAddObstacle->setToolTip(tr("Put a box between the robot and the object; drag it in the 3D view and the pose "
+                                "re-solves around it inside the skill's nullspace"));
+    mClearObstacles = new QPushButton(tr("Remove Obstacles"));
     mSlider = new QSlider(Qt::Horizontal);
     mSlider->setEnabled(false);
     mStatus = new QLabel;
@@ -66,6 +70,10 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(buttons);
+    auto* obstacles = new QHBoxLayout;
+    obstacles->addWidget(mAddObstacle);
+    obstacles->addWidget(mClearObstacles);
+    layout->addLayout(obstacles);
     layout->addWidget(mTask);
     layout->addWidget(mSlider);
     layout->addWidget(mStatus);
@@ -78,6 +86,9 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
         const QString path = QFileDialog::getOpenFileName(this, tr("Open Task"), QString(), tr("Task sequences (*.json)"));
         if (!path.isEmpty()) openTask(path);
     });
+    connect(mAddObstacle, &QPushButton::clicked, this, &RobotPanel::addObstacle);
+    connect(mClearObstacles, &QPushButton::clicked, this, &RobotPanel::clearObstacles);
+    connect(&mPreview, &RobotPreview::obstaclesChanged, this, &RobotPanel::refresh);
     connect(mSlider, &QSlider::valueChanged, &mPreview, &RobotPreview::setCurrent);
     connect(&mPreview, &RobotPreview::solved, this, &RobotPanel::refresh);
     connect(&mPreview, &RobotPreview::currentChanged, this, &RobotPanel::refresh);
@@ -145,6 +156,19 @@ void RobotPanel::solve()
     mStatus->setText(tr("Solving…"));
 }
 
+void RobotPanel::addObstacle()
+{
+    auto at = mScene.fixedFrameWorld();
+    if (!mPreview.hasRobot() || !at) return refresh();
+    mPreview.addObstacle(*at);
+    mStatus->setText(tr("Drag the obstacle in the 3D view: the pose re-solves around it"));
+}
+
+void RobotPanel::clearObstacles()
+{
+    mPreview.clearObstacles();
+}
+
 bool RobotPanel::openTask(const QString& path)
 {
     if (!tryOrSay(mStatus, [&] { mPreview.playTask(std::make_shared<const TaskSequence>(readTaskSequence(path.toStdString()))); }))
@@ -162,6 +186,8 @@ void RobotPanel::refresh()
     const bool ready = mPreview.hasRobot() && skill && skill->nullspace && mScene.fixedFrameWorld();
     mPlace->setEnabled(mPreview.hasRobot() && mScene.fixedFrameWorld());
     mSolve->setEnabled(ready);
+    mAddObstacle->setEnabled(mPreview.hasRobot() && mScene.fixedFrameWorld() && !mPreview.task());
+    mClearObstacles->setEnabled(!mPreview.obstacles().empty());
     const auto& sols = mPreview.solutions();
     mSlider->blockSignals(true);
     mSlider->setRange(0, std::max(0, int(sols.size()) - 1));

@@ -31,6 +31,10 @@ public:
     bool chooseRobot(int index);
     void placeBeside();
     void solve();
+    // An obstacle (an upright box) between the robot and the fixed object, to drag in the 3D view; and
+    // removing them all. Every solve avoids them.
+    void addObstacle();
+    void clearObstacles();
     // Loads a task sequence (SEQUENCE.json, as `nullspace-studio sequence` reads) and solves its steps;
     // the slider then steps through them. False (and the reason in the status) on a bad file.
     bool openTask(const QString& path);
@@ -43,7 +47,7 @@ private:
     RobotPreview& mPreview;
     SceneBuilder& mScene;
     QComboBox* mRobot;
-    QPushButton *mPlace, *mSolve, *mTask;
+    QPushButton *mPlace, *mSolve, *mTask, *mAddObstacle, *mClearObstacles;
     QSpinBox* mCount;
     QSlider* mSlider;
     QLabel* mStatus;

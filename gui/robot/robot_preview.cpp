@@ -46,13 +46,20 @@ void RobotPreview::load(const RobotPreset& preset, const UrdfOptions& options)
     wait();
     auto model = std::make_shared<const RobotModel>(loadUrdf(preset.urdf.toStdString(), options));
     auto chain = std::make_shared<const KinematicChain>(makeChain(*model, preset.base, preset.tip, preset.tcp));
-    auto world = std::make_shared<const CollisionWorld>(*chain, std::vector<SceneObject>{});
     mPreset = preset;
     mModel = model;
     mChain = chain;
-    mWorld = world;
+    rebuildWorld();
     mSolutions.clear();
     mCurrent = -1;
+}
+
+void RobotPreview::rebuildWorld()
+{
+    if (!mChain) return;
+    std::vector<SceneObject> inBase = mObstacles;
+    for (SceneObject& o : inBase) o.pose = mBase.inverse() * o.pose;
+    mWorld = std::make_shared<const CollisionWorld>(*mChain, inBase);
 }
 
 void RobotPreview::playTask(std::shared_ptr<const TaskSequence> task)
@@ -97,7 +104,10 @@ void RobotPreview::playTask(std::shared_ptr<const TaskSequence> task)
 
 void RobotPreview::setBasePose(const Pose& p)
 {
+    cancel();
+    wait();
     mBase = p;
+    rebuildWorld();
     mSolutions.clear();
     mCurrent = -1;
     emit placementChanged();
@@ -182,10 +192,63 @@ RobotSolution RobotPreview::follow(const NullspaceModel& skill, const Pose& fixe
     r.q = s.solved ? s.q : from;
     r.reached = s.reached;
     r.reason = QString::fromStdString(s.reason);
+    replaceCurrent(r);
+    return r;
+}
+
+void RobotPreview::replaceCurrent(const RobotSolution& r)
+{
     if (mSolutions.empty()) mSolutions.push_back(r);
     if (mCurrent < 0) mCurrent = 0;
     mSolutions[size_t(mCurrent)] = r;
     emit currentChanged(mCurrent);
+}
+
+int RobotPreview::addObstacle(const Pose& fixedWorld)
+{
+    cancel();
+    wait();
+    // Upright (Motive's y) halfway from the robot's base to the fixed object, at the object's height.
+    SceneObject box;
+    box.name = "Obstacle " + std::to_string(mObstacles.size() + 1);
+    box.shape.kind = LinkShape::Box;
+    box.shape.size = Vec3(0.06, 0.06, 0.3);  // z along the box: turned up Motive's y
+    Vec3 at = 0.5 * (mBase.t + fixedWorld.t);
+    at.y() = fixedWorld.t.y() + 0.1;
+    box.pose = Pose{rotAxis(Vec3::UnitX(), -M_PI / 2), at};
+    mObstacles.push_back(box);
+    rebuildWorld();
+    emit obstaclesChanged();
+    return int(mObstacles.size()) - 1;
+}
+
+void RobotPreview::clearObstacles()
+{
+    cancel();
+    wait();
+    mObstacles.clear();
+    rebuildWorld();
+    emit obstaclesChanged();
+}
+
+RobotSolution RobotPreview::moveObstacle(int index, const Pose& world, const NullspaceModel* skill, const Pose& fixedWorld)
+{
+    RobotSolution r;
+    if (index < 0 || index >= int(mObstacles.size())) return r;
+    cancel();
+    wait();
+    mObstacles[size_t(index)].pose = world;
+    rebuildWorld();
+    emit obstaclesChanged();
+    if (!mChain || !skill) return r;
+    Rng rng(23);
+    const Eigen::VectorXd from = currentJoints();
+    const PrioritySolution s = solvePrioritised(*mChain, *mWorld, *skill, mBase.inverse() * fixedWorld, from, rng);
+    r.solved = s.solved;
+    r.q = s.solved ? s.q : from;
+    r.reached = s.reached;
+    r.reason = QString::fromStdString(s.reason);
+    replaceCurrent(r);
     return r;
 }
 

@@ -68,6 +68,15 @@ public:
     // The hand frame (the chain's TCP) in the world for the joints shown.
     Pose handWorld() const;
 
+    // Obstacles the operator places in the world (poses in the world): every solve avoids them.
+    const std::vector<SceneObject>& obstacles() const { return mObstacles; }
+    // Adds an upright box between the robot and the fixed object; returns its index.
+    int addObstacle(const Pose& fixedWorld);
+    void clearObstacles();
+    // Moves obstacle `index` and, given a skill, re-solves the pose shown around it, inside the skill's
+    // nullspace and from the joints shown (least motion). Synchronous, like follow().
+    RobotSolution moveObstacle(int index, const Pose& world, const NullspaceModel* skill, const Pose& fixedWorld);
+
     const std::vector<RobotSolution>& solutions() const { return mSolutions; }
     int current() const { return mCurrent; }
     void setCurrent(int index);
@@ -80,14 +89,18 @@ signals:
     void solved();          // new solutions are in
     void currentChanged(int index);
     void progress(int done, int total);
+    void obstaclesChanged();
 
 private:
     void load(const RobotPreset& preset, const UrdfOptions& options);
+    void rebuildWorld();  // the collision world of the chain and the obstacles where the base is now
+    void replaceCurrent(const RobotSolution& r);
     RobotPreset mPreset;
     std::shared_ptr<const TaskSequence> mTask;
     std::shared_ptr<const RobotModel> mModel;
     std::shared_ptr<const KinematicChain> mChain;
-    std::shared_ptr<const CollisionWorld> mWorld;
+    std::shared_ptr<const CollisionWorld> mWorld;  // replaced, never changed: running solves keep theirs
+    std::vector<SceneObject> mObstacles;
     Pose mBase;
     std::vector<RobotSolution> mSolutions;
     int mCurrent = -1;

@@ -15,6 +15,20 @@ QUndoCommand* setSkillCommand(ProjectDocument& doc, std::shared_ptr<const SkillS
         mergeKey >= 0 ? MergeConstraintValue : -1, mergeKey, parent);
 }
 
+QString pushConstraintEdit(ProjectDocument& doc, size_t row, const Constraint& edited, long mergeKey)
+{
+    auto skill = doc.skill();
+    if (!skill || row >= skill->constraints.size()) return QCoreApplication::translate("Undo", "There is no such constraint");
+    try {
+        auto next = withConstraint(*skill, row, edited);
+        doc.undoStack()->push(setSkillCommand(doc, next, QCoreApplication::translate("Undo", "Edit %1").arg(constraintTypeName(edited.type)),
+                                              mergeKey));
+        return {};
+    } catch (const std::exception& e) {
+        return QString::fromStdString(e.what());
+    }
+}
+
 QUndoCommand* setSegmentsCommand(ProjectDocument& doc, std::vector<FrameRange> segments, const QString& text,
                                  long mergeKey, QUndoCommand* parent)
 {

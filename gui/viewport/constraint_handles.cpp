@@ -101,7 +101,14 @@ private:
         const Vec3 anchor = midPoint(c.constrained);
         h.shape = ConstraintHandle::Shape::Line;
         if ((a == "point" || a == "plane") && b == "plane") {
-            h.origin = anchor - (anchor - f.p).dot(f.d) * f.d;
+            // A plane's distance is the same at each of its points: the handle goes where the constrained
+            // frame's origin meets it (the hand, not the middle of the cup it holds).
+            Vec3 at = anchor;
+            if (a == "plane") {
+                const Placed cp = constrainedAt(c.constrained, mMid);
+                at = mMid.t - (mMid.t - cp.p).dot(cp.d) * cp.d;
+            }
+            h.origin = at - (at - f.p).dot(f.d) * f.d;
             h.axis = f.d;
         } else if ((a == "point" && (b == "line" || b == "cylinder")) || (a == "plane" && b == "cylinder")) {
             h.origin = f.p + (anchor - f.p).dot(f.d) * f.d;
@@ -125,11 +132,18 @@ private:
     {
         const Constraint& c = mS.constraints[index];
         const Placed ref = fixed(c.fixed);
+        // The direction pair it turns about: the one most across the reference (a fitted reference is
+        // only nearly across), those before the spin first.
         const Constraint* pair = nullptr;
-        for (size_t k = 0; k < mS.constraints.size(); ++k)
-            if (isDirectionPair(mS.constraints[k]) && std::abs(fixed(mS.constraints[k].fixed).d.dot(ref.d)) < 1e-6 &&
-                (!pair || k < index))
-                pair = &mS.constraints[k];
+        double best = 0.5;
+        for (int before = 1; before >= 0 && !pair; --before)
+            for (size_t k = 0; k < mS.constraints.size(); ++k) {
+                const double along = std::abs(fixed(mS.constraints[k].fixed).d.dot(ref.d));
+                if (isDirectionPair(mS.constraints[k]) && (k < index) == bool(before) && along < best) {
+                    best = along;
+                    pair = &mS.constraints[k];
+                }
+            }
         if (!pair) return false;
         const Placed axis = fixed(pair->fixed);
         const Vec3 zero = across(ref.d, axis.d, axis.d.unitOrthogonal());

@@ -8,6 +8,7 @@
 #include <osg/Geode>
 #include <osg/MatrixTransform>
 #include <osg/Shape>
+#include <osg/StateSet>
 
 #include <cmath>
 #include <functional>
@@ -135,14 +136,29 @@ void SceneBuilder::rebuildRobot()
     const Pose root = mPreview->rootPose();
     const int cur = mPreview->current();
     const bool failed = cur >= 0 && !mPreview->solutions()[size_t(cur)].solved;
-    const osg::Vec4 colour = failed ? osg::Vec4(0.9f, 0.35f, 0.3f, 0.9f) : osg::Vec4(0.78f, 0.8f, 0.84f, 1.f);
+    // A failed pose is drawn red; when a collision failed it, the colliding pair is drawn brighter.
+    const QString reason = failed ? mPreview->solutions()[size_t(cur)].reason : QString();
+    auto inCollision = [&](const std::string& name) {
+        return reason.startsWith(QLatin1String("collision ")) &&
+               reason.mid(10).split(QStringLiteral(" - ")).contains(QString::fromStdString(name));
+    };
+    const osg::Vec4 normal(0.78f, 0.8f, 0.84f, 1.f), red(0.9f, 0.35f, 0.3f, 0.9f), hit(1.f, 0.1f, 0.05f, 1.f);
     for (size_t i = 0; i < model.links.size(); ++i) {
         for (const LinkShape& shape : model.links[i].visuals) {
             osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(root * links[i] * shape.origin));
             x->setName("robot:" + model.links[i].name);
-            x->addChild(shapeGeode(shape, colour));
+            x->addChild(shapeGeode(shape, inCollision(model.links[i].name) ? hit : failed ? red : normal));
             mRobot->addChild(x);
         }
+    }
+    // The operator's obstacles, draggable ("obstacle:K").
+    const auto& obstacles = mPreview->obstacles();
+    for (size_t k = 0; k < obstacles.size(); ++k) {
+        const SceneObject& o = obstacles[k];
+        osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(o.pose * o.shape.origin));
+        x->setName(obstacleNodeName(k));
+        x->addChild(shapeGeode(o.shape, inCollision(o.name) ? hit : osg::Vec4(0.95f, 0.62f, 0.2f, 0.8f)));
+        mRobot->addChild(x);
     }
     // The hand frame the skill places, drawn at the tip.
     const Pose hand = mPreview->basePose() * forwardKinematics(chain, mPreview->currentJoints());
@@ -281,10 +297,49 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
     buildOverlay(doc);
 }
 
+// The constraint values' handles ("handle:K", spheres to drag) and what they span: a range's segment
+// or arc, a single value's radius.
+void SceneBuilder::addHandles(const SkillState& skill)
+{
+    mHandles = constraintHandles(skill, *mFixedWorld);
+    const osg::Vec4 handleColour(1.f, 0.55f, 0.1f, 1.f), guideColour(1.f, 0.7f, 0.3f, 0.9f);
+    osg::ref_ptr<osg::Group> handles = new osg::Group;
+    // Over everything, as a manipulator's handles are: drawn last, without the depth test.
+    osg::StateSet* state = handles->getOrCreateStateSet();
+    state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+    state->setRenderBinDetails(100, "RenderBin");
+    osg::ref_ptr<osg::Geode> guides = new osg::Geode;
+    for (size_t k = 0; k < mHandles.size(); ++k) {
+        const ConstraintHandle& h = mHandles[k];
+        osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(osg::Matrixd::translate(shapes::toOsg(h.position)));
+        x->setName(handleNodeName(k));
+        osg::ref_ptr<osg::Geode> ball = new osg::Geode;
+        ball->addDrawable(shapes::solid(new osg::Sphere({0, 0, 0}, 0.005f), handleColour));
+        x->addChild(ball);
+        handles->addChild(x);
+        if (h.end == ConstraintHandle::End::Min) continue;  // drawn with its Max
+        const bool range = h.end == ConstraintHandle::End::Max && k > 0 && mHandles[k - 1].constraint == h.constraint;
+        const double from = range ? mHandles[k - 1].value : 0, to = h.value;
+        std::vector<Vec3> pts;
+        if (h.shape == ConstraintHandle::Shape::Line) {
+            pts = {h.origin + h.axis * (from + h.offset), h.position};
+        } else {
+            for (int i = 0; i <= 48; ++i) {
+                const double a = from + (to - from) * i / 48;
+                pts.push_back(h.origin + h.radius * (std::cos(a) * h.zero + std::sin(a) * h.axis.cross(h.zero)));
+            }
+        }
+        guides->addDrawable(shapes::lines(pts, guideColour, 2.5f, GL_LINE_STRIP));
+    }
+    handles->addChild(guides);
+    mOverlay->addChild(handles);
+}
+
 void SceneBuilder::buildOverlay(const ProjectDocument& doc)
 {
     mOverlay->removeChildren(0, mOverlay->getNumChildren());
     mManifold.clear();
+    mHandles.clear();
     auto skill = doc.skill();
     if (!skill || !skill->nullspace || !mFixedWorld) return;
     const Pose W = *mFixedWorld;
@@ -349,6 +404,7 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
         g->addDrawable(shapes::surface(mManifold, n + 1, n + 1, surfaceColour));
     }
     mOverlay->addChild(g);
+    addHandles(*skill);
 
     // Sampled orientations: small frames at poses drawn from the nullspace (rotation cones and arcs).
     Rng rng(7);

@@ -4,6 +4,7 @@
 // where the fixed frame is now (the fitted poses coloured by residual, the manifold as a translucent
 // surface or curve, sampled orientations as small frames). CPU-only: safe outside GL callbacks.
 #include "document/project_document.h"
+#include "viewport/constraint_handles.h"
 
 #include "nss/mesh.h"
 #include "nss/robot_model.h"
@@ -47,8 +48,13 @@ public:
     std::optional<Pose> fixedFrameWorld() const { return mFixedWorld; }
     // The manifold as drawn (world points of its surface or curve), for tests and picking.
     const std::vector<Vec3>& manifoldPoints() const { return mManifold; }
-    // The names picking reports: "body:NAME" for bodies and their objects.
+    // The constraint handles drawn (world positions where the fixed frame is now).
+    const std::vector<ConstraintHandle>& handles() const { return mHandles; }
+    // The names picking reports: "body:NAME" for bodies and their objects, "handle:K" for handles()[K],
+    // "obstacle:K" for the robot preview's obstacles()[K].
     static std::string bodyNodeName(const std::string& body) { return "body:" + body; }
+    static std::string handleNodeName(size_t k) { return "handle:" + std::to_string(k); }
+    static std::string obstacleNodeName(size_t k) { return "obstacle:" + std::to_string(k); }
 
 private:
     osg::ref_ptr<osg::Group> mRoot, mStatic, mFrame, mOverlay, mRobot;
@@ -56,8 +62,10 @@ private:
     std::map<std::string, Mesh> mMeshCache;  // per resolved path ("" entries: failed to load)
     std::optional<Pose> mFixedWorld;
     std::vector<Vec3> mManifold;
+    std::vector<ConstraintHandle> mHandles;
     RelativePoses mData;
     void buildOverlay(const ProjectDocument& doc);
+    void addHandles(const SkillState& skill);
     osg::ref_ptr<osg::Geode> shapeGeode(const LinkShape& shape, const osg::Vec4& colour);
     void addTask(const TaskSequence& task, int step, const Pose& hand);
     osg::Group* group(Layer l) const

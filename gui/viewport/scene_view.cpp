@@ -147,19 +147,15 @@ std::optional<QPointF> SceneView::project(const Vec3& world) const
 
 Vec3 SceneView::unproject(const QPointF& pos, const Vec3& reference) const
 {
-    const osg::Matrixd view = mManipulator->getInverseMatrix();
-    const osg::Matrixd inverse = osg::Matrixd::inverse(view * mViewer->getCamera()->getProjectionMatrix());
-    const double x = 2 * pos.x() / std::max(1, width()) - 1, y = 1 - 2 * pos.y() / std::max(1, height());
-    const osg::Vec3d nearP = osg::Vec3d(x, y, -1) * inverse, farP = osg::Vec3d(x, y, 1) * inverse;
     osg::Vec3d eye, centre, up;
     mManipulator->getTransformation(eye, centre, up);
-    osg::Vec3d normal = centre - eye;
-    normal.normalize();
-    const osg::Vec3d ref(reference.x(), reference.y(), reference.z()), dir = farP - nearP;
-    const double denom = dir * normal;
+    osg::Vec3d n = centre - eye;
+    n.normalize();
+    const Vec3 normal(n.x(), n.y(), n.z());
+    const Ray r = ray(pos);
+    const double denom = r.direction.dot(normal);
     if (std::abs(denom) < 1e-12) return reference;
-    const osg::Vec3d hit = nearP + dir * (((ref - nearP) * normal) / denom);
-    return Vec3(hit.x(), hit.y(), hit.z());
+    return r.origin + r.direction * ((reference - r.origin).dot(normal) / denom);
 }
 
 QString SceneView::pick(const QPointF& pos)
@@ -172,10 +168,27 @@ QString SceneView::pick(const QPointF& pos)
     mViewer->getCamera()->setViewMatrix(mManipulator->getInverseMatrix());
     mViewer->getCamera()->accept(visitor);
     if (!hit->containsIntersections()) return {};
-    for (const auto& h : hit->getIntersections())
+    // Handles are drawn over everything: one anywhere under the cursor wins; else the nearest named node.
+    auto named = [&](const osgUtil::LineSegmentIntersector::Intersection& h, std::initializer_list<const char*> kinds) {
         for (auto it = h.nodePath.rbegin(); it != h.nodePath.rend(); ++it)
-            if ((*it)->getName().rfind("body:", 0) == 0) return QString::fromStdString((*it)->getName());
+            for (const char* kind : kinds)
+                if ((*it)->getName().rfind(kind, 0) == 0) return QString::fromStdString((*it)->getName());
+        return QString();
+    };
+    for (const auto& h : hit->getIntersections())
+        if (QString n = named(h, {"handle:"}); !n.isEmpty()) return n;
+    for (const auto& h : hit->getIntersections())
+        if (QString n = named(h, {"body:", "obstacle:"}); !n.isEmpty()) return n;
     return {};
+}
+
+Ray SceneView::ray(const QPointF& pos) const
+{
+    const osg::Matrixd inverse = osg::Matrixd::inverse(mManipulator->getInverseMatrix() * mViewer->getCamera()->getProjectionMatrix());
+    const double x = 2 * pos.x() / std::max(1, width()) - 1, y = 1 - 2 * pos.y() / std::max(1, height());
+    const osg::Vec3d nearP = osg::Vec3d(x, y, -1) * inverse, farP = osg::Vec3d(x, y, 1) * inverse;
+    const osg::Vec3d d = farP - nearP;
+    return {Vec3(nearP.x(), nearP.y(), nearP.z()), Vec3(d.x(), d.y(), d.z()).normalized()};
 }
 
 namespace {
@@ -196,10 +209,14 @@ int osgButton(Qt::MouseButton b)
 void SceneView::mousePressEvent(QMouseEvent* e)
 {
     mPressAt = e->localPos();
-    if (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ControlModifier)) {
-        mDragging = true;
-        emit dragStarted(e->localPos());
-        return;
+    if (e->button() == Qt::LeftButton) {
+        const bool hand = e->modifiers() & Qt::ControlModifier;
+        const QString what = hand ? QString() : pick(e->localPos());
+        if (hand || what.startsWith(QLatin1String("handle:")) || what.startsWith(QLatin1String("obstacle:"))) {
+            mDragging = true;
+            emit dragStarted(e->localPos(), what);
+            return;
+        }
     }
     mWindow->getEventQueue()->mouseButtonPress(float(e->localPos().x() * ratio()),
                                                float((height() - e->localPos().y()) * ratio()), osgButton(e->button()));

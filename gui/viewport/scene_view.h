@@ -1,6 +1,8 @@
 #pragma once
 // The 3D view: an OpenSceneGraph viewer embedded in a QOpenGLWidget (single-threaded, repainted on
 // demand, HiDPI-aware, the default FBO set on every paint: see STYLE.md's Qt + OSG pitfalls).
+#include "viewport/constraint_handles.h"
+
 #include "nss/json_util.h"
 #include "nss/pose.h"
 
@@ -40,15 +42,19 @@ public:
 
     // The widget (logical) pixel where a world point appears; nullopt when behind the camera.
     std::optional<QPointF> project(const Vec3& world) const;
-    // The name of the first named node under a widget (logical) pixel: "body:Cup", or "" for none.
+    // The name of the nearest named node under a widget (logical) pixel: "body:Cup", "handle:3",
+    // "obstacle:Box", or "" for none.
     QString pick(const QPointF& position);
     // The world point under a widget pixel on the plane through `reference` facing the camera.
     Vec3 unproject(const QPointF& position, const Vec3& reference) const;
+    // The line of sight through a widget pixel.
+    Ray ray(const QPointF& position) const;
 
 signals:
     void picked(const QString& name);
-    // Ctrl+left-drag: the operator pulls something (the robot's hand) instead of turning the camera.
-    void dragStarted(const QPointF& at);
+    // A left-drag that pulls something instead of turning the camera: a handle or an obstacle under the
+    // cursor (`what` is its name), or with Ctrl the robot's hand (`what` is "").
+    void dragStarted(const QPointF& at, const QString& what);
     void dragMoved(const QPointF& at);
     void dragFinished();
 

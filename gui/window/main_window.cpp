@@ -11,6 +11,7 @@
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
 #include "window/preferences_dialog.h"
+#include "window/view_drag.h"
 
 #include "nss/error.h"
 #include "nss/motive_csv.h"
@@ -34,6 +35,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTableView>
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -178,15 +180,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     connect(mRobot, &RobotPreview::placementChanged, this, &MainWindow::homeCamera);
     connect(mRobot, &RobotPreview::placementChanged, this, rebuildRobot);
     connect(mRobot, &RobotPreview::currentChanged, this, rebuildRobot);
-    // Shared control: Ctrl+drag pulls the robot's hand; it follows inside the skill's nullspace.
-    connect(mView, &SceneView::dragStarted, this, [this](const QPointF& at) {
-        mDragHand.reset();
-        if (!mRobot->hasRobot() || !mDoc.skill() || !mDoc.skill()->nullspace || !mScene->fixedFrameWorld()) return;
-        mDragHand = mRobot->handWorld();
-        mDragFrom = at;
-    });
-    connect(mView, &SceneView::dragMoved, this, &MainWindow::dragHand);
-    connect(mView, &SceneView::dragFinished, this, [this] { mDragHand.reset(); });
+    // Dragging a handle, an obstacle, or with Ctrl the robot's hand (shared control).
+    auto* drag = new ViewDrag(*mView, *mScene, mDoc, *mRobot, this);
+    connect(mView, &SceneView::dragStarted, drag, &ViewDrag::start);
+    connect(mView, &SceneView::dragMoved, drag, &ViewDrag::move);
+    connect(mView, &SceneView::dragFinished, drag, &ViewDrag::finish);
+    connect(drag, &ViewDrag::status, mStatus, &QLabel::setText);
+    connect(drag, &ViewDrag::constraintGrabbed, this, [this](int row) { mConstraintPanel->view()->selectRow(row); });
+    connect(mRobot, &RobotPreview::obstaclesChanged, this, rebuildRobot);
     connect(mView, &SceneView::picked, this, [this](const QString& name) {
         const QString body = name.section(':', 1);
         mTakesPanel->selectBody(body);
@@ -237,6 +238,9 @@ MainWindow::~MainWindow()
     mRobot->wait();
     mRunner->cancel();
     mRunner->wait();
+    // The panels read the document, a member: they go first (QWidget deletes its children only after
+    // the members are gone, and hiding them asks the table for its cells).
+    qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
 }
 
 void MainWindow::buildMenus()
@@ -592,18 +596,6 @@ void MainWindow::homeCamera()
     if (lo.x() > hi.x()) return;
     mView->homeOn(0.5 * (lo + hi), 0.5 * (hi - lo).norm());
     mHomed = true;
-}
-
-void MainWindow::dragHand(const QPointF& to)
-{
-    auto fixed = mScene->fixedFrameWorld();
-    if (!mDragHand || !fixed || !mDoc.skill() || !mDoc.skill()->nullspace) return;
-    const Vec3 delta = mView->unproject(to, mDragHand->t) - mView->unproject(mDragFrom, mDragHand->t);
-    Pose desired = *mDragHand;
-    desired.t += delta;
-    const RobotSolution r = mRobot->follow(*mDoc.skill()->nullspace, *fixed, desired);
-    mStatus->setText(r.solved ? tr("The hand follows inside the skill's nullspace")
-                              : tr("Cannot follow: %1").arg(r.reason));
 }
 
 QString MainWindow::autosavePath()

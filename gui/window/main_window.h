@@ -100,8 +100,6 @@ private:
     bool mLoadCancelled = false;
     void loadTakeInBackground(const QString& path);
     bool mHomed = false;
-    std::optional<Pose> mDragHand;  // the hand where a Ctrl+drag began
-    QPointF mDragFrom;
 
     void buildMenus();
     void refreshTitle();
@@ -117,7 +115,6 @@ private:
     void autosave();
     void fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request);
     void homeCamera();
-    void dragHand(const QPointF& to);
     ViewState viewState() const;
 };
 

@@ -6,6 +6,7 @@
 
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
+#include "viewport/scene_builder.h"
 #include "window/main_window.h"
 
 #include <QDockWidget>
@@ -37,6 +38,11 @@ int main(int argc, char** argv)
     w.robotPanel()->solve();
     if (!solved.wait(60000)) return 1;
     w.robotPreview().setCurrent(3);
+    // An obstacle between the arm and the cup, the pose re-solved around it.
+    w.robotPanel()->addObstacle();
+    const auto fixed = w.sceneBuilder().fixedFrameWorld();
+    if (!fixed) return 1;
+    w.robotPreview().moveObstacle(0, w.robotPreview().obstacles()[0].pose, w.document().skill()->nullspace.get(), *fixed);
     QTest::qWait(300);
     w.grab().save(out + QStringLiteral("/robot-preview.png"));
     QSignalSpy taskSolved(&w.robotPreview(), &nss::gui::RobotPreview::solved);

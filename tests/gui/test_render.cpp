@@ -2,13 +2,18 @@
 // where the projection says it is, picking, and resizing. Skips only where no GL context exists.
 #include "gui_test_main.h"
 
+#include "panels/constraint_panel.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
+#include "undo/document_commands.h"
+
+#include "nss/collision.h"
 #include "window/main_window.h"
 
 #include <QImage>
+#include <QTableView>
 
 using namespace nss;
 using namespace nss::gui;
@@ -23,6 +28,8 @@ private slots:
     void pickingSelectsTheBodyUnderTheCursor();
     void resizingKeepsRenderingRight();
     void draggingTheHandFollowsInsideTheNullspace();
+    void draggingAHandleEditsItsConstraintInOneUndoStep();
+    void draggingAnObstacleReSolvesTheGraspAroundIt();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -188,6 +195,123 @@ void TestRender::draggingTheHandFollowsInsideTheNullspace()
     QVERIFY((after.t - before.t).norm() > 0.005);
     const PoseResidual r = mWindow->document().skill()->nullspace->residual(fixed.inverse() * after);
     QVERIFY(r.translation < 1e-3 && r.rotation < 1e-2);
+}
+
+void TestRender::draggingAHandleEditsItsConstraintInOneUndoStep()
+{
+    SceneView* view = mWindow->sceneView();
+    grab();
+    ProjectDocument& doc = mWindow->document();
+    const auto& handles = mWindow->sceneBuilder().handles();
+    QVERIFY2(handles.size() >= 5, qPrintable(QString("%1 handles for %2 constraints").arg(handles.size()).arg(doc.skill()->constraints.size())));  // the grasp: stand-off, height range, spin range
+    // The height range's upper end: a line handle with a range.
+    int k = -1;
+    for (size_t i = 0; i < handles.size(); ++i)
+        if (handles[i].shape == ConstraintHandle::Shape::Line && handles[i].end == ConstraintHandle::End::Max) k = int(i);
+    QVERIFY(k >= 0);
+    const ConstraintHandle h = handles[size_t(k)];
+    const auto at = view->project(h.position), down = view->project(h.position - 0.02 * h.axis);
+    QVERIFY(at && down);
+    QCOMPARE(view->pick(*at), QString::fromStdString(SceneBuilder::handleNodeName(size_t(k))));
+    const Json camera = view->cameraJson();
+    const int steps = doc.undoStack()->count();
+    const auto before = doc.skill();
+    // Drag it 2 cm down its line in four moves: the range's end follows, one undo step, the camera stays.
+    QTest::mousePress(view, Qt::LeftButton, {}, at->toPoint());
+    QPointF to;
+    for (int m = 1; m <= 4; ++m) {
+        to = *at + (*down - *at) * (m / 4.0);
+        QMouseEvent move(QEvent::MouseMove, to, Qt::LeftButton, Qt::LeftButton, {});
+        QApplication::sendEvent(view, &move);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, {}, to.toPoint());
+    QCOMPARE(doc.undoStack()->count(), steps + 1);
+    // The constraint dragged is the one selected in the inspector.
+    QCOMPARE(mWindow->constraintPanel()->view()->currentIndex().row(), int(h.constraint));
+    const Constraint& edited = doc.skill()->constraints[h.constraint];
+    const double expected = *draggedValue(h, view->ray(to));
+    QVERIFY2(std::abs(edited.max - expected) < 1e-12, qPrintable(QString("%1 vs %2").arg(edited.max).arg(expected)));
+    QVERIFY(std::abs(edited.max - (h.value - 0.02)) < 0.002);  // 2 cm down, to the pixel
+    QCOMPARE(edited.min, before->constraints[h.constraint].min);
+    QCOMPARE(view->cameraJson(), camera);
+    // The handle is redrawn where it was dropped, and the grasps reach no higher.
+    QVERIFY(std::abs((mWindow->sceneBuilder().handles()[size_t(k)].position - h.position).dot(h.axis) - (edited.max - h.value)) < 1e-9);
+    // A second drag is a second undo step; undo takes both back.
+    QTest::mousePress(view, Qt::LeftButton, {}, view->project(mWindow->sceneBuilder().handles()[size_t(k)].position)->toPoint());
+    QMouseEvent move(QEvent::MouseMove, *at, Qt::LeftButton, Qt::LeftButton, {});
+    QApplication::sendEvent(view, &move);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, at->toPoint());
+    QCOMPARE(doc.undoStack()->count(), steps + 2);
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    QCOMPARE(doc.skill(), before);
+}
+
+void TestRender::draggingAnObstacleReSolvesTheGraspAroundIt()
+{
+    SceneView* view = mWindow->sceneView();
+    grab();
+    RobotPanel* panel = mWindow->robotPanel();
+    RobotPreview& robot = mWindow->robotPreview();
+    QVERIFY(panel->chooseRobot(1));
+    QSignalSpy solved(&robot, &RobotPreview::solved);
+    panel->solve();
+    QVERIFY(solved.wait(60000));
+    QVERIFY(robot.solutions()[size_t(robot.current())].solved);
+    panel->addObstacle();
+    QCOMPARE(robot.obstacles().size(), size_t(1));
+    grab();
+    const Eigen::VectorXd q0 = robot.currentJoints();
+    const Pose box = robot.obstacles()[0].pose;
+    // Where to drag it: towards a link of the arm as it stands now (the upper arm and beyond), at the
+    // box's height, to 8 mm past where it would first touch the arm had the arm not moved.
+    const std::vector<Pose> links = linkPoses(*robot.chain(), q0);
+    auto collidesAt = [&](const Pose& world, const Eigen::VectorXd& q) {
+        SceneObject o = robot.obstacles()[0];
+        o.pose = robot.basePose().inverse() * world;
+        CollisionWorld w(*robot.chain(), {o});
+        auto hit = w.firstCollision(q);
+        return hit && (hit->first == o.name || hit->second == o.name);
+    };
+    std::optional<Pose> target;
+    for (size_t l = 2; l < links.size() && !target; ++l) {
+        const Vec3 p = robot.rootPose() * links[l].t;
+        const Vec3 towards = Vec3(p.x(), box.t.y(), p.z()) - box.t;
+        for (double s = 0; s < towards.norm() && !target; s += 0.001) {
+            Pose t = box;
+            t.t += towards.normalized() * s;
+            if (collidesAt(t, q0)) {
+                t.t += towards.normalized() * 0.008;
+                target = t;
+            }
+        }
+    }
+    QVERIFY2(target, "no link of the arm at the obstacle's height");
+    const auto from = view->project(box.t), to = view->project(target->t);
+    QVERIFY(from && to);
+    QCOMPARE(view->pick(*from), QStringLiteral("obstacle:0"));
+    // Dragged in small steps, as a hand drags: each re-solves from the pose before.
+    QTest::mousePress(view, Qt::LeftButton, {}, from->toPoint());
+    const int steps = std::max(2, int((target->t - box.t).norm() / 0.002));
+    for (int k = 1; k <= steps; ++k) {
+        QMouseEvent move(QEvent::MouseMove, *from + (*to - *from) * (double(k) / steps), Qt::LeftButton, Qt::LeftButton, {});
+        QApplication::sendEvent(view, &move);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, {}, to->toPoint());
+    // The obstacle is where it was dropped (over the floor plane), in the way of the old pose...
+    const Pose moved = robot.obstacles()[0].pose;
+    QVERIFY2((moved.t - target->t).norm() < 0.005, qPrintable(QString::number((moved.t - target->t).norm())));
+    QVERIFY(collidesAt(moved, q0));
+    // ...and the grasp has re-solved around it, still inside the skill's nullspace.
+    const RobotSolution& now = robot.solutions()[size_t(robot.current())];
+    QVERIFY2(now.solved, qPrintable(now.reason));
+    QVERIFY(!collidesAt(moved, now.q));
+    QVERIFY((now.q - q0).norm() > 1e-3);
+    const Pose fixed = *mWindow->sceneBuilder().fixedFrameWorld();
+    const PoseResidual r = mWindow->document().skill()->nullspace->residual(fixed.inverse() * robot.handWorld());
+    QVERIFY(r.translation < 1e-3 && r.rotation < 1e-2);
+    panel->clearObstacles();
+    QVERIFY(robot.obstacles().empty());
 }
 
 NSS_GUI_TEST_MAIN(TestRender)
