@@ -33,6 +33,14 @@
         <source>Choose Frames</source>
         <translation>Koordinatensysteme wählen</translation>
     </message>
+    <message>
+        <source>There is no such constraint</source>
+        <translation>Diese Bedingung gibt es nicht</translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation>%1 bearbeiten</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::CandidatePlot</name>
@@ -107,10 +115,6 @@
     <message>
         <source>Not a number: %1</source>
         <translation>Keine Zahl: %1</translation>
-    </message>
-    <message>
-        <source>Edit %1</source>
-        <translation>%1 bearbeiten</translation>
     </message>
     <message>
         <source>mm/turn</source>
@@ -463,14 +467,6 @@
         <translation>R&amp;oboter zeigen</translation>
     </message>
     <message>
-        <source>The hand follows inside the skill&apos;s nullspace</source>
-        <translation>Die Hand folgt innerhalb des Nullraums der Fertigkeit</translation>
-    </message>
-    <message>
-        <source>Cannot follow: %1</source>
-        <translation>Kann nicht folgen: %1</translation>
-    </message>
-    <message>
         <source>Reading %1…</source>
         <translation>%1 wird gelesen…</translation>
     </message>
@@ -596,6 +592,22 @@
         <source>Tip link (the hand)</source>
         <translation>Endglied (die Hand)</translation>
     </message>
+    <message>
+        <source>Add Obstacle</source>
+        <translation>Hindernis hinzufügen</translation>
+    </message>
+    <message>
+        <source>Put a box between the robot and the object; drag it in the 3D view and the pose re-solves around it inside the skill&apos;s nullspace</source>
+        <translation>Stellt einen Quader zwischen Roboter und Objekt; ziehen Sie ihn in der 3D-Ansicht, und die Pose wird um ihn herum im Nullraum der Fertigkeit neu gelöst</translation>
+    </message>
+    <message>
+        <source>Remove Obstacles</source>
+        <translation>Hindernisse entfernen</translation>
+    </message>
+    <message>
+        <source>Drag the obstacle in the 3D view: the pose re-solves around it</source>
+        <translation>Ziehen Sie das Hindernis in der 3D-Ansicht: die Pose wird um es herum neu gelöst</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TakesPanel</name>
@@ -655,6 +667,41 @@
     <message>
         <source>Add Demonstration Here</source>
         <translation>Demonstration hier hinzufügen</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::ViewDrag</name>
+    <message>
+        <source>The hand follows inside the skill&apos;s nullspace</source>
+        <translation>Die Hand folgt im Nullraum der Fertigkeit</translation>
+    </message>
+    <message>
+        <source>Cannot follow: %1</source>
+        <translation>Kann nicht folgen: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3</source>
+        <translation>%1: %2 %3</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>Abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>The pose re-solves around %1 inside the skill&apos;s nullspace</source>
+        <translation>Die Pose wird um %1 herum im Nullraum der Fertigkeit neu gelöst</translation>
+    </message>
+    <message>
+        <source>Blocked: %1</source>
+        <translation>Blockiert: %1</translation>
     </message>
 </context>
 </TS>

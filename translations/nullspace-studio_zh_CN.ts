@@ -33,6 +33,14 @@
         <source>Choose Frames</source>
         <translation>选择坐标系</translation>
     </message>
+    <message>
+        <source>There is no such constraint</source>
+        <translation>没有这个约束</translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation>编辑%1</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::CandidatePlot</name>
@@ -105,10 +113,6 @@
     <message>
         <source>Not a number: %1</source>
         <translation>不是数字：%1</translation>
-    </message>
-    <message>
-        <source>Edit %1</source>
-        <translation>编辑 %1</translation>
     </message>
     <message>
         <source>mm/turn</source>
@@ -461,14 +465,6 @@
         <translation>显示机器人(&amp;O)</translation>
     </message>
     <message>
-        <source>The hand follows inside the skill&apos;s nullspace</source>
-        <translation>手在技能的零空间内跟随</translation>
-    </message>
-    <message>
-        <source>Cannot follow: %1</source>
-        <translation>无法跟随：%1</translation>
-    </message>
-    <message>
         <source>Reading %1…</source>
         <translation>正在读取 %1…</translation>
     </message>
@@ -594,6 +590,22 @@
         <source>Tip link (the hand)</source>
         <translation>末端连杆（手）</translation>
     </message>
+    <message>
+        <source>Add Obstacle</source>
+        <translation>添加障碍物</translation>
+    </message>
+    <message>
+        <source>Put a box between the robot and the object; drag it in the 3D view and the pose re-solves around it inside the skill&apos;s nullspace</source>
+        <translation>在机器人和物体之间放一个箱子；在三维视图中拖动它，位姿会在技能的零空间内绕开它重新求解</translation>
+    </message>
+    <message>
+        <source>Remove Obstacles</source>
+        <translation>移除障碍物</translation>
+    </message>
+    <message>
+        <source>Drag the obstacle in the 3D view: the pose re-solves around it</source>
+        <translation>在三维视图中拖动障碍物：位姿会绕开它重新求解</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TakesPanel</name>
@@ -651,6 +663,41 @@
     <message>
         <source>Add Demonstration Here</source>
         <translation>在此添加演示</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::ViewDrag</name>
+    <message>
+        <source>The hand follows inside the skill&apos;s nullspace</source>
+        <translation>手在技能的零空间内跟随</translation>
+    </message>
+    <message>
+        <source>Cannot follow: %1</source>
+        <translation>无法跟随：%1</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3</source>
+        <translation>%1：%2 %3</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>已拒绝：%1</translation>
+    </message>
+    <message>
+        <source>The pose re-solves around %1 inside the skill&apos;s nullspace</source>
+        <translation>位姿在技能的零空间内绕开%1重新求解</translation>
+    </message>
+    <message>
+        <source>Blocked: %1</source>
+        <translation>受阻：%1</translation>
     </message>
 </context>
 </TS>
