@@ -7,6 +7,16 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${NSS_DATA}/robots)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/demos/ DESTINATION ${NSS_DATA}/demos
         PATTERN "*.sh" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/objects/ DESTINATION ${NSS_DATA}/objects)
+# The task sequences name their robot by a path relative to the file: ../../../robots from
+# resources/tasks/tea in the source tree, ../../robots from DATA/tasks/tea where they are installed.
+file(GLOB_RECURSE NSS_TASK_FILES RELATIVE ${PROJECT_SOURCE_DIR}/resources/tasks ${PROJECT_SOURCE_DIR}/resources/tasks/*)
+foreach(f ${NSS_TASK_FILES})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/tasks/${f})
+  file(READ ${PROJECT_SOURCE_DIR}/resources/tasks/${f} _text)
+  string(REPLACE "\"../../../robots/" "\"../../robots/" _text "${_text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tasks/${f} "${_text}")
+endforeach()
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tasks/ DESTINATION ${NSS_DATA}/tasks)
 install(FILES ${NSS_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${NSS_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/nullspace-studio.svg

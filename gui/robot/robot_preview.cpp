@@ -240,10 +240,18 @@ RobotSolution RobotPreview::moveObstacle(int index, const Pose& world, const Nul
     mObstacles[size_t(index)].pose = world;
     rebuildWorld();
     emit obstaclesChanged();
-    if (!mChain || !skill) return r;
+    return skill ? resolveCurrent(*skill, fixedWorld) : r;
+}
+
+RobotSolution RobotPreview::resolveCurrent(const NullspaceModel& skill, const Pose& fixedWorld)
+{
+    RobotSolution r;
+    if (!mChain || mCurrent < 0 || mTask) return r;
+    cancel();
+    wait();
     Rng rng(23);
     const Eigen::VectorXd from = currentJoints();
-    const PrioritySolution s = solvePrioritised(*mChain, *mWorld, *skill, mBase.inverse() * fixedWorld, from, rng);
+    const PrioritySolution s = solvePrioritised(*mChain, *mWorld, skill, mBase.inverse() * fixedWorld, from, rng);
     r.solved = s.solved;
     r.q = s.solved ? s.q : from;
     r.reached = s.reached;

@@ -68,6 +68,10 @@ public:
     // The hand frame (the chain's TCP) in the world for the joints shown.
     Pose handWorld() const;
 
+    // Re-solves the pose shown for an edited skill (or a moved obstacle), inside its nullspace from the
+    // joints shown (least motion), and replaces it. Synchronous: milliseconds. No-op without a pose.
+    RobotSolution resolveCurrent(const NullspaceModel& skill, const Pose& fixedWorld);
+
     // Obstacles the operator places in the world (poses in the world): every solve avoids them.
     const std::vector<SceneObject>& obstacles() const { return mObstacles; }
     // Adds an upright box between the robot and the fixed object; returns its index.

@@ -168,6 +168,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
         rebuildFrame();
     };
     connect(&mDoc, &ProjectDocument::skillChanged, this, rebuildData);
+    // The robot preview follows an edit at once: the pose shown re-solved inside the new nullspace.
+    connect(&mDoc, &ProjectDocument::skillChanged, this, [this] {
+        auto skill = mDoc.skill();
+        auto fixed = mScene->fixedFrameWorld();
+        if (skill && skill->nullspace && fixed && mRobot->current() >= 0 && !mRobot->task() && !mRobot->isRunning())
+            mRobot->resolveCurrent(*skill->nullspace, *fixed);
+    });
     connect(&mDoc, &ProjectDocument::segmentsChanged, this, rebuildData);
     connect(&mDoc, &ProjectDocument::thresholdsChanged, this, rebuildFrame);
     connect(&mDoc, &ProjectDocument::filePathChanged, this, &MainWindow::refreshTitle);

@@ -1,6 +1,8 @@
 // Task sequences: reading SEQUENCE.json and solving its steps in order.
 #include "nss/task_sequence.h"
 
+#include "nss/priority_solver.h"
+
 #include "nss/error.h"
 #include "nss/skill_file.h"
 #include "nss/skill_solver.h"
@@ -106,11 +108,25 @@ std::vector<TaskStepResult> solveTaskSequence(const TaskSequence& task, const Ro
     Eigen::VectorXd q = makeChain(robot, task.base, task.tip, task.tcp).midpoint();
     SkillSolveOptions so;
     so.candidates = options.candidates;
+    so.attempts = options.attempts;
     for (const auto& step : task.steps) {
         if (options.cancel && options.cancel->load()) break;
         const KinematicChain chain = stepChain(task, robot, step);
         const CollisionWorld world(chain, task.scene);
-        const SkillSolution s = solveSkillPose(chain, world, *step.skill, step.fixedPose, q, rng, so);
+        SkillSolution s = solveSkillPose(chain, world, *step.skill, step.fixedPose, q, rng, so);
+        if (!s.solved) {
+            // Where little of the nullspace is reachable, random poses rarely land in it: the prioritised
+            // solve goes from the last joints to the nearest feasible pose of the set instead.
+            PrioritySolveOptions po;
+            po.sampledStarts = options.fallbackStarts;
+            po.timeoutMs = options.fallbackMs;
+            const PrioritySolution p = solvePrioritised(chain, world, *step.skill, step.fixedPose, q, rng, po);
+            if (p.solved) {
+                s.solved = true;
+                s.q = p.q;
+                s.reached = p.reached;
+            }
+        }
         TaskStepResult r;
         r.solved = s.solved;
         r.q = s.solved ? s.q : q;

@@ -589,6 +589,23 @@ TEST_F(Cli, TheBundledTeaTaskSolvesOnTheUr5)
     EXPECT_EQ(rows, 9);
 }
 
+TEST_F(Cli, TheBundledTeaTaskSolvesOnTheICub)
+{
+    // The iCub's left arm and torso (10 DoF) from its root link, the demonstrator's hand mapped onto
+    // the iKin palm frame (half a turn about x: the palm's z leaves the back of the hand).
+    const std::string tea = std::string(NSS_DEMOS) + "/../tasks/tea/tea.icub.json";
+    Outcome r = run("sequence " + tea + " -o " + path("plan.csv"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("solved 9 of 9 steps"), std::string::npos) << r.err;
+    std::istringstream in(slurp(path("plan.csv")));
+    std::string header, line;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("step,name,torso_pitch,torso_roll,torso_yaw,l_shoulder_pitch", 0), 0u) << header;
+    int rows = 0;
+    while (std::getline(in, line)) ++rows;
+    EXPECT_EQ(rows, 9);
+}
+
 TEST_F(Cli, FileNamesThatAreNotUtf8AreUsedAndNeverBreakTheJson)
 {
     const std::string take = path("take-\xff.csv"), skill = path("skill-\xfe.json");

@@ -98,6 +98,7 @@ private slots:
     void theEditorSpeaksGermanAndChinese();
     void theDemoProjectShowsItsFitReport();
     void theRobotPreviewSolvesTheSkillWhereTheCupIs();
+    void theTeaTaskPlaysStepByStep_data();
     void theTeaTaskPlaysStepByStep();
     void anyUrdfLoadsAsTheRobot();
     void largeTakesLoadInTheBackground();
@@ -514,29 +515,37 @@ void TestDocument::anyUrdfLoadsAsTheRobot()
     QCOMPARE(preview.chain()->dof(), 6);
 }
 
+void TestDocument::theTeaTaskPlaysStepByStep_data()
+{
+    QTest::addColumn<QString>("task");
+    QTest::newRow("UR5") << QStringLiteral("tea.ur5.json");
+    QTest::newRow("iCub left arm and torso") << QStringLiteral("tea.icub.json");
+}
+
 void TestDocument::theTeaTaskPlaysStepByStep()
 {
+    QFETCH(QString, task);
     MainWindow w;
     RobotPanel* panel = w.robotPanel();
     RobotPreview& preview = w.robotPreview();
     QSignalSpy solved(&preview, &RobotPreview::solved);
-    QVERIFY2(panel->openTask(QStringLiteral(NSS_TASKS) + "/tea/tea.ur5.json"), qPrintable(panel->status()));
+    QVERIFY2(panel->openTask(QStringLiteral(NSS_TASKS) + "/tea/" + task), qPrintable(panel->status()));
     QVERIFY(solved.wait(120000));
-    const TaskSequence& task = *preview.task();
-    QCOMPARE(preview.solutions().size(), task.steps.size());
-    QCOMPARE(panel->slider()->maximum(), int(task.steps.size()) - 1);
+    const TaskSequence& tea = *preview.task();
+    QCOMPARE(preview.solutions().size(), tea.steps.size());
+    QCOMPARE(panel->slider()->maximum(), int(tea.steps.size()) - 1);
     QVERIFY2(panel->status().contains(QStringLiteral("9 of 9 steps solved")), qPrintable(panel->status()));
     // Each step's joints put the step's constrained frame (the hand, or what it holds) in its skill's
     // nullspace where the step's fixed object stands.
-    for (size_t i = 0; i < task.steps.size(); ++i) {
+    for (size_t i = 0; i < tea.steps.size(); ++i) {
         panel->slider()->setValue(int(i));
         QCOMPARE(preview.current(), int(i));
-        QVERIFY2(panel->status().contains(QString::fromStdString(task.steps[i].name)), qPrintable(panel->status()));
+        QVERIFY2(panel->status().contains(QString::fromStdString(tea.steps[i].name)), qPrintable(panel->status()));
         const RobotSolution& s = preview.solutions()[i];
-        const KinematicChain chain = stepChain(task, *preview.model(), task.steps[i]);
-        const Pose relative = task.steps[i].fixedPose.inverse() * forwardKinematics(chain, s.q);
-        const PoseResidual r = task.steps[i].skill->residual(relative);
-        QVERIFY2(r.translation < 1e-3 && r.rotation < 1e-3, task.steps[i].name.c_str());
+        const KinematicChain chain = stepChain(tea, *preview.model(), tea.steps[i]);
+        const Pose relative = tea.steps[i].fixedPose.inverse() * forwardKinematics(chain, s.q);
+        const PoseResidual r = tea.steps[i].skill->residual(relative);
+        QVERIFY2(r.translation < 1e-3 && r.rotation < 1e-3, tea.steps[i].name.c_str());
     }
     QVERIFY(w.sceneBuilder().robotShapeCount() > 8);  // the robot, the task's table, the step's frames
     // A task file that is not one says so and leaves the panel usable.
@@ -587,6 +596,23 @@ void TestDocument::theRobotPreviewSolvesTheSkillWhereTheCupIs()
         panel->slider()->setValue(1);
         QCOMPARE(preview.current(), 1);
     }
+    // An edit moves the pose shown into the edited nullspace at once: the grasp band narrowed to 1 cm
+    // just above where the hand is now (so the old pose is outside it).
+    const auto before = w.document().skill();
+    int height = -1;
+    for (size_t i = 0; i < before->constraints.size(); ++i)
+        if (before->constraints[i].type == ConstraintType::Distance && before->constraints[i].fixed.geometry.type == "plane") height = int(i);
+    QVERIFY(height >= 0);
+    const Constraint& band = before->constraints[size_t(height)];
+    const Pose shown = at->inverse() * preview.basePose() * forwardKinematics(*preview.chain(), preview.currentJoints());
+    const double h = (shown * band.constrained.geometry.point - band.fixed.geometry.point).dot(band.fixed.geometry.direction);
+    QVERIFY(w.constraintPanel()->model()->setRange(height, (h + 0.005) * 1000, (h + 0.015) * 1000, false));
+    QVERIFY(w.document().skill()->nullspace->residual(shown).translation > 0.004);
+    const RobotSolution& followed = preview.solutions()[size_t(preview.current())];
+    QVERIFY2(followed.solved, qPrintable(followed.reason));
+    const Pose now = at->inverse() * preview.basePose() * forwardKinematics(*preview.chain(), followed.q);
+    const PoseResidual inEdited = w.document().skill()->nullspace->residual(now);
+    QVERIFY(inEdited.translation < 1e-3 && inEdited.rotation < 1e-3);
     // Three metres away the skill is out of reach, and the panel says so.
     preview.setBasePose(Pose{preview.basePose().R, preview.basePose().t + Vec3(3, 0, 0)});
     QSignalSpy solved(&preview, &RobotPreview::solved);

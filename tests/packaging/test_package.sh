@@ -1,7 +1,7 @@
 #!/bin/sh
 # The installed program works: cmake --install to a fresh prefix and the .deb (cpack, dependencies
 # from dpkg-shlibdeps) unpacked into a clean tree both run --version and a fit on their own demo
-# data; the desktop entry and the AppStream metainfo validate.
+# data and play the tea task on both robots; the desktop entry and the AppStream metainfo validate.
 # Usage: test_package.sh SOURCE_DIR BUILD_DIR
 set -eu
 SRC=$1
@@ -21,6 +21,11 @@ run_installed() {  # root-of-tree
     env -u DISPLAY "$exe" fit "$share/demos/grasp.csv" --fixed Cup --constrained Hand --objects "$share/objects/objects.json" \
         -o "$T/grasp.skill.json" 2>"$T/fit.err" || { cat "$T/fit.err"; fail "fit with the installed data"; }
     grep -q cylindrical "$T/fit.err" || fail "the installed fit did not find the grasp"
+    for robot in ur5 icub; do
+        env -u DISPLAY "$exe" sequence "$share/tasks/tea/tea.$robot.json" -o "$T/plan.csv" 2>"$T/seq.err" ||
+            { cat "$T/seq.err"; fail "the installed tea task on the $robot"; }
+        grep -q "solved 9 of 9 steps" "$T/seq.err" || fail "the installed tea task on the $robot: $(tail -1 "$T/seq.err")"
+    done
     [ -f "$1/share/man/man1/nullspace-studio.1" ] || fail "man page missing"
     [ -f "$1/share/applications/org.nullspacestudio.NullspaceStudio.desktop" ] || fail "desktop entry missing"
     [ -f "$1/share/metainfo/org.nullspacestudio.NullspaceStudio.metainfo.xml" ] || fail "metainfo missing"

@@ -54,6 +54,9 @@ struct TaskSolveOptions
 {
     unsigned long long seed = 1;
     int candidates = 5;                             // least motion: the nearest of five feasible poses
+    int attempts = 200;                             // sampled poses tried per step (a small reachable share)
+    int fallbackStarts = 20;                        // when sampling finds none: the prioritised solve's starts
+    double fallbackMs = 300;                        // ... and its time
     const std::atomic<bool>* cancel = nullptr;      // stops between steps
     std::function<void(size_t done)> progress;      // after each step
     bool stopAtFailure = true;                      // a plan is only as good as its first failing step
