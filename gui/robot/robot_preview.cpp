@@ -74,6 +74,9 @@ void RobotPreview::playTask(std::shared_ptr<const TaskSequence> task)
     UrdfOptions options;
     options.packagePaths = task->packagePaths;
     load(preset, options);
+    mObstacles.clear();  // the task brings its own scene
+    rebuildWorld();
+    emit obstaclesChanged();
     mTask = task;
     mBase = Pose{rotAxis(Vec3::UnitX(), -M_PI / 2), Vec3::Zero()};  // the base's z up Motive's y
     emit robotChanged();

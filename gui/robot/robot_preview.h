@@ -51,7 +51,8 @@ public:
 
     // A task sequence (the tea making): its robot loaded and stood upright at the world's origin, its
     // steps solved in order off the GUI thread (each from the previous step); the solutions are then
-    // the steps. Throws like setRobot. Loading a robot or solving a skill leaves the task.
+    // the steps; the operator's obstacles go (the task has its scene). Throws like setRobot. Loading a
+    // robot or solving a skill leaves the task.
     void playTask(std::shared_ptr<const TaskSequence> task);
     const TaskSequence* task() const { return mTask.get(); }
 

@@ -1,7 +1,7 @@
 // Writes the README's screenshots of the editor on the demo project (a maintainer tool, not a test):
 //   xvfb-run -a build/tests/make_screenshots docs/
 // main-window.png: the grasp project as it opens; robot-preview.png: the grasp solved on the UR5;
-// tea-task.png: the tea-making task on the UR5, at its pouring step.
+// tea-task.png, tea-task-icub.png: the tea-making task on the UR5 and the iCub, at the pouring step.
 #include "gui_test_main.h"
 
 #include "robot/robot_panel.h"
@@ -50,5 +50,10 @@ int main(int argc, char** argv)
     w.robotPanel()->slider()->setValue(2);
     QTest::qWait(300);
     w.grab().save(out + QStringLiteral("/tea-task.png"));
+    QSignalSpy icubSolved(&w.robotPreview(), &nss::gui::RobotPreview::solved);
+    if (!w.robotPanel()->openTask(QStringLiteral(NSS_TASKS "/tea/tea.icub.json")) || !icubSolved.wait(60000)) return 1;
+    w.robotPanel()->slider()->setValue(2);
+    QTest::qWait(300);
+    w.grab().save(out + QStringLiteral("/tea-task-icub.png"));
     return 0;
 }
