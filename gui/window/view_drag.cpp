@@ -72,6 +72,7 @@ void ViewDrag::moveHandle(const QPointF& to)
     const Constraint edited = withHandleValue(c, *mHandle, *v);
     if (edited.min == c.min && edited.max == c.max) return;
     const QString refused = pushConstraintEdit(mDoc, mHandle->constraint, edited, (mSerial << 16) | long(mHandle->constraint));
+    emit constraintGrabbed(int(mHandle->constraint));  // again: the edit has reset the table
     const bool angle = c.type == ConstraintType::Angle;
     const double shown = angle ? *v * 180 / M_PI : *v * 1000;
     emit status(refused.isEmpty() ? tr("%1: %2 %3").arg(QString::fromStdString(describe(c))).arg(shown, 0, 'f', 1).arg(angle ? tr("deg") : tr("mm"))
