@@ -36,6 +36,22 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir); }
     std::string path(const std::string& n) const { return (dir / n).string(); }
+    // The bundled tea task plays through on each robot: nine steps solved, one plan row each, the
+    // robot's own joints in the header.
+    void expectTeaTaskSolves(const std::string& file, const std::string& firstJoints)
+    {
+        const std::string tea = std::string(NSS_DEMOS) + "/../tasks/tea/" + file;
+        Outcome r = run("sequence " + tea + " -o " + path("plan.csv"));
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_NE(r.err.find("solved 9 of 9 steps"), std::string::npos) << r.err;
+        std::istringstream in(slurp(path("plan.csv")));
+        std::string header, line;
+        std::getline(in, header);
+        EXPECT_EQ(header.rfind("step,name," + firstJoints, 0), 0u) << header;
+        int rows = 0;
+        while (std::getline(in, line)) ++rows;
+        EXPECT_EQ(rows, 9);
+    }
     static std::string slurp(const std::string& p)
     {
         std::ifstream in(p, std::ios::binary);
@@ -575,35 +591,13 @@ TEST_F(Cli, InferIsFitWithObjects)
     EXPECT_EQ(nss::describe(s.constraints.front()), "Concentric(Hand/grasp_axis, Cup/axis)");
 }
 
-TEST_F(Cli, TheBundledTeaTaskSolvesOnTheUr5)
-{
-    const std::string tea = std::string(NSS_DEMOS) + "/../tasks/tea/tea.ur5.json";
-    Outcome r = run("sequence " + tea + " -o " + path("plan.csv"));
-    ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find("solved 9 of 9 steps"), std::string::npos) << r.err;
-    std::istringstream in(slurp(path("plan.csv")));
-    std::string line;
-    int rows = 0;
-    std::getline(in, line);
-    while (std::getline(in, line)) ++rows;
-    EXPECT_EQ(rows, 9);
-}
+TEST_F(Cli, TheBundledTeaTaskSolvesOnTheUr5) { expectTeaTaskSolves("tea.ur5.json", "shoulder_pan_joint"); }
 
+// The iCub's left arm and torso (10 DoF) from its root link, the demonstrator's hand mapped onto
+// the iKin palm frame (half a turn about x: the palm's z leaves the back of the hand).
 TEST_F(Cli, TheBundledTeaTaskSolvesOnTheICub)
 {
-    // The iCub's left arm and torso (10 DoF) from its root link, the demonstrator's hand mapped onto
-    // the iKin palm frame (half a turn about x: the palm's z leaves the back of the hand).
-    const std::string tea = std::string(NSS_DEMOS) + "/../tasks/tea/tea.icub.json";
-    Outcome r = run("sequence " + tea + " -o " + path("plan.csv"));
-    ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find("solved 9 of 9 steps"), std::string::npos) << r.err;
-    std::istringstream in(slurp(path("plan.csv")));
-    std::string header, line;
-    std::getline(in, header);
-    EXPECT_EQ(header.rfind("step,name,torso_pitch,torso_roll,torso_yaw,l_shoulder_pitch", 0), 0u) << header;
-    int rows = 0;
-    while (std::getline(in, line)) ++rows;
-    EXPECT_EQ(rows, 9);
+    expectTeaTaskSolves("tea.icub.json", "torso_pitch,torso_roll,torso_yaw,l_shoulder_pitch");
 }
 
 TEST_F(Cli, FileNamesThatAreNotUtf8AreUsedAndNeverBreakTheJson)

@@ -34,6 +34,7 @@ private slots:
 private:
     std::unique_ptr<MainWindow> mWindow;
     QImage grab();
+    bool solveTheGraspOnTheUr5();  // the robot panel's first robot, 20 poses solved and drawn
 };
 
 void TestRender::init()
@@ -57,6 +58,17 @@ QImage TestRender::grab()
 {
     QImage img = mWindow->sceneView()->grabFramebuffer();
     return img.convertToFormat(QImage::Format_RGB32);
+}
+
+bool TestRender::solveTheGraspOnTheUr5()
+{
+    grab();
+    if (!mWindow->robotPanel()->chooseRobot(1)) return false;
+    QSignalSpy solved(&mWindow->robotPreview(), &RobotPreview::solved);
+    mWindow->robotPanel()->solve();
+    if (!solved.wait(60000)) return false;
+    grab();
+    return true;
 }
 
 namespace {
@@ -169,14 +181,8 @@ void TestRender::resizingKeepsRenderingRight()
 void TestRender::draggingTheHandFollowsInsideTheNullspace()
 {
     SceneView* view = mWindow->sceneView();
-    grab();
-    RobotPanel* panel = mWindow->robotPanel();
     RobotPreview& robot = mWindow->robotPreview();
-    QVERIFY(panel->chooseRobot(1));
-    QSignalSpy solved(&robot, &RobotPreview::solved);
-    panel->solve();
-    QVERIFY(solved.wait(60000));
-    grab();
+    QVERIFY(solveTheGraspOnTheUr5());
     const Pose fixed = *mWindow->sceneBuilder().fixedFrameWorld();
     const Pose before = robot.handWorld();
     auto at = view->project(before.t);
@@ -250,13 +256,9 @@ void TestRender::draggingAHandleEditsItsConstraintInOneUndoStep()
 void TestRender::draggingAnObstacleReSolvesTheGraspAroundIt()
 {
     SceneView* view = mWindow->sceneView();
-    grab();
     RobotPanel* panel = mWindow->robotPanel();
     RobotPreview& robot = mWindow->robotPreview();
-    QVERIFY(panel->chooseRobot(1));
-    QSignalSpy solved(&robot, &RobotPreview::solved);
-    panel->solve();
-    QVERIFY(solved.wait(60000));
+    QVERIFY(solveTheGraspOnTheUr5());
     QVERIFY(robot.solutions()[size_t(robot.current())].solved);
     panel->addObstacle();
     QCOMPARE(robot.obstacles().size(), size_t(1));
