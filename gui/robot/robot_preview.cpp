@@ -13,6 +13,17 @@ Pose rootFromBase(const KinematicChain& chain)
     return linkPoses(chain, chain.neutral())[size_t(chain.baseLink)];
 }
 
+// A prioritised solve as the preview shows it: a failure keeps the joints it started from.
+RobotSolution shown(const PrioritySolution& s, const Eigen::VectorXd& from)
+{
+    RobotSolution r;
+    r.solved = s.solved;
+    r.q = s.solved ? s.q : from;
+    r.reached = s.reached;
+    r.reason = QString::fromStdString(s.reason);
+    return r;
+}
+
 } // namespace
 
 RobotPreview::RobotPreview(QObject* parent) : QObject(parent)
@@ -190,11 +201,7 @@ RobotSolution RobotPreview::follow(const NullspaceModel& skill, const Pose& fixe
     const Pose fixedInBase = mBase.inverse() * fixedWorld;
     const Pose desired = fixedWorld.inverse() * desiredWorld;
     const Eigen::VectorXd from = currentJoints();
-    const PrioritySolution s = followInNullspace(*mChain, *mWorld, skill, fixedInBase, desired, from, rng);
-    r.solved = s.solved;
-    r.q = s.solved ? s.q : from;
-    r.reached = s.reached;
-    r.reason = QString::fromStdString(s.reason);
+    r = shown(followInNullspace(*mChain, *mWorld, skill, fixedInBase, desired, from, rng), from);
     replaceCurrent(r);
     return r;
 }
@@ -254,11 +261,7 @@ RobotSolution RobotPreview::resolveCurrent(const NullspaceModel& skill, const Po
     wait();
     Rng rng(23);
     const Eigen::VectorXd from = currentJoints();
-    const PrioritySolution s = solvePrioritised(*mChain, *mWorld, skill, mBase.inverse() * fixedWorld, from, rng);
-    r.solved = s.solved;
-    r.q = s.solved ? s.q : from;
-    r.reached = s.reached;
-    r.reason = QString::fromStdString(s.reason);
+    r = shown(solvePrioritised(*mChain, *mWorld, skill, mBase.inverse() * fixedWorld, from, rng), from);
     replaceCurrent(r);
     return r;
 }
