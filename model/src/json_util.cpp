@@ -62,6 +62,23 @@ Vec3 vec3Value(const Json& v, const char* what)
 
 Vec3 vec3Field(const Json& j, const char* key) { return vec3Value(field(j, key), key); }
 
+Json poseArray(const Pose& p)
+{
+    const Json q = quaternionJson(p.R);
+    return Json::array({p.t.x(), p.t.y(), p.t.z(), q[0], q[1], q[2], q[3]});
+}
+
+Pose poseValue(const Json& v, const char* what)
+{
+    if (!v.is_array() || v.size() != 7)
+        throw JsonFieldError(std::string("'") + what + "' must be [x, y, z, qx, qy, qz, qw]", what);
+    double x[7];
+    numbers(v, what, 7, x);
+    const Quat q(x[6], x[3], x[4], x[5]);
+    if (std::abs(q.norm() - 1) > 1e-3) throw JsonFieldError(std::string("'") + what + "': the quaternion is not of unit length", what);
+    return Pose::fromQuat(q.normalized(), Vec3(x[0], x[1], x[2]));
+}
+
 Vec3 unitField(const Json& j, const char* key)
 {
     Vec3 r = vec3Field(j, key);

@@ -210,16 +210,8 @@ std::vector<SceneObject> readScene(const std::string& path)
         try {
             SceneObject s;
             s.name = o.is_object() && o.contains("name") && o["name"].is_string() ? o["name"].get<std::string>() : where;
-            if (!o.is_object() || !o.contains("pose") || !o["pose"].is_array() || o["pose"].size() != 7)
-                throw JsonFieldError("'pose' must be [x, y, z, qx, qy, qz, qw]");
-            std::vector<double> p;
-            for (const auto& v : o["pose"]) {
-                if (!v.is_number()) throw JsonFieldError("'pose' must hold numbers");
-                p.push_back(v.get<double>());
-            }
-            Quat q(p[6], p[3], p[4], p[5]);
-            if (std::abs(q.norm() - 1) > 1e-3) throw JsonFieldError("the quaternion of 'pose' must be unit");
-            s.pose = Pose::fromQuat(q, Vec3(p[0], p[1], p[2]));
+            if (!o.is_object() || !o.contains("pose")) throw JsonFieldError("'pose' must be [x, y, z, qx, qy, qz, qw]");
+            s.pose = poseValue(o["pose"], "pose");
             if (o.contains("box")) {
                 s.shape.kind = LinkShape::Box;
                 s.shape.size = vec3Field(o, "box");

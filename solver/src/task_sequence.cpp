@@ -75,17 +75,11 @@ private:
     {
         at.emplace_back(key);
         if (!j.contains(key)) fail(at, std::string("missing field '") + key + "' ([x, y, z, qx, qy, qz, qw])");
-        const Json& v = j[key];
-        if (!v.is_array() || v.size() != 7) fail(at, std::string("'") + key + "' must be [x, y, z, qx, qy, qz, qw]");
-        double x[7];
-        for (size_t k = 0; k < 7; ++k) {
-            if (!v[k].is_number()) fail(at, std::string("'") + key + "' must hold numbers");
-            x[k] = v[k].get<double>();
-            if (!std::isfinite(x[k])) fail(at, std::string("'") + key + "' must hold finite numbers");
+        try {
+            return poseValue(j[key], key);
+        } catch (const JsonFieldError& e) {
+            fail(at, e.what());
         }
-        const Quat q(x[6], x[3], x[4], x[5]);
-        if (std::abs(q.norm() - 1) > 1e-3) fail(at, std::string("'") + key + "': the quaternion is not of unit length");
-        return Pose::fromQuat(q.normalized(), Vec3(x[0], x[1], x[2]));
     }
 
     std::string mPath;

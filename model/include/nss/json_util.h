@@ -52,6 +52,9 @@ Vec3 vec3Field(const Json& j, const char* key);
 Vec3 unitField(const Json& j, const char* key);
 Mat3 rotationField(const Json& j, const char* key);
 double numberField(const Json& j, const char* key);
+// A pose as the task, scene and project files write it: [x, y, z, qx, qy, qz, qw] (a unit quaternion).
+Json poseArray(const Pose& p);
+Pose poseValue(const Json& v, const char* what);
 // The same for a value itself ([x, y, z], [qx, qy, qz, qw]), `what` naming it in errors.
 Vec3 vec3Value(const Json& v, const char* what);
 Mat3 rotationValue(const Json& v, const char* what);
