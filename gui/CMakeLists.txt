@@ -45,6 +45,7 @@ add_library(nss_gui STATIC
   robot/robot_presets.cpp
   robot/robot_preview.cpp
   robot/robot_panel.cpp
+  robot/robot_panel_state.cpp
   window/main_window.cpp
   window/view_drag.cpp
   window/editor_app.cpp

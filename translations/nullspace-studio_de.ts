@@ -474,6 +474,10 @@
         <source>Loading cancelled</source>
         <translation>Laden abgebrochen</translation>
     </message>
+    <message>
+        <source>Opened %1; not restored: %2</source>
+        <translation>%1 geöffnet; nicht wiederhergestellt: %2</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -607,6 +611,10 @@
     <message>
         <source>Drag the obstacle in the 3D view: the pose re-solves around it</source>
         <translation>Ziehen Sie das Hindernis in der 3D-Ansicht: die Pose wird um es herum neu gelöst</translation>
+    </message>
+    <message>
+        <source>the robot preview (view.robot): %1</source>
+        <translation>die Roboter-Vorschau (view.robot): %1</translation>
     </message>
 </context>
 <context>

@@ -472,6 +472,10 @@
         <source>Loading cancelled</source>
         <translation>已取消加载</translation>
     </message>
+    <message>
+        <source>Opened %1; not restored: %2</source>
+        <translation>已打开 %1；未能恢复：%2</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -605,6 +609,10 @@
     <message>
         <source>Drag the obstacle in the 3D view: the pose re-solves around it</source>
         <translation>在三维视图中拖动障碍物：位姿会绕开它重新求解</translation>
+    </message>
+    <message>
+        <source>the robot preview (view.robot): %1</source>
+        <translation>机器人预览 (view.robot)：%1</translation>
     </message>
 </context>
 <context>

@@ -41,6 +41,7 @@ Json projectJson(const ProjectDocument& doc, const ViewState& view, const QStrin
     if (doc.skill() && doc.skill()->nullspace) p.skill = skillDocument(*doc.skill());
     p.row = view.row;
     p.camera = view.camera;
+    p.robot = view.robot;
     return projectToJson(p);
 }
 
@@ -93,7 +94,7 @@ ViewState openProject(ProjectDocument& doc, const QString& path)
     doc.undoStack()->clear();
     doc.setFilePath(path);
     doc.setCurrentRow(p.row);
-    return ViewState{p.row, p.camera};
+    return ViewState{p.row, p.camera, p.robot};
 }
 
 } // namespace nss::gui

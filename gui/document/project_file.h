@@ -15,6 +15,7 @@ struct ViewState
 {
     size_t row = 0;
     Json camera;  // eye/centre/up, as the 3D view writes it; null = default view
+    Json robot;   // the robot panel's state (RobotPanel::stateJson); null = no robot
 };
 
 // Writes through QSaveFile: an interrupted or failed save leaves the previous file as it was.

@@ -160,7 +160,7 @@ void RobotPanel::addObstacle()
 {
     auto at = mScene.fixedFrameWorld();
     if (!mPreview.hasRobot() || !at) return refresh();
-    mPreview.addObstacle(*at);
+    mPreview.addObstacle(mPreview.obstacleBeside(*at));
     mStatus->setText(tr("Drag the obstacle in the 3D view: the pose re-solves around it"));
 }
 

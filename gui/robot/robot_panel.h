@@ -3,6 +3,8 @@
 // of the skill, and step through them (each with its status: solved, or why not).
 #include "robot/robot_presets.h"
 
+#include "nss/json_util.h"
+
 #include <QWidget>
 
 #include <vector>
@@ -38,6 +40,11 @@ public:
     // Loads a task sequence (SEQUENCE.json, as `nullspace-studio sequence` reads) and solves its steps;
     // the slider then steps through them. False (and the reason in the status) on a bad file.
     bool openTask(const QString& path);
+    // The panel's state for a project (robot_panel_state.cpp): the robot (a preset's id, or a URDF and
+    // its tip) or the task played, the robot's placement and the obstacles; paths relative to `dir`.
+    Json stateJson(const QString& dir) const;
+    // Restores it; returns "" or what could not be restored (the rest is).
+    QString restoreState(const Json& state, const QString& dir);
     // Loads any URDF as the robot (the chain from its root to `tip`, empty: the longest chain's end),
     // adds it to the robot list and places it beside the object. False (reason in the status) on error.
     bool loadUrdf(const QString& path, const std::string& tip = {});

@@ -214,10 +214,8 @@ void RobotPreview::replaceCurrent(const RobotSolution& r)
     emit currentChanged(mCurrent);
 }
 
-int RobotPreview::addObstacle(const Pose& fixedWorld)
+SceneObject RobotPreview::obstacleBeside(const Pose& fixedWorld) const
 {
-    cancel();
-    wait();
     // Upright (Motive's y) halfway from the robot's base to the fixed object, at the object's height.
     SceneObject box;
     box.name = "Obstacle " + std::to_string(mObstacles.size() + 1);
@@ -226,7 +224,14 @@ int RobotPreview::addObstacle(const Pose& fixedWorld)
     Vec3 at = 0.5 * (mBase.t + fixedWorld.t);
     at.y() = fixedWorld.t.y() + 0.1;
     box.pose = Pose{rotAxis(Vec3::UnitX(), -M_PI / 2), at};
-    mObstacles.push_back(box);
+    return box;
+}
+
+int RobotPreview::addObstacle(const SceneObject& worldObject)
+{
+    cancel();
+    wait();
+    mObstacles.push_back(worldObject);
     rebuildWorld();
     emit obstaclesChanged();
     return int(mObstacles.size()) - 1;

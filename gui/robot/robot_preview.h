@@ -75,8 +75,10 @@ public:
 
     // Obstacles the operator places in the world (poses in the world): every solve avoids them.
     const std::vector<SceneObject>& obstacles() const { return mObstacles; }
-    // Adds an upright box between the robot and the fixed object; returns its index.
-    int addObstacle(const Pose& fixedWorld);
+    // An upright box between the robot and the fixed object (not yet added).
+    SceneObject obstacleBeside(const Pose& fixedWorld) const;
+    // Adds an obstacle (its pose in the world); returns its index.
+    int addObstacle(const SceneObject& worldObject);
     void clearObstacles();
     // Moves obstacle `index` and, given a skill, re-solves the pose shown around it, inside the skill's
     // nullspace and from the joints shown (least motion). Synchronous, like follow().

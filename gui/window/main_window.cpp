@@ -362,12 +362,14 @@ void MainWindow::showError(const QString& message, bool quiet)
 bool MainWindow::openFile(const QString& path, bool quiet)
 {
     const QString kind = kindOf(path);
+    QString notRestored;  // a part of a project's view that could not be restored (the rest opens)
     try {
         if (kind == QLatin1String("project")) {
             if (!quiet && !maybeSave()) return false;
             mRunner->cancel();
             mHomed = false;
             ViewState v = openProject(mDoc, path);
+            notRestored = mRobotPanel->restoreState(v.robot, QFileInfo(path).absolutePath());
             if (v.camera.is_object()) {
                 mView->setCameraJson(v.camera);
                 mHomed = true;
@@ -401,7 +403,8 @@ bool MainWindow::openFile(const QString& path, bool quiet)
         return false;
     }
     addRecent(path);
-    mStatus->setText(tr("Opened %1").arg(QFileInfo(path).fileName()));
+    mStatus->setText(notRestored.isEmpty() ? tr("Opened %1").arg(QFileInfo(path).fileName())
+                                           : tr("Opened %1; not restored: %2").arg(QFileInfo(path).fileName(), notRestored));
     return true;
 }
 
@@ -453,12 +456,17 @@ void MainWindow::openDialog()
     }
 }
 
-ViewState MainWindow::viewState() const { return ViewState{mDoc.currentRow(), mView->cameraJson()}; }
+QString MainWindow::statusMessage() const { return mStatus->text(); }
+
+ViewState MainWindow::viewState(const QString& projectPath) const
+{
+    return ViewState{mDoc.currentRow(), mView->cameraJson(), mRobotPanel->stateJson(QFileInfo(projectPath).absolutePath())};
+}
 
 bool MainWindow::saveProjectAs(const QString& path)
 {
     try {
-        saveProject(mDoc, viewState(), path);
+        saveProject(mDoc, viewState(path), path);
     } catch (const InputError& e) {
         showError(QString::fromStdString(e.message()), false);
         return false;
@@ -615,7 +623,7 @@ void MainWindow::autosave()
     if (!mDoc.isModified() || mDoc.takes().empty()) return;
     QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
     try {
-        saveProject(mDoc, viewState(), autosavePath());
+        saveProject(mDoc, viewState(autosavePath()), autosavePath());
     } catch (const InputError& e) {
         mStatus->setText(tr("Autosave failed: %1").arg(QString::fromStdString(e.message())));
     }

@@ -57,6 +57,7 @@ signals:
 
 public:
     QString lastError() const { return mLastError; }
+    QString statusMessage() const;  // the status bar's message
     // Takes larger than this are read off the GUI thread with a busy bar and Cancel (openFile then
     // returns at once and takeLoaded or loadFailed follows).
     void setBackgroundLoadThreshold(qint64 bytes) { mBackgroundLoad = bytes; }
@@ -115,7 +116,7 @@ private:
     void autosave();
     void fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request);
     void homeCamera();
-    ViewState viewState() const;
+    ViewState viewState(const QString& projectPath) const;  // robot paths relative to the project
 };
 
 } // namespace nss::gui

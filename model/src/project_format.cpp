@@ -25,7 +25,7 @@ Json projectToJson(const ProjectData& p)
             {"segments", segments},
             {"thresholds", {{"translation_mm", p.translationMm}, {"rotation_deg", p.rotationDeg}, {"min_inliers", p.minInliers}}},
             {"skill", p.skill},
-            {"view", {{"row", p.row}, {"camera", p.camera}}}};
+            {"view", {{"row", p.row}, {"camera", p.camera}, {"robot", p.robot}}}};
 }
 
 ProjectData projectFromJson(const Json& j, const std::string& file)
@@ -63,6 +63,8 @@ ProjectData projectFromJson(const Json& j, const std::string& file)
         if (j.contains("view") && j["view"].is_object()) {
             p.row = j["view"].value("row", size_t(0));
             p.camera = j["view"].value("camera", Json());
+            p.robot = j["view"].value("robot", Json());
+            if (!p.robot.is_null() && !p.robot.is_object()) throw bad("'view.robot' must be an object or null");
         }
     } catch (const Json::exception& e) {
         throw bad(std::string("malformed project: ") + e.what());

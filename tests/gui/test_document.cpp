@@ -17,6 +17,7 @@
 
 #include "nss/coordinates.h"
 #include "nss/error.h"
+#include "nss/skill_file.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -90,6 +91,7 @@ private slots:
     void thresholdEditReselectsAtOnce();
     void timelineAddsAndRemovesDemonstrations();
     void projectRoundTripsThroughSaveAndOpen();
+    void theRobotPreviewIsSavedWithTheProject();
     void aProjectSaveThatFailsLeavesTheOldFile();
     void aSaveKilledMidWayLeavesAWholeFileAndRecoveryOffersIt();
     void badFilesGiveOneLineErrorsAndChangeNothing();
@@ -272,7 +274,7 @@ void TestDocument::projectRoundTripsThroughSaveAndOpen()
         w.document().setCurrentRow(321);
         QVERIFY(w.saveProjectAs(path));
         QVERIFY(!w.document().isModified());
-        saved = projectJson(w.document(), ViewState{321, Json()}, path);
+        saved = projectJson(w.document(), ViewState{321, Json(), Json()}, path);
         constraints = w.document().skill()->constraints;
     }
     MainWindow w;
@@ -280,7 +282,7 @@ void TestDocument::projectRoundTripsThroughSaveAndOpen()
     QCOMPARE(w.document().currentRow(), size_t(321));
     QCOMPARE(w.document().takes().size(), size_t(1));
     QCOMPARE(w.document().fixedFrame(), QStringLiteral("Cup"));
-    Json reopened = projectJson(w.document(), ViewState{321, Json()}, path);
+    Json reopened = projectJson(w.document(), ViewState{321, Json(), Json()}, path);
     QVERIFY2(sameJson(reopened, saved), "the reopened project differs from the saved one");
     const auto& c = w.document().skill()->constraints;
     QCOMPARE(c.size(), constraints.size());
@@ -289,6 +291,64 @@ void TestDocument::projectRoundTripsThroughSaveAndOpen()
         QCOMPARE(c[i].max, constraints[i].max);
     }
     QVERIFY(w.document().skill()->nullspace);
+}
+
+void TestDocument::theRobotPreviewIsSavedWithTheProject()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("grasp.nssproj"));
+    Pose base, obstacle;
+    {
+        MainWindow w;
+        openGrasp(w);
+        QVERIFY(w.robotPanel()->chooseRobot(1));
+        RobotPreview& preview = w.robotPreview();
+        base = preview.basePose();
+        base.t += Vec3(0.05, 0, -0.02);
+        preview.setBasePose(base);
+        w.robotPanel()->addObstacle();
+        obstacle = preview.obstacles().at(0).pose;
+        obstacle.t.x() += 0.1;
+        preview.moveObstacle(0, obstacle, nullptr, {});
+        QVERIFY(w.saveProjectAs(path));
+    }
+    {
+        // Reopened: the same robot where it stood, the obstacle where it was moved.
+        MainWindow w;
+        QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+        const RobotPreview& preview = w.robotPreview();
+        QVERIFY(preview.hasRobot());
+        QCOMPARE(preview.preset().id, robotPresets().front().id);
+        QVERIFY((preview.basePose().t - base.t).norm() < 1e-9);
+        QVERIFY(angleBetween(preview.basePose().R * Vec3::UnitZ(), base.R * Vec3::UnitZ()) < 1e-9);
+        QCOMPARE(preview.obstacles().size(), size_t(1));
+        QVERIFY((preview.obstacles()[0].pose.t - obstacle.t).norm() < 1e-9);
+        QVERIFY((preview.obstacles()[0].shape.size - Vec3(0.06, 0.06, 0.3)).norm() < 1e-12);
+        // A URDF loaded by the operator is saved by its path (relative to the project) and tip.
+        QVERIFY2(w.robotPanel()->loadUrdf(robotsDirectory() + "/ur5/ur5.urdf", "tool0"), qPrintable(w.robotPanel()->status()));
+        QVERIFY(w.saveProjectAs(path));
+        const Json robot = readJsonFile(path.toStdString())["view"]["robot"];
+        QVERIFY(QDir::isRelativePath(QString::fromStdString(robot.value("urdf", std::string("/")))));
+        QCOMPARE(robot.value("tip", std::string()), std::string("tool0"));
+    }
+    {
+        MainWindow w;
+        QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+        QVERIFY(w.robotPreview().preset().id.startsWith(QLatin1String("urdf:")));
+        QCOMPARE(w.robotPreview().chain()->dof(), 6);
+    }
+    // A robot section that is wrong: the project opens, the status says what was not restored.
+    Json j = readJsonFile(path.toStdString());
+    j["view"]["robot"] = {{"robot", "ur5"}, {"base", {1, 2, 3}}};
+    {
+        std::ofstream(path.toStdString()) << j.dump(2);
+    }
+    MainWindow w;
+    QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+    QVERIFY(w.document().skill());
+    QVERIFY2(w.statusMessage().contains(QStringLiteral("view.robot")) && w.statusMessage().contains(QStringLiteral("base")),
+             qPrintable(w.statusMessage()));
+    QVERIFY(!w.robotPreview().hasRobot());
 }
 
 void TestDocument::aProjectSaveThatFailsLeavesTheOldFile()

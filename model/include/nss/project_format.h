@@ -23,6 +23,7 @@ struct ProjectData
     Json skill;                      // a SKILL.json document, or null
     size_t row = 0;                  // view: playback position
     Json camera;                     // view: eye/centre/up, or null
+    Json robot;                      // view: the robot preview (robot, placement, obstacles), or null
 };
 
 Json projectToJson(const ProjectData& p);

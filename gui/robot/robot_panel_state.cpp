@@ -1,0 +1,87 @@
+// The robot panel's part of a project: which robot (or task), where it stands, the obstacles.
+#include "robot/robot_panel.h"
+
+#include "robot/robot_preview.h"
+
+#include "nss/error.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QLabel>
+
+namespace nss::gui {
+namespace {
+
+QString relativeTo(const QString& dir, const QString& path) { return QDir(dir).relativeFilePath(path); }
+QString resolved(const QString& dir, const std::string& path)
+{
+    const QString p = QString::fromStdString(path);
+    return QDir::isAbsolutePath(p) ? p : QDir(dir).absoluteFilePath(p);
+}
+
+} // namespace
+
+Json RobotPanel::stateJson(const QString& dir) const
+{
+    if (const TaskSequence* task = mPreview.task())
+        return {{"task", relativeTo(dir, QString::fromStdString(task->file)).toStdString()}};
+    if (!mPreview.hasRobot()) return nullptr;
+    const RobotPreset& p = mPreview.preset();
+    Json j;
+    if (p.id.startsWith(QLatin1String("urdf:"))) {
+        j["urdf"] = relativeTo(dir, p.urdf).toStdString();
+        j["tip"] = p.tip;
+    } else {
+        j["robot"] = p.id.toStdString();
+    }
+    j["base"] = poseArray(mPreview.basePose());
+    Json obstacles = Json::array();
+    for (const SceneObject& o : mPreview.obstacles())
+        obstacles.push_back({{"name", o.name}, {"pose", poseArray(o.pose)}, {"box", vectorJson(o.shape.size)}});
+    j["obstacles"] = obstacles;
+    return j;
+}
+
+QString RobotPanel::restoreState(const Json& state, const QString& dir)
+{
+    if (state.is_null()) return {};
+    try {
+        if (!state.is_object()) throw JsonFieldError("must be an object");
+        if (state.contains("task")) {
+            if (!state["task"].is_string()) throw JsonFieldError("'task' must be a file name", "task");
+            return openTask(resolved(dir, state["task"].get<std::string>())) ? QString() : status();
+        }
+        // Read everything first: a bad entry restores nothing rather than half.
+        const Pose base = poseValue(state.value("base", Json()), "base");
+        std::vector<SceneObject> obstacles;
+        for (const Json& o : state.value("obstacles", Json::array())) {
+            SceneObject box;
+            box.name = o.is_object() && o.contains("name") && o["name"].is_string() ? o["name"].get<std::string>() : "Obstacle";
+            box.pose = poseValue(o.is_object() ? o.value("pose", Json()) : Json(), "pose");
+            box.shape.kind = LinkShape::Box;
+            box.shape.size = vec3Value(o.is_object() ? o.value("box", Json()) : Json(), "box");
+            if ((box.shape.size.array() <= 0).any()) throw JsonFieldError("an obstacle's 'box' sizes must be positive", "box");
+            obstacles.push_back(box);
+        }
+        if (state.contains("urdf")) {
+            if (!state["urdf"].is_string()) throw JsonFieldError("'urdf' must be a file name", "urdf");
+            const std::string tip = state.value("tip", std::string());
+            if (!loadUrdf(resolved(dir, state["urdf"].get<std::string>()), tip)) return status();
+        } else {
+            const QString id = QString::fromStdString(state.value("robot", std::string()));
+            const int index = mRobot->findData(id);
+            if (index <= 0) throw JsonFieldError("there is no robot '" + id.toStdString() + "'", "robot");
+            if (!chooseRobot(index)) return status();
+        }
+        mPreview.setBasePose(base);
+        mPreview.clearObstacles();
+        for (const SceneObject& o : obstacles) mPreview.addObstacle(o);
+        return {};
+    } catch (const JsonFieldError& e) {
+        return tr("the robot preview (view.robot): %1").arg(QString::fromUtf8(e.what()));
+    } catch (const Json::exception& e) {
+        return tr("the robot preview (view.robot): %1").arg(QString::fromUtf8(e.what()));
+    }
+}
+
+} // namespace nss::gui
