@@ -41,4 +41,11 @@ run fuzz_skill_file "$(seeds fuzz_skill_file tests/data/skills/*.json resources/
 run fuzz_object_library "$(seeds fuzz_object_library tests/data/objects/*.json resources/objects/objects.json)" 25000
 run fuzz_project "$(seeds fuzz_project resources/demos/grasp.nssproj)" 15000
 run fuzz_urdf "$(seeds fuzz_urdf tests/data/urdf/*.urdf robots/ur5/ur5.urdf)" 3000
+# The bundled tasks with their paths made absolute (an input is read from /dev/shm), and the scenes.
+tasks=$(seeds fuzz_task resources/tasks/tea/scene*.json)
+for f in resources/tasks/tea/tea.*.json; do
+    sed -e "s|\"\.\./\.\./\.\./robots/|\"$PWD/robots/|" -e "s|\"skills/|\"$PWD/resources/tasks/tea/skills/|" \
+        -e "s|: \"scene|: \"$PWD/resources/tasks/tea/scene|" "$f" > "$tasks/$(basename "$f")"
+done
+run fuzz_task "$tasks" 4000
 echo "fuzzers clean"
