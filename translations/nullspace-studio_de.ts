@@ -688,10 +688,6 @@
         <translation>Kann nicht folgen: %1</translation>
     </message>
     <message>
-        <source>%1: %2 %3</source>
-        <translation>%1: %2 %3</translation>
-    </message>
-    <message>
         <source>deg</source>
         <translation>°</translation>
     </message>
@@ -710,6 +706,34 @@
     <message>
         <source>Blocked: %1</source>
         <translation>Blockiert: %1</translation>
+    </message>
+    <message>
+        <source>lower end</source>
+        <translation>unteres Ende</translation>
+    </message>
+    <message>
+        <source>upper end</source>
+        <translation>oberes Ende</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>%1, %2: %3 (drag to change)</source>
+        <translation>%1, %2: %3 (zum Ändern ziehen)</translation>
+    </message>
+    <message>
+        <source>%1 (drag over the floor: the pose re-solves around it)</source>
+        <translation>%1 (über den Boden ziehen: die Pose wird um es herum neu gelöst)</translation>
+    </message>
+    <message>
+        <source>%1 (click to select)</source>
+        <translation>%1 (zum Auswählen klicken)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 </TS>

@@ -684,10 +684,6 @@
         <translation>无法跟随：%1</translation>
     </message>
     <message>
-        <source>%1: %2 %3</source>
-        <translation>%1：%2 %3</translation>
-    </message>
-    <message>
         <source>deg</source>
         <translation>°</translation>
     </message>
@@ -706,6 +702,34 @@
     <message>
         <source>Blocked: %1</source>
         <translation>受阻：%1</translation>
+    </message>
+    <message>
+        <source>lower end</source>
+        <translation>下端</translation>
+    </message>
+    <message>
+        <source>upper end</source>
+        <translation>上端</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>值</translation>
+    </message>
+    <message>
+        <source>%1, %2: %3 (drag to change)</source>
+        <translation>%1，%2：%3（拖动以修改）</translation>
+    </message>
+    <message>
+        <source>%1 (drag over the floor: the pose re-solves around it)</source>
+        <translation>%1（在地面上拖动：位姿会绕开它重新求解）</translation>
+    </message>
+    <message>
+        <source>%1 (click to select)</source>
+        <translation>%1（点击选择）</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
     </message>
 </context>
 </TS>

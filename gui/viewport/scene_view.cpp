@@ -2,7 +2,9 @@
 
 #include "viewport/osg_shapes.h"
 
+#include <QHelpEvent>
 #include <QMouseEvent>
+#include <QToolTip>
 #include <QOpenGLContext>
 #include <QWheelEvent>
 
@@ -204,6 +206,18 @@ int osgButton(Qt::MouseButton b)
 }
 
 } // namespace
+
+bool SceneView::event(QEvent* e)
+{
+    if (e->type() == QEvent::ToolTip && mDescribe) {
+        auto* help = static_cast<QHelpEvent*>(e);
+        const QString text = mDescribe(pick(help->pos()));
+        if (text.isEmpty()) QToolTip::hideText();
+        else QToolTip::showText(help->globalPos(), text, this);
+        return true;
+    }
+    return QOpenGLWidget::event(e);
+}
 
 // Mouse positions are logical pixels: scaled to physical ones, y flipped, as OSG expects.
 void SceneView::mousePressEvent(QMouseEvent* e)

@@ -8,6 +8,7 @@
 
 #include <QOpenGLWidget>
 
+#include <functional>
 #include <optional>
 
 #include <osg/ref_ptr>
@@ -49,6 +50,8 @@ public:
     Vec3 unproject(const QPointF& position, const Vec3& reference) const;
     // The line of sight through a widget pixel.
     Ray ray(const QPointF& position) const;
+    // What the tooltip says of a picked name ("handle:3"), "" for none.
+    void setDescriber(std::function<QString(const QString& name)> describe) { mDescribe = std::move(describe); }
 
 signals:
     void picked(const QString& name);
@@ -66,6 +69,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void wheelEvent(QWheelEvent* e) override;
+    bool event(QEvent* e) override;  // tooltips: what is under the cursor
 
 private:
     osg::ref_ptr<osgViewer::Viewer> mViewer;
@@ -73,6 +77,7 @@ private:
     osg::ref_ptr<osgGA::TrackballManipulator> mManipulator;
     QPointF mPressAt;
     bool mDragging = false;
+    std::function<QString(const QString&)> mDescribe;
     void releaseGL();
     double ratio() const { return devicePixelRatioF(); }
     void setViewport(int logicalWidth, int logicalHeight);

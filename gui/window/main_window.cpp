@@ -193,6 +193,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     connect(mView, &SceneView::dragMoved, drag, &ViewDrag::move);
     connect(mView, &SceneView::dragFinished, drag, &ViewDrag::finish);
     connect(drag, &ViewDrag::status, mStatus, &QLabel::setText);
+    mView->setDescriber([drag](const QString& name) { return drag->describe(name); });
     connect(drag, &ViewDrag::constraintGrabbed, this, [this](int row) { mConstraintPanel->view()->selectRow(row); });
     connect(mRobot, &RobotPreview::obstaclesChanged, this, rebuildRobot);
     connect(mView, &SceneView::picked, this, [this](const QString& name) {

@@ -36,6 +36,34 @@ void ViewDrag::start(const QPointF& at, const QString& what)
     }
 }
 
+namespace {
+
+QString shownValue(const Constraint& c, double v)
+{
+    const bool angle = c.type == ConstraintType::Angle;
+    return QStringLiteral("%1 %2").arg(angle ? v * 180 / M_PI : v * 1000, 0, 'f', 1).arg(angle ? ViewDrag::tr("deg") : ViewDrag::tr("mm"));
+}
+
+} // namespace
+
+QString ViewDrag::describe(const QString& name) const
+{
+    bool ok = false;
+    const int index = name.section(':', 1).toInt(&ok);
+    auto skill = mDoc.skill();
+    if (name.startsWith(QLatin1String("handle:")) && ok && skill && size_t(index) < mScene.handles().size()) {
+        const ConstraintHandle& h = mScene.handles()[size_t(index)];
+        if (h.constraint >= skill->constraints.size()) return {};
+        const Constraint& c = skill->constraints[h.constraint];
+        const QString end = h.end == ConstraintHandle::End::Min ? tr("lower end") : h.end == ConstraintHandle::End::Max ? tr("upper end") : tr("value");
+        return tr("%1, %2: %3 (drag to change)").arg(QString::fromStdString(nss::describe(c)), end, shownValue(c, h.value));
+    }
+    if (name.startsWith(QLatin1String("obstacle:")) && ok && index < int(mRobot.obstacles().size()))
+        return tr("%1 (drag over the floor: the pose re-solves around it)").arg(QString::fromStdString(mRobot.obstacles()[size_t(index)].name));
+    if (name.startsWith(QLatin1String("body:"))) return tr("%1 (click to select)").arg(name.section(':', 1));
+    return {};
+}
+
 void ViewDrag::move(const QPointF& to)
 {
     switch (mKind) {
@@ -73,9 +101,7 @@ void ViewDrag::moveHandle(const QPointF& to)
     if (edited.min == c.min && edited.max == c.max) return;
     const QString refused = pushConstraintEdit(mDoc, mHandle->constraint, edited, (mSerial << 16) | long(mHandle->constraint));
     emit constraintGrabbed(int(mHandle->constraint));  // again: the edit has reset the table
-    const bool angle = c.type == ConstraintType::Angle;
-    const double shown = angle ? *v * 180 / M_PI : *v * 1000;
-    emit status(refused.isEmpty() ? tr("%1: %2 %3").arg(QString::fromStdString(describe(c))).arg(shown, 0, 'f', 1).arg(angle ? tr("deg") : tr("mm"))
+    emit status(refused.isEmpty() ? tr("%1: %2").arg(QString::fromStdString(nss::describe(c)), shownValue(c, *v))
                                   : tr("Refused: %1").arg(refused));
 }
 

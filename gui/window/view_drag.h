@@ -24,6 +24,8 @@ public:
     ViewDrag(SceneView& view, SceneBuilder& scene, ProjectDocument& doc, RobotPreview& robot, QObject* parent = nullptr);
 
     void start(const QPointF& at, const QString& what);  // what: "handle:K", "obstacle:K", "" (the hand)
+    // The tooltip of a picked name: what it is and what dragging it does.
+    QString describe(const QString& name) const;
     void move(const QPointF& to);
     void finish();
 

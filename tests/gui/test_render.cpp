@@ -12,7 +12,9 @@
 #include "nss/collision.h"
 #include "window/main_window.h"
 
+#include <QHelpEvent>
 #include <QImage>
+#include <QToolTip>
 #include <QTableView>
 
 using namespace nss;
@@ -219,6 +221,11 @@ void TestRender::draggingAHandleEditsItsConstraintInOneUndoStep()
     const auto at = view->project(h.position), down = view->project(h.position - 0.02 * h.axis);
     QVERIFY(at && down);
     QCOMPARE(view->pick(*at), QString::fromStdString(SceneBuilder::handleNodeName(size_t(k))));
+    // Hovering says what it is: the constraint, which end, its value.
+    QHelpEvent hover(QEvent::ToolTip, at->toPoint(), view->mapToGlobal(at->toPoint()));
+    QApplication::sendEvent(view, &hover);
+    QVERIFY2(QToolTip::text().startsWith(QStringLiteral("Distance(Hand/derived:plane across the grasp axis, Cup/bottom), upper end: ")),
+             qPrintable(QToolTip::text()));
     const Json camera = view->cameraJson();
     const int steps = doc.undoStack()->count();
     const auto before = doc.skill();
