@@ -10,6 +10,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/objects/ DESTINATION ${NSS_DAT
 # The task sequences name their robot by a path relative to the file: ../../../robots from
 # resources/tasks/tea in the source tree, ../../robots from DATA/tasks/tea where they are installed.
 file(GLOB_RECURSE NSS_TASK_FILES RELATIVE ${PROJECT_SOURCE_DIR}/resources/tasks ${PROJECT_SOURCE_DIR}/resources/tasks/*)
+list(FILTER NSS_TASK_FILES EXCLUDE REGEX "\\.py$")  # the layout search is a maintainer's tool
 foreach(f ${NSS_TASK_FILES})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/tasks/${f})
   file(READ ${PROJECT_SOURCE_DIR}/resources/tasks/${f} _text)
