@@ -57,12 +57,24 @@ def write(cup, tea, milk, table_yaw, yaws, seed=1):
             "steps": [{"name": n, "skill": "skills/%s.skill.json" % s, "fixed_pose": p, "tcp": t} for n, s, p, t in steps]}
     with open(TASK, 'w') as f:
         json.dump(task, f, indent=2)
-    # The table top at the cup's foot, on the left of the robot (the right arm hangs at y > 0).
     with open(SCENE, 'w') as f:
-        json.dump({"objects": [{"name": "table", "pose": [round(cx - 0.06, 4), -0.2, round(cz - 0.025, 4), 0, 0, 0, 1],
-                                "box": [0.28, 0.36, 0.05]}]}, f)
+        json.dump({"objects": [{"name": "table", "pose": [round(cx + TABLE_X, 4), TABLE_Y, round(cz - 0.025, 4), 0, 0, 0, 1],
+                                "box": [TABLE_DEPTH, TABLE_WIDTH, 0.05]}]}, f)
     out = subprocess.run([NSS, 'sequence', TASK, '--seed', str(seed), '-o', os.devnull], capture_output=True, text=True)
     return len(re.findall(r'^step \d+ .*joints moved', out.stdout + out.stderr, re.M))
+
+
+# The table top at the cup's foot, in front of the robot's left side (the right arm hangs at y > 0.05):
+# its centre TABLE_X behind the cup, at y = TABLE_Y.
+TABLE_X, TABLE_Y, TABLE_DEPTH, TABLE_WIDTH = -0.06, -0.19, 0.3, 0.4
+
+
+def on_table(cup, tea, milk):
+    """The cup (radius 4 cm) and both bottles (3.5 cm) stand on the table top."""
+    x0, x1 = TABLE_X - TABLE_DEPTH / 2, TABLE_X + TABLE_DEPTH / 2  # relative to the cup
+    y0, y1 = TABLE_Y - TABLE_WIDTH / 2, TABLE_Y + TABLE_WIDTH / 2
+    feet = [((0, cup[1]), 0.04), ((tea[0], cup[1] + tea[1]), 0.035), ((milk[0], cup[1] + milk[1]), 0.035)]
+    return all(x0 + r <= x <= x1 - r and y0 + r <= y <= y1 - r for (x, y), r in feet)
 
 
 YAWS = [0, math.pi / 2, math.pi, -math.pi / 2, math.pi / 4, 3 * math.pi / 4, -math.pi / 4, -3 * math.pi / 4]
@@ -70,6 +82,8 @@ best = 0
 for table_yaw in [math.pi / 2, math.pi, 3 * math.pi / 4]:
     for cup in itertools.product([-0.18, -0.21, -0.24], [-0.05, -0.1, -0.15], [-0.05, 0.0, -0.1]):
         for tea, milk in [((0.0, -0.12), (0.0, 0.1)), ((0.05, -0.1), (-0.05, -0.1)), ((-0.05, -0.12), (0.05, -0.12))]:
+            if not on_table(cup, tea, milk):
+                continue
             yaws = [table_yaw] * 9
             solved = write(cup, tea, milk, table_yaw, yaws)
             for k in [1, 2, 4, 5, 7]:  # the steps whose objects are symmetric
