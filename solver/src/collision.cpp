@@ -108,12 +108,9 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
             if (a < robotParts && b < robotParts && d->collide(a, b, links0)) continue;
             d->pairs.push_back({a, b});
         }
-    // A part moves when a chain variable lies on its link's way up to the root.
+    // The pairs the chain's variables can change.
     std::vector<char> moves(m.links.size(), 0);
-    for (size_t l = 0; l < m.links.size(); ++l) {
-        const Eigen::Matrix<double, 3, Eigen::Dynamic> J = pointJacobian(chain, chain.neutral(), links0, int(l), links0[l].t + Vec3(0.3, 0.2, 0.1));
-        moves[l] = J.norm() > 0;
-    }
+    for (size_t l = 0; l < m.links.size(); ++l) moves[l] = movesWithChain(chain, int(l));
     for (size_t k = 0; k < d->pairs.size(); ++k) {
         const auto& pa = d->parts[d->pairs[k].first];
         const auto& pb = d->parts[d->pairs[k].second];

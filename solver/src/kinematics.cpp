@@ -166,6 +166,32 @@ std::vector<Pose> linkPoses(const KinematicChain& c, const Eigen::VectorXd& q)
     return poses;
 }
 
+namespace {
+
+// Calls f(joint index) for each joint from `link` up to the root.
+template <class F>
+void forJointsUp(const RobotModel& m, int link, F&& f)
+{
+    for (int l = link, guard = 0; l >= 0 && l != m.root && guard < int(m.links.size()); ++guard) {
+        const int j = m.links[size_t(l)].parentJoint;
+        if (j < 0) break;
+        f(j);
+        l = m.joints[size_t(j)].parentLink;
+    }
+}
+
+} // namespace
+
+bool movesWithChain(const KinematicChain& c, int link)
+{
+    bool moves = false;
+    const Eigen::VectorXd q0 = c.neutral();  // a joint's variable does not depend on the values
+    forJointsUp(*c.model, link, [&](int j) {
+        moves = moves || (c.model->joints[size_t(j)].type != JointType::Fixed && valueOf(c, j, q0).variable >= 0);
+    });
+    return moves;
+}
+
 Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& c, const Eigen::VectorXd& q,
                                                        const std::vector<Pose>& links, int link, const Vec3& point)
 {
@@ -173,18 +199,14 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& c, 
     const RobotModel& m = *c.model;
     Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, c.dof());
     // Up from the link to the root: each joint on the way that a variable drives moves the point.
-    for (int l = link, guard = 0; l >= 0 && l != m.root && guard < int(m.links.size()); ++guard) {
-        const int j = m.links[size_t(l)].parentJoint;
-        if (j < 0) break;
+    forJointsUp(m, link, [&](int j) {
         const RobotJoint& joint = m.joints[size_t(j)];
         const JointValue v = valueOf(c, j, q);
-        if (joint.type != JointType::Fixed && v.variable >= 0) {
-            const Pose& child = links[size_t(joint.childLink)];  // the joint's frame after its motion
-            const Vec3 z = child.R * joint.axis;
-            J.col(v.variable) += v.factor * (joint.type == JointType::Prismatic ? z : Vec3(z.cross(point - child.t)));
-        }
-        l = joint.parentLink;
-    }
+        if (joint.type == JointType::Fixed || v.variable < 0) return;
+        const Pose& child = links[size_t(joint.childLink)];  // the joint's frame after its motion
+        const Vec3 z = child.R * joint.axis;
+        J.col(v.variable) += v.factor * (joint.type == JointType::Prismatic ? z : Vec3(z.cross(point - child.t)));
+    });
     return J;
 }
 

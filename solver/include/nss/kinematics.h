@@ -38,6 +38,8 @@ Pose forwardKinematics(const KinematicChain& chain, const Eigen::VectorXd& q);
 // The poses of every link of the robot in the root frame, for the chain's joint values (the joints off
 // the chain at rest, mimic joints following their masters).
 std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q);
+// Whether a chain variable (or a joint mimicking one) lies on `link`'s way up to the root.
+bool movesWithChain(const KinematicChain& chain, int link);
 // The linear Jacobian, in the root frame, of a point fixed to `link` (at `pointInRoot` now) for the chain's
 // variables; `links` are linkPoses(chain, q). Zero columns for variables that do not move the link.
 Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& chain, const Eigen::VectorXd& q,
