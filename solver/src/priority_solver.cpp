@@ -101,25 +101,38 @@ PrioritySolution checked(const Problem& p, const Eigen::VectorXd& x, const Colli
     return s;
 }
 
-// One local solve from `start`: the nullspace as a distance inequality, collisions checked after.
-PrioritySolution optimise(const Problem& p, const Eigen::VectorXd& start, const CollisionWorld& world, double timeoutMs)
+// The joint limits as NLopt bounds (continuous joints unbounded), and `start` clamped into them.
+void jointBounds(const KinematicChain& chain, const Eigen::VectorXd& start, double* lo, double* hi, double* x)
 {
-    const KinematicChain& chain = *p.chain;
-    const unsigned n = unsigned(chain.dof());
-    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, n);
-    Eigen::VectorXd lo = chain.lower(), hi = chain.upper(), x = start;
-    for (unsigned k = 0; k < n; ++k) {
-        if (!std::isfinite(lo[k])) lo[k] = -HUGE_VAL;
-        if (!std::isfinite(hi[k])) hi[k] = HUGE_VAL;
-        x[k] = std::clamp(x[k], lo[k], hi[k]);
+    const Eigen::VectorXd l = chain.lower(), u = chain.upper();
+    for (int k = 0; k < chain.dof(); ++k) {
+        lo[k] = std::isfinite(l[k]) ? l[k] : -HUGE_VAL;
+        hi[k] = std::isfinite(u[k]) ? u[k] : HUGE_VAL;
+        x[k] = std::clamp(start[k], lo[k], hi[k]);
     }
+}
+
+// SLSQP with the bounds and the stopping rules every local solve uses.
+nlopt_opt slsqp(unsigned n, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double timeoutMs)
+{
+    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, n);
     nlopt_set_lower_bounds(opt, lo.data());
     nlopt_set_upper_bounds(opt, hi.data());
-    nlopt_set_min_objective(opt, objective, const_cast<Problem*>(&p));
-    nlopt_add_inequality_constraint(opt, nullspaceConstraint, const_cast<Problem*>(&p), 1e-12);
     nlopt_set_xtol_rel(opt, 1e-8);
     nlopt_set_maxeval(opt, 300);
     nlopt_set_maxtime(opt, std::max(1e-4, timeoutMs / 1000));
+    return opt;
+}
+
+// One local solve from `start`: the nullspace as a distance inequality, collisions checked after.
+PrioritySolution optimise(const Problem& p, const Eigen::VectorXd& start, const CollisionWorld& world, double timeoutMs)
+{
+    const unsigned n = unsigned(p.chain->dof());
+    Eigen::VectorXd lo(n), hi(n), x(n);
+    jointBounds(*p.chain, start, lo.data(), hi.data(), x.data());
+    nlopt_opt opt = slsqp(n, lo, hi, timeoutMs);
+    nlopt_set_min_objective(opt, objective, const_cast<Problem*>(&p));
+    nlopt_add_inequality_constraint(opt, nullspaceConstraint, const_cast<Problem*>(&p), 1e-12);
     double f = 0;
     nlopt_optimize(opt, x.data(), &f);  // any result code: the checks below decide
     nlopt_destroy(opt);
@@ -158,10 +171,10 @@ double aroundObjective(unsigned, const double* x, double* grad, void* data)
     return f;
 }
 
-void poseError(const AroundProblem& a, const double* x, double* r)
+// The reached pose less the nullspace's pose at the coordinates xi (position; rotation weighted).
+void poseError(const AroundProblem& a, const Pose& reached, const double* xi, double* r)
 {
-    const Pose reached = relativeOf(*a.p, toEigen(x, a.n));
-    const Pose target = a.p->skill->fromCoordinates(x + a.n);
+    const Pose target = a.p->skill->fromCoordinates(xi);
     const Vec3 dt = reached.t - target.t, dw = a.p->o->lengthScale * logSO3(reached.R * target.R.transpose());
     for (int i = 0; i < 3; ++i) {
         r[i] = dt[i];
@@ -173,7 +186,8 @@ void aroundPose(unsigned six, double* result, unsigned, const double* x, double*
 {
     const AroundProblem& a = *static_cast<const AroundProblem*>(data);
     const unsigned nz = a.n + a.m;
-    poseError(a, x, result);
+    const Pose reached = relativeOf(*a.p, toEigen(x, a.n));
+    poseError(a, reached, x + a.n, result);
     if (!grad) return;
     // In q: the Jacobian taken to the fixed frame (the rotation error's own Jacobian is near 1 at a solution).
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J = jacobian(*a.p->chain, toEigen(x, a.n));
@@ -185,16 +199,16 @@ void aroundPose(unsigned six, double* result, unsigned, const double* x, double*
             grad[(3 + i) * nz + k] = w[i];
         }
     }
-    // In xi: central differences of the nullspace's chart.
-    std::vector<double> z(x, x + nz);
+    // In xi: central differences of the nullspace's chart (the reached pose does not depend on xi).
+    std::vector<double> xi(x + a.n, x + nz);
     double rp[6], rm[6];
     for (unsigned j = 0; j < a.m; ++j) {
-        const double h = 1e-6, keep = z[a.n + j];
-        z[a.n + j] = keep + h;
-        poseError(a, z.data(), rp);
-        z[a.n + j] = keep - h;
-        poseError(a, z.data(), rm);
-        z[a.n + j] = keep;
+        const double h = 1e-6, keep = xi[j];
+        xi[j] = keep + h;
+        poseError(a, reached, xi.data(), rp);
+        xi[j] = keep - h;
+        poseError(a, reached, xi.data(), rm);
+        xi[j] = keep;
         for (unsigned i = 0; i < six; ++i) grad[i * nz + a.n + j] = (rp[i] - rm[i]) / (2 * h);
     }
 }
@@ -218,18 +232,13 @@ void solveInCoordinates(AroundProblem& a, Eigen::VectorXd& z, const Eigen::Vecto
 {
     const unsigned nz = a.n + a.m;
     a.penalty = penalty;
-    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, nz);
-    nlopt_set_lower_bounds(opt, lo.data());
-    nlopt_set_upper_bounds(opt, hi.data());
+    nlopt_opt opt = slsqp(nz, lo, hi, timeoutMs);
     nlopt_set_min_objective(opt, aroundObjective, &a);
     const double poseTol[6] = {1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-7};
     nlopt_add_equality_mconstraint(opt, 6, aroundPose, &a, poseTol);
     const unsigned pairs = penalty > 0 ? 0 : unsigned(a.world->clearanceCount());
     const std::vector<double> pairTol(pairs, 1e-6);
     if (pairs) nlopt_add_inequality_mconstraint(opt, pairs, aroundClearances, &a, pairTol.data());
-    nlopt_set_xtol_rel(opt, 1e-8);
-    nlopt_set_maxeval(opt, 300);
-    nlopt_set_maxtime(opt, std::max(1e-4, timeoutMs / 1000));
     double f = 0;
     nlopt_optimize(opt, z.data(), &f);  // any result code: the checks decide
     nlopt_destroy(opt);
@@ -244,14 +253,9 @@ PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, con
     if (a.m == 0) return checked(p, start, world);  // a single pose: nothing to move along
     const unsigned nz = a.n + a.m;
     Eigen::VectorXd lo(nz), hi(nz), z(nz);
-    const Eigen::VectorXd jl = chain.lower(), ju = chain.upper();
+    jointBounds(chain, start, lo.data(), hi.data(), z.data());
     std::vector<double> xi(a.m);
     skill.toCoordinates(relativeOf(p, start), xi.data());
-    for (unsigned k = 0; k < a.n; ++k) {
-        lo[k] = std::isfinite(jl[k]) ? jl[k] : -HUGE_VAL;
-        hi[k] = std::isfinite(ju[k]) ? ju[k] : HUGE_VAL;
-        z[k] = std::clamp(start[k], lo[k], hi[k]);
-    }
     for (unsigned j = 0; j < a.m; ++j) {
         const Coordinate& c = skill.coordinates()[j];
         lo[a.n + j] = c.lo;
