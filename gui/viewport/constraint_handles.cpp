@@ -87,8 +87,7 @@ private:
     {
         h.end = end;
         h.value = value;
-        if (h.shape == ConstraintHandle::Shape::Line) h.position = h.origin + h.axis * (value + h.offset);
-        else h.position = h.origin + h.radius * (std::cos(value) * h.zero + std::sin(value) * h.axis.cross(h.zero));
+        h.position = pointAt(h, value);
         mOut.push_back(h);
     }
 
@@ -199,6 +198,12 @@ private:
 };
 
 } // namespace
+
+Vec3 pointAt(const ConstraintHandle& h, double value)
+{
+    if (h.shape == ConstraintHandle::Shape::Line) return h.origin + h.axis * (value + h.offset);
+    return h.origin + h.radius * (std::cos(value) * h.zero + std::sin(value) * h.axis.cross(h.zero));
+}
 
 std::vector<ConstraintHandle> constraintHandles(const SkillState& skill, const Pose& fixedWorld)
 {

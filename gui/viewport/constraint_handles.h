@@ -26,13 +26,16 @@ struct ConstraintHandle
     End end = End::Value;
     Shape shape = Shape::Line;
     double value = 0;   // the constraint's value at this end (m or rad)
-    Vec3 position;      // where the handle is drawn (world)
+    Vec3 position = Vec3::Zero();  // where the handle is drawn (world)
     // Line: position = origin + axis * (value + offset). Circle: position = origin + radius * (cos(value)
     // zero + sin(value) axis x zero), the angle measured right-handed about `axis`.
-    Vec3 origin, axis, zero;
+    Vec3 origin = Vec3::Zero(), axis = Vec3::UnitZ(), zero = Vec3::UnitX();
     double offset = 0, radius = 0;
     bool nonNegative = false;  // a distance from a point or an axis, a tilt: never below 0
 };
+
+// Where the handle stands at `value` on its line or circle (position is pointAt(h, h.value)).
+Vec3 pointAt(const ConstraintHandle& h, double value);
 
 // The handles of every Distance and Angle constraint with a value that the view can show, for the fixed
 // frame at `fixedWorld`; the geometry's other coordinates come from poses sampled from the nullspace.

@@ -320,15 +320,9 @@ void SceneBuilder::addHandles(const SkillState& skill)
         if (h.end == ConstraintHandle::End::Min) continue;  // drawn with its Max
         const bool range = h.end == ConstraintHandle::End::Max && k > 0 && mHandles[k - 1].constraint == h.constraint;
         const double from = range ? mHandles[k - 1].value : 0, to = h.value;
+        const int n = h.shape == ConstraintHandle::Shape::Line ? 1 : 48;  // a segment, or an arc
         std::vector<Vec3> pts;
-        if (h.shape == ConstraintHandle::Shape::Line) {
-            pts = {h.origin + h.axis * (from + h.offset), h.position};
-        } else {
-            for (int i = 0; i <= 48; ++i) {
-                const double a = from + (to - from) * i / 48;
-                pts.push_back(h.origin + h.radius * (std::cos(a) * h.zero + std::sin(a) * h.axis.cross(h.zero)));
-            }
-        }
+        for (int i = 0; i <= n; ++i) pts.push_back(pointAt(h, from + (to - from) * i / n));
         guides->addDrawable(shapes::lines(pts, guideColour, 2.5f, GL_LINE_STRIP));
     }
     handles->addChild(guides);
