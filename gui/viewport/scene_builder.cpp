@@ -10,6 +10,7 @@
 #include <osg/Shape>
 #include <osg/StateSet>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -137,11 +138,9 @@ void SceneBuilder::rebuildRobot()
     const int cur = mPreview->current();
     const bool failed = cur >= 0 && !mPreview->solutions()[size_t(cur)].solved;
     // A failed pose is drawn red; when a collision failed it, the colliding pair is drawn brighter.
-    const QString reason = failed ? mPreview->solutions()[size_t(cur)].reason : QString();
-    auto inCollision = [&](const std::string& name) {
-        return reason.startsWith(QLatin1String("collision ")) &&
-               reason.mid(10).split(QStringLiteral(" - ")).contains(QString::fromStdString(name));
-    };
+    const std::vector<std::string> colliding =
+        failed ? collidingNames(mPreview->solutions()[size_t(cur)].reason.toStdString()) : std::vector<std::string>{};
+    auto inCollision = [&](const std::string& name) { return std::find(colliding.begin(), colliding.end(), name) != colliding.end(); };
     const osg::Vec4 normal(0.78f, 0.8f, 0.84f, 1.f), red(0.9f, 0.35f, 0.3f, 0.9f), hit(1.f, 0.1f, 0.05f, 1.f);
     for (size_t i = 0; i < model.links.size(); ++i) {
         for (const LinkShape& shape : model.links[i].visuals) {

@@ -196,6 +196,20 @@ std::vector<CollisionWorld::Clearance> CollisionWorld::clearances(const Eigen::V
 
 size_t CollisionWorld::clearanceCount() const { return d->moving.size(); }
 
+std::string collisionReason(const std::pair<std::string, std::string>& pair)
+{
+    return "collision " + pair.first + " - " + pair.second;
+}
+
+std::vector<std::string> collidingNames(const std::string& reason)
+{
+    const std::string prefix = "collision ", separator = " - ";
+    if (reason.rfind(prefix, 0) != 0) return {};
+    const size_t at = reason.find(separator, prefix.size());
+    if (at == std::string::npos) return {};
+    return {reason.substr(prefix.size(), at - prefix.size()), reason.substr(at + separator.size())};
+}
+
 std::vector<SceneObject> readScene(const std::string& path)
 {
     Json j = readJsonFile(path);

@@ -93,7 +93,7 @@ PrioritySolution checked(const Problem& p, const Eigen::VectorXd& x, const Colli
         return s;
     }
     if (auto hit = world.firstCollision(x)) {
-        s.reason = "collision " + hit->first + " - " + hit->second;
+        s.reason = collisionReason(*hit);
         return s;
     }
     s.solved = true;
@@ -283,7 +283,7 @@ PrioritySolution solveFrom(Problem& p, const CollisionWorld& world, Rng& rng, co
         PrioritySolution s = optimise(p, from, world, left);
         // The nearest optimum collides: solve again from it with the clearances as constraints, which
         // steers the arm around the obstacle inside the nullspace; if that fails, the pair is the reason.
-        if (!s.solved && s.reason.rfind("collision ", 0) == 0 && o.timeoutMs - elapsedMs() > 0) {
+        if (!s.solved && !collidingNames(s.reason).empty() && o.timeoutMs - elapsedMs() > 0) {
             PrioritySolution around = solveAround(p, s.q, world, o.timeoutMs - elapsedMs());
             if (around.solved) s = around;
         }

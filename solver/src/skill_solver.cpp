@@ -26,7 +26,7 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
         ik.seed = rng();
         const IkResult r = solveIk(chain, fixedPose * x, seed, ik);
         if (!r.solved) { ++best.rejected["out of reach (no joint solution within the limits)"]; continue; }
-        if (auto hit = world.firstCollision(r.q)) { ++best.rejected["collision " + hit->first + " - " + hit->second]; continue; }
+        if (auto hit = world.firstCollision(r.q)) { ++best.rejected[collisionReason(*hit)]; continue; }
         const Pose reached = fixedPose.inverse() * forwardKinematics(chain, r.q);
         const PoseResidual res = skill.residual(reached, true);
         if (res.translation > o.nullspaceTolerance || res.rotation > o.nullspaceTolerance) {

@@ -220,6 +220,10 @@ TEST(Collision, SelfAndSceneWithABrokenRobotMesh)
     ASSERT_TRUE(hit.has_value());
     EXPECT_EQ(hit->first, "arm");
     EXPECT_EQ(hit->second, "ball");
+    // The reason the solvers give names the pair, and the editor reads it back to highlight both.
+    EXPECT_EQ(collisionReason(*hit), "collision arm - ball");
+    EXPECT_EQ(collidingNames(collisionReason(*hit)), (std::vector<std::string>{"arm", "ball"}));
+    EXPECT_TRUE(collidingNames("out of reach (no joint solution within the limits)").empty());
     ball.pose.t = Vec3(0, 0, 0.1);  // inside the hollow cup: free
     EXPECT_FALSE(CollisionWorld(c, {ball}).firstCollision(Eigen::VectorXd::Zero(3)).has_value());
     ball.pose.t = Vec3(0, 0, 1.0);  // far above: free

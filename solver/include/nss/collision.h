@@ -22,6 +22,11 @@ struct SceneObject
 // "cylinder": [radius, length], "sphere": radius, "mesh": "file" (+ "mesh_units")}]}; InputError on bad input.
 std::vector<SceneObject> readScene(const std::string& path);
 
+// A failure reason naming a colliding pair, "collision A - B", and the names it holds (none for
+// another reason).
+std::string collisionReason(const std::pair<std::string, std::string>& pair);
+std::vector<std::string> collidingNames(const std::string& reason);
+
 class CollisionWorld
 {
 public:
