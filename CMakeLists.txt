@@ -19,6 +19,7 @@ find_package(assimp 5 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
 find_package(NLopt 2.6 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 option(NSS_SANITIZE "Build our targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NSS_FUZZ "Build the libFuzzer targets (clang; the core only)" OFF)

@@ -1,14 +1,17 @@
-# Robots and the solver. urdfdom, FCL and NLopt stay private: only urdf_loader.cpp, collision.cpp and
-# priority_solver.cpp include them.
+# Robots and the solver. urdfdom, FCL, NLopt and tinyxml2 stay private: only urdf_loader.cpp, the collision
+# files (fcl_shapes, collision, collision_matrix), priority_solver.cpp and robot_files.cpp include them.
 add_library(nss_solver
   src/collision.cpp
+  src/collision_matrix.cpp
+  src/fcl_shapes.cpp
   src/ik.cpp
   src/kinematics.cpp
   src/priority_solver.cpp
+  src/robot_files.cpp
   src/skill_solver.cpp
   src/task_sequence.cpp
   src/urdf_loader.cpp
 )
 target_include_directories(nss_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(nss_solver PUBLIC nss_model PRIVATE urdfdom::urdfdom_model fcl NLopt::nlopt)
+target_link_libraries(nss_solver PUBLIC nss_model PRIVATE urdfdom::urdfdom_model fcl NLopt::nlopt tinyxml2::tinyxml2)
 nss_warnings(nss_solver)

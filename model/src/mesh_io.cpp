@@ -7,7 +7,9 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <algorithm>
 #include <cctype>
+#include <map>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,33 +47,77 @@ double meshUnitScale(const std::string& u)
     throw std::invalid_argument("unknown mesh units '" + u + "' (m, cm, mm or in)");
 }
 
-Mesh loadMesh(const std::string& path, const MeshUnits& units)
+namespace {
+
+// Reads a mesh file with every node transform applied. Collada's <unit> scales to metres, its <up_axis>
+// is not applied: ROS tools (rviz, MoveIt, FCL users) draw a Y_UP file as written, and robot packages are
+// made for them (the iCub's Y_UP hands fit their links only so).
+const aiScene* importMesh(Assimp::Importer& importer, const std::string& path)
 {
-    Assimp::Importer importer;
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                        aiProcess_PreTransformVertices | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
         std::string why = importer.GetErrorString();
         throw InputError(path, 0, "cannot read the mesh: " + (why.empty() ? std::string("unknown format") : why));
     }
+    return scene;
+}
+
+void appendMesh(const std::string& path, const aiMesh* am, const MeshUnits& units, Mesh& mesh)
+{
     const Mat3 R = units.zUp ? rotAxis(Vec3::UnitX(), -M_PI / 2) : Mat3::Identity();  // z up -> y up
-    Mesh mesh;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* am = scene->mMeshes[m];
-        const uint32_t base = uint32_t(mesh.vertices.size());
-        for (unsigned v = 0; v < am->mNumVertices; ++v) {
-            Vec3 p(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
-            if (!p.allFinite()) throw InputError(path, 0, "mesh '" + std::string(am->mName.C_Str()) + "' has a non-finite vertex");
-            mesh.vertices.push_back(R * (units.scale * p));
-        }
-        for (unsigned f = 0; f < am->mNumFaces; ++f) {
-            const aiFace& face = am->mFaces[f];
-            if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-            mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
-        }
+    const uint32_t base = uint32_t(mesh.vertices.size());
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+        Vec3 p(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
+        if (!p.allFinite()) throw InputError(path, 0, "mesh '" + std::string(am->mName.C_Str()) + "' has a non-finite vertex");
+        mesh.vertices.push_back(R * (units.scale * p));
     }
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+        const aiFace& face = am->mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+        mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+}
+
+} // namespace
+
+Mesh loadMesh(const std::string& path, const MeshUnits& units)
+{
+    Assimp::Importer importer;
+    const aiScene* scene = importMesh(importer, path);
+    Mesh mesh;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) appendMesh(path, scene->mMeshes[m], units, mesh);
     if (mesh.triangles.empty()) throw InputError(path, 0, "the mesh file holds no triangles");
     return mesh;
+}
+
+ColouredMesh loadColouredMesh(const std::string& path, const MeshUnits& units)
+{
+    Assimp::Importer importer;
+    const aiScene* scene = importMesh(importer, path);
+    ColouredMesh out;
+    std::map<unsigned, size_t> partOfMaterial;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+        const aiMesh* am = scene->mMeshes[m];
+        auto [it, fresh] = partOfMaterial.emplace(am->mMaterialIndex, out.parts.size());
+        if (fresh) {
+            ColouredMesh::Part part;
+            aiColor4D c;
+            if (am->mMaterialIndex < scene->mNumMaterials &&
+                scene->mMaterials[am->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
+                float opacity = 1;
+                scene->mMaterials[am->mMaterialIndex]->Get(AI_MATKEY_OPACITY, opacity);
+                part.colour = std::array<float, 4>{c.r, c.g, c.b, std::min(c.a, opacity)};
+            }
+            out.parts.push_back(std::move(part));
+        }
+        appendMesh(path, am, units, out.parts[it->second].mesh);
+    }
+    size_t triangles = 0;
+    for (const auto& p : out.parts) triangles += p.mesh.triangles.size();
+    if (triangles == 0) throw InputError(path, 0, "the mesh file holds no triangles");
+    return out;
 }
 
 void saveMesh(const std::string& path, const Mesh& mesh, const std::string& format)

@@ -1,4 +1,4 @@
-// FCL is included here only.
+// FCL is included here, in fcl_shapes.cpp and in collision_matrix.cpp only.
 #include "nss/collision.h"
 
 #include "nss/error.h"
@@ -6,52 +6,18 @@
 #include "nss/mesh.h"
 #include "nss/skill_file.h"
 
+#include "fcl_shapes.h"
+
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
-#include <fcl/narrowphase/collision_object.h>
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/math/bv/OBBRSS.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 
 #include <filesystem>
 
 namespace nss {
 
-namespace {
-
-using FclGeometry = fcl::CollisionGeometryd;
-
-std::shared_ptr<FclGeometry> makeGeometry(const LinkShape& s, const std::string& what)
-{
-    switch (s.kind) {
-    case LinkShape::Box: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
-    case LinkShape::Cylinder: return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
-    case LinkShape::Sphere: return std::make_shared<fcl::Sphered>(s.size.x());
-    case LinkShape::MeshFile: {
-        Mesh mesh = loadMesh(s.meshPath);
-        auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-        bvh->beginModel();
-        for (const auto& t : mesh.triangles)
-            bvh->addTriangle(mesh.vertices[t[0]].cwiseProduct(s.meshScale), mesh.vertices[t[1]].cwiseProduct(s.meshScale),
-                             mesh.vertices[t[2]].cwiseProduct(s.meshScale));
-        bvh->endModel();
-        return bvh;
-    }
-    }
-    throw JobError("unknown shape for " + what);
-}
-
-fcl::Transform3d toFcl(const Pose& p)
-{
-    fcl::Transform3d t = fcl::Transform3d::Identity();
-    t.linear() = p.R;
-    t.translation() = p.t;
-    return t;
-}
-
-} // namespace
+using FclGeometry = fclshapes::Geometry;
+using fclshapes::makeGeometry;
+using fclshapes::toFcl;
 
 struct CollisionWorld::Impl
 {
@@ -71,11 +37,7 @@ struct CollisionWorld::Impl
 
     bool collide(size_t a, size_t b, const std::vector<Pose>& links) const
     {
-        fcl::CollisionObjectd oa(parts[a].geometry, toFcl(placed(parts[a], links))), ob(parts[b].geometry, toFcl(placed(parts[b], links)));
-        fcl::CollisionRequestd request;
-        fcl::CollisionResultd result;
-        fcl::collide(&oa, &ob, request, result);
-        return result.isCollision();
+        return fclshapes::collide(*parts[a].geometry, placed(parts[a], links), *parts[b].geometry, placed(parts[b], links));
     }
     Pose placed(const Part& p, const std::vector<Pose>& links) const
     {
@@ -83,29 +45,24 @@ struct CollisionWorld::Impl
     }
 };
 
-CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene) : d(std::make_unique<Impl>())
+CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene, const AllowedCollisions* allowed)
+    : d(std::make_unique<Impl>())
 {
     d->chain = &chain;
     const RobotModel& m = *chain.model;
-    for (size_t l = 0; l < m.links.size(); ++l)
-        for (const auto& s : m.links[l].collisions) {
-            try {
-                d->parts.push_back({m.links[l].name, int(l), s.origin, makeGeometry(s, m.links[l].name)});
-            } catch (const InputError& e) {
-                // A robot mesh that cannot be read leaves that link without the shape, not the robot unusable.
-                d->warnings.push_back("link '" + m.links[l].name + "' is not checked for collisions: " + e.message());
-            }
-        }
+    for (const auto& p : fclshapes::robotParts(m, &d->warnings)) d->parts.push_back({m.links[size_t(p.link)].name, p.link, p.offset, p.geometry});
     const size_t robotParts = d->parts.size();
     for (const auto& o : scene) d->parts.push_back({o.name, -1, o.pose * o.shape.origin, makeGeometry(o.shape, o.name)});
     const std::vector<Pose> links0 = linkPoses(chain, chain.neutral());
     d->rootToBase = links0[size_t(chain.baseLink)];  // the base does not move with the chain
-    // Robot pairs that already touch at neutral are never checked (adjacent links); all robot-object pairs are.
+    // The robot's pairs that its collision matrix allows are never checked; all robot-object pairs are.
+    const AllowedCollisions basic = allowed ? AllowedCollisions{} : basicAllowedCollisions(m);
+    const AllowedCollisions& matrix = allowed ? *allowed : basic;
     for (size_t a = 0; a < d->parts.size(); ++a)
         for (size_t b = a + 1; b < d->parts.size(); ++b) {
             if (a >= robotParts && b >= robotParts) continue;
             if (d->parts[a].link == d->parts[b].link && d->parts[a].link >= 0) continue;
-            if (a < robotParts && b < robotParts && d->collide(a, b, links0)) continue;
+            if (a < robotParts && b < robotParts && matrix.allowed(d->parts[a].name, d->parts[b].name)) continue;
             d->pairs.push_back({a, b});
         }
     // The pairs the chain's variables can change.
@@ -116,7 +73,6 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
         const auto& pb = d->parts[d->pairs[k].second];
         if ((pa.link >= 0 && moves[size_t(pa.link)]) || (pb.link >= 0 && moves[size_t(pb.link)])) d->moving.push_back(k);
     }
-    for (auto& p : d->parts) p.geometry->computeLocalAABB();
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -153,12 +109,11 @@ std::vector<CollisionWorld::Clearance> CollisionWorld::clearances(const Eigen::V
             out.push_back(c);
             continue;
         }
-        fcl::CollisionObjectd oa(pa.geometry, toFcl(ta)), ob(pb.geometry, toFcl(tb));
         // d grows along n (from A's point to B's) as the points move apart: the gradient is n.(J_B - J_A).
         Vec3 n = Vec3::Zero(), pA, pB;
         fcl::CollisionRequestd creq(16, true);  // libccd's contacts carry their depth
         fcl::CollisionResultd cres;
-        fcl::collide(&oa, &ob, creq, cres);
+        fcl::collide(pa.geometry.get(), toFcl(ta), pb.geometry.get(), toFcl(tb), creq, cres);
         if (!cres.isCollision()) {
             // Apart. (Unsigned: FCL's signed distance of a penetrating pair asserts on zero-depth contacts,
             // and at a touch its two solvers may disagree. GST_INDEP at a tight tolerance: libccd's
@@ -168,7 +123,7 @@ std::vector<CollisionWorld::Clearance> CollisionWorld::clearances(const Eigen::V
             request.gjk_solver_type = fcl::GST_INDEP;
             request.distance_tolerance = 1e-10;
             fcl::DistanceResultd result;
-            fcl::distance(&oa, &ob, request, result);
+            fcl::distance(pa.geometry.get(), toFcl(ta), pb.geometry.get(), toFcl(tb), request, result);
             c.distance = std::max(0.0, result.min_distance);
             pA = result.nearest_points[0];
             pB = result.nearest_points[1];

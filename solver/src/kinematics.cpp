@@ -146,10 +146,11 @@ Eigen::VectorXd KinematicChain::neutral() const
     return v;
 }
 
-std::vector<Pose> linkPoses(const KinematicChain& c, const Eigen::VectorXd& q)
+std::vector<Pose> linkPoses(const RobotModel& m, const std::vector<double>& jointValues)
 {
-    checkSize(c, q);
-    const RobotModel& m = *c.model;
+    if (jointValues.size() != m.joints.size())
+        throw std::invalid_argument("the robot has " + std::to_string(m.joints.size()) + " joints, got " +
+                                    std::to_string(jointValues.size()) + " values");
     std::vector<Pose> poses(m.links.size());
     std::vector<char> placed(m.links.size(), 0);
     placed[size_t(m.root)] = 1;
@@ -159,11 +160,27 @@ std::vector<Pose> linkPoses(const KinematicChain& c, const Eigen::VectorXd& q)
         for (size_t ji = 0; ji < m.joints.size(); ++ji) {
             const RobotJoint& j = m.joints[ji];
             if (!placed[size_t(j.parentLink)] || placed[size_t(j.childLink)]) continue;
-            poses[size_t(j.childLink)] = poses[size_t(j.parentLink)] * j.origin * motion(j, valueOf(c, int(ji), q).q);
+            const double q = j.mimic ? j.mimic->multiplier * jointValues[size_t(j.mimic->master)] + j.mimic->offset : jointValues[ji];
+            poses[size_t(j.childLink)] = poses[size_t(j.parentLink)] * j.origin * motion(j, q);
             placed[size_t(j.childLink)] = progress = true;
         }
     }
     return poses;
+}
+
+std::vector<double> restJointValues(const RobotModel& m)
+{
+    std::vector<double> v(m.joints.size());
+    for (size_t j = 0; j < m.joints.size(); ++j) v[j] = restValue(m.joints[j]);
+    return v;
+}
+
+std::vector<Pose> linkPoses(const KinematicChain& c, const Eigen::VectorXd& q)
+{
+    checkSize(c, q);
+    std::vector<double> values = restJointValues(*c.model);
+    for (int k = 0; k < c.dof(); ++k) values[size_t(c.variables[size_t(k)])] = q[k];
+    return linkPoses(*c.model, values);
 }
 
 namespace {

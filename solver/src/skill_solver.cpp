@@ -1,5 +1,9 @@
 #include "nss/skill_solver.h"
 
+#include "nss/priority_solver.h"
+
+#include <cmath>
+
 namespace nss {
 
 std::string mostFrequentReason(const std::map<std::string, long>& counts)
@@ -13,6 +17,45 @@ std::string mostFrequentReason(const std::map<std::string, long>& counts)
         }
     return why;
 }
+
+std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                        const Pose& fixedPose, const Eigen::VectorXd& q, double tolerance)
+{
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    for (int k = 0; k < chain.dof(); ++k)
+        if (!std::isfinite(q[k]) || q[k] < lo[k] - 1e-9 || q[k] > hi[k] + 1e-9) return "outside the joint limits";
+    if (auto hit = world.firstCollision(q)) return collisionReason(*hit);
+    const PoseResidual res = skill.residual(fixedPose.inverse() * forwardKinematics(chain, q), true);
+    if (res.translation > tolerance || res.rotation > tolerance) return "outside the skill's nullspace";
+    return "";
+}
+
+namespace {
+
+// Sampled poses from the nullspace, followed inside it from the seed to the nearest feasible pose.
+void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                     const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o,
+                     SkillSolution& out)
+{
+    PrioritySolveOptions po;
+    po.timeoutMs = o.searchMs;
+    po.sampledStarts = 2;
+    po.nullspaceTolerance = o.nullspaceTolerance / 2;  // the final check allows the full tolerance
+    for (int k = 0; k < o.searches && !out.solved; ++k) {
+        const PrioritySolution p = followInNullspace(chain, world, skill, fixedPose, skill.sample(rng), seed, rng, po);
+        const std::string why = p.solved ? rejectionOf(chain, world, skill, fixedPose, p.q, o.nullspaceTolerance)
+                                         : "search: " + p.reason;
+        if (!why.empty()) {
+            ++out.rejected[why];
+            continue;
+        }
+        out.solved = out.bySearch = true;
+        out.q = p.q;
+        out.reached = fixedPose.inverse() * forwardKinematics(chain, p.q);
+    }
+}
+
+} // namespace
 
 SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                              const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o)
@@ -42,6 +85,7 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
             best.reached = reached;
         }
     }
+    if (!best.solved) searchNullspace(chain, world, skill, fixedPose, seed, rng, o, best);
     return best;
 }
 

@@ -103,6 +103,7 @@ std::vector<TaskStepResult> solveTaskSequence(const TaskSequence& task, const Ro
     SkillSolveOptions so;
     so.candidates = options.candidates;
     so.attempts = options.attempts;
+    so.searches = 0;  // the prioritised fallback below is this sequence's search, from the last joints
     for (const auto& step : task.steps) {
         if (options.cancel && options.cancel->load()) break;
         const KinematicChain chain = stepChain(task, robot, step);

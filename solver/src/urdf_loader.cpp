@@ -1,5 +1,6 @@
 // URDF -> RobotModel. The only file that includes urdfdom (and console_bridge, to capture its messages).
 #include "nss/error.h"
+#include "nss/robot_files.h"
 #include "nss/robot_model.h"
 
 #include <console_bridge/console.h>
@@ -48,28 +49,7 @@ Pose toPose(const urdf::Pose& p)
                           Vec3(p.position.x, p.position.y, p.position.z));
 }
 
-std::string resolveUri(const std::string& uri, const fs::path& urdfDir, const UrdfOptions& o, std::string& why)
-{
-    const std::string pkg = "package://", file = "file://";
-    if (uri.rfind(pkg, 0) == 0) {
-        const std::string rest = uri.substr(pkg.size());
-        for (const auto& dir : o.packagePaths) {
-            fs::path p = fs::path(dir) / rest;
-            if (fs::exists(p)) return p.string();
-        }
-        why = "'" + uri + "' is not under any --package-path";
-        return "";
-    }
-    fs::path p = uri.rfind(file, 0) == 0 ? fs::path(uri.substr(file.size())) : fs::path(uri);
-    if (p.is_relative()) p = urdfDir / p;
-    if (!fs::exists(p)) {
-        why = "'" + uri + "' does not exist (" + p.string() + ")";
-        return "";
-    }
-    return p.string();
-}
-
-LinkShape toShape(const urdf::Pose& origin, const urdf::GeometrySharedPtr& g, const fs::path& dir, const UrdfOptions& o,
+LinkShape toShape(const urdf::Pose& origin, const urdf::GeometrySharedPtr& g, const PackageResolver& packages,
                   RobotModel& model, const std::string& linkName, bool& ok)
 {
     LinkShape s;
@@ -96,8 +76,9 @@ LinkShape toShape(const urdf::Pose& origin, const urdf::GeometrySharedPtr& g, co
         auto m = std::static_pointer_cast<urdf::Mesh>(g);
         s.kind = LinkShape::MeshFile;
         s.meshScale = Vec3(m->scale.x, m->scale.y, m->scale.z);
+        s.meshUri = m->filename;
         std::string why;
-        s.meshPath = resolveUri(m->filename, dir, o, why);
+        s.meshPath = packages.resolve(m->filename, why).value_or("");
         if (s.meshPath.empty()) {
             model.warnings.push_back("link '" + linkName + "': mesh " + why);
             ok = false;
@@ -117,8 +98,7 @@ RobotModel loadUrdf(const std::string& path, const UrdfOptions& options)
     std::stringstream ss;
     ss << in.rdbuf();
     const std::string xml = ss.str();
-    if (fs::path(path).extension() == ".xacro" || xml.find("xmlns:xacro") != std::string::npos || xml.find("${") != std::string::npos)
-        throw InputError(path, 0, "xacro is not supported: expand it first (xacro FILE > robot.urdf)");
+    refuseXacroContent(path, xml);
 
     static std::mutex lock;  // console_bridge's handler is global
     urdf::ModelInterfaceSharedPtr urdf;
@@ -136,7 +116,7 @@ RobotModel loadUrdf(const std::string& path, const UrdfOptions& options)
     RobotModel model;
     model.name = urdf->getName();
     model.file = path;
-    const fs::path dir = fs::path(path).parent_path();
+    const PackageResolver packages(path, options.packagePaths, options.useEnvironment);
     std::map<std::string, int> linkIds;
     for (const auto& [name, link] : urdf->links_) {
         linkIds[name] = int(model.links.size());
@@ -145,12 +125,17 @@ RobotModel loadUrdf(const std::string& path, const UrdfOptions& options)
         bool ok;
         for (const auto& v : link->visual_array)
             if (v && v->geometry) {
-                LinkShape s = toShape(v->origin, v->geometry, dir, options, model, name, ok);
+                LinkShape s = toShape(v->origin, v->geometry, packages, model, name, ok);
+                // urdfdom fills a named material's colour in; a texture-only material keeps its default black.
+                if (v->material && v->material->color.a > 0 && v->material->texture_filename.empty())
+                    s.colour = std::array<float, 4>{v->material->color.r, v->material->color.g, v->material->color.b,
+                                                    v->material->color.a};
                 if (ok) l.visuals.push_back(s);
+                else l.unresolvedVisuals.push_back(s.meshUri);
             }
         for (const auto& c : link->collision_array)
             if (c && c->geometry) {
-                LinkShape s = toShape(c->origin, c->geometry, dir, options, model, name, ok);
+                LinkShape s = toShape(c->origin, c->geometry, packages, model, name, ok);
                 if (ok) l.collisions.push_back(s);
             }
         model.links.push_back(std::move(l));

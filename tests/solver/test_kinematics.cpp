@@ -148,7 +148,7 @@ TEST(Urdf, BadDescriptionsNameTheFile)
             loadUrdf(urdf(k.file));
             ADD_FAILURE() << k.file << " was accepted";
         } catch (const InputError& e) {
-            EXPECT_EQ(e.message().rfind(urdf(k.file) + ": ", 0), 0u) << e.message();
+            EXPECT_EQ(e.message().rfind(urdf(k.file) + ":", 0), 0u) << e.message();
             EXPECT_NE(e.message().find(k.what), std::string::npos) << e.message();
             EXPECT_EQ(e.message().find('\n'), std::string::npos) << e.message();
         }

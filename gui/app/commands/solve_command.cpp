@@ -3,6 +3,8 @@
 #include "cli_common.h"
 
 #include "nss/collision.h"
+#include "nss/collision_matrix.h"
+#include "nss/robot_files.h"
 #include "nss/error.h"
 #include "nss/ik.h"
 #include "nss/skill_solver.h"
@@ -28,11 +30,11 @@ namespace {
 
 struct SolveArgs
 {
-    std::string skill, robot, base, tip, tcp, fixedPose, scene, output;
+    std::string skill, robot, srdf, base, tip, tcp, fixedPose, scene, output;
     std::vector<std::string> packagePaths;
     long count = 10;
     unsigned long long seed = 1;
-    int attempts = 30;
+    int attempts = 30, searches = 3;
     bool fromConstraints = false;
 };
 
@@ -44,11 +46,15 @@ int runSolve(const SolveArgs& a)
     const NullspaceModel& nullspace = rebuilt ? *rebuilt : *skill.nullspace;
     const RobotModel robot = loadUrdf(a.robot, {a.packagePaths});
     for (const auto& w : robot.warnings) std::cerr << a.robot << ": warning: " << w << "\n";
+    CollisionMatrixOptions matrixOptions;
+    matrixOptions.srdf = a.srdf.empty() ? findSrdf(a.robot, robot.name) : std::optional<std::string>(a.srdf);
+    if (matrixOptions.srdf && a.srdf.empty()) std::cerr << a.robot << ": using the SRDF " << *matrixOptions.srdf << "\n";
+    const AllowedCollisions allowed = robotAllowedCollisions(robot, matrixOptions);
     const Pose tcp = a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp");
     const Pose fixedPose = parsePose(a.fixedPose, "--fixed-pose");
     const KinematicChain chain = makeChain(robot, a.base, a.tip, tcp);
     const std::vector<SceneObject> scene = a.scene.empty() ? std::vector<SceneObject>{} : readScene(a.scene);
-    const CollisionWorld world(chain, scene);
+    const CollisionWorld world(chain, scene, &allowed);
     for (const auto& w : world.warnings()) std::cerr << a.robot << ": warning: " << w << "\n";
 
     Rng rng(a.seed);
@@ -57,9 +63,10 @@ int runSolve(const SolveArgs& a)
     for (const auto& n : chain.variableNames()) out += n + ",";
     out += "x,y,z,qx,qy,qz,qw\n";
     std::map<std::string, long> reasons;
-    long solved = 0;
+    long solved = 0, bySearch = 0;
     SkillSolveOptions so;
     so.attempts = a.attempts;
+    so.searches = a.searches;
     for (long i = 0; i < a.count; ++i) {
         SkillSolution s = solveSkillPose(chain, world, nullspace, fixedPose, seed, rng, so);
         for (const auto& [why, n] : s.rejected) reasons[why] += n;
@@ -67,9 +74,11 @@ int runSolve(const SolveArgs& a)
         out += formatSolutionRow(s.q, s.reached);
         seed = s.q;  // the next pose starts from this one: least motion between solutions
         ++solved;
+        bySearch += s.bySearch;
     }
     if (solved > 0) emit(a.output, out);
     for (const auto& [why, n] : reasons) std::cerr << "rejected " << n << " sampled pose(s): " << why << "\n";
+    std::cerr << solved - bySearch << " solved from sampled poses, " << bySearch << " by the nullspace search\n";
     std::cerr << "solved " << solved << " of " << a.count << "\n";
     return solved > 0 ? Done : JobFailed;
 }
@@ -83,6 +92,8 @@ Action addSolveCommand(CLI::App& app)
     c->add_option("skill", a->skill, "SKILL.json")->required()->check(CLI::ExistingFile);
     c->add_option("--robot", a->robot, "Robot description (URDF)")->required()->check(CLI::ExistingFile);
     c->add_option("--package-path", a->packagePaths, "Where package://NAME/... mesh URIs resolve (DIR/NAME/...)");
+    c->add_option("--srdf", a->srdf, "MoveIt's SRDF: its disable_collisions pairs are not checked (default: the package's own, if found)")
+        ->check(CLI::ExistingFile);
     c->add_option("--base", a->base, "Base link of the chain")->required();
     c->add_option("--tip", a->tip, "Tip link of the chain")->required();
     c->add_option("--tcp", a->tcp, "x,y,z,qx,qy,qz,qw: the constrained frame in the tip link (default identity)");
@@ -90,7 +101,8 @@ Action addSolveCommand(CLI::App& app)
     c->add_option("--scene", a->scene, "SCENE.json: obstacles in the base link frame")->check(CLI::ExistingFile);
     c->add_option("--count", a->count, "Number of solutions wanted (default 10)");
     c->add_option("--seed", a->seed, "Random seed");
-    c->add_option("--attempts", a->attempts, "Sampled poses tried per solution before giving up (default 30)");
+    c->add_option("--attempts", a->attempts, "Sampled poses tried per solution before the search (default 30)");
+    c->add_option("--search", a->searches, "Nullspace searches per solution when every sampled pose fails (default 3; 0: sampling only)");
     c->add_flag("--from-constraints", a->fromConstraints, "Use the nullspace of the skill's (edited) constraints");
     c->add_option("-o,--output", a->output, "Write SOLUTIONS.csv here (default: stdout)");
     return [a] { return runSolve(*a); };

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,21 @@ struct MeshUnits
 double meshUnitScale(const std::string& units);
 
 // Loads every mesh of the file (STL, OBJ, PLY, Collada, glTF, ... what assimp reads), node transforms
-// applied. Throws InputError("FILE", 0, why) when the file cannot be read or holds no triangles.
+// applied; a Collada file's <unit> scales it to metres, its <up_axis> is not applied (as ROS tools do).
+// Throws InputError("FILE", 0, why) when the file cannot be read or holds no triangles.
 Mesh loadMesh(const std::string& path, const MeshUnits& units = {});
+
+// The same, split by material, with each material's diffuse colour (for drawing).
+struct ColouredMesh
+{
+    struct Part
+    {
+        Mesh mesh;
+        std::optional<std::array<float, 4>> colour;  // rgba, where the file gives one
+    };
+    std::vector<Part> parts;
+};
+ColouredMesh loadColouredMesh(const std::string& path, const MeshUnits& units = {});
 
 // Writes the mesh atomically; format: an assimp exporter id ("stlb", "stl", "objnomtl", "ply", "collada",
 // "glb2"...). Throws InputError on failure.

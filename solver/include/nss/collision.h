@@ -1,5 +1,6 @@
 #pragma once
 // Collision checking of a robot against itself and a scene of objects (FCL inside; no FCL type here).
+#include "nss/collision_matrix.h"
 #include "nss/kinematics.h"
 
 #include <memory>
@@ -30,9 +31,10 @@ std::vector<std::string> collidingNames(const std::string& reason);
 class CollisionWorld
 {
 public:
-    // Pairs of links that touch at the neutral configuration (adjacent links, shared joints) are never
-    // checked against each other, as in MoveIt's "adjacent / default" disabled pairs.
-    CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene);
+    // The robot's pairs that `allowed` names (its collision matrix: robotAllowedCollisions) are never
+    // checked against each other; without one, the adjacent pairs and those touching at rest
+    // (basicAllowedCollisions). Every robot-object pair is checked.
+    CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene, const AllowedCollisions* allowed = nullptr);
     ~CollisionWorld();
     CollisionWorld(const CollisionWorld&) = delete;
     CollisionWorld& operator=(const CollisionWorld&) = delete;

@@ -38,6 +38,10 @@ Pose forwardKinematics(const KinematicChain& chain, const Eigen::VectorXd& q);
 // The poses of every link of the robot in the root frame, for the chain's joint values (the joints off
 // the chain at rest, mimic joints following their masters).
 std::vector<Pose> linkPoses(const KinematicChain& chain, const Eigen::VectorXd& q);
+// The poses of every link in the root frame for a value per model joint (mimic joints follow their masters
+// whatever their own value); restJointValues gives each joint at rest (0, or its limits' middle).
+std::vector<Pose> linkPoses(const RobotModel& model, const std::vector<double>& jointValues);
+std::vector<double> restJointValues(const RobotModel& model);
 // Whether a chain variable (or a joint mimicking one) lies on `link`'s way up to the root.
 bool movesWithChain(const KinematicChain& chain, int link);
 // The linear Jacobian, in the root frame, of a point fixed to `link` (at `pointInRoot` now) for the chain's

@@ -3,6 +3,7 @@
 // No urdfdom type appears here: only src/urdf_loader.cpp includes urdfdom.
 #include "nss/pose.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +42,9 @@ struct LinkShape
     Pose origin;
     Vec3 size = Vec3::Zero();  // box: full sizes; cylinder: (radius, length, 0); sphere: (radius, 0, 0)
     std::string meshPath;      // MeshFile: resolved path
+    std::string meshUri;       // MeshFile: as the description wrote it, for messages
     Vec3 meshScale = Vec3::Ones();
+    std::optional<std::array<float, 4>> colour;  // a visual's URDF material colour (rgba), if it has one
 };
 
 struct RobotLink
@@ -49,6 +52,7 @@ struct RobotLink
     std::string name;
     int parentJoint = -1;  // -1 for the root
     std::vector<LinkShape> visuals, collisions;
+    std::vector<std::string> unresolvedVisuals;  // mesh URIs of visuals that could not be found
 };
 
 struct RobotModel
@@ -65,11 +69,14 @@ struct RobotModel
 
 struct UrdfOptions
 {
-    std::vector<std::string> packagePaths;  // package://NAME/... resolves to DIR/NAME/...
+    std::vector<std::string> packagePaths;  // package://NAME/... resolves to DIR/NAME/... (before the environment)
+    bool useEnvironment = true;             // also ROS_PACKAGE_PATH and AMENT_PREFIX_PATH
 };
 
-// Parses a URDF file. Throws InputError naming the file: bad XML, xacro, a revolute or prismatic joint
-// without limits, a mimic of a missing joint, an unsupported joint type (floating, planar).
+// Parses a URDF file as robot packages ship it (xacro-expanded files included; package:// URIs resolved
+// as PackageResolver says). Throws InputError naming the file: bad XML, real xacro content (FILE:LINE), a
+// revolute or prismatic joint without limits, a mimic of a missing joint, an unsupported joint type
+// (floating, planar). A mesh that cannot be found is a warning naming its URI, not an error.
 RobotModel loadUrdf(const std::string& path, const UrdfOptions& options = {});
 
 } // namespace nss

@@ -16,11 +16,17 @@ struct SkillSolveOptions
     int attempts = 30;    // sampled poses tried at most
     int candidates = 1;   // feasible solutions gathered before choosing the one nearest the seed
     double nullspaceTolerance = 1e-4;
+    // Where every sampled pose failed, the nullspace search (paper Sec. III-E): this many sampled poses
+    // are followed inside the nullspace by the prioritised solver (the skill's coordinates and the joints
+    // solved together), each result verified as a sampled one is. 0: sampling only.
+    int searches = 3;
+    double searchMs = 15;  // the prioritised solver's time per search
 };
 
 struct SkillSolution
 {
     bool solved = false;
+    bool bySearch = false;                 // found by the nullspace search, not by a sampled pose's IK
     Eigen::VectorXd q;
     Pose reached;                          // the constrained frame in the fixed frame
     std::map<std::string, long> rejected;  // why sampled poses failed, counted
@@ -30,6 +36,12 @@ struct SkillSolution
 std::string mostFrequentReason(const std::map<std::string, long>& counts);
 inline std::string mostFrequentRejection(const SkillSolution& s) { return mostFrequentReason(s.rejected); }
 
+// Why joint values are not a solution of the skill ("" when they are): outside the joint limits, a
+// colliding pair, or the reached pose outside the nullspace (translation or rotation above the tolerance).
+std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                        const Pose& fixedPose, const Eigen::VectorXd& q, double nullspaceTolerance);
+
+// Sampled poses solved by IK; where none is feasible, the nullspace search (options.searches).
 SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                              const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& options = {});
 
