@@ -35,6 +35,7 @@ add_library(nss_gui STATIC
   viewport/scene_view.cpp
   viewport/scene_builder.cpp
   viewport/osg_shapes.cpp
+  viewport/robot_drawing.cpp
   viewport/constraint_handles.cpp
   panels/fit_panel.cpp
   panels/candidate_plot.cpp

@@ -15,7 +15,7 @@ target_link_libraries(nss_commands PUBLIC nss_model nss_solver CLI11::CLI11)
 target_compile_definitions(nss_commands PRIVATE NSS_VERSION="${PROJECT_VERSION}")
 nss_warnings(nss_commands)
 
-add_executable(nullspace-studio main.cpp)
+add_executable(nullspace-studio main.cpp render_command.cpp)
 target_link_libraries(nullspace-studio PRIVATE nss_commands nss_gui)
 target_compile_definitions(nullspace-studio PRIVATE NSS_VERSION="${PROJECT_VERSION}")
 nss_warnings(nullspace-studio)

@@ -12,6 +12,7 @@
 #include <QInputDialog>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -61,6 +62,11 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mSlider->setEnabled(false);
     mStatus = new QLabel;
     mStatus->setWordWrap(true);
+    mWarnings = new QLabel;
+    mWarnings->setWordWrap(true);
+    mWarnings->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    mWarnings->setStyleSheet(QStringLiteral("color: #c06000"));
+    mWarnings->hide();
     auto* form = new QFormLayout;
     form->addRow(tr("Robot"), mRobot);
     form->addRow(tr("Poses"), mCount);
@@ -77,6 +83,7 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     layout->addWidget(mTask);
     layout->addWidget(mSlider);
     layout->addWidget(mStatus);
+    layout->addWidget(mWarnings);
     layout->addStretch(1);
 
     connect(mRobot, QOverload<int>::of(&QComboBox::activated), this, [this](int i) { chooseRobot(i); });
@@ -105,6 +112,9 @@ bool RobotPanel::chooseRobot(int index)
         if (path.isEmpty()) return false;
         RobotModel model;
         if (!tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString()); })) return false;
+        const std::vector<std::string> packagePaths = askForPackageFolder(model);
+        if (!packagePaths.empty() && !tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString(), {packagePaths}); }))
+            return false;
         const std::vector<std::string> tips = tipCandidates(model);
         std::string tip;
         if (tips.size() > 1) {
@@ -115,7 +125,7 @@ bool RobotPanel::chooseRobot(int index)
             if (!ok) return false;
             tip = chosen.toStdString();
         }
-        return addUrdf(path, model, tip);
+        return addUrdf(path, model, tip, packagePaths);
     }
     mRobot->setCurrentIndex(index);
     const auto presets = robotPresets();
@@ -126,16 +136,50 @@ bool RobotPanel::chooseRobot(int index)
     return true;
 }
 
-bool RobotPanel::loadUrdf(const QString& path, const std::string& tip)
+bool RobotPanel::loadUrdf(const QString& path, const std::string& tip, const std::vector<std::string>& packagePaths)
 {
     RobotModel model;
-    return tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString()); }) && addUrdf(path, model, tip);
+    return tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString(), {packagePaths}); }) &&
+           addUrdf(path, model, tip, packagePaths);
 }
 
-bool RobotPanel::addUrdf(const QString& path, const RobotModel& model, const std::string& tip)
+std::vector<std::string> RobotPanel::askForPackageFolder(const RobotModel& model)
+{
+    QStringList packages;
+    for (const auto& link : model.links)
+        for (const auto& uri : link.unresolvedVisuals) {
+            const QString u = QString::fromStdString(uri);
+            if (!u.startsWith(QLatin1String("package://"))) continue;
+            const QString name = u.mid(10).section('/', 0, 0);
+            if (!packages.contains(name)) packages << name;
+        }
+    if (packages.isEmpty()) return {};
+    const auto answer = QMessageBox::question(
+        this, tr("Load URDF"),
+        tr("The meshes of package %1 were not found (not under ROS_PACKAGE_PATH, AMENT_PREFIX_PATH or the URDF's "
+           "folders). Choose the folder that holds the package?")
+            .arg(packages.join(QStringLiteral(", "))));
+    if (answer != QMessageBox::Yes) return {};
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Folder holding package %1").arg(packages.front()));
+    if (dir.isEmpty()) return {};
+    return {dir.toStdString()};
+}
+
+void RobotPanel::setWarnings(const QStringList& warnings)
+{
+    mWarnings->setVisible(!warnings.isEmpty());
+    mWarnings->setText(warnings.isEmpty() ? QString() : tr("Not loaded as described:") + QStringLiteral("\n• ") +
+                                                            warnings.join(QStringLiteral("\n• ")));
+}
+
+QString RobotPanel::warningsText() const { return mWarnings->text(); }
+
+bool RobotPanel::addUrdf(const QString& path, const RobotModel& model, const std::string& tip,
+                         const std::vector<std::string>& packagePaths)
 {
     RobotPreset preset;
     if (!tryOrSay(mStatus, [&] { preset = presetFromUrdf(path, model, tip); })) return false;
+    preset.packagePaths = packagePaths;
     mLoaded.push_back(preset);
     mRobot->insertItem(loadItem(), preset.label + QStringLiteral(" (") + QString::fromStdString(preset.tip) + QStringLiteral(")"), preset.id);
     return chooseRobot(loadItem() - 1);

@@ -47,7 +47,12 @@ public:
     QString restoreState(const Json& state, const QString& dir);
     // Loads any URDF as the robot (the chain from its root to `tip`, empty: the longest chain's end),
     // adds it to the robot list and places it beside the object. False (reason in the status) on error.
-    bool loadUrdf(const QString& path, const std::string& tip = {});
+    // Meshes resolve through ROS's environment and the URDF's own folders, then `packagePaths`.
+    bool loadUrdf(const QString& path, const std::string& tip = {}, const std::vector<std::string>& packagePaths = {});
+    // What the robot shown could not load as described (meshes not found or unreadable), listed under the
+    // buttons; empty hides the list.
+    void setWarnings(const QStringList& warnings);
+    QString warningsText() const;
 
 private:
     ProjectDocument& mDoc;
@@ -57,10 +62,12 @@ private:
     QPushButton *mPlace, *mSolve, *mTask, *mAddObstacle, *mClearObstacles;
     QSpinBox* mCount;
     QSlider* mSlider;
-    QLabel* mStatus;
+    QLabel *mStatus, *mWarnings;
     std::vector<RobotPreset> mLoaded;  // URDFs loaded by the operator, after the presets in the list
     int loadItem() const;
-    bool addUrdf(const QString& path, const RobotModel& model, const std::string& tip);
+    bool addUrdf(const QString& path, const RobotModel& model, const std::string& tip, const std::vector<std::string>& packagePaths);
+    // Where a loaded URDF's package:// meshes were not found, asks for the folder holding the package.
+    std::vector<std::string> askForPackageFolder(const RobotModel& model);
     void refresh();
 };
 

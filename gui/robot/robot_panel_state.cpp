@@ -31,6 +31,11 @@ Json RobotPanel::stateJson(const QString& dir) const
     if (p.id.startsWith(QLatin1String("urdf:"))) {
         j["urdf"] = relativeTo(dir, p.urdf).toStdString();
         j["tip"] = p.tip;
+        if (!p.packagePaths.empty()) {
+            Json paths = Json::array();
+            for (const auto& d : p.packagePaths) paths.push_back(relativeTo(dir, QString::fromStdString(d)).toStdString());
+            j["package_paths"] = paths;
+        }
     } else {
         j["robot"] = p.id.toStdString();
     }
@@ -66,7 +71,12 @@ QString RobotPanel::restoreState(const Json& state, const QString& dir)
         if (state.contains("urdf")) {
             if (!state["urdf"].is_string()) throw JsonFieldError("'urdf' must be a file name", "urdf");
             const std::string tip = state.value("tip", std::string());
-            if (!loadUrdf(resolved(dir, state["urdf"].get<std::string>()), tip)) return status();
+            std::vector<std::string> packagePaths;
+            for (const Json& d : state.value("package_paths", Json::array())) {
+                if (!d.is_string()) throw JsonFieldError("'package_paths' must be folder names", "package_paths");
+                packagePaths.push_back(resolved(dir, d.get<std::string>()).toStdString());
+            }
+            if (!loadUrdf(resolved(dir, state["urdf"].get<std::string>()), tip, packagePaths)) return status();
         } else {
             const QString id = QString::fromStdString(state.value("robot", std::string()));
             const int index = mRobot->findData(id);

@@ -32,13 +32,13 @@ std::vector<RobotPreset> robotPresets()
     const Pose palm{rotAxis(Vec3::UnitX(), M_PI), Vec3::Zero()};
     return {
         {QStringLiteral("ur5"), QCoreApplication::translate("Robot", "UR5 arm"), dir + QStringLiteral("/ur5/ur5.urdf"),
-         "base", "tool0", Pose{}, Pose{upright, Vec3(-0.45, -0.1, 0.07)}},
+         "base", "tool0", Pose{}, Pose{upright, Vec3(-0.45, -0.1, 0.07)}, {}},
         {QStringLiteral("icub-left-arm"), QCoreApplication::translate("Robot", "iCub left arm"),
          dir + QStringLiteral("/icub/icub_upper_body.urdf"), "torso_yaw_link", "l_hand_dh_frame", palm,
-         Pose{upright, Vec3(-0.3, -0.1, 0.1)}},
+         Pose{upright, Vec3(-0.3, -0.1, 0.1)}, {}},
         {QStringLiteral("icub-left-arm-torso"), QCoreApplication::translate("Robot", "iCub left arm and torso"),
          dir + QStringLiteral("/icub/icub_upper_body.urdf"), "root_link", "l_hand_dh_frame", palm,
-         Pose{upright, Vec3(-0.3, -0.1, 0.1)}},
+         Pose{upright, Vec3(-0.3, -0.1, 0.1)}, {}},
     };
 }
 

@@ -18,6 +18,7 @@ struct RobotPreset
     std::string base, tip;
     Pose tcp;            // the constrained frame in the tip link
     Pose fixedInRoot;    // where "Place beside" puts the fixed object, in the robot's root link
+    std::vector<std::string> packagePaths;  // where its package:// meshes resolve, besides ROS's environment
 };
 
 // The robots folder: $NSS_ROBOTS_DIR, else ../share/nullspace-studio/robots beside the executable,

@@ -1,6 +1,7 @@
 #include "robot/robot_preview.h"
 
 #include "nss/priority_solver.h"
+#include "nss/robot_files.h"
 #include "nss/skill_solver.h"
 
 #include <QtConcurrent>
@@ -45,7 +46,7 @@ RobotPreview::~RobotPreview()
 
 void RobotPreview::setRobot(const RobotPreset& preset)
 {
-    load(preset, {});
+    load(preset, UrdfOptions{preset.packagePaths});
     mTask.reset();
     emit robotChanged();
     emit currentChanged(-1);
@@ -57,10 +58,17 @@ void RobotPreview::load(const RobotPreset& preset, const UrdfOptions& options)
     wait();
     auto model = std::make_shared<const RobotModel>(loadUrdf(preset.urdf.toStdString(), options));
     auto chain = std::make_shared<const KinematicChain>(makeChain(*model, preset.base, preset.tip, preset.tcp));
+    // The collision matrix as `solve` makes it (sampled once per robot file, then cached), with the SRDF
+    // the package ships.
+    CollisionMatrixOptions matrix;
+    matrix.srdf = findSrdf(preset.urdf.toStdString(), model->name);
+    mAllowed = std::make_shared<const AllowedCollisions>(robotAllowedCollisions(*model, matrix));
     mPreset = preset;
     mModel = model;
     mChain = chain;
+    mWarnings = model->warnings;
     rebuildWorld();
+    for (const auto& w : mWorld->warnings()) mWarnings.push_back(w);
     mSolutions.clear();
     mCurrent = -1;
 }
@@ -70,7 +78,7 @@ void RobotPreview::rebuildWorld()
     if (!mChain) return;
     std::vector<SceneObject> inBase = mObstacles;
     for (SceneObject& o : inBase) o.pose = mBase.inverse() * o.pose;
-    mWorld = std::make_shared<const CollisionWorld>(*mChain, inBase);
+    mWorld = std::make_shared<const CollisionWorld>(*mChain, inBase, mAllowed.get());
 }
 
 void RobotPreview::playTask(std::shared_ptr<const TaskSequence> task)

@@ -6,6 +6,7 @@
 #include "robot/robot_presets.h"
 
 #include "nss/collision.h"
+#include "nss/collision_matrix.h"
 #include "nss/kinematics.h"
 #include "nss/nullspace.h"
 #include "nss/robot_model.h"
@@ -39,7 +40,10 @@ public:
     bool hasRobot() const { return bool(mModel); }
     const RobotPreset& preset() const { return mPreset; }
     const RobotModel* model() const { return mModel.get(); }
+    std::shared_ptr<const RobotModel> sharedModel() const { return mModel; }
     const KinematicChain* chain() const { return mChain.get(); }
+    // What loading the robot could not do as described: meshes not found or not readable for collisions.
+    const std::vector<std::string>& warnings() const { return mWarnings; }
 
     // The robot's base link in the world (Motive's frame).
     Pose basePose() const { return mBase; }
@@ -106,6 +110,8 @@ private:
     std::shared_ptr<const TaskSequence> mTask;
     std::shared_ptr<const RobotModel> mModel;
     std::shared_ptr<const KinematicChain> mChain;
+    std::shared_ptr<const AllowedCollisions> mAllowed;
+    std::vector<std::string> mWarnings;  // the robot's collision matrix
     std::shared_ptr<const CollisionWorld> mWorld;  // replaced, never changed: running solves keep theirs
     std::vector<SceneObject> mObstacles;
     Pose mBase;

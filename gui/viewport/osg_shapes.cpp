@@ -35,14 +35,14 @@ void unlit(osg::StateSet* s)
     s->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
 }
 
+} // namespace
+
 void translucent(osg::StateSet* s)
 {
     s->setMode(GL_BLEND, osg::StateAttribute::ON);
     s->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
     s->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
 }
-
-} // namespace
 
 osg::ref_ptr<osg::Geometry> axes(double length, float width)
 {

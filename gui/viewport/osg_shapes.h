@@ -32,6 +32,9 @@ osg::ref_ptr<osg::Drawable> label(const std::string& text, const osg::Vec4& colo
 // The floor: a square grid in Motive's XZ plane (Y up).
 osg::ref_ptr<osg::Geode> floorGrid(double halfSize, double step);
 
+// Blending for what is drawn with alpha < 1.
+void translucent(osg::StateSet* s);
+
 // Residual colour: green at 0, yellow at half the threshold, red at the threshold and above.
 osg::Vec4 residualColour(double share);
 

@@ -132,7 +132,6 @@ void SceneBuilder::rebuildRobot()
     mRobot->removeChildren(0, mRobot->getNumChildren());
     if (!mPreview || !mPreview->hasRobot()) return;
     const KinematicChain& chain = *mPreview->chain();
-    const RobotModel& model = *mPreview->model();
     const std::vector<Pose> links = linkPoses(chain, mPreview->currentJoints());
     const Pose root = mPreview->rootPose();
     const int cur = mPreview->current();
@@ -141,15 +140,16 @@ void SceneBuilder::rebuildRobot()
     const std::vector<std::string> colliding =
         failed ? collidingNames(mPreview->solutions()[size_t(cur)].reason.toStdString()) : std::vector<std::string>{};
     auto inCollision = [&](const std::string& name) { return std::find(colliding.begin(), colliding.end(), name) != colliding.end(); };
-    const osg::Vec4 normal(0.78f, 0.8f, 0.84f, 1.f), red(0.9f, 0.35f, 0.3f, 0.9f), hit(1.f, 0.1f, 0.05f, 1.f);
-    for (size_t i = 0; i < model.links.size(); ++i) {
-        for (const LinkShape& shape : model.links[i].visuals) {
-            osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(root * links[i] * shape.origin));
-            x->setName("robot:" + model.links[i].name);
-            x->addChild(shapeGeode(shape, inCollision(model.links[i].name) ? hit : failed ? red : normal));
-            mRobot->addChild(x);
-        }
+    const osg::Vec4 red(0.9f, 0.35f, 0.3f, 0.9f), hit(1.f, 0.1f, 0.05f, 1.f);
+    if (mDrawnModel != mPreview->sharedModel()) {  // held: a new robot never reuses the old one's address
+        mDrawnModel = mPreview->sharedModel();
+        mRobotDrawing.setModel(mDrawnModel.get());
     }
+    mRobotDrawing.addTo(mRobot, root, links, [&](const std::string& link) -> std::optional<osg::Vec4> {
+        if (inCollision(link)) return hit;
+        if (failed) return red;
+        return std::nullopt;
+    });
     // The operator's obstacles, draggable ("obstacle:K").
     const auto& obstacles = mPreview->obstacles();
     for (size_t k = 0; k < obstacles.size(); ++k) {
@@ -293,6 +293,7 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
                 mFixedWorld = fixed->pose(row) * skill->fixed.offset;
         }
     }
+    if (!mFixedWorld && doc.skill()) mFixedWorld = mFixedStandIn;
     buildOverlay(doc);
 }
 

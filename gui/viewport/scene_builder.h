@@ -5,6 +5,7 @@
 // surface or curve, sampled orientations as small frames). CPU-only: safe outside GL callbacks.
 #include "document/project_document.h"
 #include "viewport/constraint_handles.h"
+#include "viewport/robot_drawing.h"
 
 #include "nss/mesh.h"
 #include "nss/robot_model.h"
@@ -14,6 +15,7 @@
 #include <osg/Group>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -42,10 +44,15 @@ public:
     // The robot drawn at the preview's current joint values (null: none).
     void setRobot(const RobotPreview* preview) { mPreview = preview; }
     void rebuildRobot();
+    // How the robot shown is drawn (what could not be loaded, which links stand in).
+    const RobotDrawing& robotDrawing() const { return mRobotDrawing; }
     size_t robotShapeCount() const { return mRobot->getNumChildren(); }
 
-    // Where the skill's frames are now (world = Motive's frame): empty when the fixed body is not tracked.
+    // Where the skill's frames are now (world = Motive's frame): empty when the fixed body is not tracked
+    // (and no stand-in is set).
     std::optional<Pose> fixedFrameWorld() const { return mFixedWorld; }
+    // Where the fixed frame stands when no take tracks the fixed body (a skill shown on its own).
+    void setFixedFrameStandIn(std::optional<Pose> at) { mFixedStandIn = at; }
     // The manifold as drawn (world points of its surface or curve), for tests and picking.
     const std::vector<Vec3>& manifoldPoints() const { return mManifold; }
     // The constraint handles drawn (world positions where the fixed frame is now).
@@ -59,8 +66,10 @@ public:
 private:
     osg::ref_ptr<osg::Group> mRoot, mStatic, mFrame, mOverlay, mRobot;
     const RobotPreview* mPreview = nullptr;
+    RobotDrawing mRobotDrawing;
+    std::shared_ptr<const RobotModel> mDrawnModel;
     std::map<std::string, Mesh> mMeshCache;  // per resolved path ("" entries: failed to load)
-    std::optional<Pose> mFixedWorld;
+    std::optional<Pose> mFixedWorld, mFixedStandIn;
     std::vector<Vec3> mManifold;
     std::vector<ConstraintHandle> mHandles;
     RelativePoses mData;

@@ -54,11 +54,12 @@ QString kindOf(const QString& path)
     if (ext == QLatin1String("nssproj")) return QStringLiteral("project");
     if (ext == QLatin1String("csv")) return QStringLiteral("take");
     if (ext == QLatin1String("json")) {
+        // By the "format" field: our writers sort keys, so in a skill it follows its constraints, which
+        // can run past any fixed-size head of the file. A file that is no JSON is the object library's
+        // reader's to report.
         std::ifstream in(path.toStdString());
-        std::string head(4096, '\0');
-        in.read(head.data(), long(head.size()));
-        head.resize(size_t(in.gcount()));
-        if (head.find(kSkillFormat) != std::string::npos) return QStringLiteral("skill");
+        const Json j = Json::parse(in, nullptr, false);
+        if (j.is_object() && j.contains("format") && j["format"] == kSkillFormat) return QStringLiteral("skill");
         return QStringLiteral("objects");
     }
     return {};
@@ -184,6 +185,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
         mView->update();
     };
     connect(mRobot, &RobotPreview::robotChanged, this, rebuildRobot);
+    connect(mRobot, &RobotPreview::robotChanged, this, &MainWindow::reportRobotWarnings);  // after the rebuild drew it
     connect(mRobot, &RobotPreview::placementChanged, this, &MainWindow::homeCamera);
     connect(mRobot, &RobotPreview::placementChanged, this, rebuildRobot);
     connect(mRobot, &RobotPreview::currentChanged, this, rebuildRobot);
@@ -458,6 +460,18 @@ void MainWindow::openDialog()
 }
 
 QString MainWindow::statusMessage() const { return mStatus->text(); }
+
+void MainWindow::reportRobotWarnings()
+{
+    QStringList warnings;
+    for (const auto& w : mRobot->warnings()) warnings << QString::fromStdString(w);
+    for (const auto& w : mScene->robotDrawing().warnings())
+        if (!warnings.contains(QString::fromStdString(w))) warnings << QString::fromStdString(w);
+    mRobotPanel->setWarnings(warnings);
+    if (warnings.isEmpty()) return;
+    mStatus->setText(warnings.size() == 1 ? warnings.front()
+                                          : tr("%1 (and %2 more: see the Robot panel)").arg(warnings.front()).arg(warnings.size() - 1));
+}
 
 ViewState MainWindow::viewState(const QString& projectPath) const
 {

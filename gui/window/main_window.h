@@ -116,6 +116,8 @@ private:
     void autosave();
     void fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request);
     void homeCamera();
+    // The robot's meshes that could not be found or read, in the status bar and the robot panel.
+    void reportRobotWarnings();
     ViewState viewState(const QString& projectPath) const;  // robot paths relative to the project
 };
 
