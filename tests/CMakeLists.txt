@@ -40,7 +40,8 @@ function(nss_gui_test name)
   target_link_libraries(${name} PRIVATE nss_gui Qt5::Test)
   target_compile_definitions(${name} PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
                                              NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks"
-                                             NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects")
+                                             NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects"
+                                             NSS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   nss_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})

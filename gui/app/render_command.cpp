@@ -92,7 +92,8 @@ int runRender(const RenderArgs& a, int argc, char** argv)
         std::cerr << "nullspace-studio render: no OpenGL context could be made on this display\n";
         return JobFailed;
     }
-    // What the window keeps around the view (the timeline, margins) is added, so the view is WxH.
+    // The view itself is WxH; the window grows around it (the timeline, margins, its minimum size).
+    w.sceneView()->setFixedSize(width, height);
     const QSize around = w.size() - w.sceneView()->size();
     w.resize(QSize(width, height) + around);
     waitFor([&] { return w.sceneView()->size() == QSize(width, height); }, 2000);

@@ -244,6 +244,30 @@ void solveInCoordinates(AroundProblem& a, Eigen::VectorXd& z, const Eigen::Vecto
     nlopt_destroy(opt);
 }
 
+// SLSQP stops near the set, not on it: damped Gauss-Newton steps (least norm, bounds clamped, only steps
+// that shrink the error kept) on the six pose equalities in (q, xi) take the reached pose onto the
+// nullspace's pose at xi.
+void polishOnNullspace(AroundProblem& a, Eigen::VectorXd& z, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+{
+    const unsigned nz = a.n + a.m;
+    Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> G(6, nz);
+    Eigen::Matrix<double, 6, 1> r, trial;
+    aroundPose(6, r.data(), nz, z.data(), G.data(), &a);
+    double damping = 1e-6;
+    for (int it = 0; it < 30 && r.norm() > 1e-11; ++it) {
+        const Eigen::MatrixXd GGt = G * G.transpose() + damping * Eigen::MatrixXd::Identity(6, 6);
+        const Eigen::VectorXd next = (z - G.transpose() * GGt.ldlt().solve(r)).cwiseMax(lo).cwiseMin(hi);
+        aroundPose(6, trial.data(), nz, next.data(), nullptr, &a);
+        if (trial.norm() < r.norm()) {
+            z = next;
+            aroundPose(6, r.data(), nz, z.data(), G.data(), &a);
+            damping = std::max(1e-12, damping / 10);
+        } else {
+            damping *= 10;
+        }
+    }
+}
+
 PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, const CollisionWorld& world, double timeoutMs)
 {
     const auto began = Clock::now();
@@ -266,6 +290,7 @@ PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, con
     solveInCoordinates(a, z, lo, hi, 1e4, timeoutMs / 2);
     const double left = timeoutMs - std::chrono::duration<double, std::milli>(Clock::now() - began).count();
     if (left > 0) solveInCoordinates(a, z, lo, hi, 0, left);
+    polishOnNullspace(a, z, lo, hi);
     return checked(p, z.head(a.n), world);
 }
 
@@ -335,6 +360,15 @@ PrioritySolution solvePrioritised(const KinematicChain& chain, const CollisionWo
 {
     Problem p = problemFor(chain, skill, fixedPose, previous, o);
     return solveFrom(p, world, rng, {previous});
+}
+
+PrioritySolution searchInNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                                   const Pose& fixedPose, const Eigen::VectorXd& start, const PrioritySolveOptions& o)
+{
+    Problem p = problemFor(chain, skill, fixedPose, start, o);
+    PrioritySolution s = solveAround(p, start, world, o.timeoutMs);
+    if (s.solved) s.motion = (s.q - start).norm();
+    return s;
 }
 
 PrioritySolution followInNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,

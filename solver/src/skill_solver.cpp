@@ -32,17 +32,20 @@ std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world
 
 namespace {
 
-// Sampled poses from the nullspace, followed inside it from the seed to the nearest feasible pose.
+// From where IK toward a sampled pose got to, the joints and the skill's coordinates solved together.
 void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                      const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o,
                      SkillSolution& out)
 {
     PrioritySolveOptions po;
     po.timeoutMs = o.searchMs;
-    po.sampledStarts = 2;
-    po.nullspaceTolerance = o.nullspaceTolerance / 2;  // the final check allows the full tolerance
     for (int k = 0; k < o.searches && !out.solved; ++k) {
-        const PrioritySolution p = followInNullspace(chain, world, skill, fixedPose, skill.sample(rng), seed, rng, po);
+        IkOptions ik;
+        ik.seed = rng();
+        ik.timeoutMs = 1;
+        const IkResult near = solveIk(chain, fixedPose * skill.sample(rng), seed, ik);
+        const Eigen::VectorXd start = near.q.size() == chain.dof() && near.q.allFinite() ? near.q : seed;
+        const PrioritySolution p = searchInNullspace(chain, world, skill, fixedPose, start, po);
         const std::string why = p.solved ? rejectionOf(chain, world, skill, fixedPose, p.q, o.nullspaceTolerance)
                                          : "search: " + p.reason;
         if (!why.empty()) {

@@ -648,3 +648,47 @@ TEST_F(Cli, AFullDiskIsAnErrorAndTheOldOutputStays)
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
 }
+
+TEST_F(Cli, SolveAndRenderARobotAsItsPackageShipsIt)
+{
+    // The upstream-style fixture: xacro-expanded, meshes found by each route but the camera's; the SRDF
+    // beside urdf/ is found and used.
+    const std::string upstream = data("urdf/upstream");
+    const std::string urdf = upstream + "/ws/src/nss_arm_description/urdf/arm.urdf";
+    const std::string env = "ROS_PACKAGE_PATH=" + upstream + "/ros_path AMENT_PREFIX_PATH=" + upstream + "/ament_prefix NSS_CACHE_DIR=" +
+                            path("cache") + " ";
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand -o " + path("g.json")).status, 0);
+    const std::string robot = " --robot " + urdf + " --package-path " + upstream + "/extra_path --base base_link --tip tool";
+    const std::string cup = " --fixed-pose 0.3,0,0.15,0.7071068,0,0,0.7071068";
+    Outcome r = run("solve " + path("g.json") + robot + cup + " --count 5 -o " + path("sol.csv"), env);
+    EXPECT_NE(r.err.find("using the SRDF " ), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("warning: link 'camera': mesh 'package://nss_camera_description/meshes/camera.dae' not found"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("nss_tool_meshes"), std::string::npos) << r.err;  // the other routes resolved
+    EXPECT_NE(r.err.find("by the nullspace search"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1).rfind("solved ", 0), 0u) << r.err;
+    EXPECT_TRUE(fs::is_directory(path("cache")));  // the collision matrix was cached there
+    // Real xacro content is refused with its line, exit 3.
+    Outcome x = run("solve " + path("g.json") + " --robot " + data("urdf/xacro_find.urdf") + " --base a --tip a" + cup);
+    EXPECT_EQ(x.status, 3);
+    EXPECT_EQ(x.err, data("urdf/xacro_find.urdf") + ":7: xacro content ($(...) in mesh/@filename = \"$(find arm_description)/meshes/a.stl\"): "
+                         "expand it first (xacro FILE > robot.urdf)\n");
+    // render draws it (needs a display: ctest runs under xvfb-run).
+    if (!std::getenv("DISPLAY")) {
+        if (std::getenv("NSS_REQUIRE_GL")) FAIL() << "no DISPLAY although NSS_REQUIRE_GL is set";
+        GTEST_SKIP() << "no display for render";
+    }
+    Outcome shot = run("render " + path("g.json") + robot + cup + " --size 320x240 -o " + path("shot.png"), env);
+    ASSERT_EQ(shot.status, 0) << shot.err;
+    EXPECT_NE(shot.err.find("link 'camera' is drawn from its collision geometry"), std::string::npos) << shot.err;
+    const std::string png = slurp(path("shot.png"));
+    ASSERT_GT(png.size(), 24u);
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+    auto be32 = [&](size_t at) { return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+                                        (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3])); };
+    EXPECT_EQ(be32(16), 320u);  // IHDR width and height
+    EXPECT_EQ(be32(20), 240u);
+    Outcome bare = run("render " + path("g.json") + " -o " + path("none.png"), "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM ");
+    EXPECT_EQ(bare.status, 1);
+    EXPECT_NE(bare.err.find("xvfb-run"), std::string::npos) << bare.err;
+    EXPECT_FALSE(fs::exists(path("none.png")));
+}

@@ -9,6 +9,8 @@
 #include "viewport/scene_view.h"
 #include "undo/document_commands.h"
 
+#include "viewport/robot_drawing.h"
+
 #include "nss/collision.h"
 #include "window/main_window.h"
 
@@ -32,6 +34,7 @@ private slots:
     void draggingTheHandFollowsInsideTheNullspace();
     void draggingAHandleEditsItsConstraintInOneUndoStep();
     void draggingAnObstacleReSolvesTheGraspAroundIt();
+    void aLoadedRobotIsDrawnAndItsMissingMeshIsReported();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -321,6 +324,52 @@ void TestRender::draggingAnObstacleReSolvesTheGraspAroundIt()
     QVERIFY(r.translation < 1e-3 && r.rotation < 1e-2);
     panel->clearObstacles();
     QVERIFY(robot.obstacles().empty());
+}
+
+
+void TestRender::aLoadedRobotIsDrawnAndItsMissingMeshIsReported()
+{
+    // The upstream-style fixture: meshes by every route but the camera's, whose package is not installed.
+    const QString upstream = QStringLiteral(NSS_TEST_DATA "/urdf/upstream");
+    qputenv("ROS_PACKAGE_PATH", (upstream + QStringLiteral("/ros_path")).toUtf8());
+    qputenv("AMENT_PREFIX_PATH", (upstream + QStringLiteral("/ament_prefix")).toUtf8());
+    SceneBuilder& scene = mWindow->sceneBuilder();
+    const bool loaded = mWindow->robotPanel()->loadUrdf(upstream + QStringLiteral("/ws/src/nss_arm_description/urdf/arm.urdf"), "tool",
+                                                         {(upstream + QStringLiteral("/extra_path")).toStdString()});
+    qunsetenv("ROS_PACKAGE_PATH");
+    qunsetenv("AMENT_PREFIX_PATH");
+    QVERIFY2(loaded, qPrintable(mWindow->robotPanel()->status()));
+    QCOMPARE(int(scene.robotDrawing().sourceOf("upper_arm")), int(RobotDrawing::Source::Visual));
+    QCOMPARE(int(scene.robotDrawing().sourceOf("forearm")), int(RobotDrawing::Source::Visual));
+    QCOMPARE(int(scene.robotDrawing().sourceOf("hand")), int(RobotDrawing::Source::Visual));
+    QCOMPARE(int(scene.robotDrawing().sourceOf("camera")), int(RobotDrawing::Source::Collision));
+    // The missing mesh is named in the robot panel and the status bar.
+    const QString uri = QStringLiteral("package://nss_camera_description/meshes/camera.dae");
+    QVERIFY2(mWindow->robotPanel()->warningsText().contains(uri), qPrintable(mWindow->robotPanel()->warningsText()));
+    QVERIFY2(mWindow->statusMessage().contains(uri), qPrintable(mWindow->statusMessage()));
+    // Drawn: the robot (about 60 cm tall, placed beside the cup and framed with it) covers a robot-sized
+    // share of the picture; the base's Collada material is blue, the upper arm the URDF's orange.
+    QCoreApplication::processEvents();
+    scene.setLayerVisible(SceneBuilder::Layer::Robot, false);
+    mWindow->sceneView()->update();
+    const QImage without = grab();
+    scene.setLayerVisible(SceneBuilder::Layer::Robot, true);
+    mWindow->sceneView()->update();
+    const QImage with = grab();
+    QCOMPARE(with.size(), without.size());
+    int changed = 0, blue = 0, orange = 0;
+    for (int y = 0; y < with.height(); ++y)
+        for (int x = 0; x < with.width(); ++x) {
+            const QRgb u = with.pixel(x, y), v = without.pixel(x, y);
+            if (std::abs(qRed(u) - qRed(v)) + std::abs(qGreen(u) - qGreen(v)) + std::abs(qBlue(u) - qBlue(v)) <= 30) continue;
+            ++changed;
+            blue += qBlue(u) > 2 * qRed(u) && qBlue(u) > 80;
+            orange += qRed(u) > 2 * qBlue(u) && qRed(u) > 120 && qGreen(u) > 40 && qGreen(u) < qRed(u);
+        }
+    const double share = double(changed) / (with.width() * with.height());
+    QVERIFY2(share > 0.02, qPrintable(QStringLiteral("the robot covers %1 of the picture").arg(share)));
+    QVERIFY2(blue > 200, qPrintable(QStringLiteral("%1 blue pixels").arg(blue)));
+    QVERIFY2(orange > 200, qPrintable(QStringLiteral("%1 orange pixels").arg(orange)));
 }
 
 NSS_GUI_TEST_MAIN(TestRender)

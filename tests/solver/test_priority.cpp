@@ -5,6 +5,7 @@
 #include "nss/motive_csv.h"
 #include "nss/priority_solver.h"
 #include "nss/robot_model.h"
+#include "nss/skill_solver.h"
 
 #include <gtest/gtest.h>
 
@@ -214,4 +215,48 @@ TEST_F(Ur5, AnObstaclePushedIntoTheArmIsAvoidedInsideTheSolve)
     for (const auto& c : last.clearances(q, 0.1))
         if (!c.self) nearest = std::min(nearest, c.distance);
     EXPECT_GT(nearest, o.collisionMargin - 1e-4);
+}
+
+TEST_F(Ur5, AGraspThatSamplingCannotSolveOnAFourAxisArmIsSolvedBySearch)
+{
+    // With its last two wrist joints fixed the arm reaches a 4-dimensional set of hand poses: it meets the
+    // grasp's 2-dimensional nullspace in isolated poses, which sampled poses never land on. The search
+    // solves the joints and the skill's coordinates together and finds them. (The wrist is fixed where a
+    // solution of the whole arm has it, so that such poses exist.)
+    auto grasp = fitted("grasp.csv", "Cup", "Hand");
+    const SkillSolution whole = solveSkillPose(chain, CollisionWorld(chain, {}), *grasp, cup, chain.midpoint(), rng);
+    ASSERT_TRUE(whole.solved);
+    RobotModel four = robot;
+    for (int k : {4, 5}) {
+        RobotJoint& wrist = four.joints[size_t(four.jointIndex(chain.variableNames()[size_t(k)]))];
+        wrist.type = JointType::Fixed;
+        wrist.origin = wrist.origin * Pose{rotAxis(wrist.axis, whole.q[k]), Vec3::Zero()};
+    }
+    const KinematicChain arm = makeChain(four, "base", "tool0");
+    ASSERT_EQ(arm.dof(), 4);
+    const CollisionWorld world(arm, {});
+    SkillSolveOptions sampling;
+    sampling.searches = 0;
+    SkillSolveOptions search;
+    int bySampling = 0, bySearch = 0;
+    for (int i = 0; i < 10; ++i) {
+        bySampling += solveSkillPose(arm, world, *grasp, cup, arm.midpoint(), rng, sampling).solved;
+        const SkillSolution s = solveSkillPose(arm, world, *grasp, cup, arm.midpoint(), rng, search);
+        if (!s.solved) continue;
+        ++bySearch;
+        EXPECT_TRUE(s.bySearch);
+        for (int k = 0; k < arm.dof(); ++k) {
+            EXPECT_GE(s.q[k], arm.lower()[k] - 1e-9);
+            EXPECT_LE(s.q[k], arm.upper()[k] + 1e-9);
+        }
+        EXPECT_FALSE(world.firstCollision(s.q).has_value());
+        const Pose reached = cup.inverse() * forwardKinematics(arm, s.q);
+        EXPECT_LT((reached.t - s.reached.t).norm(), 1e-9);
+        const PoseResidual r = grasp->residual(reached, true);
+        EXPECT_LT(r.translation, 1e-4);
+        EXPECT_LT(r.rotation, 1e-4);
+        EXPECT_EQ(rejectionOf(arm, world, *grasp, cup, s.q, 1e-4), "");
+    }
+    EXPECT_EQ(bySampling, 0);
+    EXPECT_GE(bySearch, 8);
 }
