@@ -32,6 +32,7 @@ Rate run(const KinematicChain& chain, const CollisionWorld& world, const Nullspa
     Rng rng(11);
     SkillSolveOptions o;
     o.attempts = 1;  // one sampled pose per call: the rate counts every try
+    o.searches = 0;  // sampling alone: bench_icub_grasp measures the search
     Eigen::VectorXd seed = chain.midpoint();
     const auto start = Clock::now();
     while ((r.seconds = std::chrono::duration<double>(Clock::now() - start).count()) < budget) {

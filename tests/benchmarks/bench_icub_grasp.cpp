@@ -1,0 +1,112 @@
+// Benchmark (issue 12): the grasp on a real iCub model (right arm and torso, from root_link to the palm),
+// the cup upright at 25 positions over a table in front of the robot. For each position 10 solutions are
+// asked for, each from the last; sampling alone (IK of sampled poses) beside sampling then the nullspace
+// search. Reports the share of positions solved (of those where any solution exists, found by a long
+// search) and solutions per second. The model is not ours to ship: pass its model.urdf,
+//   bench_icub_grasp .../icub/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf
+#include "nss/collision.h"
+#include "nss/collision_matrix.h"
+#include "nss/fit_job.h"
+#include "nss/motive_csv.h"
+#include "nss/robot_files.h"
+#include "nss/robot_model.h"
+#include "nss/skill_solver.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+using namespace nss;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Tally
+{
+    int positions = 0;
+    long solutions = 0, bySearch = 0;
+    double seconds = 0;
+};
+
+long solveAt(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup,
+             const SkillSolveOptions& o, int count, Tally& t)
+{
+    Rng rng(7);
+    Eigen::VectorXd seed = chain.midpoint();
+    long solved = 0;
+    const auto start = Clock::now();
+    for (int i = 0; i < count; ++i) {
+        const SkillSolution s = solveSkillPose(chain, world, skill, cup, seed, rng, o);
+        if (!s.solved) continue;
+        ++solved;
+        t.bySearch += s.bySearch;
+        seed = s.q;
+    }
+    t.seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    t.solutions += solved;
+    t.positions += solved > 0;
+    return solved;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    const char* path = argc > 1 ? argv[1] : std::getenv("NSS_ICUB_URDF");
+    if (!path) {
+        std::fprintf(stderr, "usage: bench_icub_grasp ICUB_MODEL.urdf (icub-models' iCubGazeboV2_5_visuomanip)\n");
+        return 2;
+    }
+    const Recording take = readMotiveCsv(std::string(NSS_DEMOS) + "/grasp.csv");
+    FitRequest req;
+    req.fixed.body = "Cup";
+    req.constrained.body = "Hand";
+    const FitOutcome fit = runFit({&take}, req);
+    const NullspaceModel& grasp = *fit.best()->model;
+    const auto loadStart = Clock::now();
+    const RobotModel icub = loadUrdf(path);
+    bool cached = false;
+    CollisionMatrixOptions mo;
+    mo.srdf = findSrdf(path, icub.name);
+    const AllowedCollisions allowed = robotAllowedCollisions(icub, mo, &cached);
+    // The palm frame: the demonstrator's hand turned half a turn about its x (resources/tasks/tea/README.md).
+    const KinematicChain chain = makeChain(icub, "root_link", "r_hand_dh_frame", Pose{rotAxis(Vec3::UnitX(), M_PI), Vec3::Zero()});
+    SceneObject table;
+    table.name = "table";
+    table.pose.t = Vec3(-0.22, 0.15, -0.01);
+    table.shape.kind = LinkShape::Box;
+    table.shape.size = Vec3(0.35, 0.4, 0.04);
+    const CollisionWorld world(chain, {table}, &allowed);
+    std::printf("iCub %s: %zu links, chain of %d joints, %zu pairs checked; loaded in %.2f s (collision matrix %s)\n",
+                icub.name.c_str(), icub.links.size(), chain.dof(), world.checkedPairs(),
+                std::chrono::duration<double>(Clock::now() - loadStart).count(), cached ? "cached" : "sampled");
+    SkillSolveOptions sampling, search, thorough;
+    sampling.searches = 0;
+    thorough.searches = 40;
+    thorough.searchMs = 60;
+    Tally s, h, reach;
+    const int count = 10;
+    std::printf("   x      y    reachable  sampling  +search\n");
+    for (double x : {-0.12, -0.17, -0.22, -0.27, -0.32})
+        for (double y : {0.02, 0.08, 0.14, 0.20, 0.26}) {
+            const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(x, y, 0.06));
+            Tally probe;
+            const bool reachable = solveAt(chain, world, grasp, cup, thorough, 1, probe) > 0;
+            reach.positions += reachable;
+            const long a = solveAt(chain, world, grasp, cup, sampling, count, s);
+            const long b = solveAt(chain, world, grasp, cup, search, count, h);
+            std::printf("%6.2f %6.2f   %-9s %5ld/%d   %5ld/%d\n", x, y, reachable ? "yes" : "no", a, count, b, count);
+        }
+    auto line = [&](const char* name, const Tally& t) {
+        std::printf("%-22s %2d of %2d reachable positions (%.0f%%), %ld solutions (%ld by search) in %.2f s: %.0f solutions/s, "
+                    "%.2f ms per solution\n",
+                    name, t.positions, reach.positions, reach.positions ? 100.0 * t.positions / reach.positions : 0.0, t.solutions,
+                    t.bySearch, t.seconds, t.solutions / std::max(1e-9, t.seconds), 1000 * t.seconds / std::max(1L, t.solutions));
+    };
+    line("sampling alone:", s);
+    line("sampling + search:", h);
+    std::printf("ratio (search / sampling alone): positions %.2f, solutions per second %.2f\n",
+                double(h.positions) / std::max(1, s.positions),
+                (h.solutions / std::max(1e-9, h.seconds)) / std::max(1e-9, s.solutions / std::max(1e-9, s.seconds)));
+    return 0;
+}
