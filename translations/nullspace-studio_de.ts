@@ -478,6 +478,10 @@
         <source>Opened %1; not restored: %2</source>
         <translation>%1 geöffnet; nicht wiederhergestellt: %2</translation>
     </message>
+    <message>
+        <source>%1 (and %2 more: see the Robot panel)</source>
+        <translation>%1 (und %2 weitere: siehe Roboter-Bereich)</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -615,6 +619,18 @@
     <message>
         <source>the robot preview (view.robot): %1</source>
         <translation>die Roboter-Vorschau (view.robot): %1</translation>
+    </message>
+    <message>
+        <source>The meshes of package %1 were not found (not under ROS_PACKAGE_PATH, AMENT_PREFIX_PATH or the URDF&apos;s folders). Choose the folder that holds the package?</source>
+        <translation>Die Netze des Pakets %1 wurden nicht gefunden (weder unter ROS_PACKAGE_PATH noch AMENT_PREFIX_PATH noch in den Ordnern der URDF). Den Ordner wählen, der das Paket enthält?</translation>
+    </message>
+    <message>
+        <source>Folder holding package %1</source>
+        <translation>Ordner mit dem Paket %1</translation>
+    </message>
+    <message>
+        <source>Not loaded as described:</source>
+        <translation>Nicht wie beschrieben geladen:</translation>
     </message>
 </context>
 <context>

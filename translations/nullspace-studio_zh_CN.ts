@@ -476,6 +476,10 @@
         <source>Opened %1; not restored: %2</source>
         <translation>已打开 %1；未能恢复：%2</translation>
     </message>
+    <message>
+        <source>%1 (and %2 more: see the Robot panel)</source>
+        <translation>%1（另有 %2 条：见机器人面板）</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -613,6 +617,18 @@
     <message>
         <source>the robot preview (view.robot): %1</source>
         <translation>机器人预览 (view.robot)：%1</translation>
+    </message>
+    <message>
+        <source>The meshes of package %1 were not found (not under ROS_PACKAGE_PATH, AMENT_PREFIX_PATH or the URDF&apos;s folders). Choose the folder that holds the package?</source>
+        <translation>未找到软件包 %1 的网格（不在 ROS_PACKAGE_PATH、AMENT_PREFIX_PATH 或 URDF 所在的文件夹中）。要选择包含该软件包的文件夹吗？</translation>
+    </message>
+    <message>
+        <source>Folder holding package %1</source>
+        <translation>包含软件包 %1 的文件夹</translation>
+    </message>
+    <message>
+        <source>Not loaded as described:</source>
+        <translation>未能按描述加载：</translation>
     </message>
 </context>
 <context>
