@@ -70,6 +70,7 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
         const Pose x = skill.sample(rng);
         IkOptions ik;
         ik.seed = rng();
+        ik.timeoutMs = o.ikMs;
         const IkResult r = solveIk(chain, fixedPose * x, seed, ik);
         if (!r.solved) { ++best.rejected["out of reach (no joint solution within the limits)"]; continue; }
         if (auto hit = world.firstCollision(r.q)) { ++best.rejected[collisionReason(*hit)]; continue; }

@@ -1,8 +1,8 @@
 // Benchmark (issue 12): the grasp on a real iCub model (right arm and torso, from root_link to the palm),
-// the cup upright at 25 positions over a table in front of the robot. For each position 10 solutions are
-// asked for, each from the last; sampling alone (IK of sampled poses) beside sampling then the nullspace
-// search. Reports the share of positions solved (of those where any solution exists, found by a long
-// search) and solutions per second. The model is not ours to ship: pass its model.urdf,
+// the cup upright at 25 positions over a table in front of the robot. Where the cup is within the hand's
+// reach (a long search finds a solution), 10 solutions are asked for, each from the last: sampling alone
+// (IK of sampled poses) beside sampling then the nullspace search. Reports the share of those positions
+// solved and solutions per second (the time of the failed tries included). The model is not ours to ship: pass its model.urdf,
 //   bench_icub_grasp .../icub/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf
 #include "nss/collision.h"
 #include "nss/collision_matrix.h"
@@ -73,9 +73,11 @@ int main(int argc, char** argv)
     const KinematicChain chain = makeChain(icub, "root_link", "r_hand_dh_frame", Pose{rotAxis(Vec3::UnitX(), M_PI), Vec3::Zero()});
     SceneObject table;
     table.name = "table";
-    table.pose.t = Vec3(-0.22, 0.15, -0.01);
+    // Its top at the cup's bottom, in front of the right arm and clear of the left arm hanging at rest
+    // (the torso moves with the chain: a table under the left hand would block every pose).
+    table.pose.t = Vec3(-0.25, 0.175, -0.01);
     table.shape.kind = LinkShape::Box;
-    table.shape.size = Vec3(0.35, 0.4, 0.04);
+    table.shape.size = Vec3(0.3, 0.35, 0.04);
     const CollisionWorld world(chain, {table}, &allowed);
     std::printf("iCub %s: %zu links, chain of %d joints, %zu pairs checked; loaded in %.2f s (collision matrix %s)\n",
                 icub.name.c_str(), icub.links.size(), chain.dof(), world.checkedPairs(),
@@ -87,15 +89,19 @@ int main(int argc, char** argv)
     Tally s, h, reach;
     const int count = 10;
     std::printf("   x      y    reachable  sampling  +search\n");
-    for (double x : {-0.12, -0.17, -0.22, -0.27, -0.32})
-        for (double y : {0.02, 0.08, 0.14, 0.20, 0.26}) {
+    for (double x : {-0.14, -0.19, -0.24, -0.29, -0.34})
+        for (double y : {0.04, 0.10, 0.16, 0.22, 0.28}) {
             const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(x, y, 0.06));
             Tally probe;
             const bool reachable = solveAt(chain, world, grasp, cup, thorough, 1, probe) > 0;
             reach.positions += reachable;
+            if (!reachable) {
+                std::printf("%6.2f %6.2f   no\n", x, y);
+                continue;
+            }
             const long a = solveAt(chain, world, grasp, cup, sampling, count, s);
             const long b = solveAt(chain, world, grasp, cup, search, count, h);
-            std::printf("%6.2f %6.2f   %-9s %5ld/%d   %5ld/%d\n", x, y, reachable ? "yes" : "no", a, count, b, count);
+            std::printf("%6.2f %6.2f   yes       %5ld/%d   %5ld/%d\n", x, y, a, count, b, count);
         }
     auto line = [&](const char* name, const Tally& t) {
         std::printf("%-22s %2d of %2d reachable positions (%.0f%%), %ld solutions (%ld by search) in %.2f s: %.0f solutions/s, "

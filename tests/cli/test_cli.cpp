@@ -655,8 +655,9 @@ TEST_F(Cli, SolveAndRenderARobotAsItsPackageShipsIt)
     // beside urdf/ is found and used.
     const std::string upstream = data("urdf/upstream");
     const std::string urdf = upstream + "/ws/src/nss_arm_description/urdf/arm.urdf";
+    // (LeakSanitizer cannot follow Mesa's JIT code, so render runs without its leak report under ASan.)
     const std::string env = "ROS_PACKAGE_PATH=" + upstream + "/ros_path AMENT_PREFIX_PATH=" + upstream + "/ament_prefix NSS_CACHE_DIR=" +
-                            path("cache") + " ";
+                            path("cache") + " ASAN_OPTIONS=detect_leaks=0 ";
     ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand -o " + path("g.json")).status, 0);
     const std::string robot = " --robot " + urdf + " --package-path " + upstream + "/extra_path --base base_link --tip tool";
     const std::string cup = " --fixed-pose 0.3,0,0.15,0.7071068,0,0,0.7071068";

@@ -14,6 +14,8 @@ namespace nss {
 struct SkillSolveOptions
 {
     int attempts = 30;    // sampled poses tried at most
+    double ikMs = 2;      // IK's time per sampled pose (a reachable pose solves in well under 1 ms; an
+                          // unreachable one uses all of it)
     int candidates = 1;   // feasible solutions gathered before choosing the one nearest the seed
     double nullspaceTolerance = 1e-4;
     // Where every sampled pose failed, the nullspace search (paper Sec. III-E): this many sampled poses
