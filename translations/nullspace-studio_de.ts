@@ -549,10 +549,6 @@
         <translation>Bereit: die Posen der Fertigkeit abtasten und lösen.</translation>
     </message>
     <message>
-        <source>Solved %1 of %2. Pose %3: %4</source>
-        <translation>%1 von %2 gelöst. Pose %3: %4</translation>
-    </message>
-    <message>
         <source>solved</source>
         <translation>gelöst</translation>
     </message>
@@ -631,6 +627,18 @@
     <message>
         <source>Not loaded as described:</source>
         <translation>Nicht wie beschrieben geladen:</translation>
+    </message>
+    <message>
+        <source> (%1 by the nullspace search)</source>
+        <translation> (%1 durch die Nullraum-Suche)</translation>
+    </message>
+    <message>
+        <source>Solved %1 of %2%3. Pose %4: %5</source>
+        <translation>%1 von %2 gelöst%3. Pose %4: %5</translation>
+    </message>
+    <message>
+        <source>solved by the nullspace search</source>
+        <translation>durch die Nullraum-Suche gelöst</translation>
     </message>
 </context>
 <context>

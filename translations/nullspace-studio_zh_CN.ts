@@ -547,10 +547,6 @@
         <translation>就绪：采样并求解技能的位姿。</translation>
     </message>
     <message>
-        <source>Solved %1 of %2. Pose %3: %4</source>
-        <translation>已求解 %1/%2。位姿 %3：%4</translation>
-    </message>
-    <message>
         <source>solved</source>
         <translation>已求解</translation>
     </message>
@@ -629,6 +625,18 @@
     <message>
         <source>Not loaded as described:</source>
         <translation>未能按描述加载：</translation>
+    </message>
+    <message>
+        <source> (%1 by the nullspace search)</source>
+        <translation>（其中 %1 个由零空间搜索求得）</translation>
+    </message>
+    <message>
+        <source>Solved %1 of %2%3. Pose %4: %5</source>
+        <translation>已求解 %1/%2%3。位姿 %4：%5</translation>
+    </message>
+    <message>
+        <source>solved by the nullspace search</source>
+        <translation>由零空间搜索求解</translation>
     </message>
 </context>
 <context>

@@ -255,14 +255,20 @@ void RobotPanel::refresh()
     }
     if (!ready) return mStatus->setText(tr("Fit a skill whose fixed body is tracked at this frame to solve it."));
     if (sols.empty()) return mStatus->setText(tr("Ready: sample and solve the skill's poses."));
-    int solved = 0;
-    for (const auto& s : sols) solved += s.solved;
+    int solved = 0, bySearch = 0;
+    for (const auto& s : sols) {
+        solved += s.solved;
+        bySearch += s.solved && s.bySearch;
+    }
     const RobotSolution& cur = sols[size_t(std::max(0, mPreview.current()))];
-    mStatus->setText(tr("Solved %1 of %2. Pose %3: %4")
+    const QString searched = bySearch ? tr(" (%1 by the nullspace search)").arg(bySearch) : QString();
+    mStatus->setText(tr("Solved %1 of %2%3. Pose %4: %5")
                          .arg(solved)
                          .arg(sols.size())
+                         .arg(searched)
                          .arg(mPreview.current() + 1)
-                         .arg(cur.solved ? tr("solved") : tr("not solved: %1").arg(cur.reason)));
+                         .arg(cur.solved ? (cur.bySearch ? tr("solved by the nullspace search") : tr("solved"))
+                                         : tr("not solved: %1").arg(cur.reason)));
 }
 
 } // namespace nss::gui

@@ -188,6 +188,7 @@ void RobotPreview::solve(std::shared_ptr<const NullspaceModel> skill, const Pose
             SkillSolution s = solveSkillPose(*chain, *world, *skill, fixedInBase, previous, rng, options);
             RobotSolution r;
             r.solved = s.solved;
+            r.bySearch = s.bySearch;
             r.q = s.solved ? s.q : previous;
             r.reached = s.reached;
             if (!s.solved) r.reason = QString::fromStdString(mostFrequentRejection(s));

@@ -26,6 +26,7 @@ struct RobotSolution
     Eigen::VectorXd q;        // the joint values drawn (the previous solution when this one failed)
     Pose reached;             // constrained frame in the fixed frame
     QString reason;           // why it failed: the most frequent rejection
+    bool bySearch = false;    // found by the nullspace search, not by a sampled pose's IK
 };
 
 class RobotPreview : public QObject

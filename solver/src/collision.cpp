@@ -56,23 +56,24 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
     const std::vector<Pose> links0 = linkPoses(chain, chain.neutral());
     d->rootToBase = links0[size_t(chain.baseLink)];  // the base does not move with the chain
     // The robot's pairs that its collision matrix allows are never checked; all robot-object pairs are.
+    // A pair that the chain's variables cannot move against each other (two fingers of a hand the chain
+    // carries, a link off the chain and an object) is decided once, here: kept only if it collides (then
+    // every solution does, and says so).
     const AllowedCollisions basic = allowed ? AllowedCollisions{} : basicAllowedCollisions(m);
     const AllowedCollisions& matrix = allowed ? *allowed : basic;
-    for (size_t a = 0; a < d->parts.size(); ++a)
-        for (size_t b = a + 1; b < d->parts.size(); ++b) {
-            if (a >= robotParts && b >= robotParts) continue;
-            if (d->parts[a].link == d->parts[b].link && d->parts[a].link >= 0) continue;
-            if (a < robotParts && b < robotParts && matrix.allowed(d->parts[a].name, d->parts[b].name)) continue;
-            d->pairs.push_back({a, b});
-        }
-    // The pairs the chain's variables can change.
     std::vector<char> moves(m.links.size(), 0);
     for (size_t l = 0; l < m.links.size(); ++l) moves[l] = movesWithChain(chain, int(l));
-    for (size_t k = 0; k < d->pairs.size(); ++k) {
-        const auto& pa = d->parts[d->pairs[k].first];
-        const auto& pb = d->parts[d->pairs[k].second];
-        if ((pa.link >= 0 && moves[size_t(pa.link)]) || (pb.link >= 0 && moves[size_t(pb.link)])) d->moving.push_back(k);
-    }
+    for (size_t a = 0; a < d->parts.size(); ++a)
+        for (size_t b = a + 1; b < d->parts.size(); ++b) {
+            const Impl::Part &pa = d->parts[a], &pb = d->parts[b];
+            if (a >= robotParts && b >= robotParts) continue;
+            if (pa.link == pb.link && pa.link >= 0) continue;
+            if (a < robotParts && b < robotParts && matrix.allowed(pa.name, pb.name)) continue;
+            const bool relative = pb.link < 0 ? moves[size_t(pa.link)] != 0 : movesRelative(chain, pa.link, pb.link);
+            if (!relative && !d->collide(a, b, links0)) continue;
+            if (relative) d->moving.push_back(d->pairs.size());
+            d->pairs.push_back({a, b});
+        }
 }
 
 CollisionWorld::~CollisionWorld() = default;

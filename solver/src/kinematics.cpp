@@ -209,6 +209,21 @@ bool movesWithChain(const KinematicChain& c, int link)
     return moves;
 }
 
+bool movesRelative(const KinematicChain& c, int a, int b)
+{
+    std::vector<int> upA, upB;
+    forJointsUp(*c.model, a, [&](int j) { upA.push_back(j); });
+    forJointsUp(*c.model, b, [&](int j) { upB.push_back(j); });
+    const Eigen::VectorXd q0 = c.neutral();
+    auto drives = [&](int j) { return c.model->joints[size_t(j)].type != JointType::Fixed && valueOf(c, j, q0).variable >= 0; };
+    // The joints between the two links: those on one way up and not on the other.
+    for (int j : upA)
+        if (std::find(upB.begin(), upB.end(), j) == upB.end() && drives(j)) return true;
+    for (int j : upB)
+        if (std::find(upA.begin(), upA.end(), j) == upA.end() && drives(j)) return true;
+    return false;
+}
+
 Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& c, const Eigen::VectorXd& q,
                                                        const std::vector<Pose>& links, int link, const Vec3& point)
 {

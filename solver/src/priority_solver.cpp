@@ -149,7 +149,12 @@ struct AroundProblem
     const CollisionWorld* world;
     unsigned n, m;       // joints, coordinates
     double penalty = 0;  // > 0: the clearances as a penalty in the objective instead of constraints
+    const double* xiTarget = nullptr;  // the search: coordinates to come near (a sampled pose's)
+    std::vector<double> xiScale;       // per coordinate: 1 / its range squared, for that pull
 };
+
+// The search's pull towards the sampled coordinates, each measured in its own range.
+constexpr double kTargetWeight = 10;
 
 // A pair's required clearance: the margin from scene objects; links of one robot may run close by
 // design (a wrist), they only must not touch.
@@ -160,6 +165,12 @@ double aroundObjective(unsigned, const double* x, double* grad, void* data)
     const AroundProblem& a = *static_cast<const AroundProblem*>(data);
     if (grad) std::fill(grad + a.n, grad + a.n + a.m, 0.0);
     double f = objective(a.n, x, grad, const_cast<Problem*>(a.p));
+    if (a.xiTarget)
+        for (unsigned j = 0; j < a.m; ++j) {
+            const double d = x[a.n + j] - a.xiTarget[j];
+            f += kTargetWeight * a.xiScale[j] * d * d;
+            if (grad) grad[a.n + j] += 2 * kTargetWeight * a.xiScale[j] * d;
+        }
     if (a.penalty > 0)
         for (const auto& c : a.world->clearances(toEigen(x, a.n), a.p->o->collisionMargin + 0.05)) {
             const double short_ = required(a, c) - c.distance;
@@ -268,23 +279,28 @@ void polishOnNullspace(AroundProblem& a, Eigen::VectorXd& z, const Eigen::Vector
     }
 }
 
-PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, const CollisionWorld& world, double timeoutMs)
+PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, const CollisionWorld& world, double timeoutMs,
+                             const double* xiTarget = nullptr)
 {
     const auto began = Clock::now();
     const KinematicChain& chain = *p.chain;
     const NullspaceModel& skill = *p.skill;
-    AroundProblem a{&p, &world, unsigned(chain.dof()), unsigned(skill.dof())};
+    AroundProblem a{&p, &world, unsigned(chain.dof()), unsigned(skill.dof()), 0, nullptr, {}};
     if (a.m == 0) return checked(p, start, world);  // a single pose: nothing to move along
     const unsigned nz = a.n + a.m;
     Eigen::VectorXd lo(nz), hi(nz), z(nz);
     jointBounds(chain, start, lo.data(), hi.data(), z.data());
     std::vector<double> xi(a.m);
-    skill.toCoordinates(relativeOf(p, start), xi.data());
+    if (xiTarget) std::copy(xiTarget, xiTarget + a.m, xi.begin());
+    else skill.toCoordinates(relativeOf(p, start), xi.data());
+    a.xiTarget = xiTarget;
     for (unsigned j = 0; j < a.m; ++j) {
         const Coordinate& c = skill.coordinates()[j];
         lo[a.n + j] = c.lo;
         hi[a.n + j] = c.hi;
         z[a.n + j] = std::clamp(xi[j], c.lo, c.hi);
+        const double range = std::isfinite(c.hi - c.lo) && c.hi > c.lo ? c.hi - c.lo : 2 * M_PI;
+        a.xiScale.push_back(1 / (range * range));
     }
     // Out of the obstacle first (penalty), then the margin held as constraints from there.
     solveInCoordinates(a, z, lo, hi, 1e4, timeoutMs / 2);
@@ -363,10 +379,13 @@ PrioritySolution solvePrioritised(const KinematicChain& chain, const CollisionWo
 }
 
 PrioritySolution searchInNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
-                                   const Pose& fixedPose, const Eigen::VectorXd& start, const PrioritySolveOptions& o)
+                                   const Pose& fixedPose, const Eigen::VectorXd& start, const PrioritySolveOptions& o,
+                                   const std::vector<double>& towards)
 {
+    if (!towards.empty() && towards.size() != size_t(skill.dof()))
+        throw std::invalid_argument("the search's coordinates do not match the skill's degrees of freedom");
     Problem p = problemFor(chain, skill, fixedPose, start, o);
-    PrioritySolution s = solveAround(p, start, world, o.timeoutMs);
+    PrioritySolution s = solveAround(p, start, world, o.timeoutMs, towards.empty() ? nullptr : towards.data());
     if (s.solved) s.motion = (s.q - start).norm();
     return s;
 }

@@ -32,20 +32,30 @@ std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world
 
 namespace {
 
-// From where IK toward a sampled pose got to, the joints and the skill's coordinates solved together.
+// From where IK towards a sampled pose got to, the joints and the skill's coordinates solved together,
+// pulled to the sample's coordinates: the nearest feasible pose of the set to each sample.
 void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                      const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o,
                      SkillSolution& out)
 {
     PrioritySolveOptions po;
     po.timeoutMs = o.searchMs;
+    std::vector<double> towards(size_t(skill.dof()));
+    const bool seedSolves = o.searches > 0 && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
     for (int k = 0; k < o.searches && !out.solved; ++k) {
-        IkOptions ik;
-        ik.seed = rng();
-        ik.timeoutMs = 1;
-        const IkResult near = solveIk(chain, fixedPose * skill.sample(rng), seed, ik);
-        const Eigen::VectorXd start = near.q.size() == chain.dof() && near.q.allFinite() ? near.q : seed;
-        const PrioritySolution p = searchInNullspace(chain, world, skill, fixedPose, start, po);
+        const Pose sample = skill.sample(rng);
+        skill.toCoordinates(sample, towards.data());
+        // From where IK towards the sample got to (a start anywhere in the arm's range) and, when the seed
+        // is itself a solution (the previous one), in turn from the seed: a walk over the set from there.
+        Eigen::VectorXd start = seed;
+        if (!seedSolves || k % 2 == 1) {
+            IkOptions ik;
+            ik.seed = rng();
+            ik.timeoutMs = 1;
+            const IkResult near = solveIk(chain, fixedPose * sample, seed, ik);
+            if (near.q.size() == chain.dof() && near.q.allFinite()) start = near.q;
+        }
+        const PrioritySolution p = searchInNullspace(chain, world, skill, fixedPose, start, po, towards);
         const std::string why = p.solved ? rejectionOf(chain, world, skill, fixedPose, p.q, o.nullspaceTolerance)
                                          : "search: " + p.reason;
         if (!why.empty()) {

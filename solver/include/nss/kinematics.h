@@ -44,6 +44,9 @@ std::vector<Pose> linkPoses(const RobotModel& model, const std::vector<double>& 
 std::vector<double> restJointValues(const RobotModel& model);
 // Whether a chain variable (or a joint mimicking one) lies on `link`'s way up to the root.
 bool movesWithChain(const KinematicChain& chain, int link);
+// Whether the chain's variables change the pose of link `b` relative to link `a` (a variable, or a joint
+// mimicking one, lies between them in the tree).
+bool movesRelative(const KinematicChain& chain, int a, int b);
 // The linear Jacobian, in the root frame, of a point fixed to `link` (at `pointInRoot` now) for the chain's
 // variables; `links` are linkPoses(chain, q). Zero columns for variables that do not move the link.
 Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& chain, const Eigen::VectorXd& q,

@@ -11,6 +11,7 @@
 #include "nss/nullspace.h"
 
 #include <string>
+#include <vector>
 
 namespace nss {
 
@@ -42,12 +43,14 @@ PrioritySolution solvePrioritised(const KinematicChain& chain, const CollisionWo
                                   const PrioritySolveOptions& options = {});
 
 // The nullspace search (paper Sec. III-E): the joints and the skill's coordinates solved together from
-// `start` (the coordinates start at its reached pose, clamped into the bounds), the reached pose tied to
-// the nullspace's pose at the coordinates by six equalities, the clearances as constraints, least motion
-// from `start` and the posture as the objective. Finds poses of the set that a sampled pose's IK never
-// lands on (a low-dexterity arm meets a grasp's nullspace in a curve).
+// `start`, the reached pose tied to the nullspace's pose at the coordinates by six equalities, the
+// clearances as constraints, least motion from `start` and the posture as the objective. The coordinates
+// start at `towards` (a sampled pose's, which they are also pulled to: solutions spread over the reachable
+// part of the set) or, without it, at the pose `start` reaches. Finds poses of the set that a sampled
+// pose's IK never lands on (a low-dexterity arm meets a grasp's nullspace in a curve or in points).
 PrioritySolution searchInNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
-                                   const Pose& fixedPose, const Eigen::VectorXd& start, const PrioritySolveOptions& options = {});
+                                   const Pose& fixedPose, const Eigen::VectorXd& start, const PrioritySolveOptions& options = {},
+                                   const std::vector<double>& towards = {});
 
 // Shared control (paper Sec. IV-E): the operator (a push, a drag) asks for a pose of the constrained
 // frame; the skill comes first: the result is the nearest pose of the nullspace to the request and a
