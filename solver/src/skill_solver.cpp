@@ -42,7 +42,10 @@ void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, c
     po.timeoutMs = o.searchMs;
     std::vector<double> towards(size_t(skill.dof()));
     const bool seedSolves = o.searches > 0 && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
-    for (int k = 0; k < o.searches && !out.solved; ++k) {
+    // Without a solution to walk from, the first one is the hard one: four times the tries, twice the time.
+    const int searches = seedSolves ? o.searches : 4 * o.searches;
+    po.timeoutMs = seedSolves ? o.searchMs : 2 * o.searchMs;
+    for (int k = 0; k < searches && !out.solved; ++k) {
         const Pose sample = skill.sample(rng);
         skill.toCoordinates(sample, towards.data());
         // From where IK towards the sample got to (a start anywhere in the arm's range) and, when the seed
