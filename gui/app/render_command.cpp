@@ -4,6 +4,7 @@
 #include "render_command.h"
 
 #include "robot/robot_panel.h"
+#include "robot/robot_presets.h"
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
@@ -113,10 +114,9 @@ int runRender(const RenderArgs& a, int argc, char** argv)
     }
     gui::RobotPreview& preview = w.robotPreview();
     if (!a.robot.empty()) {
-        gui::RobotPreset preset;
-        preset.id = QStringLiteral("urdf:") + QString::fromStdString(a.robot);
-        preset.label = QString::fromStdString(a.robot);
-        preset.urdf = QString::fromStdString(a.robot);
+        // As Load URDF... makes it (where Place Beside puts the object), with the chain asked for.
+        const RobotModel model = loadUrdf(a.robot, {a.packagePaths});
+        gui::RobotPreset preset = gui::presetFromUrdf(QString::fromStdString(a.robot), model, a.tip);
         preset.base = a.base;
         preset.tip = a.tip;
         preset.tcp = a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp");

@@ -84,8 +84,20 @@ RobotPreset presetFromUrdf(const QString& path, const RobotModel& model, const s
         }
         reach.push_back(forwardKinematics(chain, q).t);
     }
-    std::sort(reach.begin(), reach.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
-    p.fixedInRoot = Pose{rotAxis(Vec3::UnitX(), M_PI / 2), reach[reach.size() / 2]};
+    // In front of the robot (the way its tip points at mid range), not far above or below its base: where
+    // an object on a table would be; of those, the one at the median distance.
+    Vec3 front = forwardKinematics(chain, chain.midpoint()).t;
+    front.z() = 0;
+    front = front.norm() > 1e-6 ? Vec3(front.normalized()) : Vec3::UnitX();
+    std::vector<Vec3> ahead;
+    for (const Vec3& r : reach) {
+        const Vec3 flat(r.x(), r.y(), 0);
+        if (flat.norm() > 1e-6 && flat.normalized().dot(front) > std::cos(M_PI / 4) && std::abs(r.z()) < 0.5 * r.norm())
+            ahead.push_back(r);
+    }
+    std::vector<Vec3>& pick = ahead.size() >= 20 ? ahead : reach;
+    std::sort(pick.begin(), pick.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
+    p.fixedInRoot = Pose{rotAxis(Vec3::UnitX(), M_PI / 2), pick[pick.size() / 2]};
     return p;
 }
 
