@@ -79,6 +79,13 @@ PackageResolver::PackageResolver(const std::string& urdfPath, std::vector<std::s
 std::optional<std::string> PackageResolver::packageFolder(const std::string& name) const
 {
     if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) return std::nullopt;
+    auto it = mFound.find(name);
+    if (it == mFound.end()) it = mFound.emplace(name, search(name)).first;
+    return it->second;
+}
+
+std::optional<std::string> PackageResolver::search(const std::string& name) const
+{
     for (const auto& dir : mPackagePaths) {
         if (isDir(fs::path(dir) / name)) return (fs::path(dir) / name).string();
         if (isDir(dir) && isPackage(dir, name)) return dir;

@@ -2,6 +2,7 @@
 // Finding what a URDF refers to, as robot packages ship them: `package://NAME/...` resolved through the
 // user's folders, ROS's environment and the URDF's own ancestors; real xacro content told from the
 // `xmlns:xacro` declaration that every xacro-expanded file keeps; the package's SRDF beside its urdf/.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ public:
 private:
     std::string mUrdfDir;
     std::vector<std::string> mPackagePaths, mRosPaths, mAmentPrefixes;
+    mutable std::map<std::string, std::optional<std::string>> mFound;  // per package name: a URDF names few
+    std::optional<std::string> search(const std::string& name) const;
 };
 
 // Throws InputError(path, line, ...) at the first real xacro content: an <xacro:...> element, ${...} or
