@@ -2,7 +2,9 @@
 
 #include "nss/priority_solver.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace nss {
 
@@ -34,24 +36,33 @@ namespace {
 
 // From where IK towards a sampled pose got to, the joints and the skill's coordinates solved together,
 // pulled to the sample's coordinates: the nearest feasible pose of the set to each sample.
+// `searches` tries; with `seedSolves` (the seed is the previous solution) they begin with a step of a walk.
 void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                      const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o,
-                     SkillSolution& out)
+                     bool seedSolves, int searches, SkillSolution& out)
 {
     PrioritySolveOptions po;
-    po.timeoutMs = o.searchMs;
-    std::vector<double> towards(size_t(skill.dof()));
-    const bool seedSolves = o.searches > 0 && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
-    // Without a solution to walk from, the first one is the hard one: four times the tries, twice the time.
-    const int searches = seedSolves ? o.searches : 4 * o.searches;
+    // Without a solution to walk from, the first one is the hard one: twice the time.
     po.timeoutMs = seedSolves ? o.searchMs : 2 * o.searchMs;
+    std::vector<double> towards(size_t(skill.dof()));
+    std::vector<double> here(size_t(skill.dof()));
+    if (seedSolves) skill.toCoordinates(fixedPose.inverse() * forwardKinematics(chain, seed), here.data());
     for (int k = 0; k < searches && !out.solved; ++k) {
         const Pose sample = skill.sample(rng);
         skill.toCoordinates(sample, towards.data());
-        // From where IK towards the sample got to (a start anywhere in the arm's range) and, when the seed
-        // is itself a solution (the previous one), in turn from the seed: a walk over the set from there.
+        // When the seed is itself a solution (the previous one), every other try is a step of a walk over
+        // the set from there: towards coordinates a fifth of each range away at most, the nearest feasible
+        // pose to them; the others start from where IK towards the sample got to (anywhere in the arm's
+        // range), pulled to the sample's coordinates.
+        const bool walk = seedSolves && k % 2 == 0;
+        if (walk)
+            for (size_t j = 0; j < here.size(); ++j) {
+                const Coordinate& c = skill.coordinates()[j];
+                const double range = std::isfinite(c.hi - c.lo) && c.hi > c.lo ? c.hi - c.lo : 2 * M_PI;
+                towards[j] = std::clamp(here[j] + std::uniform_real_distribution<double>(-0.2, 0.2)(rng) * range, c.lo, c.hi);
+            }
         Eigen::VectorXd start = seed;
-        if (!seedSolves || k % 2 == 1) {
+        if (!walk) {
             IkOptions ik;
             ik.seed = rng();
             ik.timeoutMs = 1;
@@ -71,15 +82,12 @@ void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, c
     }
 }
 
-} // namespace
-
-SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
-                             const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o)
+// Up to `attempts` sampled poses solved by IK; the nearest feasible one to the seed is kept in `best`.
+void solveSampled(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& fixedPose,
+                  const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o, int attempts, int& found,
+                  double& bestMotion, SkillSolution& best)
 {
-    SkillSolution best;
-    double bestMotion = HUGE_VAL;
-    int found = 0;
-    for (int attempt = 0; attempt < o.attempts && found < o.candidates; ++attempt) {
+    for (int attempt = 0; attempt < attempts && found < o.candidates; ++attempt) {
         const Pose x = skill.sample(rng);
         IkOptions ik;
         ik.seed = rng();
@@ -102,7 +110,26 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
             best.reached = reached;
         }
     }
-    if (!best.solved) searchNullspace(chain, world, skill, fixedPose, seed, rng, o, best);
+}
+
+} // namespace
+
+SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                             const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o)
+{
+    SkillSolution best;
+    double bestMotion = HUGE_VAL;
+    int found = 0;
+    // From a previous solution, a few sampled poses, then a step of the walk over the set, before the rest:
+    // where little of the set is reachable, sampled poses mostly fail and the walk rarely does.
+    const bool seedSolves = o.searches > 0 && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
+    const int first = seedSolves ? std::min(o.attempts, 5) : o.attempts;
+    solveSampled(chain, world, skill, fixedPose, seed, rng, o, first, found, bestMotion, best);
+    if (!best.solved && seedSolves) searchNullspace(chain, world, skill, fixedPose, seed, rng, o, true, 1, best);
+    if (!best.solved) solveSampled(chain, world, skill, fixedPose, seed, rng, o, o.attempts - first, found, bestMotion, best);
+    // Without a solution to walk from, the first one is the hard one: four times the tries.
+    if (!best.solved && o.searches > 0)
+        searchNullspace(chain, world, skill, fixedPose, seed, rng, o, seedSolves, seedSolves ? o.searches : 4 * o.searches, best);
     return best;
 }
 

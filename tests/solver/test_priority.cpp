@@ -238,7 +238,7 @@ TEST_F(Ur5, AGraspThatSamplingCannotSolveOnAFourAxisArmIsSolvedBySearch)
     SkillSolveOptions sampling;
     sampling.searches = 0;
     SkillSolveOptions search;
-    search.searchMs = 60;  // capability, not speed (sanitizer builds run several times slower)
+    search.searchMs = 500;  // capability, not speed: bounded by SLSQP's evaluations, not the clock (sanitizer builds run slower)
     int bySampling = 0, bySearch = 0;
     for (int i = 0; i < 10; ++i) {
         bySampling += solveSkillPose(arm, world, *grasp, cup, arm.midpoint(), rng, sampling).solved;
