@@ -275,7 +275,20 @@ RobotSolution RobotPreview::resolveCurrent(const NullspaceModel& skill, const Po
     wait();
     Rng rng(23);
     const Eigen::VectorXd from = currentJoints();
-    r = shown(solvePrioritised(*mChain, *mWorld, skill, mBase.inverse() * fixedWorld, from, rng), from);
+    const Pose fixedInBase = mBase.inverse() * fixedWorld;
+    PrioritySolution p = solvePrioritised(*mChain, *mWorld, skill, fixedInBase, from, rng);
+    if (!p.solved) {
+        // The nearest optimum is blocked (or the time ran out): sampled poses, then the nullspace search,
+        // as Sample and Solve does for a pose of its own.
+        const SkillSolution s = solveSkillPose(*mChain, *mWorld, skill, fixedInBase, from, rng);
+        if (s.solved) {
+            p.solved = true;
+            p.q = s.q;
+            p.reached = s.reached;
+            p.reason.clear();
+        }
+    }
+    r = shown(p, from);
     replaceCurrent(r);
     return r;
 }
