@@ -120,10 +120,10 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
     SkillSolution best;
     double bestMotion = HUGE_VAL;
     int found = 0;
-    // From a previous solution, a few sampled poses, then a step of the walk over the set, before the rest:
-    // where little of the set is reachable, sampled poses mostly fail and the walk rarely does.
+    // From a previous solution, a sampled pose, then a step of the walk over the set, before the rest: where
+    // little of the set is reachable, sampled poses mostly fail and the walk rarely does.
     const bool seedSolves = o.searches > 0 && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
-    const int first = seedSolves ? std::min(o.attempts, 5) : o.attempts;
+    const int first = seedSolves ? std::min(o.attempts, 1) : o.attempts;
     solveSampled(chain, world, skill, fixedPose, seed, rng, o, first, found, bestMotion, best);
     if (!best.solved && seedSolves) searchNullspace(chain, world, skill, fixedPose, seed, rng, o, true, 1, best);
     if (!best.solved) solveSampled(chain, world, skill, fixedPose, seed, rng, o, o.attempts - first, found, bestMotion, best);

@@ -25,7 +25,7 @@ struct Tally
 {
     int positions = 0;
     long solutions = 0, bySearch = 0;
-    double seconds = 0;
+    double seconds = 0, solvedSeconds = 0;  // all calls; the calls that found a solution
 };
 
 long solveAt(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup,
@@ -36,8 +36,10 @@ long solveAt(const KinematicChain& chain, const CollisionWorld& world, const Nul
     long solved = 0;
     const auto start = Clock::now();
     for (int i = 0; i < count; ++i) {
+        const auto called = Clock::now();
         const SkillSolution s = solveSkillPose(chain, world, skill, cup, seed, rng, o);
         if (!s.solved) continue;
+        t.solvedSeconds += std::chrono::duration<double>(Clock::now() - called).count();
         ++solved;
         t.bySearch += s.bySearch;
         seed = s.q;
@@ -104,10 +106,11 @@ int main(int argc, char** argv)
             std::printf("%6.2f %6.2f   yes       %5ld/%d   %5ld/%d\n", x, y, a, count, b, count);
         }
     auto line = [&](const char* name, const Tally& t) {
-        std::printf("%-22s %2d of %2d reachable positions (%.0f%%), %ld solutions (%ld by search) in %.2f s: %.0f solutions/s, "
-                    "%.2f ms per solution\n",
+        std::printf("%-22s %2d of %2d reachable positions (%.0f%%), %ld solutions (%ld by search) in %.2f s: %.1f solutions/s, "
+                    "%.2f ms per solution; a call that finds one takes %.2f ms\n",
                     name, t.positions, reach.positions, reach.positions ? 100.0 * t.positions / reach.positions : 0.0, t.solutions,
-                    t.bySearch, t.seconds, t.solutions / std::max(1e-9, t.seconds), 1000 * t.seconds / std::max(1L, t.solutions));
+                    t.bySearch, t.seconds, t.solutions / std::max(1e-9, t.seconds), 1000 * t.seconds / std::max(1L, t.solutions),
+                    1000 * t.solvedSeconds / std::max(1L, t.solutions));
     };
     line("sampling alone:", s);
     line("sampling + search:", h);
