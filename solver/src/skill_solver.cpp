@@ -126,7 +126,9 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
     const int first = seedSolves ? std::min(o.attempts, 1) : o.attempts;
     solveSampled(chain, world, skill, fixedPose, seed, rng, o, first, found, bestMotion, best);
     if (!best.solved && seedSolves) searchNullspace(chain, world, skill, fixedPose, seed, rng, o, true, 1, best);
-    if (!best.solved) solveSampled(chain, world, skill, fixedPose, seed, rng, o, o.attempts - first, found, bestMotion, best);
+    // A step of the walk is the least motion already; otherwise the rest of the sampled poses (also to
+    // gather `candidates` feasible ones to choose the nearest from).
+    if (!best.bySearch) solveSampled(chain, world, skill, fixedPose, seed, rng, o, o.attempts - first, found, bestMotion, best);
     // Without a solution to walk from, the first one is the hard one: four times the tries.
     if (!best.solved && o.searches > 0)
         searchNullspace(chain, world, skill, fixedPose, seed, rng, o, seedSolves, seedSolves ? o.searches : 4 * o.searches, best);
