@@ -145,7 +145,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
         }
         mDoc.addTake(mLoadingPath, rec);
         addRecent(mLoadingPath);
-        mStatus->setText(tr("Opened %1").arg(QFileInfo(mLoadingPath).fileName()));
+        mStatus->setText(rec->warnings.empty() ? tr("Opened %1").arg(QFileInfo(mLoadingPath).fileName())
+                                               : QString::fromStdString(rec->warnings.back()));
         emit takeLoaded(mLoadingPath);
     });
 
@@ -408,6 +409,10 @@ bool MainWindow::openFile(const QString& path, bool quiet)
     addRecent(path);
     mStatus->setText(notRestored.isEmpty() ? tr("Opened %1").arg(QFileInfo(path).fileName())
                                            : tr("Opened %1; not restored: %2").arg(QFileInfo(path).fileName(), notRestored));
+    // A take cut short says what it misses (the reader's warning names the file and the frames).
+    for (const auto& take : mDoc.takes())
+        if (take.path == path && !take.recording->warnings.empty())
+            mStatus->setText(QString::fromStdString(take.recording->warnings.back()));
     return true;
 }
 

@@ -51,6 +51,7 @@ FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& 
     for (size_t t = 0; t < takes.size(); ++t) {
         const Recording& rec = *takes[t];
         rate = std::max(rate, rec.frameRate);
+        for (const auto& w : rec.warnings) out.warnings.push_back(w);  // a take cut short, in the report
         std::vector<FrameRange> mine;
         for (const auto& r : req.ranges)
             if (r.take == int(t)) mine.push_back(r);

@@ -119,6 +119,25 @@ void Reader::parseHeaderLine(std::string_view line, Recording& rec)
     }
 }
 
+// A header that promises more frames than the file holds: the take was cut short (an export stopped, a
+// copy interrupted). Motive numbers frames from the first one exported without gaps, so the missing ones
+// are those after the last read.
+void warnIfCutShort(Recording& rec)
+{
+    auto total = rec.header.find("Total Exported Frames");
+    if (total == rec.header.end()) return;
+    double promised = 0;
+    const std::string& t = total->second;
+    if (!parseNumber(t.data(), t.data() + t.size(), promised) || promised < 1 || promised > 1e12) return;
+    const int64_t expected = int64_t(promised);
+    if (int64_t(rec.frameCount()) >= expected) return;
+    const int64_t last = rec.frames.back(), lastExpected = rec.frames.front() + expected - 1;
+    std::string which = last < lastExpected ? "; frames " + std::to_string(last + 1) + "-" + std::to_string(lastExpected) + " are missing"
+                                            : " (frames are missing within the take)";
+    rec.warnings.push_back(rec.file + ": warning: the take is cut short: its header promises " + std::to_string(expected) +
+                           " frames (Total Exported Frames), the file holds " + std::to_string(rec.frameCount()) + which);
+}
+
 Layout Reader::parseColumnRows(const std::vector<std::vector<std::string>>& rows, const std::vector<long>& lineNos,
                                Recording& rec)
 {
@@ -354,8 +373,12 @@ Recording Reader::read()
             if (!lines.lastLineTerminated()) break;
             continue;
         }
-        if (!lines.lastLineTerminated() && std::count(line.begin(), line.end(), ',') + 1 < long(layout.columns))
-            fail(lines.lineNumber(), "file is truncated: the last row is incomplete");
+        if (!lines.lastLineTerminated() && std::count(line.begin(), line.end(), ',') + 1 < long(layout.columns)) {
+            // The export (or a copy) stopped in the middle of a row: what came before is a take.
+            rec.warnings.push_back(rec.file + ":" + std::to_string(lines.lineNumber()) +
+                                   ": warning: the file is cut short: its last row is incomplete and was dropped");
+            break;
+        }
         parseDataRow(line, lines.lineNumber(), layout, rec);
         if (!reserved && rec.frames.size() == 64) {
             reserved = true;
@@ -365,6 +388,7 @@ Recording Reader::read()
     }
     if (rec.frames.empty()) fail(lines.lineNumber(), "take has no data rows");
     if (rec.bodies.empty() && rec.markers.empty()) fail(lineNos.front(), "take has no rigid bodies or markers");
+    warnIfCutShort(rec);
     return rec;
 }
 

@@ -693,3 +693,31 @@ TEST_F(Cli, SolveAndRenderARobotAsItsPackageShipsIt)
     EXPECT_NE(bare.err.find("xvfb-run"), std::string::npos) << bare.err;
     EXPECT_FALSE(fs::exists(path("none.png")));
 }
+
+TEST_F(Cli, InfoSaysWhatATakeHoldsAndWhatACutTakeMisses)
+{
+    Outcome whole = run("info " + std::string(NSS_DEMOS) + "/grasp.csv --json");
+    ASSERT_EQ(whole.status, 0) << whole.err;
+    const nss::Json j = nss::Json::parse(whole.out);
+    EXPECT_EQ(j["format"], "motive-csv");
+    EXPECT_GT(j["frames"].get<long>(), 100);
+    EXPECT_GT(j["rate_hz"].get<double>(), 0);
+    ASSERT_GE(j["rigid_bodies"].size(), 2u);
+    for (const auto& b : j["rigid_bodies"]) {
+        EXPECT_GT(b["tracked_frames"].get<long>(), 0);
+        EXPECT_LE(b["tracked_frames"].get<long>(), j["frames"].get<long>());
+    }
+    EXPECT_TRUE(j["warnings"].empty());
+    Outcome cut = run("info " + data("motive/cut_short.csv") + " --json");
+    ASSERT_EQ(cut.status, 0) << cut.err;
+    const nss::Json c = nss::Json::parse(cut.out);
+    EXPECT_EQ(c["frames"], 1);
+    EXPECT_EQ(c["first_frame"], 1);
+    ASSERT_EQ(c["warnings"].size(), 2u);
+    EXPECT_NE(c["warnings"][1].get<std::string>().find("frames 2-190951 are missing"), std::string::npos) << c["warnings"];
+    Outcome person = run("info " + data("motive/cut_short.csv"));
+    EXPECT_EQ(person.status, 0);
+    EXPECT_NE(person.out.find("1 frames (1-1) at 100 Hz, Meters"), std::string::npos) << person.out;
+    EXPECT_NE(person.out.find("frames 2-190951 are missing"), std::string::npos) << person.out;
+    EXPECT_EQ(run("info " + data("motive/bad_units.csv")).status, 3);
+}

@@ -95,6 +95,7 @@ private slots:
     void aProjectSaveThatFailsLeavesTheOldFile();
     void aSaveKilledMidWayLeavesAWholeFileAndRecoveryOffersIt();
     void badFilesGiveOneLineErrorsAndChangeNothing();
+    void aTakeCutShortOpensAndSaysWhatItMisses();
     void aBadFileOpensAnErrorDialog();
     void cancellingAFitKeepsTheSkill();
     void theEditorSpeaksGermanAndChinese();
@@ -442,6 +443,17 @@ void TestDocument::aSaveKilledMidWayLeavesAWholeFileAndRecoveryOffersIt()
     QCOMPARE(w.document().takes().size(), size_t(1));
     QVERIFY(w.document().skill());
     QVERIFY(!QFileInfo::exists(autosave));
+}
+
+void TestDocument::aTakeCutShortOpensAndSaysWhatItMisses()
+{
+    MainWindow w;
+    const QString cut = QStringLiteral(NSS_TEST_DATA "/motive/cut_short.csv");
+    QVERIFY2(w.openFile(cut, true), qPrintable(w.lastError()));
+    QCOMPARE(w.document().takes().size(), size_t(1));
+    QCOMPARE(w.document().takes().front().recording->frameCount(), size_t(1));
+    QVERIFY2(w.statusMessage().contains(QStringLiteral("frames 2-190951 are missing")), qPrintable(w.statusMessage()));
+    QVERIFY2(w.statusMessage().startsWith(cut), qPrintable(w.statusMessage()));
 }
 
 void TestDocument::badFilesGiveOneLineErrorsAndChangeNothing()

@@ -94,9 +94,24 @@ TEST(MotiveCsv, RemapsZUpToYUp)
     EXPECT_NEAR(r.bodies[0].pose(0).t.z(), -0.2, 1e-12);
 }
 
+TEST(MotiveCsv, ATakeCutShortIsReadWithWarningsThatNameWhatIsMissing)
+{
+    // As the real export it reproduces: the header promises 190951 frames, the file stops inside its
+    // second row.
+    const Recording r = readMotiveCsv(fixture("cut_short.csv"));
+    ASSERT_EQ(r.frameCount(), 1u);
+    EXPECT_EQ(r.frames[0], 1);
+    EXPECT_TRUE(r.bodies.at(0).valid(0));
+    ASSERT_EQ(r.warnings.size(), 2u);
+    EXPECT_EQ(r.warnings[0], fixture("cut_short.csv") + ":9: warning: the file is cut short: its last row is incomplete and was dropped");
+    EXPECT_EQ(r.warnings[1], fixture("cut_short.csv") + ": warning: the take is cut short: its header promises 190951 frames "
+                                                        "(Total Exported Frames), the file holds 1; frames 2-190951 are missing");
+    // A whole take has no warnings.
+    EXPECT_TRUE(readMotiveCsv(std::string(NSS_DEMOS) + "/grasp.csv").warnings.empty());
+}
+
 TEST(MotiveCsv, BadInputNamesFileAndLine)
 {
-    expectError("bad_truncated.csv", 9, "truncated");
     expectError("bad_columns.csv", 9, "fields");
     expectError("bad_number.csv", 9, "'zero' is not a finite number");
     expectError("bad_nan.csv", 9, "not a finite number");

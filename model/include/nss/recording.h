@@ -48,6 +48,9 @@ struct Recording
     std::vector<long> lines;                    // source line of each frame, for error messages
     std::vector<BodyTrack> bodies;
     std::vector<MarkerTrack> markers;
+    // What the file does not hold as its header says: a take cut short (frames promised and missing, a
+    // last row cut off), one line each, naming the file.
+    std::vector<std::string> warnings;
 
     size_t frameCount() const { return frames.size(); }
     const BodyTrack* body(const std::string& name) const;
