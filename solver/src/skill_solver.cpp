@@ -94,11 +94,8 @@ void solveSampled(const KinematicChain& chain, const CollisionWorld& world, cons
         ik.timeoutMs = o.ikMs;
         const IkResult r = solveIk(chain, fixedPose * x, seed, ik);
         if (!r.solved) { ++best.rejected["out of reach (no joint solution within the limits)"]; continue; }
-        if (auto hit = world.firstCollision(r.q)) { ++best.rejected[collisionReason(*hit)]; continue; }
-        const Pose reached = fixedPose.inverse() * forwardKinematics(chain, r.q);
-        const PoseResidual res = skill.residual(reached, true);
-        if (res.translation > o.nullspaceTolerance || res.rotation > o.nullspaceTolerance) {
-            ++best.rejected["outside the skill's nullspace"];
+        if (const std::string why = rejectionOf(chain, world, skill, fixedPose, r.q, o.nullspaceTolerance); !why.empty()) {
+            ++best.rejected[why];
             continue;
         }
         ++found;
@@ -107,7 +104,7 @@ void solveSampled(const KinematicChain& chain, const CollisionWorld& world, cons
             bestMotion = motion;
             best.solved = true;
             best.q = r.q;
-            best.reached = reached;
+            best.reached = fixedPose.inverse() * forwardKinematics(chain, r.q);
         }
     }
 }
