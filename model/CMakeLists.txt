@@ -26,6 +26,8 @@ add_library(nss_model
   src/recording.cpp
   src/relative_poses.cpp
   src/segments.cpp
+  src/segment_holds.cpp
+  src/segment_stretches.cpp
   src/skill_file.cpp
   src/rotation_manifolds.cpp
   src/subgroup_models.cpp

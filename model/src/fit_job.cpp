@@ -19,6 +19,47 @@ std::string fmt(double v, int decimals)
     return b;
 }
 
+// Detected holds that the chosen model does not explain (a pause on the way, not a demonstration) are
+// left out and the model chosen again from the others.
+void dropHoldsOffTheSet(FitOutcome& out, const SelectionOptions& sel)
+{
+    const NullspaceModel& model = *out.best()->model;
+    std::vector<char> keepRange(out.segments.size(), 1);
+    size_t dropped = 0;
+    for (size_t k = 0; k < out.segments.size(); ++k) {
+        const FrameRange& r = out.segments[k];
+        size_t n = 0, in = 0;
+        for (size_t i = 0; i < out.used.size(); ++i)
+            if (out.used.take[i] == r.take && out.used.frame[i] >= r.first && out.used.frame[i] <= r.last) {
+                auto res = model.residual(out.used.poses[i], false);
+                ++n, in += res.translation <= sel.maxTranslation && res.rotation <= sel.maxRotation;
+            }
+        if (2 * in < n) keepRange[k] = 0, ++dropped;
+    }
+    if (dropped == 0 || out.segments.size() - dropped < 3) return;
+    std::vector<FrameRange> segments;
+    std::vector<double> confidence;
+    for (size_t k = 0; k < out.segments.size(); ++k)
+        if (keepRange[k]) {
+            segments.push_back(out.segments[k]);
+            if (k < out.detection.confidence.size()) confidence.push_back(out.detection.confidence[k]);
+        }
+    std::vector<char> keep(out.used.size(), 0);
+    for (size_t i = 0; i < out.used.size(); ++i)
+        for (const auto& r : segments)
+            keep[i] |= r.take == out.used.take[i] && out.used.frame[i] >= r.first && out.used.frame[i] <= r.last;
+    RelativePoses used = out.used.subset(keep);
+    Selection again = selectModel(used.poses, sel);
+    // Leaving them out must not cost the model its support (too few demonstrations left).
+    if (!again.best() || again.best()->model->dof() > model.dof()) return;
+    out.used = std::move(used);
+    out.selection = std::move(again);
+    out.segments = out.detection.ranges = segments;
+    out.detection.confidence = confidence;
+    out.detection.seen += "; " + std::to_string(dropped) + " hold" + (dropped == 1 ? "" : "s") +
+                          " off the fitted set left out (pauses, not demonstrations)";
+}
+
 } // namespace
 
 Json frameSpecJson(const FrameSpec& f)
@@ -71,9 +112,9 @@ FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& 
     out.segmentMode = "given";
     out.segments = req.ranges;
     if (req.ranges.empty()) {
-        Segmentation seg = detectSegments(out.used, rate, req.selection);
-        out.segmentMode = seg.mode;
-        out.segments = seg.ranges;
+        out.detection = detectSegments(out.used, rate, req.selection, req.detection);
+        out.segmentMode = out.detection.mode;
+        out.segments = out.detection.ranges;
         std::vector<char> keep(out.used.size(), 0);
         for (size_t i = 0; i < out.used.size(); ++i)
             for (const auto& r : out.segments)
@@ -82,6 +123,7 @@ FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& 
         out.used = out.used.subset(keep);
     }
     out.selection = selectModel(out.used.poses, req.selection);
+    if (out.segmentMode == "dwell" && out.best()) dropHoldsOffTheSet(out, req.selection);
     CandidateFit* best = out.selection.chosen >= 0 ? &out.selection.candidates[size_t(out.selection.chosen)] : nullptr;
     if (!best) return out;
     InferenceContext ctx{req.fixed.body, req.constrained.body, req.fixed.offset, req.constrained.offset, req.objects};
@@ -104,7 +146,7 @@ Json fitReportJson(const FitOutcome& o, const FitRequest& req)
         generalised.push_back({{"coordinate", g.coordinate}, {"about", g.about},
                                {"demonstrated", {g.demonstratedMin, g.demonstratedMax}}});
     for (const auto& r : o.segments) frames.push_back({r.first, r.last});
-    return {{"samples", o.used.size()},
+    Json report = {{"samples", o.used.size()},
             {"frames", frames},
             {"segments", o.segmentMode},
             {"distinct_poses", o.selection.distinctPoses},
@@ -118,6 +160,13 @@ Json fitReportJson(const FitOutcome& o, const FitRequest& req)
             {"constraint_notes", o.inferred.notes},
             {"generalised", generalised},
             {"candidates", candidates}};
+    if (o.segmentMode != "given")
+        report["detection"] = {{"seen", o.detection.seen},
+                               {"confidence", o.detection.confidence},
+                               {"noise", {{"translation_m", o.detection.noise.translation},
+                                          {"rotation_rad", o.detection.noise.rotation}}},
+                               {"min_hold_s", req.detection.minHoldS}};
+    return report;
 }
 
 Json skillJson(const FitOutcome& o, const FitRequest& req, const std::vector<std::string>& takePaths,

@@ -220,6 +220,13 @@ size_t distinctPoseCount(const std::vector<Pose>& samples, double translation, d
     return centres.size();
 }
 
+size_t distinctPosesNeeded(const NullspaceModel& m)
+{
+    size_t n = 1;
+    while (!hasSupport(m, n) && n < 1000) ++n;
+    return n;
+}
+
 Json candidateToJson(const CandidateFit& c)
 {
     Json j = {{"model", c.model->name()},
@@ -230,6 +237,7 @@ Json candidateToJson(const CandidateFit& c)
               {"p95_translation_m", c.p95Translation},
               {"p95_rotation_rad", c.p95Rotation},
               {"supported", c.supported},
+              {"distinct_poses_needed", distinctPosesNeeded(*c.model)},
               {"accepted", c.accepted},
               {"parameters", c.model->parameterCount()},
               {"cost", c.cost},

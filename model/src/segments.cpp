@@ -1,148 +1,162 @@
+// Telling demonstrations from the rest of a take: holds at differing poses (discrete skills), or the
+// stretches a low-DoF model explains (continuous ones).
 #include "nss/segments.h"
-
-#include "nss/error.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace nss {
 namespace {
 
-// Runs of marked poses that are consecutive in one take (gaps up to maxGap frames bridged).
-std::vector<std::pair<size_t, size_t>> runs(const RelativePoses& rel, const std::vector<char>& mark, int64_t maxGap)
+std::string seconds(double lo, double hi)
 {
-    std::vector<std::pair<size_t, size_t>> out;
-    size_t i = 0;
-    while (i < rel.size()) {
-        if (!mark[i]) { ++i; continue; }
-        size_t j = i;
-        for (size_t k = i + 1; k < rel.size(); ++k) {
-            if (rel.take[k] != rel.take[j] || rel.frame[k] - rel.frame[j] > maxGap + 1) break;
-            if (mark[k]) j = k;
+    char b[64];
+    if (std::abs(hi - lo) < 0.005) std::snprintf(b, sizeof b, "%.2f s", lo);
+    else std::snprintf(b, sizeof b, "%.2f-%.2f s", lo, hi);
+    return b;
+}
+
+std::string holdsText(const std::vector<const Hold*>& hs, const char* what)
+{
+    double lo = 1e300, hi = 0;
+    for (const Hold* h : hs) lo = std::min(lo, h->seconds), hi = std::max(hi, h->seconds);
+    return std::to_string(hs.size()) + " " + what + (hs.size() == 1 ? "" : "s") + " of " + seconds(lo, hi);
+}
+
+// Which holds are demonstrations: not a pose held again and again (a rest, or the top of every pour),
+// not outside the cluster the others form (a rest far from the fixed object).
+struct HoldRoles
+{
+    std::vector<const Hold*> demonstrations, repeated, outside, shorter;
+};
+
+HoldRoles classify(const std::vector<Hold>& holds, const SelectionOptions& sel, const SegmentOptions& o)
+{
+    HoldRoles out;
+    std::vector<const Hold*> longEnough;
+    for (const auto& h : holds) (h.seconds + 1e-9 >= o.minHoldS ? longEnough : out.shorter).push_back(&h);
+    std::vector<const Hold*> rest;
+    for (const Hold* h : longEnough) {
+        int same = 0;
+        for (const Hold* g : longEnough)
+            same += (g->mean.t - h->mean.t).norm() < sel.maxTranslation && rotationAngle(g->mean.R, h->mean.R) < sel.maxRotation;
+        (same >= 3 ? out.repeated : rest).push_back(h);
+    }
+    if (rest.size() >= 4) {
+        std::vector<double> xs[3], d;
+        for (const Hold* h : rest)
+            for (int a = 0; a < 3; ++a) xs[a].push_back(h->mean.t[a]);
+        Vec3 c;
+        for (int a = 0; a < 3; ++a) {
+            std::nth_element(xs[a].begin(), xs[a].begin() + long(xs[a].size() / 2), xs[a].end());
+            c[a] = xs[a][xs[a].size() / 2];
         }
-        out.push_back({i, j});
-        i = j + 1;
+        for (const Hold* h : rest) d.push_back((h->mean.t - c).norm());
+        std::vector<double> ds = d;
+        std::nth_element(ds.begin(), ds.begin() + long(ds.size() / 2), ds.end());
+        const double limit = 3 * ds[ds.size() / 2] + 2 * sel.maxTranslation;
+        for (size_t i = 0; i < rest.size(); ++i) (d[i] > limit ? out.outside : out.demonstrations).push_back(rest[i]);
+    } else {
+        out.demonstrations = rest;
     }
     return out;
 }
 
-FrameRange rangeOf(const RelativePoses& rel, std::pair<size_t, size_t> r)
+// Do the demonstration holds differ from one another (more than the thresholds of one pose)?
+bool differ(const std::vector<const Hold*>& hs, const SelectionOptions& sel)
 {
-    return {rel.take[r.first], rel.frame[r.first], rel.frame[r.second]};
+    Vec3 c = Vec3::Zero();
+    std::vector<Mat3> Rs;
+    for (const Hold* h : hs) c += h->mean.t, Rs.push_back(h->mean.R);
+    c /= double(hs.size());
+    const Mat3 Rm = meanRotation(Rs.data(), Rs.size());
+    double spreadT = 0, spreadR = 0;
+    for (const Hold* h : hs)
+        spreadT = std::max(spreadT, (h->mean.t - c).norm()), spreadR = std::max(spreadR, rotationAngle(h->mean.R, Rm));
+    return spreadT > sel.maxTranslation || spreadR > sel.maxRotation;
 }
 
-std::vector<char> dwellMask(const RelativePoses& rel, double rate, const SegmentOptions& o)
+// A hold's confidence: long enough by a margin, and still well within the noise.
+double holdConfidence(const Hold& h, const SegmentOptions& o)
 {
-    const int64_t half = std::max<int64_t>(1, int64_t(o.dwellWindowS * rate / 2));
-    std::vector<char> still(rel.size(), 0);
-    for (size_t i = 0; i < rel.size(); ++i) {
-        bool ok = true;
-        size_t span = 0;
-        for (size_t j = i; j-- > 0 && ok;) {
-            if (rel.take[j] != rel.take[i] || rel.frame[i] - rel.frame[j] > half) break;
-            ok = (rel.poses[j].t - rel.poses[i].t).norm() < o.dwellTranslation &&
-                 rotationAngle(rel.poses[j].R, rel.poses[i].R) < o.dwellRotation;
-            ++span;
-        }
-        for (size_t j = i + 1; j < rel.size() && ok; ++j) {
-            if (rel.take[j] != rel.take[i] || rel.frame[j] - rel.frame[i] > half) break;
-            ok = (rel.poses[j].t - rel.poses[i].t).norm() < o.dwellTranslation &&
-                 rotationAngle(rel.poses[j].R, rel.poses[i].R) < o.dwellRotation;
-            ++span;
-        }
-        still[i] = ok && double(span) >= o.dwellWindowS * rate * 0.3;  // enough tracked frames around it
-    }
-    return still;
+    const double length = std::min(1.0, h.seconds / (2 * o.minHoldS));
+    const double still = std::clamp(1.0 - 0.6 * (h.spread - 0.75), 0.3, 1.0);
+    return length * still;
 }
 
 } // namespace
 
-Segmentation detectSegments(const RelativePoses& rel, double rate, const SelectionOptions& sel,
-                            const SegmentOptions& o)
+Segmentation detectSegments(const RelativePoses& rel, double rate, const SelectionOptions& sel, const SegmentOptions& o)
 {
     if (rel.size() < 10) throw JobError("too few tracked frames to find the demonstrations");
     Segmentation out;
+    out.noise = estimateTrackingNoise(rel, rate);
+    // A noiseless take (a simulation) still gets thresholds: a hundredth of the fit's own.
+    TrackingNoise noise = out.noise;
+    noise.translation = std::max(noise.translation, 0.01 * sel.maxTranslation);
+    noise.rotation = std::max(noise.rotation, 0.01 * sel.maxRotation);
 
-    // Discrete skills: long dwells at poses that differ from one demonstration to the next.
-    std::vector<std::pair<size_t, size_t>> dwells;
-    // Occlusion gaps (up to a quarter second) do not split a dwell.
-    for (auto r : runs(rel, dwellMask(rel, rate, o), int64_t(0.25 * rate)))
-        if (double(rel.frame[r.second] - rel.frame[r.first] + 1) >= o.minDwellS * rate) dwells.push_back(r);
-    if (dwells.size() >= 3) {
-        std::vector<Pose> means;
-        for (auto [a, b] : dwells) means.push_back(rel.poses[(a + b) / 2]);
-        Vec3 c = Vec3::Zero();
-        for (const auto& m : means) c += m.t;
-        c /= double(means.size());
-        std::vector<Mat3> Rs;
-        for (const auto& m : means) Rs.push_back(m.R);
-        Mat3 Rm = meanRotation(Rs.data(), Rs.size());
-        double spreadT = 0, spreadR = 0;
-        for (const auto& m : means) {
-            spreadT = std::max(spreadT, (m.t - c).norm());
-            spreadR = std::max(spreadR, rotationAngle(m.R, Rm));
-        }
-        if (spreadT > sel.maxTranslation || spreadR > sel.maxRotation) {
-            out.mode = "dwell";
-            for (auto r : dwells) out.ranges.push_back(rangeOf(rel, r));
-            return out;
-        }
-    }
+    const std::vector<Hold> holds = findHolds(rel, rate, noise, o);
+    const HoldRoles roles = classify(holds, sel, o);
+    std::string seen;
+    auto add = [&](const std::string& s) { seen += (seen.empty() ? "" : ", ") + s; };
+    if (!roles.demonstrations.empty()) add(holdsText(roles.demonstrations, "hold"));
+    if (!roles.repeated.empty()) add(holdsText(roles.repeated, "hold") + " at a pose held again and again (rests)");
+    if (!roles.outside.empty()) add(holdsText(roles.outside, "hold") + " away from where the others are (rests)");
+    if (!roles.shorter.empty())
+        add(holdsText(roles.shorter, "still") + ", shorter than the " + seconds(o.minHoldS, o.minHoldS) + " a hold needs");
+    if (holds.empty()) add("no holds");
 
-    // Continuous skills: hypotheses from short windows, scored on the whole take (consensus).
-    std::vector<std::string> lowDof;
-    for (const auto& n : candidateModelNames())
-        if (auto m = makeModel(n, sel.metric); m && m->dof() >= 1 && m->dof() <= 2) lowDof.push_back(n);
-    std::vector<size_t> scoreIdx;
-    const size_t nScore = std::min<size_t>(rel.size(), 600);
-    for (size_t i = 0; i < nScore; ++i) scoreIdx.push_back(i * rel.size() / nScore);
-    const int64_t win = std::max<int64_t>(8, int64_t(o.hypothesisWindowS * rate));
-    double bestScore = -1;
-    std::unique_ptr<NullspaceModel> best;
-    // At most ~48 windows, spread over the takes.
-    const size_t stride = std::max<size_t>(size_t(win / 2), rel.size() / 48);
-    for (size_t start = 0; start < rel.size(); start += stride) {
-        std::vector<Pose> window;
-        for (size_t k = start; k < rel.size() && rel.take[k] == rel.take[start] &&
-                               rel.frame[k] - rel.frame[start] < win; ++k)
-            window.push_back(rel.poses[k]);
-        if (window.size() < size_t(win / 2)) continue;
-        for (const auto& name : lowDof) {
-            auto m = makeModel(name, sel.metric);
-            m->fit(window, false);
-            size_t in = 0;
-            for (size_t i : scoreIdx) {
-                auto r = m->residual(rel.poses[i], false);
-                in += r.translation <= sel.maxTranslation && r.rotation <= sel.maxRotation;
+    const bool discrete = roles.demonstrations.size() >= 3 && differ(roles.demonstrations, sel);
+    // Poses held again and again (rests, or the top of every pour) count neither for nor against a
+    // continuous hypothesis: it is judged by how it moves.
+    std::vector<char> rests(rel.size(), 0);
+    for (const auto* group : {&roles.repeated, &roles.outside})
+        for (const Hold* h : *group)
+            std::fill(rests.begin() + long(h->first), rests.begin() + long(h->last) + 1, 1);
+    Segmentation stretches = detail::detectStretches(rel, rate, sel, o, rests);
+    if (discrete && !stretches.mode.empty()) {
+        // Both readings fit. Holds are the skill unless the stretches move along the set for longer
+        // than the holds last (a stroke's ends can be still for a moment too).
+        const int64_t margin = std::llround(0.15 * rate);
+        int64_t holdFrames = 0, movingFrames = 0;
+        for (const Hold* h : roles.demonstrations) holdFrames += rel.frame[h->last] - rel.frame[h->first] + 1;
+        for (const auto& r : stretches.ranges)
+            for (int64_t f = r.first; f <= r.last; ++f) {
+                bool nearHold = false;
+                for (const auto& h : holds)
+                    nearHold |= rel.take[h.first] == r.take && f >= rel.frame[h.first] - margin && f <= rel.frame[h.last] + margin;
+                movingFrames += !nearHold;
             }
-            double score = double(in) / double(nScore) - 0.03 * m->dof();
-            if (score > bestScore) { bestScore = score; best = std::move(m); }
+        if (movingFrames > holdFrames) {
+            stretches.noise = out.noise;
+            stretches.seen = seen + "; " + stretches.seen;
+            return stretches;
         }
     }
-    if (!best || bestScore < 0.15)
-        throw JobError("found no demonstrations: no dwell periods and no stretch that a low-DoF model explains "
-                       "(give the frames with --frames)");
-    // Refit the winning hypothesis on everything it explains, then keep its stretches.
-    for (int round = 0; round < 2; ++round) {
-        std::vector<Pose> in;
-        for (const auto& p : rel.poses) {
-            auto r = best->residual(p, false);
-            if (r.translation <= sel.maxTranslation && r.rotation <= sel.maxRotation) in.push_back(p);
+    if (discrete) {
+        out.mode = "dwell";
+        std::vector<const Hold*> hs = roles.demonstrations;
+        std::sort(hs.begin(), hs.end(), [](const Hold* a, const Hold* b) { return a->first < b->first; });
+        for (const Hold* h : hs) {
+            out.ranges.push_back({rel.take[h->first], rel.frame[h->first], rel.frame[h->last]});
+            out.confidence.push_back(holdConfidence(*h, o));
         }
-        if (in.size() >= 10) best->fit(in, true);
+        out.seen = seen;
+        return out;
     }
-    std::vector<char> mark(rel.size());
-    for (size_t i = 0; i < rel.size(); ++i) {
-        auto r = best->residual(rel.poses[i], false);
-        mark[i] = r.translation <= sel.maxTranslation && r.rotation <= sel.maxRotation;
+    if (!stretches.mode.empty()) {
+        stretches.noise = out.noise;
+        stretches.seen = seen + "; " + stretches.seen;
+        return stretches;
     }
-    out.mode = "continuous";
-    out.model = best->name();
-    for (auto r : runs(rel, mark, 5))
-        if (double(rel.frame[r.second] - rel.frame[r.first] + 1) >= o.minStretchS * rate)
-            out.ranges.push_back(rangeOf(rel, r));
-    if (out.ranges.empty()) throw JobError("found no demonstration stretch long enough (give the frames with --frames)");
-    return out;
+    std::string change = "mark the demonstrations' frames";
+    if (roles.shorter.size() >= 3 && roles.demonstrations.size() < 3)
+        change += ", or accept holds shorter than " + seconds(o.minHoldS, o.minHoldS);
+    else if (roles.demonstrations.size() >= 3)
+        change = "the holds are all at one pose: a discrete skill needs poses that differ; " + change;
+    throw NoDemonstrationsError(seen + "; " + stretches.seen, change);
 }
 
 } // namespace nss

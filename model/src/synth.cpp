@@ -123,8 +123,12 @@ public:
         while (m < truth.dof() && (2 << m) <= K / 2) ++m;
         for (int k = 0; k < (1 << m); ++k)
             for (int j = 0; j < m; ++j) strata[j][k] = (k >> j) & 1 ? 1.0 : 0.0;
-        mRel.push_back(away(mTake.truth->fromCoordinates(std::vector<double>(8, 0.0).data())));
+        const Pose zero = mTake.truth->fromCoordinates(std::vector<double>(8, 0.0).data());
+        push(away(zero));
+        // A rest far from the fixed object, the same every time (a hand laid on the table).
+        mRest = {expSO3(Vec3(0.3, 1, -0.2).normalized() * 50 * kDeg) * zero.R, zero.t + Vec3(0.32, 0.12, 0.28)};
         for (int k = 0; k < K; ++k) {
+            if (mO.restS > 0) rest();
             std::vector<double> xi(truth.dof());
             for (int j = 0; j < truth.dof(); ++j) {
                 const auto& c = truth.coordinates()[j];
@@ -132,6 +136,7 @@ public:
             }
             demonstrate(xi, k);
         }
+        if (mO.restS > 0) rest();
         buildRecording();
         return std::move(mTake);
     }
@@ -153,7 +158,30 @@ private:
         Vec3 axis = gaussVec(1).normalized();
         return {expSO3(axis * uniform(25, 45) * kDeg) * x.R, x.t + dir * uniform(0.18, 0.3)};
     }
-    void push(const Pose& rel) { mRel.push_back(rel); }
+    void push(const Pose& rel, const Pose& fixedWorld) { mRel.push_back(rel), mFixedWorld.push_back(fixedWorld); }
+    void push(const Pose& rel) { push(rel, mSpec.fixedWorld); }
+    // To the rest pose, a little differently each time, and still there for restS.
+    void rest()
+    {
+        Pose at{expSO3(gaussVec(1 * kDeg / std::sqrt(3.0))) * mRest.R, mRest.t + gaussVec(0.002 / std::sqrt(3.0))};
+        const Pose from = mRel.back();  // a copy: transit grows mRel
+        transit(from, at, 0.7, false);
+        for (int i = 0; i < frames(mO.restS); ++i) push(at);
+    }
+    // A hold of `rel` for n frames; carried: lifted 8 cm with a slight tilt and set down again, both bodies
+    // moving while their relative pose stays.
+    void hold(const Pose& rel, int n)
+    {
+        for (int i = 0; i < n; ++i) {
+            Pose world = mSpec.fixedWorld;
+            if (mO.carry) {
+                double tau = double(i) / std::max(1, n - 1), lift = 0;
+                if (tau > 0.2 && tau < 0.8) lift = std::sin(M_PI * (tau - 0.2) / 0.6);
+                world = Pose{expSO3(Vec3(0.2, 0, 1).normalized() * 8 * kDeg * lift) * world.R, world.t + Vec3(0, 0.08, 0.03) * lift};
+            }
+            push(rel, world);
+        }
+    }
     void transit(const Pose& from, const Pose& to, double seconds, bool approach)
     {
         int n = frames(seconds);
@@ -172,9 +200,10 @@ private:
             return bodyFromFrame(Pose{x.R * scatter.R, x.t + scatter.t});
         };
         std::vector<Pose> skillPath;
+        int holdFrames = 0;
         if (!mSpec.continuous) {
-            Pose p = at(xi);
-            for (int i = 0; i < frames(uniform(1.0, 1.5)); ++i) skillPath.push_back(p);
+            holdFrames = frames(uniform(mO.holdMinS, mO.holdMaxS));
+            skillPath.push_back(at(xi));
         } else if (mTake.skill == "pull") {
             // Along the line from one end to the other, the grip turning slowly within its range.
             const auto& s = truth.coordinates()[0];
@@ -186,6 +215,7 @@ private:
                 double tau = double(i) / (n - 1);
                 double sv = forward ? s.lo + (s.hi - s.lo) * minJerk(tau) : s.hi - (s.hi - s.lo) * minJerk(tau);
                 double spin = 0.5 * (sp.lo + sp.hi) + 0.5 * (sp.hi - sp.lo) * std::sin(phase + 2 * M_PI * tau * 1.3);
+                if (mO.spinPerDemonstration) spin = xi[1];
                 skillPath.push_back(at({sv, spin}));
             }
         } else if (mTake.skill == "mix") {
@@ -196,6 +226,7 @@ private:
             for (int i = 0; i < n; ++i) {
                 double tau = double(i) / (n - 1);
                 double spin = 0.5 * (sp.lo + sp.hi) + 0.5 * (sp.hi - sp.lo) * std::sin(phase + 2 * M_PI * tau * 1.7);
+                if (mO.spinPerDemonstration) spin = xi[1];
                 skillPath.push_back(at({wrapAngle(phi0 + 4 * M_PI * tau), spin}));
             }
         } else {  // pour: tilt from the start angle to the end angle, hold, tilt back
@@ -211,7 +242,8 @@ private:
         transit(from, approachFrom, 0.5, false);
         transit(approachFrom, start, 0.6, true);
         int64_t s0 = mO.firstFrame + int64_t(mRel.size());
-        for (const auto& p : skillPath) push(p);
+        if (holdFrames > 0) hold(start, holdFrames);
+        else for (const auto& p : skillPath) push(p);
         mTake.segments.push_back({s0, mO.firstFrame + int64_t(mRel.size()) - 1});
         transit(end, away(end), 0.6, true);
     }
@@ -232,7 +264,7 @@ private:
         std::vector<char> hidden(n, 0);
         size_t target = size_t(mO.occlusionFraction * double(n)), lost = 0;
         while (lost < target) {
-            size_t len = size_t(uniform(5, 30)), at = size_t(uniform(0, double(n - len)));
+            size_t len = size_t(uniform(mO.occlusionMinS * mO.frameRate, mO.occlusionMaxS * mO.frameRate)), at = size_t(uniform(0, double(n - len)));
             for (size_t i = at; i < at + len; ++i) lost += !hidden[i], hidden[i] = 1;
         }
         auto write = [&](BodyTrack& b, const Pose& p) {
@@ -247,9 +279,8 @@ private:
             rec.frames.push_back(mO.firstFrame + int64_t(i));
             rec.times.push_back(double(rec.frames.back()) / mO.frameRate);
             rec.lines.push_back(long(i) + 8);
-            // The fixed object may be carried too (a cup lifted while poured into): keep it static here.
-            write(fixed, mSpec.fixedWorld);
-            Pose world = mSpec.fixedWorld * mRel[i];
+            write(fixed, mFixedWorld[i]);
+            Pose world = mFixedWorld[i] * mRel[i];
             if (hidden[i]) {
                 moving.data.insert(moving.data.end(), 7, nan);
                 for (auto& m : markers) m.xyz.insert(m.xyz.end(), 3, nan);
@@ -269,7 +300,9 @@ private:
     Rng mRng;
     SkillSpec mSpec;
     SynthTake mTake;
-    std::vector<Pose> mRel;  // constrained body in the fixed body, per frame
+    std::vector<Pose> mRel;         // constrained body in the fixed body, per frame
+    std::vector<Pose> mFixedWorld;  // the fixed body in the world, per frame (moves when carried)
+    Pose mRest;
 };
 
 } // namespace

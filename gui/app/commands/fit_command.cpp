@@ -26,6 +26,7 @@ struct FitArgs
     std::string fixed, constrained, frames, objects, point, maxError, output, project;
     std::vector<std::string> models;
     double minInliers = 0.8;
+    double minHold = SegmentOptions{}.minHoldS;
     bool zUp = false, symmetric = false;
 };
 
@@ -69,6 +70,7 @@ int runFit(const FitArgs& a)
         throw std::invalid_argument("--point and --constrained BODY/GEOMETRY both set the constrained frame: give one");
     if (point) req.constrained.offset = Pose{Mat3::Identity(), *point};
     if (!a.frames.empty()) req.ranges = parseFrameRanges(a.frames);
+    req.detection.minHoldS = a.minHold;
     for (const auto& r : req.ranges)
         if (r.take >= int(a.takes.size()))
             throw std::invalid_argument("--frames names take " + std::to_string(r.take + 1) + " but only " +
@@ -82,7 +84,12 @@ int runFit(const FitArgs& a)
     for (const auto& path : a.takes) recordings.push_back(readMotiveCsv(path, readOpt));
     std::vector<const Recording*> takes;
     for (const auto& r : recordings) takes.push_back(&r);
-    FitOutcome out = runFit(takes, req);
+    FitOutcome out;
+    try {
+        out = runFit(takes, req);
+    } catch (const NoDemonstrationsError& e) {
+        throw JobError(std::string(e.what()) + " (on the command line: --frames A-B[,C-D...], --min-hold SECONDS)");
+    }
     for (const auto& w : out.warnings) std::cerr << w << "\n";
     for (const auto& t : a.takes)
         if (!validUtf8(t)) std::cerr << t << ": warning: the name is not valid UTF-8; the skill's provenance shows it with U+FFFD\n";
@@ -127,6 +134,14 @@ int runFit(const FitArgs& a)
               << (best->model->subgroup().empty() ? "" : ", " + best->model->subgroup()) << "): rms "
               << fmt(best->rmsTranslation * 1000, 2) << " mm, " << fmt(best->rmsRotation * 180 / M_PI, 2) << " deg, "
               << fmt(100 * best->inlierFraction, 1) << "% of poses explained\n";
+    if (segmentMode != "given") {
+        const auto& d = out.detection;
+        double lo = 1, hi = 0;
+        for (double c : d.confidence) lo = std::min(lo, c), hi = std::max(hi, c);
+        std::cerr << "  detected: " << d.seen << "\n  confidence " << fmt(lo, 2) << "-" << fmt(hi, 2)
+                  << "; tracking noise " << fmt(d.noise.translation * 1000, 2) << " mm, "
+                  << fmt(d.noise.rotation * 180 / M_PI, 2) << " deg\n";
+    }
     for (const auto& g : generalised)
         std::cerr << "  " << g["coordinate"].get<std::string>() << " generalised to the full circle about "
                   << g["about"].get<std::string>() << "\n";
@@ -155,6 +170,8 @@ Action addFitCommand(CLI::App& app)
     c->add_option("--constrained", a->constrained, "Constrained BODY[/GEOMETRY]")->required();
     c->add_option("--frames", a->frames, "Frame ranges A-B[,C-D...], 2:A-B for the second take; default: detected");
     c->add_option("--objects", a->objects, "Object library OBJECTS.json (for BODY/GEOMETRY)")->check(CLI::ExistingFile);
+    c->add_option("--min-hold", a->minHold, "Without --frames: the shortest hold that is a demonstration, in seconds (default 0.25)")
+        ->check(CLI::Range(0.02, 60.0));
     c->add_option("--point", a->point, "X,Y,Z: a point on the constrained body (its frame, metres) as its frame origin");
     c->add_option("--max-error", a->maxError, "MM,DEG: a pose this close is explained by a model (default 8,5)");
     c->add_option("--min-inliers", a->minInliers, "Share of poses a model must explain (default 0.8)");

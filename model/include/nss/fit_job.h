@@ -5,6 +5,7 @@
 #include "nss/model_selection.h"
 #include "nss/recording.h"
 #include "nss/relative_poses.h"
+#include "nss/segments.h"
 #include "nss/symmetry.h"
 
 #include <string>
@@ -31,6 +32,7 @@ struct FitRequest
 {
     FrameSpec fixed, constrained;
     std::vector<FrameRange> ranges;  // the demonstrations; empty = detect them
+    SegmentOptions detection;        // how they are detected
     SelectionOptions selection;
     const ObjectLibrary* objects = nullptr;  // for constraint inference (may be null)
     bool symmetric = false;                  // DESIGN 2d: needs objects
@@ -42,6 +44,7 @@ struct FitOutcome
     RelativePoses used;                // the poses inside the demonstrations
     std::string segmentMode;           // "given", "dwell" or "continuous"
     std::vector<FrameRange> segments;  // the demonstrations fitted
+    Segmentation detection;            // when they were detected: confidences, noise, what was seen
     Selection selection;
     InferredConstraints inferred;      // empty when no model was accepted
     std::vector<Generalisation> generalised;

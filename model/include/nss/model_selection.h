@@ -58,5 +58,7 @@ struct Selection
 Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& options = {});
 
 Json candidateToJson(const CandidateFit& c);
+// How many distinct poses (demonstrations, for a discrete skill) a model needs to be supported.
+size_t distinctPosesNeeded(const NullspaceModel& model);
 
 } // namespace nss

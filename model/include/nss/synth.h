@@ -21,6 +21,12 @@ struct SynthOptions
     double demoScatterM = 0.002, demoScatterRad = 1.5 * 3.14159265358979 / 180;   // per demonstration
     double trackingNoiseM = 0.0003, trackingNoiseRad = 0.15 * 3.14159265358979 / 180;  // per frame, per body
     double occlusionFraction = 0.03;  // share of frames lost in gaps of the constrained body
+    double occlusionMinS = 5.0 / 120, occlusionMaxS = 30.0 / 120;  // how long each gap lasts
+    // How people vary, beyond our defaults (the variation study of the segment detector):
+    double holdMinS = 1.0, holdMaxS = 1.5;  // discrete skills: how long each pose is held
+    double restS = 0;                       // > 0: the constrained body rests this long at one pose between demonstrations
+    bool carry = false;                     // discrete skills: the pair is lifted and set down together during each hold
+    bool spinPerDemonstration = false;      // pull, mix: the spin is constant in each demonstration, differing between them
 };
 
 // A generated take with its ground truth.

@@ -1,0 +1,167 @@
+// The variation study: our generator varied far beyond its defaults (holds 0.3-2 s, 60/120/240 Hz,
+// tracking noise 0.1-1 mm / 0.05-0.5 deg, rests between demonstrations, carrying, 4-15 demonstrations,
+// takes in millimetres, spins constant per demonstration), each take written as Motive CSV and read
+// back, then fitted without frames. Segment precision and recall >= 0.95 and the right model for all
+// six skills in >= 95% of the variations. Seeded; NSS_VARIATIONS bounds the count (sanitiser builds).
+#include "nss/error.h"
+#include "nss/fit_job.h"
+#include "nss/motive_csv.h"
+#include "nss/segments.h"
+#include "nss/synth.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+using namespace nss;
+
+namespace {
+
+struct Variation
+{
+    SynthOptions synth;
+    bool millimetres = false;
+    std::string text() const
+    {
+        char b[200];
+        std::snprintf(b, sizeof b, "%3.0f Hz hold %.2f-%.2f s noise %.2f mm %.2f deg rest %.1f s %-5s %-5s %2d demos %s",
+                      synth.frameRate, synth.holdMinS, synth.holdMaxS, synth.trackingNoiseM * 1000,
+                      synth.trackingNoiseRad * 180 / M_PI, synth.restS, synth.carry ? "carry" : "",
+                      synth.spinPerDemonstration ? "spin" : "", synth.demonstrations, millimetres ? "mm" : "m");
+        return b;
+    }
+};
+
+Variation draw(int i)
+{
+    Rng rng(uint64_t(7919 * i + 13));
+    auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    Variation v;
+    SynthOptions& o = v.synth;
+    o.seed = uint64_t(1000 + i);
+    const double rates[3] = {60, 120, 240}, holds[6] = {0.3, 0.4, 0.6, 1.0, 1.5, 2.0};
+    o.frameRate = rates[i % 3];
+    o.holdMinS = holds[(i / 3 + i) % 6];
+    o.holdMaxS = std::min(2.0, o.holdMinS * 1.3);
+    o.trackingNoiseM = uniform(0.0001, 0.001);
+    o.trackingNoiseRad = uniform(0.05, 0.5) * M_PI / 180;
+    o.restS = i % 2 ? uniform(0.5, 2.0) : 0;
+    o.carry = (i / 2) % 2;
+    o.spinPerDemonstration = uniform(0, 1) < 0.5;
+    o.demonstrations = int(std::lround(uniform(4, 15)));
+    o.firstFrame = int64_t(uniform(0, 5000));
+    v.millimetres = uniform(0, 1) < 0.5;
+    return v;
+}
+
+struct Score
+{
+    size_t truth = 0, detected = 0, matched = 0;
+    bool rightModel = false;
+    std::string model, error, seen;
+    double precision() const { return detected ? double(matched) / double(detected) : 0; }
+    double recall() const { return truth ? double(matched) / double(truth) : 0; }
+    bool pass() const { return rightModel && precision() >= 0.95 && recall() >= 0.95; }
+};
+
+// Detected ranges against the true segments, one to one: their overlap is at least half of each (a
+// hold of 0.3 s whose start is occluded still counts; one that reaches into the next does not).
+Score score(const SynthTake& take, const FitOutcome& fit)
+{
+    Score s;
+    s.truth = take.segments.size();
+    s.detected = fit.segments.size();
+    std::vector<char> used(fit.segments.size(), 0);
+    for (auto [a, b] : take.segments)
+        for (size_t k = 0; k < fit.segments.size(); ++k) {
+            const auto& r = fit.segments[k];
+            const double inter = double(std::min(b, r.last) - std::max(a, r.first) + 1);
+            if (!used[k] && inter >= 0.5 * double(b - a + 1) && inter >= 0.5 * double(r.last - r.first + 1)) {
+                used[k] = 1, ++s.matched;
+                break;
+            }
+        }
+    const CandidateFit* best = fit.best();
+    if (std::getenv("NSS_VARIATION_ONLY"))
+        for (const auto& c : fit.selection.candidates)
+            if (c.inlierFraction > 0.5)
+                std::printf("     %-22s dof %d inliers %.3f supported %d accepted %d cost %.1f\n", c.model->name().c_str(),
+                            c.model->dof(), c.inlierFraction, c.supported, c.accepted, c.cost);
+    s.model = best ? best->model->name() : "none";
+    s.seen = fit.segmentMode + ": " + fit.detection.seen + "\n     true:";
+    for (auto [a, b] : take.segments) s.seen += " " + std::to_string(a) + "-" + std::to_string(b);
+    s.seen += "\n     found:";
+    for (const auto& r : fit.segments) s.seen += " " + std::to_string(r.first) + "-" + std::to_string(r.last);
+    s.rightModel = best && s.model == take.truth->name();
+    return s;
+}
+
+Score run(const std::string& skill, const Variation& v, const std::string& dir)
+{
+    // As many demonstrations as drawn, but two more than the skill's model needs to be told from a chance
+    // fit (grasp 5 + 2, place 6 + 2): with fewer, a model with less freedom may pass through all but one
+    // of them (a circle through five of six places), or the fit rightly keeps one with more.
+    SynthOptions o = v.synth;
+    o.demonstrations = std::max(o.demonstrations, int(distinctPosesNeeded(*skillTruth(skill))) + 2);
+    SynthTake take = synthesizeSkill(skill, o);
+    const std::string path = dir + "/" + skill + ".csv";
+    MotiveWriteOptions wo;
+    wo.lengthUnits = v.millimetres ? "Millimeters" : "Meters";
+    writeMotiveCsv(path, take.recording, wo);
+    Recording rec;
+    try {
+        rec = readMotiveCsv(path);
+    } catch (const InputError& e) {
+        ADD_FAILURE() << e.message();  // our writer's takes must read back
+        return {};
+    }
+    FitRequest req;
+    req.fixed.body = take.fixedBody;
+    req.constrained.body = take.constrainedBody;
+    req.constrained.offset = {Mat3::Identity(), take.constrainedPoint.value_or(Vec3::Zero())};
+    try {
+        return score(take, runFit({&rec}, req));
+    } catch (const std::exception& e) {
+        Score s;
+        s.truth = take.segments.size();
+        s.error = e.what();
+        return s;
+    }
+}
+
+} // namespace
+
+TEST(DetectionVariations, SegmentsAndModelsCarryOverToTakesUnlikeOurDefaults)
+{
+    const int count = std::getenv("NSS_VARIATIONS") ? std::max(1, std::atoi(std::getenv("NSS_VARIATIONS"))) : 24;
+    const auto dir = std::filesystem::temp_directory_path() / ("nss-variations-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    int passed = 0;
+    size_t truth = 0, detected = 0, matched = 0;
+    std::printf("variation                                                                 skill  P     R     model\n");
+    const char* only = std::getenv("NSS_VARIATION_ONLY");  // diagnosing one variation
+    for (int i = only ? std::atoi(only) : 0; i < (only ? std::atoi(only) + 1 : count); ++i) {
+        const Variation v = draw(i);
+        bool all = true;
+        for (const auto& skill : synthSkillNames()) {
+            const Score s = run(skill, v, dir.string());
+            truth += s.truth, detected += s.detected, matched += s.matched;
+            all &= s.pass();
+            if (!s.pass() || i == 0)
+                std::printf("%2d %s %-6s %.2f  %.2f  %s%s%s\n", i, v.text().c_str(), skill.c_str(), s.precision(), s.recall(),
+                            s.model.c_str(), s.error.empty() ? "" : ": ", s.error.c_str());
+            if (!s.pass() && std::getenv("NSS_VARIATIONS_VERBOSE")) std::printf("     %s\n", s.seen.c_str());
+        }
+        passed += all;
+    }
+    std::filesystem::remove_all(dir);
+    const double precision = double(matched) / double(std::max<size_t>(1, detected));
+    const double recall = double(matched) / double(std::max<size_t>(1, truth));
+    std::printf("all six skills right in %d of %d variations; segments: precision %.3f, recall %.3f (%zu true, %zu found)\n",
+                passed, count, precision, recall, truth, detected);
+    EXPECT_GE(precision, 0.95);
+    EXPECT_GE(recall, 0.95);
+    EXPECT_GE(double(passed), 0.95 * count);
+}
