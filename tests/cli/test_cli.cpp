@@ -147,6 +147,31 @@ TEST_F(Cli, FitSampleDistanceEndToEnd)
     EXPECT_NEAR(t, 0.05, 0.005);
 }
 
+TEST_F(Cli, FitDetectsShortHoldsWithRestsAndSaysWhatToChangeWhenTheyAreShorterStill)
+{
+    // Holds of 0.3 s at 60 Hz with rests between: found without --frames, the report says how.
+    ASSERT_EQ(run("synth grasp --seed 8 --rate 60 --hold 0.3 --rest 1.5 --noise 0.5,0.3 -o " + path("short.csv") +
+                  " --truth " + path("short.truth.json")).status, 0);
+    Outcome fit = run("fit " + path("short.csv") + " --fixed Cup --constrained Hand -o " + path("short.skill.json"));
+    ASSERT_EQ(fit.status, 0) << fit.err;
+    EXPECT_NE(fit.err.find("(dwell)"), std::string::npos) << fit.err;
+    EXPECT_NE(fit.err.find("held again and again (rests)"), std::string::npos) << fit.err;
+    const nss::Json skill = nss::Json::parse(slurp(path("short.skill.json")));
+    const nss::Json truth = nss::Json::parse(slurp(path("short.truth.json")));
+    EXPECT_EQ(skill["fit"]["frames"].size(), truth["segments"].size());
+    EXPECT_EQ(skill["fit"]["detection"]["confidence"].size(), truth["segments"].size());
+    EXPECT_GT(skill["fit"]["detection"]["noise"]["translation_m"].get<double>(), 0.0001);
+    // Stills of ~0.2 s are not holds: the message says what was seen and how to change it here.
+    ASSERT_EQ(run("synth move --seed 8 --hold 0.06 --demos 8 -o " + path("shorter.csv")).status, 0);
+    Outcome none = run("fit " + path("shorter.csv") + " --fixed Table --constrained Cup");
+    EXPECT_EQ(none.status, 1);
+    EXPECT_NE(none.err.find("shorter than the 0.25 s a hold needs"), std::string::npos) << none.err;
+    EXPECT_NE(none.err.find("--min-hold"), std::string::npos) << none.err;
+    Outcome relaxed = run("fit " + path("shorter.csv") + " --fixed Table --constrained Cup --min-hold 0.1");
+    EXPECT_EQ(relaxed.status, 0) << relaxed.err;
+    EXPECT_EQ(nss::Json::parse(relaxed.out)["fit"]["frames"].size(), 8u);
+}
+
 TEST_F(Cli, FitWithFramesPointAndPooledTakes)
 {
     ASSERT_EQ(run("synth mix --seed 4 --demos 6 -o " + path("a.csv") + " --truth " + path("a.truth.json")).status, 0);

@@ -20,6 +20,9 @@ struct SynthArgs
     std::string skill, output, truth, units = "Meters";
     unsigned long long seed = 1;
     int demos = 0;
+    double rate = 120, rest = 0;
+    std::string hold, noise;
+    bool carry = false, spinPerDemo = false;
 };
 
 int runTea(const SynthArgs& a)
@@ -60,6 +63,20 @@ int runSynth(const SynthArgs& a)
     o.seed = a.seed;
     if (a.demos != 0 && a.demos < 2) throw std::invalid_argument("--demos must be at least 2");
     o.demonstrations = a.demos;
+    o.frameRate = a.rate;
+    o.restS = a.rest;
+    o.carry = a.carry;
+    o.spinPerDemonstration = a.spinPerDemo;
+    if (!a.hold.empty()) {
+        auto v = parseNumbers(a.hold, a.hold.find(',') == std::string::npos ? 1 : 2, "--hold");
+        o.holdMinS = v[0], o.holdMaxS = v.size() > 1 ? v[1] : v[0];
+        if (!(o.holdMinS > 0 && o.holdMaxS >= o.holdMinS)) throw std::invalid_argument("--hold: MIN must be > 0 and MAX >= MIN");
+    }
+    if (!a.noise.empty()) {
+        auto v = parseNumbers(a.noise, 2, "--noise");
+        if (!(v[0] >= 0 && v[1] >= 0)) throw std::invalid_argument("--noise: MM,DEG must not be negative");
+        o.trackingNoiseM = v[0] / 1000, o.trackingNoiseRad = v[1] * M_PI / 180;
+    }
     SynthTake take = synthesizeSkill(a.skill, o);
     MotiveWriteOptions w;
     w.takeName = "synthetic " + a.skill + " seed " + std::to_string(a.seed);
@@ -95,6 +112,13 @@ Action addSynthCommand(CLI::App& app)
     c->add_option("--truth", a->truth, "Also write the true nullspace and segments (for tea: the steps) as JSON here");
     c->add_option("--seed", a->seed, "Random seed");
     c->add_option("--demos", a->demos, "Number of demonstrations (default: 8 + 3 per DoF of the skill)");
+    c->add_option("--rate", a->rate, "Frame rate in Hz (default 120)")->check(CLI::Range(10.0, 2000.0));
+    c->add_option("--hold", a->hold, "S or MIN,MAX: how long each pose of a discrete skill is held (default 1,1.5)");
+    c->add_option("--rest", a->rest, "S: rest this long at one pose between demonstrations (default: no rests)")
+        ->check(CLI::Range(0.0, 60.0));
+    c->add_option("--noise", a->noise, "MM,DEG: tracking noise per frame and body (default 0.3,0.15)");
+    c->add_flag("--carry", a->carry, "Discrete skills: the pair is lifted and set down together during each hold");
+    c->add_flag("--spin-per-demo", a->spinPerDemo, "pull, mix: the spin is constant in each demonstration");
     c->add_option("--units", a->units, "Length units of the take")->check(CLI::IsMember({"Meters", "Millimeters", "Centimeters"}));
     return [a] { return runSynth(*a); };
 }

@@ -1,0 +1,158 @@
+// The segment detector on takes unlike our defaults: its noise estimate, holds as short as people make
+// them with rests between, carried holds, and what it says when it finds nothing.
+#include "nss/fit_job.h"
+#include "nss/relative_poses.h"
+#include "nss/segments.h"
+#include "nss/synth.h"
+
+#include <gtest/gtest.h>
+
+using namespace nss;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+// Relative poses: a path (position, rotation vector per time) sampled at `rate` with Gaussian noise.
+template <class Path>
+RelativePoses sampled(Path path, double seconds, double rate, double noiseM, double noiseRad, uint64_t seed)
+{
+    Rng rng(seed);
+    std::normal_distribution<double> g(0, 1);
+    RelativePoses rel;
+    for (int64_t f = 0; f < int64_t(seconds * rate); ++f) {
+        auto [t, w] = path(double(f) / rate);
+        rel.poses.push_back({expSO3(Vec3(g(rng), g(rng), g(rng)) * noiseRad) * expSO3(w), t + Vec3(g(rng), g(rng), g(rng)) * noiseM});
+        rel.take.push_back(0);
+        rel.frame.push_back(f);
+    }
+    return rel;
+}
+
+struct Detected
+{
+    SynthTake take;
+    Segmentation seg;
+};
+
+Detected detect(const std::string& skill, const SynthOptions& o, const SegmentOptions& so = {})
+{
+    Detected d{synthesizeSkill(skill, o), {}};
+    Pose offset{Mat3::Identity(), d.take.constrainedPoint.value_or(Vec3::Zero())};
+    RelativePoses rel = relativePoses(d.take.recording, 0, d.take.fixedBody, d.take.constrainedBody, {}, {}, offset);
+    d.seg = detectSegments(rel, o.frameRate, SelectionOptions{}, so);
+    return d;
+}
+
+// Share of the true segment's frames that the detected ranges cover.
+double covered(const std::pair<int64_t, int64_t>& truth, const std::vector<FrameRange>& found)
+{
+    int64_t in = 0;
+    for (int64_t f = truth.first; f <= truth.second; ++f)
+        for (const auto& r : found)
+            if (f >= r.first && f <= r.last) { ++in; break; }
+    return double(in) / double(truth.second - truth.first + 1);
+}
+
+} // namespace
+
+TEST(TrackingNoise, EstimatedFromStillAndMovingFramesAlike)
+{
+    const double sT = 0.0004, sR = 0.3 * kDeg;
+    // Half still, half sweeping a 10 cm circle at 0.6 m/s while turning.
+    auto half = [](double t) {
+        if (t < 10) return std::pair<Vec3, Vec3>{Vec3(0.1, 0.2, 0), Vec3(0, 0.3, 0)};
+        return std::pair<Vec3, Vec3>{Vec3(0.1 * std::cos(6 * t), 0.2, 0.1 * std::sin(6 * t)), Vec3(0, 0.3 + 0.5 * std::sin(2 * t), 0)};
+    };
+    for (double rate : {60.0, 120.0, 360.0}) {
+        TrackingNoise n = estimateTrackingNoise(sampled(half, 20, rate, sT, sR, 5), rate);
+        EXPECT_NEAR(n.translation, sT, 0.15 * sT) << rate << " Hz";
+        EXPECT_NEAR(n.rotation, sR, 0.15 * sR) << rate << " Hz";
+        EXPECT_GT(n.samples, size_t(15 * rate));
+    }
+    // Quieter tracking gives lower thresholds: the estimate follows the take, not a fixed figure.
+    TrackingNoise quiet = estimateTrackingNoise(sampled(half, 20, 120, sT / 4, sR / 4, 6), 120);
+    EXPECT_NEAR(quiet.translation, sT / 4, 0.15 * sT / 4);
+}
+
+TEST(Segments, HoldsOfAThirdOfASecondWithRestsBetweenAreFoundWhole)
+{
+    for (double rate : {60.0, 240.0}) {
+        SynthOptions o;
+        o.frameRate = rate;
+        o.holdMinS = o.holdMaxS = 0.3;
+        o.restS = 1.5;
+        o.demonstrations = 10;
+        o.occlusionFraction = 0;
+        Detected d = detect("grasp", o);
+        EXPECT_EQ(d.seg.mode, "dwell");
+        ASSERT_EQ(d.seg.ranges.size(), d.take.segments.size()) << rate << " Hz: " << d.seg.seen;
+        for (const auto& s : d.take.segments) EXPECT_GE(covered(s, d.seg.ranges), 0.95) << rate << " Hz: not shortened";
+        // No detected range is a rest: each lies mostly inside a true hold.
+        for (const auto& r : d.seg.ranges) {
+            int64_t in = 0;
+            for (const auto& s : d.take.segments) in += std::max<int64_t>(0, std::min(s.second, r.last) - std::max(s.first, r.first) + 1);
+            EXPECT_GE(double(in) / double(r.last - r.first + 1), 0.6) << r.first << "-" << r.last;
+        }
+        EXPECT_NE(d.seg.seen.find("held again and again (rests)"), std::string::npos) << d.seg.seen;
+        ASSERT_EQ(d.seg.confidence.size(), d.seg.ranges.size());
+        for (double c : d.seg.confidence) EXPECT_TRUE(c > 0.3 && c <= 1) << c;
+    }
+}
+
+TEST(Segments, HoldsCarriedWithTheObjectCount)
+{
+    SynthOptions o;
+    o.carry = true;
+    o.holdMinS = 0.8, o.holdMaxS = 1.2;
+    o.occlusionFraction = 0;
+    Detected d = detect("place", o);
+    EXPECT_EQ(d.seg.mode, "dwell");
+    ASSERT_EQ(d.seg.ranges.size(), d.take.segments.size()) << d.seg.seen;
+    for (const auto& s : d.take.segments) EXPECT_GE(covered(s, d.seg.ranges), 0.95);
+}
+
+TEST(Segments, NothingFoundSaysWhatWasSeenAndWhatToChange)
+{
+    SynthOptions o;
+    o.holdMinS = o.holdMaxS = 0.06;  // with the slow ends of the approach and retreat, ~0.18 s still
+    o.demonstrations = 8;
+    o.occlusionFraction = 0;
+    try {
+        detect("move", o);
+        FAIL() << "stills of 0.2 s were taken for demonstrations";
+    } catch (const NoDemonstrationsError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("shorter than the 0.25 s a hold needs"), std::string::npos) << m;
+        EXPECT_NE(m.find("accept holds shorter than 0.25 s"), std::string::npos) << m;
+        EXPECT_NE(e.seen().find("stills of 0.1"), std::string::npos) << e.seen();
+    }
+    // Accepting shorter holds finds them (a pause on the way as short is left out by the fit: off the set).
+    SynthTake take = synthesizeSkill("move", o);
+    FitRequest req;
+    req.fixed.body = take.fixedBody;
+    req.constrained.body = take.constrainedBody;
+    req.detection.minHoldS = 0.1;
+    FitOutcome out = runFit({&take.recording}, req);
+    EXPECT_EQ(out.segmentMode, "dwell");
+    EXPECT_EQ(out.segments.size(), take.segments.size()) << out.detection.seen;
+}
+
+TEST(Segments, StirsWithADifferentSpinEachAreOneTwoDofSkill)
+{
+    SynthOptions o;
+    o.spinPerDemonstration = true;
+    for (uint64_t seed : {1, 2, 3}) {
+        o.seed = seed;
+        SynthTake take = synthesizeSkill("mix", o);
+        FitRequest req;
+        req.fixed.body = take.fixedBody;
+        req.constrained.body = take.constrainedBody;
+        req.constrained.offset = {Mat3::Identity(), *take.constrainedPoint};
+        FitOutcome out = runFit({&take.recording}, req);
+        EXPECT_EQ(out.segmentMode, "continuous");
+        ASSERT_TRUE(out.best());
+        EXPECT_EQ(out.best()->model->name(), "circle×oneparallel") << "seed " << seed << ": " << out.detection.seen;
+        EXPECT_EQ(out.segments.size(), take.segments.size()) << out.detection.seen;
+    }
+}
