@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>FitRunner</name>
+    <message>
+        <source>No demonstrations were found (%1). Mark them on the timeline (right-click, Add Demonstration Here, then drag its edges) or type their frames in the Demonstrations panel.</source>
+        <translation>Keine Demonstrationen gefunden (%1). Markieren Sie sie auf der Zeitleiste (Rechtsklick, Demonstration hier hinzufügen, dann die Ränder ziehen) oder tippen Sie ihre Bilder im Bereich Demonstrationen ein.</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source> (derived)</source>
@@ -131,6 +138,125 @@
     <message>
         <source>A screw needs a lead other than 0 mm per turn</source>
         <translation>Eine Schraube braucht eine Steigung ungleich 0 mm pro Umdrehung</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::DemonstrationsPanel</name>
+    <message>
+        <source>Take</source>
+        <translation>Aufnahme</translation>
+    </message>
+    <message>
+        <source>First frame</source>
+        <translation>Erstes Bild</translation>
+    </message>
+    <message>
+        <source>Last frame</source>
+        <translation>Letztes Bild</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Konfidenz</translation>
+    </message>
+    <message>
+        <source>Type a frame number to move a demonstration&apos;s edge</source>
+        <translation>Eine Bildnummer eintippen, um den Rand einer Demonstration zu verschieben</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add a demonstration of one second at the playhead</source>
+        <translation>Eine Demonstration von einer Sekunde am Abspielkopf hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Detect</source>
+        <translation>Erkennen</translation>
+    </message>
+    <message>
+        <source>Find the demonstrations in the takes (holds, or the stretch a low-DoF model explains)</source>
+        <translation>Die Demonstrationen in den Aufnahmen finden (Haltephasen, oder den Abschnitt, den ein Modell mit wenigen FG erklärt)</translation>
+    </message>
+    <message>
+        <source>e.g. 120-190, 420-488, 2:35-97</source>
+        <translation>z. B. 120-190, 420-488, 2:35-97</translation>
+    </message>
+    <message>
+        <source>Frame ranges as the command line&apos;s --frames takes them (2:A-B for the second take); Enter replaces the demonstrations</source>
+        <translation>Bildbereiche wie bei --frames auf der Kommandozeile (2:A-B für die zweite Aufnahme); Eingabe ersetzt die Demonstrationen</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Detection: the shortest hold that counts as a demonstration</source>
+        <translation>Erkennung: die kürzeste Haltephase, die als Demonstration zählt</translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation>Bilder:</translation>
+    </message>
+    <message>
+        <source>Shortest hold:</source>
+        <translation>Kürzeste Haltephase:</translation>
+    </message>
+    <message>
+        <source>%1 frames, %2 s</source>
+        <translation>%1 Bilder, %2 s</translation>
+    </message>
+    <message>
+        <source>%1 frames</source>
+        <translation>%1 Bilder</translation>
+    </message>
+    <message>
+        <source>Detected: %1</source>
+        <translation>Erkannt: %1</translation>
+    </message>
+    <message>
+        <source>There is no take %1 (the project has %2).</source>
+        <translation>Es gibt keine Aufnahme %1 (das Projekt hat %2).</translation>
+    </message>
+    <message>
+        <source>The first frame (%1) comes after the last (%2).</source>
+        <translation>Das erste Bild (%1) liegt nach dem letzten (%2).</translation>
+    </message>
+    <message>
+        <source>Frames %1-%2 are not all in take %3 (frames %4-%5).</source>
+        <translation>Die Bilder %1-%2 liegen nicht alle in Aufnahme %3 (Bilder %4-%5).</translation>
+    </message>
+    <message>
+        <source>Not frame ranges: %1</source>
+        <translation>Keine Bildbereiche: %1</translation>
+    </message>
+    <message>
+        <source>Type Demonstrations</source>
+        <translation>Demonstrationen eintippen</translation>
+    </message>
+    <message>
+        <source>Add Demonstration</source>
+        <translation>Demonstration hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove Demonstration</source>
+        <translation>Demonstration entfernen</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a frame number.</source>
+        <translation>„%1“ ist keine Bildnummer.</translation>
+    </message>
+    <message>
+        <source>Edit Demonstration</source>
+        <translation>Demonstration bearbeiten</translation>
     </message>
 </context>
 <context>
@@ -482,6 +608,10 @@
         <source>%1 (and %2 more: see the Robot panel)</source>
         <translation>%1 (und %2 weitere: siehe Roboter-Bereich)</translation>
     </message>
+    <message>
+        <source>Demonstrations</source>
+        <translation>Demonstrationen</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -699,6 +829,10 @@
     <message>
         <source>Add Demonstration Here</source>
         <translation>Demonstration hier hinzufügen</translation>
+    </message>
+    <message>
+        <source>demonstration %1: frames %2-%3 (%4 s)</source>
+        <translation>Demonstration %1: Bilder %2-%3 (%4 s)</translation>
     </message>
 </context>
 <context>

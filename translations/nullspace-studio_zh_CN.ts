@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>FitRunner</name>
+    <message>
+        <source>No demonstrations were found (%1). Mark them on the timeline (right-click, Add Demonstration Here, then drag its edges) or type their frames in the Demonstrations panel.</source>
+        <translation>未找到演示（%1）。请在时间轴上标记（右键“在此添加演示”，再拖动其边缘），或在“演示”面板中输入其帧。</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source> (derived)</source>
@@ -129,6 +136,125 @@
     <message>
         <source>A screw needs a lead other than 0 mm per turn</source>
         <translation>螺旋需要不为每圈 0 毫米的导程</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::DemonstrationsPanel</name>
+    <message>
+        <source>Take</source>
+        <translation>录制</translation>
+    </message>
+    <message>
+        <source>First frame</source>
+        <translation>起始帧</translation>
+    </message>
+    <message>
+        <source>Last frame</source>
+        <translation>结束帧</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>长度</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>置信度</translation>
+    </message>
+    <message>
+        <source>Type a frame number to move a demonstration&apos;s edge</source>
+        <translation>输入帧号以移动演示的边缘</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>添加</translation>
+    </message>
+    <message>
+        <source>Add a demonstration of one second at the playhead</source>
+        <translation>在播放头处添加一段一秒的演示</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Detect</source>
+        <translation>检测</translation>
+    </message>
+    <message>
+        <source>Find the demonstrations in the takes (holds, or the stretch a low-DoF model explains)</source>
+        <translation>在录制中查找演示（停留，或低自由度模型能解释的片段）</translation>
+    </message>
+    <message>
+        <source>e.g. 120-190, 420-488, 2:35-97</source>
+        <translation>例如 120-190, 420-488, 2:35-97</translation>
+    </message>
+    <message>
+        <source>Frame ranges as the command line&apos;s --frames takes them (2:A-B for the second take); Enter replaces the demonstrations</source>
+        <translation>与命令行 --frames 相同的帧范围（第二个录制用 2:A-B）；按回车替换演示</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>Detection: the shortest hold that counts as a demonstration</source>
+        <translation>检测：可算作演示的最短停留</translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation>帧：</translation>
+    </message>
+    <message>
+        <source>Shortest hold:</source>
+        <translation>最短停留：</translation>
+    </message>
+    <message>
+        <source>%1 frames, %2 s</source>
+        <translation>%1 帧，%2 秒</translation>
+    </message>
+    <message>
+        <source>%1 frames</source>
+        <translation>%1 帧</translation>
+    </message>
+    <message>
+        <source>Detected: %1</source>
+        <translation>已检测：%1</translation>
+    </message>
+    <message>
+        <source>There is no take %1 (the project has %2).</source>
+        <translation>没有录制 %1（项目共有 %2 个）。</translation>
+    </message>
+    <message>
+        <source>The first frame (%1) comes after the last (%2).</source>
+        <translation>起始帧（%1）在结束帧（%2）之后。</translation>
+    </message>
+    <message>
+        <source>Frames %1-%2 are not all in take %3 (frames %4-%5).</source>
+        <translation>帧 %1-%2 不全在录制 %3 中（帧 %4-%5）。</translation>
+    </message>
+    <message>
+        <source>Not frame ranges: %1</source>
+        <translation>不是帧范围：%1</translation>
+    </message>
+    <message>
+        <source>Type Demonstrations</source>
+        <translation>输入演示</translation>
+    </message>
+    <message>
+        <source>Add Demonstration</source>
+        <translation>添加演示</translation>
+    </message>
+    <message>
+        <source>Remove Demonstration</source>
+        <translation>删除演示</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a frame number.</source>
+        <translation>“%1”不是帧号。</translation>
+    </message>
+    <message>
+        <source>Edit Demonstration</source>
+        <translation>编辑演示</translation>
     </message>
 </context>
 <context>
@@ -480,6 +606,10 @@
         <source>%1 (and %2 more: see the Robot panel)</source>
         <translation>%1（另有 %2 条：见机器人面板）</translation>
     </message>
+    <message>
+        <source>Demonstrations</source>
+        <translation>演示</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -695,6 +825,10 @@
     <message>
         <source>Add Demonstration Here</source>
         <translation>在此添加演示</translation>
+    </message>
+    <message>
+        <source>demonstration %1: frames %2-%3 (%4 s)</source>
+        <translation>演示 %1：帧 %2-%3（%4 秒）</translation>
     </message>
 </context>
 <context>

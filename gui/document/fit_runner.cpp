@@ -2,10 +2,21 @@
 
 #include "nss/error.h"
 
+#include <QCoreApplication>
+
 #include <QtConcurrent>
 #include <QTimerEvent>
 
 namespace nss::gui {
+
+QString noDemonstrationsMessage(const NoDemonstrationsError& e)
+{
+    return QCoreApplication::translate("FitRunner",
+                                       "No demonstrations were found (%1). Mark them on the timeline (right-click, Add "
+                                       "Demonstration Here, then drag its edges) or type their frames in the "
+                                       "Demonstrations panel.")
+        .arg(QString::fromStdString(e.seen()));
+}
 
 FitRunner::FitRunner(QObject* parent) : QObject(parent)
 {
@@ -44,6 +55,8 @@ void FitRunner::start(std::vector<std::shared_ptr<const Recording>> takes, FitRe
             r.outcome = std::make_shared<const FitOutcome>(runFit(raw, request));
         } catch (const Cancelled&) {
             r.cancelled = true;
+        } catch (const NoDemonstrationsError& e) {
+            r.error = noDemonstrationsMessage(e);
         } catch (const InputError& e) {
             r.error = QString::fromStdString(e.message());
         } catch (const std::exception& e) {

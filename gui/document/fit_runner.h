@@ -12,6 +12,9 @@
 
 namespace nss::gui {
 
+// "Found no demonstrations" in the editor's words: what the take showed, and how to mark them here.
+QString noDemonstrationsMessage(const NoDemonstrationsError& e);
+
 class FitRunner : public QObject
 {
     Q_OBJECT

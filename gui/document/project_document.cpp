@@ -79,6 +79,7 @@ FitRequest ProjectDocument::fitRequest() const
     r.selection.maxTranslation = mThresholds.translationMm / 1000.0;
     r.selection.maxRotation = mThresholds.rotationDeg * M_PI / 180.0;
     r.selection.minInlierFraction = mThresholds.minInliers;
+    r.detection.minHoldS = mThresholds.minHoldS;
     return r;
 }
 

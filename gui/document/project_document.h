@@ -6,6 +6,7 @@
 
 #include "nss/objects.h"
 #include "nss/recording.h"
+#include "nss/segments.h"
 
 #include <QObject>
 #include <QString>
@@ -20,9 +21,11 @@ namespace nss::gui {
 struct Thresholds
 {
     double translationMm = 8, rotationDeg = 5, minInliers = 0.8;
+    double minHoldS = SegmentOptions{}.minHoldS;  // detection: the shortest hold that is a demonstration
     bool operator==(const Thresholds& o) const
     {
-        return translationMm == o.translationMm && rotationDeg == o.rotationDeg && minInliers == o.minInliers;
+        return translationMm == o.translationMm && rotationDeg == o.rotationDeg && minInliers == o.minInliers &&
+               minHoldS == o.minHoldS;
     }
     bool operator!=(const Thresholds& o) const { return !(*this == o); }
 };

@@ -38,6 +38,7 @@ Json projectJson(const ProjectDocument& doc, const ViewState& view, const QStrin
     p.translationMm = th.translationMm;
     p.rotationDeg = th.rotationDeg;
     p.minInliers = th.minInliers;
+    p.minHoldS = th.minHoldS;
     if (doc.skill() && doc.skill()->nullspace) p.skill = skillDocument(*doc.skill());
     p.row = view.row;
     p.camera = view.camera;
@@ -89,7 +90,7 @@ ViewState openProject(ProjectDocument& doc, const QString& path)
     doc.setObjects(objectsPath, objects);
     doc.setFrames(QString::fromStdString(p.fixed), QString::fromStdString(p.constrained));
     doc.setSegments(p.segments);
-    doc.setThresholds(Thresholds{p.translationMm, p.rotationDeg, p.minInliers});
+    doc.setThresholds(Thresholds{p.translationMm, p.rotationDeg, p.minInliers, p.minHoldS});
     doc.setSkill(skill);
     doc.undoStack()->clear();
     doc.setFilePath(path);

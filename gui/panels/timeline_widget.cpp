@@ -110,11 +110,41 @@ void TimelineWidget::paintEvent(QPaintEvent*)
     const double x = xOfRow(row);
     p.setPen(QPen(QColor(255, 200, 60), 2));
     p.drawLine(QPointF(x, band.top() - 3), QPointF(x, band.bottom() + 3));
+    // The dragged edge's frame, on the band beside the edge.
+    if (mDrag && size_t(mDrag->segment) < mDoc.segments().size()) {
+        const FrameRange& s = mDoc.segments()[size_t(mDrag->segment)];
+        if (auto r = rec.indexOfFrame(mDrag->firstEdge ? s.first : s.last)) {
+            const QString f = QString::number(mDrag->firstEdge ? s.first : s.last);
+            const int w = fontMetrics().horizontalAdvance(f) + 8, h = fontMetrics().height() + 2;
+            const double ex = xOfRow(*r);
+            QRectF box(mDrag->firstEdge ? ex + 3 : ex - 3 - w, band.top() + 2, w, h);
+            box.moveLeft(std::clamp(box.left(), 0.0, double(width() - w)));
+            p.fillRect(box, QColor(20, 40, 80, 220));
+            p.setPen(Qt::white);
+            p.drawText(box, Qt::AlignCenter, f);
+        }
+    }
     p.setPen(palette().color(QPalette::Text));
-    const QString label = tr("frame %1 · %2 s · %n demonstration(s)", "", int(mDoc.segments().size()))
-                              .arg(rec.frames[row])
-                              .arg(rec.times[row], 0, 'f', 2);
-    p.drawText(QRect(kMargin, height() - 16, width() - 2 * kMargin, 16), Qt::AlignLeft | Qt::AlignVCenter, label);
+    p.drawText(QRect(kMargin, height() - 16, width() - 2 * kMargin, 16), Qt::AlignLeft | Qt::AlignVCenter, readout());
+}
+
+QString TimelineWidget::readout() const
+{
+    const size_t n = rows();
+    if (n == 0) return QString();
+    const Recording& rec = *mDoc.takes().front().recording;
+    if (mDrag && size_t(mDrag->segment) < mDoc.segments().size()) {
+        const FrameRange& s = mDoc.segments()[size_t(mDrag->segment)];
+        return tr("demonstration %1: frames %2-%3 (%4 s)")
+            .arg(mDrag->segment + 1)
+            .arg(s.first)
+            .arg(s.last)
+            .arg(double(s.last - s.first + 1) / std::max(1.0, rec.frameRate), 0, 'f', 2);
+    }
+    const size_t row = std::min(mDoc.currentRow(), n - 1);
+    return tr("frame %1 · %2 s · %n demonstration(s)", "", int(mDoc.segments().size()))
+        .arg(rec.frames[row])
+        .arg(rec.times[row], 0, 'f', 2);
 }
 
 void TimelineWidget::mousePressEvent(QMouseEvent* e)
@@ -130,6 +160,7 @@ void TimelineWidget::mousePressEvent(QMouseEvent* e)
             if (r && std::abs(xOfRow(*r) - e->localPos().x()) < 6) {
                 mDrag = Drag{int(i), first};
                 ++mDragKey;
+                update();
                 return;
             }
         }
@@ -155,7 +186,11 @@ void TimelineWidget::mouseMoveEvent(QMouseEvent* e)
     mDoc.undoStack()->push(setSegmentsCommand(mDoc, segs, tr("Adjust Demonstration"), mDragKey));
 }
 
-void TimelineWidget::mouseReleaseEvent(QMouseEvent*) { mDrag.reset(); }
+void TimelineWidget::mouseReleaseEvent(QMouseEvent*)
+{
+    mDrag.reset();
+    update();
+}
 
 void TimelineWidget::addSegmentAt(size_t row)
 {

@@ -1,7 +1,7 @@
 #pragma once
 // The timeline of the first take: scrub and play; the demonstrations drawn as bands whose edges drag
-// (one undo step per drag), added and removed from the context menu; frames where the chosen bodies
-// are not both tracked are shaded.
+// (one undo step per drag, the frame shown at the edge), added and removed from the context menu;
+// frames where the chosen bodies are not both tracked are shaded.
 #include <QWidget>
 
 #include <optional>
@@ -23,6 +23,10 @@ public:
     // Widget x of a row, and the row under x (for tests and drags).
     double xOfRow(size_t row) const;
     size_t rowAt(double x) const;
+
+    // The line under the timeline: the playhead's frame and time, or while a demonstration's edge is
+    // dragged, that demonstration's frames.
+    QString readout() const;
 
     // Context-menu actions, callable directly.
     void addSegmentAt(size_t row);

@@ -3,6 +3,7 @@
 #include "document/fit_runner.h"
 #include "panels/constraint_panel.h"
 #include "panels/fit_panel.h"
+#include "panels/demonstrations_panel.h"
 #include "panels/takes_panel.h"
 #include "panels/timeline_widget.h"
 #include "robot/robot_panel.h"
@@ -97,6 +98,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     setCentralWidget(central);
 
     mTakesPanel = new TakesPanel(mDoc);
+    mDemosPanel = new DemonstrationsPanel(mDoc);
     mRobot = new RobotPreview(this);
     mScene->setRobot(mRobot);
     mRobotPanel = new RobotPanel(mDoc, *mRobot, *mScene);
@@ -110,6 +112,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
         return d;
     };
     QDockWidget* takesDock = dock(mTakesPanel, tr("Takes and Objects"), QStringLiteral("TakesDock"), Qt::LeftDockWidgetArea);
+    mDemosDock = dock(mDemosPanel, tr("Demonstrations"), QStringLiteral("DemonstrationsDock"), Qt::LeftDockWidgetArea);
+    tabifyDockWidget(takesDock, mDemosDock);
+    takesDock->raise();
     QDockWidget* fitDock = dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
     QDockWidget* constraintsDock =
         dock(mConstraintPanel, tr("Constraints"), QStringLiteral("ConstraintsDock"), Qt::RightDockWidgetArea);
@@ -206,6 +211,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     });
 
     connect(mFitPanel, &FitPanel::fitRequested, this, &MainWindow::startFit);
+    connect(mDemosPanel, &DemonstrationsPanel::detectRequested, this, &MainWindow::detectDemonstrations);
     mRefit = new QTimer(this);
     mRefit->setSingleShot(true);
     mRefit->setInterval(250);
@@ -301,10 +307,7 @@ void MainWindow::buildMenus()
 
     QMenu* skill = menuBar()->addMenu(tr("&Skill"));
     QAction* fit = skill->addAction(tr("&Fit"), this, &MainWindow::startFit, QKeySequence(Qt::CTRL | Qt::Key_F));
-    skill->addAction(tr("&Detect Demonstrations"), this, [this] {
-        mDoc.undoStack()->push(setSegmentsCommand(mDoc, {}, tr("Detect Demonstrations")));
-        startFit();
-    });
+    skill->addAction(tr("&Detect Demonstrations"), this, &MainWindow::detectDemonstrations);
     QAction* play = skill->addAction(tr("&Play"), this, [this] { mTimeline->setPlaying(!mTimeline->isPlaying()); },
                                      QKeySequence(Qt::Key_Space));
     play->setShortcutContext(Qt::WindowShortcut);
@@ -568,6 +571,35 @@ void MainWindow::startFit()
     mCancel->show();
     mStatus->setText(tr("Fitting…"));
     mRunner->start(std::move(takes), std::move(req), std::move(objects));
+}
+
+bool MainWindow::detectDemonstrations()
+{
+    if (mDoc.takes().empty()) {
+        showError(tr("Open a take first."), true);
+        return false;
+    }
+    std::vector<const Recording*> takes;
+    for (const auto& t : mDoc.takes()) takes.push_back(t.recording.get());
+    QString why;
+    try {
+        const Segmentation found = nss::detectDemonstrations(takes, mDoc.fitRequest());
+        mDemosPanel->setDetection(found);
+        mDoc.undoStack()->push(setSegmentsCommand(mDoc, found.ranges, tr("Detect Demonstrations")));
+        startFit();
+        return true;
+    } catch (const NoDemonstrationsError& e) {
+        why = noDemonstrationsMessage(e);
+    } catch (const InputError& e) {
+        why = QString::fromStdString(e.message());
+    } catch (const std::exception& e) {
+        why = tr("Choose the fixed and constrained frames first (%1).").arg(QString::fromStdString(e.what()));
+    }
+    showError(why, true);
+    mDemosPanel->message()->setText(why);
+    mDemosDock->show();
+    mDemosDock->raise();
+    return false;
 }
 
 void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request)

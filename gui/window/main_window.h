@@ -25,6 +25,7 @@ class FitPanel;
 class ConstraintPanel;
 class TimelineWidget;
 class TakesPanel;
+class DemonstrationsPanel;
 class RobotPreview;
 class RobotPanel;
 
@@ -44,12 +45,16 @@ public:
     FitRunner& fitRunner() { return *mRunner; }
     RobotPreview& robotPreview() { return *mRobot; }
     RobotPanel* robotPanel() const { return mRobotPanel; }
+    DemonstrationsPanel* demonstrationsPanel() const { return mDemosPanel; }
 
     // Opens a take (.csv), object library or skill (.json) or project (.nssproj); errors go to a
     // dialog (or, when `quiet`, only to lastError()). Returns whether it opened.
     bool openFile(const QString& path, bool quiet = false);
     bool saveProjectAs(const QString& path);
     void startFit();
+    // Skill > Detect Demonstrations: the found ranges become the demonstrations (one undo step) and
+    // are fitted; when none are found nothing changes and the status bar and panel say why.
+    bool detectDemonstrations();
 
 signals:
     void takeLoaded(const QString& path);
@@ -82,6 +87,8 @@ private:
     ConstraintPanel* mConstraintPanel;
     TimelineWidget* mTimeline;
     TakesPanel* mTakesPanel;
+    DemonstrationsPanel* mDemosPanel;
+    QDockWidget* mDemosDock;
     RobotPreview* mRobot;
     RobotPanel* mRobotPanel;
     QLabel* mStatus;

@@ -85,6 +85,18 @@ FrameSpec resolveFrame(const std::string& spec, const ObjectLibrary* lib, const 
     return f;
 }
 
+Segmentation detectDemonstrations(const std::vector<const Recording*>& takes, const FitRequest& req)
+{
+    RelativePoses all;
+    double rate = 0;
+    for (size_t t = 0; t < takes.size(); ++t) {
+        rate = std::max(rate, takes[t]->frameRate);
+        all.append(relativePoses(*takes[t], int(t), req.fixed.body, req.constrained.body, {}, req.fixed.offset,
+                                 req.constrained.offset));
+    }
+    return detectSegments(all, rate > 0 ? rate : 120, req.selection, req.detection);
+}
+
 FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& req)
 {
     FitOutcome out;

@@ -23,7 +23,7 @@ Json projectToJson(const ProjectData& p)
             {"fixed", p.fixed},
             {"constrained", p.constrained},
             {"segments", segments},
-            {"thresholds", {{"translation_mm", p.translationMm}, {"rotation_deg", p.rotationDeg}, {"min_inliers", p.minInliers}}},
+            {"thresholds", {{"translation_mm", p.translationMm}, {"rotation_deg", p.rotationDeg}, {"min_inliers", p.minInliers}, {"min_hold_s", p.minHoldS}}},
             {"skill", p.skill},
             {"view", {{"row", p.row}, {"camera", p.camera}, {"robot", p.robot}}}};
 }
@@ -54,6 +54,8 @@ ProjectData projectFromJson(const Json& j, const std::string& file)
             p.translationMm = t.at("translation_mm").get<double>();
             p.rotationDeg = t.at("rotation_deg").get<double>();
             p.minInliers = t.at("min_inliers").get<double>();
+            p.minHoldS = t.value("min_hold_s", p.minHoldS);  // projects before it have the default
+            if (!(p.minHoldS > 0) || !std::isfinite(p.minHoldS)) throw bad("thresholds: min_hold_s must be positive");
             if (!(p.translationMm > 0 && p.rotationDeg > 0 && p.minInliers > 0 && p.minInliers <= 1) ||
                 !std::isfinite(p.translationMm) || !std::isfinite(p.rotationDeg))
                 throw bad("thresholds must be positive and min_inliers in (0, 1]");

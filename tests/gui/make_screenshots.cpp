@@ -1,6 +1,7 @@
 // Writes the README's screenshots of the editor on the demo project (a maintainer tool, not a test):
 //   xvfb-run -a build/tests/make_screenshots docs/
-// main-window.png: the grasp project as it opens; robot-preview.png: the grasp solved on the UR5;
+// main-window.png: the grasp project as it opens; demonstrations.png: its demonstrations detected and
+// listed as frame ranges; robot-preview.png: the grasp solved on the UR5;
 // tea-task.png, tea-task-icub.png: the tea-making task on the UR5 and the iCub, at the pouring step.
 #include "gui_test_main.h"
 
@@ -31,6 +32,14 @@ int main(int argc, char** argv)
     }
     QTest::qWait(300);
     w.grab().save(out + QStringLiteral("/main-window.png"));
+    // The demonstrations as frame ranges, detected (with their confidences) in the Demonstrations panel.
+    for (QDockWidget* d : w.findChildren<QDockWidget*>())
+        if (d->objectName() == QLatin1String("DemonstrationsDock")) d->raise();
+    w.document().setCurrentRow(w.document().currentRow());
+    if (!w.detectDemonstrations()) return 1;
+    w.fitRunner().wait();
+    QTest::qWait(300);
+    w.grab().save(out + QStringLiteral("/demonstrations.png"));
     for (QDockWidget* d : w.findChildren<QDockWidget*>())
         if (d->objectName() == QLatin1String("RobotDock")) d->raise();
     w.robotPanel()->chooseRobot(1);

@@ -7,6 +7,7 @@
 #include "panels/candidate_plot.h"
 #include "panels/constraint_panel.h"
 #include "panels/constraint_table_model.h"
+#include "panels/demonstrations_panel.h"
 #include "panels/fit_panel.h"
 #include "panels/timeline_widget.h"
 #include "robot/robot_panel.h"
@@ -18,8 +19,12 @@
 #include "nss/coordinates.h"
 #include "nss/error.h"
 #include "nss/skill_file.h"
+#include "nss/motive_csv.h"
+#include "nss/synth.h"
 
 #include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
 #include <QDoubleSpinBox>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -90,6 +95,8 @@ private slots:
     void dragsMergeIntoOneUndoStep();
     void thresholdEditReselectsAtOnce();
     void timelineAddsAndRemovesDemonstrations();
+    void typedFrameRangesRoundTripThroughAProject();
+    void detectionThatFindsNothingChangesNothing();
     void projectRoundTripsThroughSaveAndOpen();
     void theRobotPreviewIsSavedWithTheProject();
     void aProjectSaveThatFailsLeavesTheOldFile();
@@ -255,9 +262,104 @@ void TestDocument::timelineAddsAndRemovesDemonstrations()
         QMouseEvent move(QEvent::MouseMove, at + QPoint(dx, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(t, &move);
     }
+    // While dragging, the timeline reads out the demonstration's frames.
+    QVERIFY2(t->readout().contains(QStringLiteral("demonstration 1: frames %1-").arg(segs.front().first)), qPrintable(t->readout()));
     QTest::mouseRelease(t, Qt::LeftButton, {}, at + QPoint(10, 0));
     QCOMPARE(w.document().undoStack()->index(), steps + 1);
     QVERIFY(w.document().segments().front().last > segs.front().last);
+    QVERIFY2(t->readout().startsWith(QStringLiteral("frame ")), qPrintable(t->readout()));
+}
+
+void TestDocument::typedFrameRangesRoundTripThroughAProject()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("typed.nssproj"));
+    {
+        MainWindow w;
+        QVERIFY2(w.openFile(kDemos + "/grasp.csv", true), qPrintable(w.lastError()));
+        w.document().setFrames(QStringLiteral("Cup"), QStringLiteral("Hand"));
+        DemonstrationsPanel* p = w.demonstrationsPanel();
+        const Recording& rec = *w.document().takes().front().recording;
+        const int64_t f0 = rec.frames.front();
+        // Pasted in --frames syntax: one undo step, sorted, shown as rows.
+        const int steps = w.document().undoStack()->count();
+        QVERIFY2(p->applyRanges(QStringLiteral("%1-%2, %3-%4").arg(f0 + 400).arg(f0 + 480).arg(f0 + 100).arg(f0 + 160)),
+                 qPrintable(p->message()->text()));
+        QCOMPARE(w.document().undoStack()->count(), steps + 1);
+        QCOMPARE(w.document().segments().size(), size_t(2));
+        QCOMPARE(w.document().segments().front().first, f0 + 100);
+        QCOMPARE(p->table()->rowCount(), 2);
+        QCOMPARE(p->table()->item(1, 1)->text(), QString::number(f0 + 400));
+        // Typed into a cell.
+        p->table()->item(0, 2)->setText(QString::number(f0 + 170));
+        QCOMPARE(w.document().segments().front().last, f0 + 170);
+        // Refused, with a reason, and nothing changed: not a number, past the take, first after last, no such take.
+        const auto before = w.document().segments();
+        const int count = w.document().undoStack()->count();
+        p->table()->item(0, 1)->setText(QStringLiteral("soon"));
+        QVERIFY(p->message()->text().contains(QStringLiteral("not a frame number")));
+        QCOMPARE(p->table()->item(0, 1)->text(), QString::number(f0 + 100));
+        QVERIFY(!p->applyRanges(QStringLiteral("%1-%2").arg(f0).arg(rec.frames.back() + 10)));
+        QVERIFY(p->message()->text().contains(QStringLiteral("are not all in take 1")));
+        QVERIFY(!p->applyRanges(QStringLiteral("%1-%2").arg(f0 + 50).arg(f0 + 20)));
+        QVERIFY(!p->applyRanges(QStringLiteral("2:%1-%2").arg(f0).arg(f0 + 20)));
+        QVERIFY(p->message()->text().contains(QStringLiteral("no take 2")));
+        QVERIFY(!p->applyRanges(QStringLiteral("a while")));
+        QCOMPARE(w.document().undoStack()->count(), count);
+        QCOMPARE(w.document().segments().size(), before.size());
+        // Removed, and added at the playhead.
+        p->table()->selectRow(1);
+        p->removeSelected();
+        QCOMPARE(w.document().segments().size(), size_t(1));
+        w.document().setCurrentRow(1200);
+        p->addRange();
+        QCOMPARE(w.document().segments().size(), size_t(2));
+        p->minHold()->setValue(0.4);
+        QVERIFY(w.saveProjectAs(path));
+    }
+    const auto saved = projectFromJson(Json::parse(std::ifstream(path.toStdString())), path.toStdString());
+    QCOMPARE(saved.segments.size(), size_t(2));
+    MainWindow w;
+    QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+    QCOMPARE(w.document().segments().size(), size_t(2));
+    for (size_t i = 0; i < 2; ++i) {
+        QCOMPARE(w.document().segments()[i].first, saved.segments[i].first);
+        QCOMPARE(w.demonstrationsPanel()->table()->item(int(i), 1)->text(), QString::number(saved.segments[i].first));
+    }
+    QCOMPARE(w.demonstrationsPanel()->minHold()->value(), 0.4);
+}
+
+void TestDocument::detectionThatFindsNothingChangesNothing()
+{
+    // Stills of about 0.2 s only: no holds to find.
+    QTemporaryDir dir;
+    SynthOptions o;
+    o.holdMinS = o.holdMaxS = 0.06;
+    o.demonstrations = 8;
+    SynthTake take = synthesizeSkill("move", o);
+    const QString csv = dir.filePath(QStringLiteral("stills.csv"));
+    writeMotiveCsv(csv.toStdString(), take.recording);
+    MainWindow w;
+    QVERIFY2(w.openFile(csv, true), qPrintable(w.lastError()));
+    w.document().setFrames(QStringLiteral("Table"), QStringLiteral("Cup"));
+    const int steps = w.document().undoStack()->count();
+    QVERIFY(!w.detectDemonstrations());
+    QCOMPARE(w.document().undoStack()->count(), steps);
+    QVERIFY(w.document().segments().empty());
+    // Said in the editor's words: what was seen, where to mark them; no command-line flag.
+    const QString said = w.statusMessage();
+    QVERIFY2(said.contains(QStringLiteral("shorter than the 0.25 s a hold needs")), qPrintable(said));
+    QVERIFY2(said.contains(QStringLiteral("Demonstrations panel")), qPrintable(said));
+    QVERIFY2(!said.contains(QStringLiteral("--")), qPrintable(said));
+    QCOMPARE(w.demonstrationsPanel()->message()->text(), said);
+    // A shorter hold accepted in the panel finds them, as one undo step, with their confidences.
+    w.demonstrationsPanel()->minHold()->setValue(0.1);
+    const int before = w.document().undoStack()->count();
+    QVERIFY(w.detectDemonstrations());
+    QCOMPARE(w.document().undoStack()->count(), before + 1);
+    QVERIFY(w.document().segments().size() >= take.segments.size());
+    QVERIFY(w.demonstrationsPanel()->table()->item(0, 4)->text() != QStringLiteral("–"));
+    w.fitRunner().wait();
 }
 
 void TestDocument::projectRoundTripsThroughSaveAndOpen()

@@ -57,6 +57,10 @@ struct FitOutcome
 // not an error: best() is null and the candidates say how close each came.
 FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& request);
 
+// Only the detection runFit does without ranges: the demonstrations of the request's pair in the takes.
+// Throws InputError (missing body) or NoDemonstrationsError (nothing found: what was seen).
+Segmentation detectDemonstrations(const std::vector<const Recording*>& takes, const FitRequest& request);
+
 // The fit report of an outcome with an accepted model (the SKILL.json's "fit" section): samples,
 // demonstrations, residuals, thresholds, every candidate. Throws JobError when none was accepted.
 Json fitReportJson(const FitOutcome& outcome, const FitRequest& request);

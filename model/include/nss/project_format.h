@@ -20,6 +20,7 @@ struct ProjectData
     std::string fixed, constrained;  // BODY[/GEOMETRY]
     std::vector<FrameRange> segments;
     double translationMm = 8, rotationDeg = 5, minInliers = 0.8;
+    double minHoldS = 0.25;  // segment detection's shortest hold
     Json skill;                      // a SKILL.json document, or null
     size_t row = 0;                  // view: playback position
     Json camera;                     // view: eye/centre/up, or null

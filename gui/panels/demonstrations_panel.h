@@ -1,0 +1,54 @@
+#pragma once
+// The demonstrations as frame ranges: typed into the table, added, removed, or pasted in the
+// command line's --frames syntax; each edit is one undo step. Shows each detected one's confidence.
+#include "nss/segments.h"
+
+#include <QWidget>
+
+#include <vector>
+
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QTableWidget;
+
+namespace nss::gui {
+
+class ProjectDocument;
+
+class DemonstrationsPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit DemonstrationsPanel(ProjectDocument& doc, QWidget* parent = nullptr);
+    QTableWidget* table() const { return mTable; }
+    QLineEdit* rangesField() const { return mRanges; }
+    QDoubleSpinBox* minHold() const { return mMinHold; }
+    QLabel* message() const { return mMessage; }
+
+    // Replaces the demonstrations with ranges in --frames syntax ("A-B,C-D", "2:A-B" for the second
+    // take). Returns false, with the reason in message(), when the text or a range is not valid.
+    bool applyRanges(const QString& text);
+    void addRange();         // a second's worth at the playhead, in the first take
+    void removeSelected();
+    // The last detection, whose confidences are shown while the demonstrations are still its ranges.
+    void setDetection(const Segmentation& detection);
+
+signals:
+    void detectRequested();
+
+private:
+    ProjectDocument& mDoc;
+    QTableWidget* mTable;
+    QLineEdit* mRanges;
+    QDoubleSpinBox* mMinHold;
+    QLabel* mMessage;
+    bool mRefreshing = false;
+    Segmentation mDetection;
+    void refresh();
+    void cellEdited(int row, int column);
+    // Checks every range against its take; pushes them as one undo step or says why not.
+    bool push(std::vector<FrameRange> segments, const QString& text);
+};
+
+} // namespace nss::gui
