@@ -159,10 +159,6 @@
         <translation>Länge</translation>
     </message>
     <message>
-        <source>Confidence</source>
-        <translation>Konfidenz</translation>
-    </message>
-    <message>
         <source>Type a frame number to move a demonstration&apos;s edge</source>
         <translation>Eine Bildnummer eintippen, um den Rand einer Demonstration zu verschieben</translation>
     </message>
@@ -211,10 +207,6 @@
         <translation>Kürzeste Haltephase:</translation>
     </message>
     <message>
-        <source>%1 frames, %2 s</source>
-        <translation>%1 Bilder, %2 s</translation>
-    </message>
-    <message>
         <source>%1 frames</source>
         <translation>%1 Bilder</translation>
     </message>
@@ -257,6 +249,26 @@
     <message>
         <source>Edit Demonstration</source>
         <translation>Demonstration bearbeiten</translation>
+    </message>
+    <message>
+        <source>First</source>
+        <translation>Erstes</translation>
+    </message>
+    <message>
+        <source>Last</source>
+        <translation>Letztes</translation>
+    </message>
+    <message>
+        <source>Sure</source>
+        <translation>Sicher</translation>
+    </message>
+    <message>
+        <source>Confidence of the detection (0-1)</source>
+        <translation>Konfidenz der Erkennung (0-1)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
     </message>
 </context>
 <context>

@@ -157,10 +157,6 @@
         <translation>长度</translation>
     </message>
     <message>
-        <source>Confidence</source>
-        <translation>置信度</translation>
-    </message>
-    <message>
         <source>Type a frame number to move a demonstration&apos;s edge</source>
         <translation>输入帧号以移动演示的边缘</translation>
     </message>
@@ -209,10 +205,6 @@
         <translation>最短停留：</translation>
     </message>
     <message>
-        <source>%1 frames, %2 s</source>
-        <translation>%1 帧，%2 秒</translation>
-    </message>
-    <message>
         <source>%1 frames</source>
         <translation>%1 帧</translation>
     </message>
@@ -255,6 +247,26 @@
     <message>
         <source>Edit Demonstration</source>
         <translation>编辑演示</translation>
+    </message>
+    <message>
+        <source>First</source>
+        <translation>起始</translation>
+    </message>
+    <message>
+        <source>Last</source>
+        <translation>结束</translation>
+    </message>
+    <message>
+        <source>Sure</source>
+        <translation>置信</translation>
+    </message>
+    <message>
+        <source>Confidence of the detection (0-1)</source>
+        <translation>检测置信度（0-1）</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
     </message>
 </context>
 <context>

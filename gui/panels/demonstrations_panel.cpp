@@ -14,6 +14,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <set>
 
 namespace nss::gui {
@@ -33,7 +34,10 @@ QTableWidgetItem* readOnly(const QString& text)
 DemonstrationsPanel::DemonstrationsPanel(ProjectDocument& doc, QWidget* parent) : QWidget(parent), mDoc(doc)
 {
     mTable = new QTableWidget(0, ColumnCount);
-    mTable->setHorizontalHeaderLabels({tr("Take"), tr("First frame"), tr("Last frame"), tr("Length"), tr("Confidence")});
+    mTable->setHorizontalHeaderLabels({tr("Take"), tr("First"), tr("Last"), tr("Length"), tr("Sure")});
+    mTable->horizontalHeaderItem(FirstColumn)->setToolTip(tr("First frame"));
+    mTable->horizontalHeaderItem(LastColumn)->setToolTip(tr("Last frame"));
+    mTable->horizontalHeaderItem(ConfidenceColumn)->setToolTip(tr("Confidence of the detection (0-1)"));
     mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     mTable->horizontalHeader()->setStretchLastSection(true);
     mTable->verticalHeader()->hide();
@@ -109,6 +113,9 @@ void DemonstrationsPanel::refresh()
     else if (sameRanges(mDetection.ranges))
         confidence = mDetection.confidence;
     mTable->setRowCount(int(segs.size()));
+    mTable->setColumnHidden(TakeColumn, mDoc.takes().size() < 2 && std::all_of(segs.begin(), segs.end(), [](const FrameRange& r) {
+                                            return r.take == 0;
+                                        }));
     for (size_t i = 0; i < segs.size(); ++i) {
         const FrameRange& r = segs[i];
         const int row = int(i);
@@ -119,8 +126,9 @@ void DemonstrationsPanel::refresh()
         mTable->setItem(row, LastColumn, new QTableWidgetItem(QString::number(r.last)));
         const double rate = r.take < int(mDoc.takes().size()) ? mDoc.takes()[size_t(r.take)].recording->frameRate : 0;
         const int64_t n = r.last - r.first + 1;
-        mTable->setItem(row, LengthColumn, readOnly(rate > 0 ? tr("%1 frames, %2 s").arg(n).arg(double(n) / rate, 0, 'f', 2)
-                                                              : tr("%1 frames").arg(n)));
+        auto* length = readOnly(rate > 0 ? tr("%1 s").arg(double(n) / rate, 0, 'f', 2) : tr("%1 frames").arg(n));
+        length->setToolTip(tr("%1 frames").arg(n));
+        mTable->setItem(row, LengthColumn, length);
         mTable->setItem(row, ConfidenceColumn,
                         readOnly(i < confidence.size() ? QString::number(confidence[i], 'f', 2) : QStringLiteral("–")));
     }

@@ -5,6 +5,7 @@
 // tea-task.png, tea-task-icub.png: the tea-making task on the UR5 and the iCub, at the pouring step.
 #include "gui_test_main.h"
 
+#include "document/fit_runner.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
