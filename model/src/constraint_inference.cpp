@@ -80,13 +80,18 @@ public:
         GeometryRef ref;
         ref.body = side == Fixed ? mC.fixedBody : mC.constrainedBody;
         const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(ref.body) : nullptr;
+        // Of the object's geometries that match, the nearest (an object may carry several alike).
+        const Geometry* best = nullptr;
+        double bestMiss = HUGE_VAL;
         if (obj)
             for (const auto& cand : obj->geometries)
-                if (matches(g, cand, directionOnly)) {
-                    ref.name = cand.name;
-                    ref.geometry = cand;
-                    return ref;
-                }
+                if (matches(g, cand, directionOnly))
+                    if (const double miss = mismatch(g, cand, directionOnly); miss < bestMiss - 1e-9) best = &cand, bestMiss = miss;
+        if (best) {
+            ref.name = best->name;
+            ref.geometry = *best;
+            return ref;
+        }
         ref.derived = true;
         ref.name = "derived:" + what;
         ref.geometry = g;
@@ -134,16 +139,29 @@ private:
                    std::abs(c.radius - g.radius) <= d;
         return false;
     }
+    // How far a matching candidate is from the fitted geometry, in units of the match tolerances.
+    double mismatch(const Geometry& g, const Geometry& c, bool directionOnly) const
+    {
+        double miss = g.type == "point" && !directionOnly ? 0 : lineAngle(g.direction, c.direction) / mO.matchAngle;
+        if (directionOnly) return miss;
+        if (g.type == "point" || g.type == "circle") miss += (c.point - g.point).norm() / mO.matchDistance;
+        if (g.type == "line") miss += distanceToLine(c.point, g.point, g.direction) / mO.matchDistance;
+        if (g.type == "plane") miss += std::abs((c.point - g.point).dot(g.direction)) / mO.matchDistance;
+        return miss;
+    }
+    // The object's geometry of a kind nearest in direction, within the match angle.
     const Geometry* find(Side side, const Vec3& dirInFrame, const char* kind) const
     {
         const Pose& offset = side == Fixed ? mC.fixedOffset : mC.constrainedOffset;
         const ObjectDef* obj = mC.objects ? mC.objects->objectForBody(side == Fixed ? mC.fixedBody : mC.constrainedBody) : nullptr;
         if (!obj) return nullptr;
+        const Geometry* best = nullptr;  // on a tie, the first the library lists (its bottom before its top)
+        double bestAngle = HUGE_VAL;
         for (const auto& cand : obj->geometries)
-            if ((cand.type == kind || (std::string(kind) == "line" && cand.type == "cylinder")) &&
-                lineAngle(offset.R * dirInFrame, cand.direction) <= mO.matchAngle)
-                return &cand;
-        return nullptr;
+            if (cand.type == kind || (std::string(kind) == "line" && cand.type == "cylinder"))
+                if (const double a = lineAngle(offset.R * dirInFrame, cand.direction); a <= mO.matchAngle && a < bestAngle - 1e-9)
+                    best = &cand, bestAngle = a;
+        return best;
     }
 public:
     // The fixed object's cylinder around a line given in the body frame (a cup's wall around its axis).
@@ -246,6 +264,15 @@ private:
             mMatch.derived(Side::Fixed, geometry("line", Vec3::Zero(), reference * e1), "spin reference"), true,
             flip ? -spin->hi : spin->lo, flip ? -spin->lo : spin->hi, "spin");
     }
+    // The path circle's normal as written (an object's may point against the model's), from the
+    // constraint just added.
+    void notePath() { mPathFixed = mC.fixedOffset.inverse().R * mOut.constraints.back().fixed.geometry.direction; }
+    // An arc range, negated when the way back measures it about a direction against the model's.
+    void arcRange(const Coordinate& phi, bool flip, const GeometryRef& on, const Vec3& centre, const Vec3& zero)
+    {
+        add(ConstraintType::Angle, on, mMatch.derived(Side::Fixed, geometry("line", centre, zero), "arc reference"), true,
+            flip ? -phi.hi : phi.lo, flip ? -phi.lo : phi.hi, "arc");
+    }
     // A plane of the object across the given axis (any offset; "bottom" first), else a derived one at `at`.
     GeometryRef planeAcross(Side side, const Vec3& axis, const Vec3& at, const std::string& what)
     {
@@ -279,9 +306,11 @@ private:
             if (t == "plane")
                 add(ConstraintType::Coincident, origin(),
                     mMatch.match(Side::Fixed, geometry("plane", vec3Of(pt["point"]), vec3Of(pt["normal"])), "plane"));
-            if (t == "circle")
+            if (t == "circle") {
                 add(ConstraintType::Coincident, origin(),
                     mMatch.match(Side::Fixed, geometry("circle", vec3Of(pt["center"]), vec3Of(pt["normal"]), pt["radius"].get<double>()), "circle"));
+                notePath();
+            }
             if (t == "cylinder") {
                 double radius = pt["radius"].get<double>();
                 add(ConstraintType::Distance, origin(), mMatch.match(Side::Fixed, geometry("line", vec3Of(pt["point"]), vec3Of(pt["axis"])), "axis"),
@@ -335,9 +364,10 @@ private:
         if (t == "circle" || t == "cylinder") {
             const Vec3 centre = vec3Of(pt[t == "circle" ? "center" : "point"]);
             const Coordinate* phi = coord("phi");
-            if (phi && !phi->fullCircle())
-                add(ConstraintType::Angle, origin(), mMatch.derived(Side::Fixed, geometry("line", centre, vec3Of(pt["phi_zero"])), "arc reference"),
-                    true, phi->lo, phi->hi, "arc");
+            // The way back turns a circle's arc about the circle's written normal, a cylinder's about the
+            // derived height plane's normal (the model's own axis).
+            const bool flip = t == "circle" && mPathFixed.dot(vec3Of(pt["normal"])) < 0;
+            if (phi && !phi->fullCircle()) arcRange(*phi, flip, origin(), centre, vec3Of(pt["phi_zero"]));
             if (t == "cylinder") boundBy("plane across the axis", centre, vec3Of(pt["axis"]), coord("h"));
         }
     }
@@ -442,7 +472,6 @@ private:
         add(ConstraintType::Coincident, mMatch.match(Side::Constrained, geometry("point", X0.inverse() * hinge), "hinge point"),
             mMatch.match(Side::Fixed, geometry("point", hinge), "hinge point"));
         auto [hc, hf] = mMatch.directions(R0.transpose() * a, a, "hinge axis");
-        add(ConstraintType::Parallel, hc, hf);
         // The tilt: the angle between the objects' axes over the demonstrated turn.
         const Coordinate* th = coord("theta");
         auto axisOf = [&](const std::string& body) -> const Geometry* {
@@ -454,16 +483,33 @@ private:
         };
         const Geometry* ca = axisOf(mC.constrainedBody);
         const Geometry* fa = axisOf(mC.fixedBody);
+        // An angle range between two axes names a turn only on one branch: the way back takes the turn
+        // over which the angle rises while turning about the stored hinge direction. So the tilt is
+        // written as that angle only where it is monotonic over the demonstrated turn, with a derived
+        // hinge directed so that it rises; otherwise (an extremum inside, or object hinge geometries
+        // whose sense is theirs) as the signed turn about the hinge, which is exact either way.
+        std::vector<double> alpha;
+        Vec3 dc, df;
         if (ca && fa && !th->fullCircle()) {
-            const Vec3 dc = mC.constrainedOffset.inverse().R * ca->direction, df = mC.fixedOffset.inverse().R * fa->direction;
-            double lo = HUGE_VAL, hi = -HUGE_VAL;
-            for (int k = 0; k <= 64; ++k) {
-                double ang = angleBetween(rotAxis(a, th->lo + (th->hi - th->lo) * k / 64) * R0 * dc, df);
-                lo = std::min(lo, ang);
-                hi = std::max(hi, ang);
+            dc = mC.constrainedOffset.inverse().R * ca->direction, df = mC.fixedOffset.inverse().R * fa->direction;
+            for (int k = 0; k <= 256; ++k) alpha.push_back(angleBetween(rotAxis(a, th->lo + (th->hi - th->lo) * k / 256) * R0 * dc, df));
+        }
+        bool rises = !alpha.empty(), falls = !alpha.empty();
+        for (size_t k = 1; k < alpha.size(); ++k) rises &= alpha[k] > alpha[k - 1], falls &= alpha[k] < alpha[k - 1];
+        const bool storedAlongA = (mC.fixedOffset.inverse().R * hf.geometry.direction).dot(a) > 0;
+        bool tilt = rises || falls;
+        if (tilt && rises != storedAlongA) {
+            if (hc.derived && hf.derived) {
+                hc.geometry.direction = -hc.geometry.direction;
+                hf.geometry.direction = -hf.geometry.direction;
+            } else {
+                tilt = false;
             }
+        }
+        add(ConstraintType::Parallel, hc, hf);
+        if (tilt) {
             add(ConstraintType::Angle, GeometryRef{mC.constrainedBody, ca->name, false, *ca}, GeometryRef{mC.fixedBody, fa->name, false, *fa},
-                true, lo, hi);
+                true, std::min(alpha.front(), alpha.back()), std::max(alpha.front(), alpha.back()));
         } else {
             spinRange(th, R0, R0.transpose() * a, a);
         }
@@ -485,6 +531,7 @@ private:
                                : mMatch.match(Side::Fixed, geometry("line", vec3Of(path["point"]), vec3Of(path["direction"])), "path line");
         const GeometryRef pivot = mMatch.match(Side::Constrained, geometry("point", c), "pivot");
         add(ConstraintType::Coincident, pivot, f);
+        notePath();
         auto [dc, df] = mMatch.directions(R0.transpose() * a, a, "spin axis");
         add(ConstraintType::Parallel, dc, df);
         spinRange(coord("theta"), R0, R0.transpose() * a, a);
@@ -494,8 +541,7 @@ private:
             add(ConstraintType::Distance, pivot, mMatch.derived(Side::Fixed, geometry("plane", vec3Of(path["point"]), vec3Of(path["direction"])), "start plane"),
                 true, s->lo, s->hi);
         } else if (const Coordinate* phi = coord("phi"); phi && !phi->fullCircle()) {
-            add(ConstraintType::Angle, pivot, mMatch.derived(Side::Fixed, geometry("line", vec3Of(path["center"]), vec3Of(path["phi_zero"])), "arc reference"),
-                true, phi->lo, phi->hi, "arc");
+            arcRange(*phi, mPathFixed.dot(vec3Of(path["normal"])) < 0, pivot, vec3Of(path["center"]), vec3Of(path["phi_zero"]));
         }
     }
 
@@ -503,6 +549,7 @@ private:
     Json mP;
     Mat3 mRef = Mat3::Identity();      // a rotation of the nullspace: how constrained directions land
     Vec3 mPairFixed = Vec3::UnitZ();  // the fixed direction of the last direction pair, in the fixed frame
+    Vec3 mPathFixed = Vec3::UnitZ();  // the written normal of the path circle, in the fixed frame
     InferredConstraints mOut;
     Matcher mMatch;
     const InferenceContext& mC;

@@ -280,9 +280,16 @@ private:
             pointPair = pointPair || (c.type == ConstraintType::Coincident && c.fixed.geometry.type == "point" &&
                                       c.constrained.geometry.type == "point" && !isOrigin(constrainedG(c.constrained)));
         if (!pointPair) return nullptr;
+        // The hinge: the one Parallel beside the held point, whatever its geometries are called (an
+        // object's own spout axis, say); of several, the derived one named so.
+        const Constraint* only = nullptr;
+        int parallels = 0;
         for (const auto& c : mCs)
-            if (c.type == ConstraintType::Parallel && c.fixed.name.find("hinge") != std::string::npos) return &c;
-        return nullptr;
+            if (c.type == ConstraintType::Parallel) {
+                ++parallels, only = &c;
+                if (c.fixed.name.find("hinge") != std::string::npos) return &c;
+            }
+        return parallels == 1 ? only : nullptr;
     }
 
     std::unique_ptr<NullspaceModel> revolute(const Constraint& hinge)

@@ -79,12 +79,13 @@ public:
                 }
                 return f(t) < f(start) ? t : start;
             };
-            // On the reference turn, so that a fit cannot trade axial scatter for whole turns; a thread known
-            // to run over more than a turn: the nearest of the turns within its bounds.
+            // On the reference turn, so that a fit cannot trade axial scatter for whole turns; a thread whose
+            // bounds reach past the reference turn (more than a turn, or across +-pi, where the reference
+            // turn's angle wraps): the nearest of the turns within its bounds.
             const double base = theta;
             theta = newton(base);
             const Coordinate& turn = mCoords[0];
-            if (turn.hi - turn.lo > 2 * M_PI)
+            if (turn.hi - turn.lo > 2 * M_PI || turn.lo < -M_PI || turn.hi > M_PI)
                 for (int k = -64; k <= 64; ++k) {
                     const double start = base + 2 * M_PI * k;
                     if (start < turn.lo - M_PI || start > turn.hi + M_PI) continue;
