@@ -142,6 +142,7 @@ std::vector<Hold> findHolds(const RelativePoses& rel, double rate, const Trackin
             while (z > a && beyond(a)) ++a;
             while (z > a && beyond(z)) --z;
         }
+        if (rel.frame[z] - rel.frame[a] + 1 < W / 2) continue;  // what is left is not still for a window's while
         Hold h;
         h.first = a, h.last = z;
         h.seconds = double(rel.frame[z] - rel.frame[a] + 1) / rate;

@@ -145,16 +145,22 @@ TEST(DetectionVariations, SegmentsAndModelsCarryOverToTakesUnlikeOurDefaults)
     for (int i = only ? std::atoi(only) : 0; i < (only ? std::atoi(only) + 1 : count); ++i) {
         const Variation v = draw(i);
         bool all = true;
+        int right = 0;
+        size_t vt = 0, vd = 0, vm = 0;
         for (const auto& skill : synthSkillNames()) {
             const Score s = run(skill, v, dir.string());
             truth += s.truth, detected += s.detected, matched += s.matched;
+            vt += s.truth, vd += s.detected, vm += s.matched;
+            right += s.rightModel;
             all &= s.pass();
-            if (!s.pass() || i == 0)
+            if (!s.pass())
                 std::printf("%2d %s %-6s %.2f  %.2f  %s%s%s\n", i, v.text().c_str(), skill.c_str(), s.precision(), s.recall(),
                             s.model.c_str(), s.error.empty() ? "" : ": ", s.error.c_str());
             if (!s.pass() && std::getenv("NSS_VARIATIONS_VERBOSE")) std::printf("     %s\n", s.seen.c_str());
         }
         passed += all;
+        std::printf("%2d %s | models %d/6 | precision %.3f recall %.3f\n", i, v.text().c_str(), right,
+                    vd ? double(vm) / double(vd) : 0.0, vt ? double(vm) / double(vt) : 0.0);
     }
     std::filesystem::remove_all(dir);
     const double precision = double(matched) / double(std::max<size_t>(1, detected));

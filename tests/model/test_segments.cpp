@@ -77,7 +77,7 @@ TEST(TrackingNoise, EstimatedFromStillAndMovingFramesAlike)
 
 TEST(Segments, HoldsOfAThirdOfASecondWithRestsBetweenAreFoundWhole)
 {
-    for (double rate : {60.0, 240.0}) {
+    for (double rate : {60.0, 240.0, 360.0}) {
         SynthOptions o;
         o.frameRate = rate;
         o.holdMinS = o.holdMaxS = 0.3;
