@@ -26,6 +26,9 @@ add_library(nss_model
   src/recording.cpp
   src/relative_poses.cpp
   src/segments.cpp
+  src/c3d_reader.cpp
+  src/take_io.cpp
+  src/marker_bodies.cpp
   src/segment_holds.cpp
   src/segment_stretches.cpp
   src/skill_file.cpp

@@ -1,5 +1,6 @@
 #include "document/project_document.h"
 
+#include "nss/take_io.h"
 #include "nss/motive_csv.h"
 
 #include <cmath>
@@ -11,7 +12,7 @@ ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent) {}
 
 void ProjectDocument::addTake(const QString& path)
 {
-    addTake(path, std::make_shared<const Recording>(readMotiveCsv(path.toStdString())));
+    addTake(path, std::make_shared<const Recording>(readTake(path.toStdString())));
 }
 
 void ProjectDocument::addTake(const QString& path, std::shared_ptr<const Recording> recording)

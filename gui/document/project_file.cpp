@@ -1,5 +1,6 @@
 #include "document/project_file.h"
 
+#include "nss/take_io.h"
 #include "nss/error.h"
 #include "nss/json_util.h"
 #include "nss/motive_csv.h"
@@ -75,7 +76,7 @@ ViewState openProject(ProjectDocument& doc, const QString& path)
     std::vector<std::pair<QString, std::shared_ptr<const Recording>>> takes;
     for (const auto& t : p.takes) {
         const QString take = resolve(path, QString::fromStdString(t));
-        takes.emplace_back(take, std::make_shared<const Recording>(readMotiveCsv(take.toStdString())));
+        takes.emplace_back(take, std::make_shared<const Recording>(readTake(take.toStdString())));
     }
     std::shared_ptr<const ObjectLibrary> objects;
     QString objectsPath;

@@ -14,6 +14,7 @@
 #include "window/preferences_dialog.h"
 #include "window/view_drag.h"
 
+#include "nss/take_io.h"
 #include "nss/error.h"
 #include "nss/motive_csv.h"
 #include "nss/skill_file.h"
@@ -53,7 +54,7 @@ QString kindOf(const QString& path)
 {
     const QString ext = QFileInfo(path).suffix().toLower();
     if (ext == QLatin1String("nssproj")) return QStringLiteral("project");
-    if (ext == QLatin1String("csv")) return QStringLiteral("take");
+    if (ext == QLatin1String("csv") || ext == QLatin1String("c3d")) return QStringLiteral("take");
     if (ext == QLatin1String("json")) {
         // By the "format" field: our writers sort keys, so in a skill it follows its constraints, which
         // can run past any fixed-size head of the file. A file that is no JSON is the object library's
@@ -432,7 +433,7 @@ void MainWindow::loadTakeInBackground(const QString& path)
     mLoader->setFuture(QtConcurrent::run([path]() {
         Loaded l;
         try {
-            l.recording = std::make_shared<const Recording>(readMotiveCsv(path.toStdString()));
+            l.recording = std::make_shared<const Recording>(readTake(path.toStdString()));
         } catch (const InputError& e) {
             l.error = QString::fromStdString(e.message());
         } catch (const std::exception& e) {
@@ -459,7 +460,7 @@ void MainWindow::openDialog()
     QSettings s;
     const QStringList files = QFileDialog::getOpenFileNames(
         this, tr("Open"), s.value(QStringLiteral("lastDir")).toString(),
-        tr("Nullspace Studio files (*.nssproj *.csv *.json);;Projects (*.nssproj);;Motive takes (*.csv);;"
+        tr("Nullspace Studio files (*.nssproj *.csv *.c3d *.json);;Projects (*.nssproj);;Takes (*.csv *.c3d);;"
            "Object libraries and skills (*.json);;All files (*)"));
     for (const QString& f : files) {
         s.setValue(QStringLiteral("lastDir"), QFileInfo(f).absolutePath());

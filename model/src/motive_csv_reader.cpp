@@ -340,6 +340,7 @@ Recording Reader::read()
 
     Recording rec;
     rec.file = mPath;
+    rec.format = "motive-csv";
     LineReader lines(f.get(), mPath);
     std::string_view line;
     if (!lines.next(line)) fail(0, "empty file: not a Motive CSV take");

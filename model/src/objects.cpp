@@ -86,6 +86,27 @@ ObjectLibrary objectLibraryFrom(const Json& j, const std::string& path)
             def.meshZUp = upAxis == "z";
         }
         if (lib.objectForBody(def.body)) throw bad(where + ": body '" + def.body + "' is bound to two objects", {"objects", i, "body"});
+        if (o.contains("markers")) {
+            const Json& m = o["markers"];
+            if (!m.is_array() || m.size() < 3)
+                throw bad(where + ": 'markers' must name three or more markers of the take", {"objects", i, "markers"});
+            for (size_t k = 0; k < m.size(); ++k) {
+                if (!m[k].is_string()) throw bad(where + ".markers[" + std::to_string(k) + "] must be a marker's name", {"objects", i, "markers", k});
+                def.markers.push_back(m[k].get<std::string>());
+            }
+            if (o.contains("marker_positions")) {
+                const Json& p = o["marker_positions"];
+                if (!p.is_array() || p.size() != m.size())
+                    throw bad(where + ": 'marker_positions' must give one [x, y, z] per marker", {"objects", i, "marker_positions"});
+                for (size_t k = 0; k < p.size(); ++k) {
+                    try {
+                        def.markerPositions.push_back(vec3Field(Json{{"p", p[k]}}, "p"));
+                    } catch (const JsonFieldError& e) {
+                        throw bad(where + ".marker_positions[" + std::to_string(k) + "]: not three numbers", {"objects", i, "marker_positions", k});
+                    }
+                }
+            }
+        }
         const Json geoms = o.value("geometries", Json::array());
         if (!geoms.is_array()) throw bad(where + ": 'geometries' must be an array", {"objects", i, "geometries"});
         for (size_t k = 0; k < geoms.size(); ++k) {

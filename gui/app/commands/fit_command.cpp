@@ -1,6 +1,7 @@
 // `nullspace-studio fit`: takes -> relative poses -> segments -> model selection -> SKILL.json.
 #include "cli_common.h"
 
+#include "nss/take_io.h"
 #include "nss/constraints.h"
 #include "nss/atomic_file.h"
 #include "nss/fit_job.h"
@@ -76,12 +77,12 @@ int runFit(const FitArgs& a)
             throw std::invalid_argument("--frames names take " + std::to_string(r.take + 1) + " but only " +
                                         std::to_string(a.takes.size()) + " were given");
 
-    MotiveReadOptions readOpt;
+    TakeReadOptions readOpt;
     readOpt.zUpToYUp = a.zUp;
     readOpt.bodies = {req.fixed.body, req.constrained.body};  // a fit holds only its two bodies in memory
     readOpt.markers = false;
     std::vector<Recording> recordings;
-    for (const auto& path : a.takes) recordings.push_back(readMotiveCsv(path, readOpt));
+    for (const auto& path : a.takes) recordings.push_back(readTake(path, readOpt));
     std::vector<const Recording*> takes;
     for (const auto& r : recordings) takes.push_back(&r);
     FitOutcome out;

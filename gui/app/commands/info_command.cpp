@@ -2,6 +2,7 @@
 // frames each is tracked in, warnings such as a take cut short), for a person or as JSON.
 #include "cli_common.h"
 
+#include "nss/take_io.h"
 #include "nss/json_util.h"
 #include "nss/motive_csv.h"
 
@@ -27,18 +28,18 @@ long trackedFrames(const Track& t, size_t frames)
 
 int runInfo(const InfoArgs& a)
 {
-    const Recording rec = readMotiveCsv(a.take);
+    const Recording rec = readTake(a.take);
     const auto units = rec.header.count("Length Units") ? rec.header.at("Length Units") : std::string();
     Json bodies = Json::array(), markers = Json::array();
     for (const auto& b : rec.bodies) bodies.push_back({{"name", b.name}, {"tracked_frames", trackedFrames(b, rec.frameCount())}});
     for (const auto& m : rec.markers) markers.push_back({{"name", m.name}, {"tracked_frames", trackedFrames(m, rec.frameCount())}});
     if (a.json) {
-        const Json j = {{"format", "motive-csv"},
+        const Json j = {{"format", rec.format},
                         {"file", rec.file},
                         {"frames", rec.frameCount()},
                         {"rate_hz", rec.frameRate},
-                        {"first_frame", rec.frames.front()},
-                        {"last_frame", rec.frames.back()},
+                        {"first_frame", rec.frames.empty() ? Json() : Json(rec.frames.front())},
+                        {"last_frame", rec.frames.empty() ? Json() : Json(rec.frames.back())},
                         {"units", units},
                         {"rigid_bodies", bodies},
                         {"markers", markers},
@@ -46,9 +47,12 @@ int runInfo(const InfoArgs& a)
         std::cout << j.dump(2) << "\n";
         return Done;
     }
-    std::cout << rec.file << ": Motive CSV " << (rec.header.count("Format Version") ? rec.header.at("Format Version") : "") << ", "
-              << rec.frameCount() << " frames (" << rec.frames.front() << "-" << rec.frames.back() << ") at " << rec.frameRate
-              << " Hz, " << (units.empty() ? "no units" : units) << "\n";
+    const std::string format = rec.format == "c3d"
+                                   ? "C3D (" + rec.header.at("Processor") + ")"
+                                   : "Motive CSV " + (rec.header.count("Format Version") ? rec.header.at("Format Version") : std::string());
+    std::cout << rec.file << ": " << format << ", " << rec.frameCount() << " frames";
+    if (!rec.frames.empty()) std::cout << " (" << rec.frames.front() << "-" << rec.frames.back() << ")";
+    std::cout << " at " << rec.frameRate << " Hz, " << (units.empty() ? "no units" : units) << "\n";
     std::cout << rec.bodies.size() << " rigid bod" << (rec.bodies.size() == 1 ? "y" : "ies") << ":\n";
     for (const auto& b : bodies)
         std::cout << "  " << b["name"].get<std::string>() << ": tracked in " << b["tracked_frames"].get<long>() << " frames\n";

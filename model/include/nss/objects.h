@@ -24,6 +24,10 @@ struct ObjectDef
     std::string meshUnits = "m";        // the mesh file's length unit: m, cm, mm or in
     bool meshZUp = false;               // the mesh file is Z-up (turned Y-up on loading)
     std::vector<Geometry> geometries;
+    // A rigid body built from markers of the take (three or more), whose frame the marker positions
+    // fix (in the body frame; empty: taken from the first frame where all are seen).
+    std::vector<std::string> markers;
+    std::vector<Vec3> markerPositions;
     const Geometry* geometry(const std::string& n) const;
 };
 

@@ -19,6 +19,7 @@ struct BodyTrack
     std::vector<double> data;  // per frame: qx, qy, qz, qw, x, y, z (metres)
 
     bool valid(size_t frame) const { return data[7 * frame + 3] == data[7 * frame + 3]; }
+    size_t frameCountOf() const { return data.size() / 7; }
     Pose pose(size_t frame) const
     {
         const double* d = &data[7 * frame];
@@ -41,6 +42,7 @@ struct MarkerTrack
 struct Recording
 {
     std::string file;
+    std::string format;                         // "motive-csv" or "c3d"
     std::map<std::string, std::string> header;  // line-1 key/value pairs, as written
     double frameRate = 0;                       // export frame rate (Hz)
     std::vector<int64_t> frames;                // the take's Frame column (may start anywhere, may jump)
