@@ -37,6 +37,7 @@ run() {  # target corpus runs
     done
 }
 run fuzz_motive_csv "$(seeds fuzz_motive_csv tests/data/motive/*.csv)" 500
+run fuzz_c3d "$(seeds fuzz_c3d tests/data/c3d/*.c3d)" 6000
 run fuzz_skill_file "$(seeds fuzz_skill_file tests/data/skills/*.json resources/tasks/tea/skills/*.json)" 15000
 run fuzz_object_library "$(seeds fuzz_object_library tests/data/objects/*.json resources/objects/objects.json)" 25000
 run fuzz_project "$(seeds fuzz_project resources/demos/grasp.nssproj)" 15000

@@ -513,10 +513,6 @@
         <translation>Öffnen</translation>
     </message>
     <message>
-        <source>Nullspace Studio files (*.nssproj *.csv *.json);;Projects (*.nssproj);;Motive takes (*.csv);;Object libraries and skills (*.json);;All files (*)</source>
-        <translation>Nullspace-Studio-Dateien (*.nssproj *.csv *.json);;Projekte (*.nssproj);;Motive-Aufnahmen (*.csv);;Objektbibliotheken und Fertigkeiten (*.json);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
@@ -623,6 +619,29 @@
     <message>
         <source>Demonstrations</source>
         <translation>Demonstrationen</translation>
+    </message>
+    <message>
+        <source>Marker %1</source>
+        <translation>Marker %1</translation>
+    </message>
+    <message>
+        <source>Rigid Body from Markers</source>
+        <translation>Starrkörper aus Markern</translation>
+    </message>
+    <message>
+        <source>Name of the rigid body:</source>
+        <translation>Name des Starrkörpers:</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio files (*.nssproj *.csv *.c3d *.json);;Projects (*.nssproj);;Takes (*.csv *.c3d);;Object libraries and skills (*.json);;All files (*)</source>
+        <translation>Nullspace-Studio-Dateien (*.nssproj *.csv *.c3d *.json);;Projekte (*.nssproj);;Aufnahmen (*.csv *.c3d);;Objektbibliotheken und Fertigkeiten (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Rigid body %1 built from %n marker(s), saved in %2</source>
+        <translation>
+            <numerusform>Starrkörper %1 aus %n Marker gebildet, gespeichert in %2</numerusform>
+            <numerusform>Starrkörper %1 aus %n Markern gebildet, gespeichert in %2</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -808,6 +827,25 @@
         <source>objects</source>
         <translation>Objekte</translation>
     </message>
+    <message>
+        <source>  (built from markers)</source>
+        <translation>  (aus Markern gebildet)</translation>
+    </message>
+    <message>
+        <source>  (built from markers, in place of the file&apos;s)</source>
+        <translation>  (aus Markern gebildet, statt dem der Datei)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Make a Rigid Body of %n Marker(s)…</source>
+        <translation>
+            <numerusform>Starrkörper aus %n Marker bilden…</numerusform>
+            <numerusform>Starrkörper aus %n Markern bilden…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select three or more markers (Ctrl+click)</source>
+        <translation>Drei oder mehr Marker wählen (Strg+Klick)</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TimelineWidget</name>
@@ -904,6 +942,10 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Marker %1</source>
+        <translation>Marker %1</translation>
     </message>
 </context>
 </TS>

@@ -511,10 +511,6 @@
         <translation>打开</translation>
     </message>
     <message>
-        <source>Nullspace Studio files (*.nssproj *.csv *.json);;Projects (*.nssproj);;Motive takes (*.csv);;Object libraries and skills (*.json);;All files (*)</source>
-        <translation>Nullspace Studio 文件 (*.nssproj *.csv *.json);;项目 (*.nssproj);;Motive 录制 (*.csv);;物体库和技能 (*.json);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
@@ -621,6 +617,28 @@
     <message>
         <source>Demonstrations</source>
         <translation>演示</translation>
+    </message>
+    <message>
+        <source>Marker %1</source>
+        <translation>标记点 %1</translation>
+    </message>
+    <message>
+        <source>Rigid Body from Markers</source>
+        <translation>由标记点构成刚体</translation>
+    </message>
+    <message>
+        <source>Name of the rigid body:</source>
+        <translation>刚体名称：</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio files (*.nssproj *.csv *.c3d *.json);;Projects (*.nssproj);;Takes (*.csv *.c3d);;Object libraries and skills (*.json);;All files (*)</source>
+        <translation>Nullspace Studio 文件 (*.nssproj *.csv *.c3d *.json);;项目 (*.nssproj);;录制 (*.csv *.c3d);;物体库与技能 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Rigid body %1 built from %n marker(s), saved in %2</source>
+        <translation>
+            <numerusform>刚体 %1 由 %n 个标记点构成，已保存到 %2</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -805,6 +823,24 @@
         <source>objects</source>
         <translation>物体</translation>
     </message>
+    <message>
+        <source>  (built from markers)</source>
+        <translation>  （由标记点构成）</translation>
+    </message>
+    <message>
+        <source>  (built from markers, in place of the file&apos;s)</source>
+        <translation>  （由标记点构成，替代文件中的）</translation>
+    </message>
+    <message numerus="yes">
+        <source>Make a Rigid Body of %n Marker(s)…</source>
+        <translation>
+            <numerusform>由 %n 个标记点构成刚体…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select three or more markers (Ctrl+click)</source>
+        <translation>选择三个或更多标记点（Ctrl+单击）</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TimelineWidget</name>
@@ -900,6 +936,10 @@
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Marker %1</source>
+        <translation>标记点 %1</translation>
     </message>
 </context>
 </TS>

@@ -1,5 +1,6 @@
 #include "document/project_document.h"
 
+#include "nss/marker_bodies.h"
 #include "nss/take_io.h"
 #include "nss/motive_csv.h"
 
@@ -15,9 +16,23 @@ void ProjectDocument::addTake(const QString& path)
     addTake(path, std::make_shared<const Recording>(readTake(path.toStdString())));
 }
 
+namespace {
+
+// The take with the library's bodies built from its markers (the take itself when there are none).
+std::shared_ptr<const Recording> withMarkerBodies(const std::shared_ptr<const Recording>& file, const ObjectLibrary* lib)
+{
+    if (!lib || !hasMarkerBodies(*lib)) return file;
+    auto rec = std::make_shared<Recording>(*file);
+    addMarkerBodies(*rec, *lib);
+    return rec;
+}
+
+} // namespace
+
 void ProjectDocument::addTake(const QString& path, std::shared_ptr<const Recording> recording)
 {
-    mTakes.push_back({path, std::move(recording)});
+    auto built = withMarkerBodies(recording, mObjects.get());
+    mTakes.push_back({path, std::move(built), std::move(recording)});
     if (mTakes.size() == 1) mRow = 0;
     emit takesChanged();
 }
@@ -30,8 +45,13 @@ void ProjectDocument::setObjects(const QString& path)
 
 void ProjectDocument::setObjects(const QString& path, std::shared_ptr<const ObjectLibrary> library)
 {
+    // Every take again with the new library's marker-built bodies, all of them before anything changes.
+    std::vector<std::shared_ptr<const Recording>> built;
+    for (const auto& t : mTakes) built.push_back(withMarkerBodies(t.file, library.get()));
+    for (size_t i = 0; i < mTakes.size(); ++i) mTakes[i].recording = built[i];
     mObjects = std::move(library);
     mObjectsPath = path;
+    if (!mTakes.empty()) emit takesChanged();
     emit objectsChanged();
 }
 

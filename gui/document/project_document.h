@@ -37,12 +37,14 @@ public:
     struct Take
     {
         QString path;
-        std::shared_ptr<const Recording> recording;
+        std::shared_ptr<const Recording> recording;  // as read, with the library's marker-built bodies added
+        std::shared_ptr<const Recording> file;       // as read
     };
 
     explicit ProjectDocument(QObject* parent = nullptr);
 
-    // Loading: replaces session data, not undoable. Throw nss::InputError naming the file.
+    // Loading: replaces session data, not undoable. Throw nss::InputError naming the file (a take
+    // that lacks a marker the library's marker-built bodies need names the library); nothing changes then.
     void addTake(const QString& path);
     void addTake(const QString& path, std::shared_ptr<const Recording> recording);
     void setObjects(const QString& path);

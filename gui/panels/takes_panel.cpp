@@ -4,6 +4,8 @@
 #include "undo/document_commands.h"
 
 #include <QApplication>
+#include <QContextMenuEvent>
+#include <QMenu>
 #include <QFileInfo>
 #include <QHeaderView>
 
@@ -13,6 +15,7 @@ TakesPanel::TakesPanel(ProjectDocument& doc, QWidget* parent) : QTreeWidget(pare
 {
     setColumnCount(2);
     setHeaderLabels({tr("Item"), tr("Tracked")});
+    setSelectionMode(QAbstractItemView::ExtendedSelection);
     header()->setSectionResizeMode(0, QHeaderView::Stretch);
     connect(&mDoc, &ProjectDocument::takesChanged, this, &TakesPanel::refresh);
     connect(&mDoc, &ProjectDocument::objectsChanged, this, &TakesPanel::refresh);
@@ -38,12 +41,23 @@ void TakesPanel::refresh()
             for (size_t i = 0; i < rec.frameCount(); ++i) valid += b.valid(i);
             const double share = rec.frameCount() ? 100.0 * double(valid) / double(rec.frameCount()) : 0;
             QString name = QString::fromStdString(b.name);
+            if (t.file && !t.file->body(b.name)) name += tr("  (built from markers)");
+            else if (t.file && b.id == "markers") name += tr("  (built from markers, in place of the file's)");
             if (const ObjectDef* o = mDoc.objects() ? mDoc.objects()->objectForBody(b.name) : nullptr)
                 name += QStringLiteral("  [%1]").arg(QString::fromStdString(o->name));
             auto* item = new QTreeWidgetItem(take, {name, QString::number(share, 'f', 1) + "%"});
             item->setData(0, Qt::UserRole, QString::fromStdString(b.name));
         }
-        if (!rec.markers.empty()) new QTreeWidgetItem(take, {tr("%n marker(s)", "", int(rec.markers.size())), QString()});
+        if (!rec.markers.empty()) {
+            auto* markers = new QTreeWidgetItem(take, {tr("%n marker(s)", "", int(rec.markers.size())), QString()});
+            for (const auto& m : rec.markers) {
+                size_t valid = 0;
+                for (size_t i = 0; i < rec.frameCount(); ++i) valid += m.valid(i);
+                const double share = rec.frameCount() ? 100.0 * double(valid) / double(rec.frameCount()) : 0;
+                auto* item = new QTreeWidgetItem(markers, {QString::fromStdString(m.name), QString::number(share, 'f', 1) + "%"});
+                item->setData(0, Qt::UserRole + 1, QString::fromStdString(m.name));
+            }
+        }
         take->setExpanded(true);
     }
     if (const ObjectLibrary* lib = mDoc.objects()) {
@@ -55,6 +69,24 @@ void TakesPanel::refresh()
         }
         objects->setExpanded(true);
     }
+}
+
+QStringList TakesPanel::selectedMarkers() const
+{
+    QStringList out;
+    for (const QTreeWidgetItem* item : selectedItems())
+        if (const QString m = item->data(0, Qt::UserRole + 1).toString(); !m.isEmpty() && !out.contains(m)) out << m;
+    return out;
+}
+
+void TakesPanel::contextMenuEvent(QContextMenuEvent* e)
+{
+    const QStringList markers = selectedMarkers();
+    QMenu menu(this);
+    QAction* make = menu.addAction(tr("Make a Rigid Body of %n Marker(s)…", "", int(markers.size())));
+    make->setEnabled(markers.size() >= 3);
+    if (markers.size() < 3) make->setToolTip(tr("Select three or more markers (Ctrl+click)"));
+    if (menu.exec(e->globalPos()) == make) emit markerBodyRequested(markers);
 }
 
 void TakesPanel::selectBody(const QString& body)

@@ -1,7 +1,7 @@
 #pragma once
-// The takes and objects of the session: each take's bodies (with the share of frames tracked) and
-// markers, and the objects bound to bodies. Double-clicking a body makes it the constrained frame,
-// Ctrl+double-click the fixed one.
+// The takes and objects of the session: each take's bodies (with the share of frames tracked; those
+// built from markers said so) and markers, and the objects bound to bodies. Double-clicking a body makes it the constrained frame,
+// Ctrl+double-click the fixed one. Select three or more markers to make a rigid body of them.
 #include <QTreeWidget>
 
 namespace nss::gui {
@@ -14,6 +14,15 @@ class TakesPanel : public QTreeWidget
 public:
     explicit TakesPanel(ProjectDocument& doc, QWidget* parent = nullptr);
     void selectBody(const QString& body);
+    // The names of the selected markers (of the first take's list).
+    QStringList selectedMarkers() const;
+
+signals:
+    // Make a rigid body of these markers (the context menu on three or more selected markers).
+    void markerBodyRequested(const QStringList& markers);
+
+protected:
+    void contextMenuEvent(QContextMenuEvent* e) override;
 
 private:
     ProjectDocument& mDoc;

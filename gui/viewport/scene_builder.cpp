@@ -279,15 +279,19 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
             }
             mFrame->addChild(x);
         }
-        std::vector<Vec3> markers;
-        for (const auto& m : rec->markers)
-            if (m.valid(row)) markers.push_back(m.position(row));
-        if (!markers.empty()) {
+        // Markers: small balls, each named so that hovering over one says which it is.
+        osg::ref_ptr<osg::Group> markers = new osg::Group;
+        markers->setName("markers");
+        for (const auto& m : rec->markers) {
+            if (!m.valid(row)) continue;
             osg::ref_ptr<osg::Geode> g = new osg::Geode;
-            g->setName("markers");
-            g->addDrawable(shapes::points(markers, {{0.85f, 0.85f, 0.85f, 1}}, 4.f));
-            mFrame->addChild(g);
+            g->setName("marker:" + m.name);
+            const Vec3 p = m.position(row);
+            g->addDrawable(shapes::solid(new osg::Sphere(osg::Vec3(float(p.x()), float(p.y()), float(p.z())), 0.005f),
+                                         {0.9f, 0.9f, 0.9f, 1}));
+            markers->addChild(g);
         }
+        if (markers->getNumChildren() > 0) mFrame->addChild(markers);
         if (auto skill = doc.skill()) {
             if (const BodyTrack* fixed = rec->body(skill->fixed.body); fixed && fixed->valid(row))
                 mFixedWorld = fixed->pose(row) * skill->fixed.offset;

@@ -180,7 +180,7 @@ QString SceneView::pick(const QPointF& pos)
     for (const auto& h : hit->getIntersections())
         if (QString n = named(h, {"handle:"}); !n.isEmpty()) return n;
     for (const auto& h : hit->getIntersections())
-        if (QString n = named(h, {"body:", "obstacle:"}); !n.isEmpty()) return n;
+        if (QString n = named(h, {"body:", "obstacle:", "marker:"}); !n.isEmpty()) return n;
     return {};
 }
 

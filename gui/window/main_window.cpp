@@ -14,6 +14,7 @@
 #include "window/preferences_dialog.h"
 #include "window/view_drag.h"
 
+#include "nss/marker_bodies.h"
 #include "nss/take_io.h"
 #include "nss/error.h"
 #include "nss/motive_csv.h"
@@ -28,6 +29,8 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
@@ -206,6 +209,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     connect(drag, &ViewDrag::constraintGrabbed, this, [this](int row) { mConstraintPanel->view()->selectRow(row); });
     connect(mRobot, &RobotPreview::obstaclesChanged, this, rebuildRobot);
     connect(mView, &SceneView::picked, this, [this](const QString& name) {
+        if (name.startsWith(QLatin1String("marker:"))) return mStatus->setText(tr("Marker %1").arg(name.mid(7)));
         const QString body = name.section(':', 1);
         mTakesPanel->selectBody(body);
         mStatus->setText(tr("Selected %1").arg(body));
@@ -213,6 +217,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
 
     connect(mFitPanel, &FitPanel::fitRequested, this, &MainWindow::startFit);
     connect(mDemosPanel, &DemonstrationsPanel::detectRequested, this, &MainWindow::detectDemonstrations);
+    connect(mTakesPanel, &TakesPanel::markerBodyRequested, this, [this](const QStringList& markers) {
+        // The name the markers share before their ':' (Motive's "Cup:Marker1"), else "Body".
+        QString suggested = markers.front().section(':', 0, 0);
+        for (const QString& m : markers)
+            if (m.section(':', 0, 0) != suggested) suggested = QStringLiteral("Body");
+        bool ok = false;
+        const QString name = QInputDialog::getText(this, tr("Rigid Body from Markers"), tr("Name of the rigid body:"),
+                                                   QLineEdit::Normal, suggested, &ok);
+        if (ok && !name.trimmed().isEmpty()) makeMarkerBody(name.trimmed(), markers);
+    });
     mRefit = new QTimer(this);
     mRefit->setSingleShot(true);
     mRefit->setInterval(250);
@@ -572,6 +586,31 @@ void MainWindow::startFit()
     mCancel->show();
     mStatus->setText(tr("Fitting…"));
     mRunner->start(std::move(takes), std::move(req), std::move(objects));
+}
+
+bool MainWindow::makeMarkerBody(const QString& name, const QStringList& markers)
+{
+    if (mDoc.takes().empty()) {
+        showError(tr("Open a take first."), true);
+        return false;
+    }
+    const QString library = !mDoc.objectsPath().isEmpty()
+                                ? mDoc.objectsPath()
+                                : QFileInfo(mDoc.takes().front().path).absoluteDir().filePath(QStringLiteral("objects.json"));
+    std::vector<std::string> names;
+    for (const QString& m : markers) names.push_back(m.toStdString());
+    try {
+        addMarkerObject(library.toStdString(), name.toStdString(), names, *mDoc.takes().front().file);
+        mDoc.setObjects(library);
+    } catch (const InputError& e) {
+        showError(QString::fromStdString(e.message()), true);
+        return false;
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()), true);
+        return false;
+    }
+    mStatus->setText(tr("Rigid body %1 built from %n marker(s), saved in %2", "", int(markers.size())).arg(name, library));
+    return true;
 }
 
 bool MainWindow::detectDemonstrations()

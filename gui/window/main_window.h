@@ -55,6 +55,11 @@ public:
     // Skill > Detect Demonstrations: the found ranges become the demonstrations (one undo step) and
     // are fitted; when none are found nothing changes and the status bar and panel say why.
     bool detectDemonstrations();
+    // A rigid body NAME built from markers of the first take, added to the object library (its file,
+    // or objects.json beside the take when there is none) and built at once. Returns false, with the
+    // reason in the status bar, and changes nothing when it cannot be built.
+    bool makeMarkerBody(const QString& name, const QStringList& markers);
+    TakesPanel* takesPanel() const { return mTakesPanel; }
 
 signals:
     void takeLoaded(const QString& path);

@@ -61,6 +61,7 @@ QString ViewDrag::describe(const QString& name) const
     if (name.startsWith(QLatin1String("obstacle:")) && ok && index < int(mRobot.obstacles().size()))
         return tr("%1 (drag over the floor: the pose re-solves around it)").arg(QString::fromStdString(mRobot.obstacles()[size_t(index)].name));
     if (name.startsWith(QLatin1String("body:"))) return tr("%1 (click to select)").arg(name.section(':', 1));
+    if (name.startsWith(QLatin1String("marker:"))) return tr("Marker %1").arg(name.mid(7));
     return {};
 }
 

@@ -12,13 +12,57 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cerrno>
 #include <fstream>
 #include <map>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace nss {
 namespace {
 
 enum class Processor { Intel = 84, Dec = 85, Mips = 86 };
+
+// The file mapped read-only: its bytes are decoded where they lie, never copied.
+class MappedFile
+{
+public:
+    MappedFile() = default;
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    ~MappedFile()
+    {
+        if (mData) ::munmap(const_cast<uint8_t*>(mData), mSize);
+    }
+    // Returns "" or why the file cannot be read.
+    std::string open(const std::string& path)
+    {
+        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) return std::string("cannot open: ") + std::strerror(errno);
+        struct stat st {};
+        std::string why;
+        if (::fstat(fd, &st) != 0) why = std::string("cannot read: ") + std::strerror(errno);
+        else if (S_ISDIR(st.st_mode)) why = "is a directory, not a take";
+        else if (st.st_size > 0) {
+            void* p = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+            if (p == MAP_FAILED) why = std::string("cannot read: ") + std::strerror(errno);
+            else mData = static_cast<const uint8_t*>(p), mSize = size_t(st.st_size);
+            if (mData) ::madvise(p, mSize, MADV_SEQUENTIAL);
+        }
+        ::close(fd);
+        return why;
+    }
+    const uint8_t& operator[](size_t i) const { return mData[i]; }
+    const uint8_t* data() const { return mData; }
+    size_t size() const { return mSize; }
+
+private:
+    const uint8_t* mData = nullptr;
+    size_t mSize = 0;
+};
 
 struct Parameter
 {
@@ -74,15 +118,8 @@ private:
 
     void load()
     {
-        std::ifstream in(mPath, std::ios::binary);
-        if (!in) throw InputError(mPath, 0, "cannot open the file");
-        in.seekg(0, std::ios::end);
-        const auto size = in.tellg();
-        in.seekg(0);
-        if (size < 512) throw InputError(mPath, 0, "not a C3D file: shorter than its 512-byte header");
-        mBuf.resize(size_t(size));
-        in.read(reinterpret_cast<char*>(mBuf.data()), size);
-        if (!in) throw InputError(mPath, 0, "cannot read the file");
+        if (const std::string why = mBuf.open(mPath); !why.empty()) throw InputError(mPath, 0, why);
+        if (mBuf.size() < 512) throw InputError(mPath, 0, "not a C3D file: shorter than its 512-byte header");
     }
 
     // ---- values in the writer's byte order and float format ----
@@ -113,6 +150,21 @@ private:
             v /= 4;  // ... and the exponent biased by 2 more
         }
         return v;
+    }
+
+    // Unchecked decoders for the data loop (its bytes are checked once).
+    int16_t raw16(const uint8_t* b) const
+    {
+        return int16_t(mProc == Processor::Mips ? uint16_t(b[0] << 8 | b[1]) : uint16_t(b[1] << 8 | b[0]));
+    }
+    float raw32(const uint8_t* b) const
+    {
+        float v;
+        if (mProc == Processor::Intel) {
+            std::memcpy(&v, b, 4);
+            return v;
+        }
+        return f32(size_t(b - mBuf.data()));
     }
 
     // ---- header and parameters ----
@@ -303,16 +355,18 @@ private:
                                     std::to_string(mFirst + int64_t(held)) + "-" + std::to_string(mFirst + mFrames - 1) + " are missing");
             n = held;
         }
-        if (stride == 0) n = size_t(mFrames);  // no points and no analog: frames without data
+        // No points and no analog (a markerless file: its poses are in the ROTATION section): the frames
+        // the header says, bounded by what the file could hold (each needs bytes of its own).
+        if (stride == 0) n = std::min(size_t(mFrames), mBuf.size());
         const std::vector<std::string> names = labels("POINT", mPoints);
         reserveOrRefuse(n, 0, mOpt.markers ? mPoints : 0);
         if (mOpt.markers)
             for (size_t k = 0; k < mPoints; ++k) {
-                MarkerTrack m{names[k], std::to_string(k + 1), "Marker", {}};
-                m.xyz.reserve(3 * n);
-                rec.markers.push_back(std::move(m));
+                rec.markers.push_back(MarkerTrack{names[k], std::to_string(k + 1), "Marker", {}});
             }
         rec.frames.reserve(n), rec.times.reserve(n), rec.lines.reserve(n);
+        if (mOpt.markers && mPoints > 0) need(start, n * stride);  // every frame's bytes are there: the loop reads unchecked
+        for (auto& m : rec.markers) m.xyz.resize(3 * n);
         const double unit = floats ? mToMetres : mToMetres * std::abs(double(mScale));
         const double nan = std::nan("");
         size_t bad = 0;
@@ -321,21 +375,23 @@ private:
             rec.frames.push_back(frame);
             rec.times.push_back(double(frame) / mRate);
             rec.lines.push_back(0);
-            if (!mOpt.markers) continue;
-            const size_t at = start + f * stride;
-            for (size_t k = 0; k < mPoints; ++k) {
-                const size_t v = at + k * 4 * bpv;
-                double x, y, z, residual;
-                if (floats) x = f32(v), y = f32(v + 4), z = f32(v + 8), residual = f32(v + 12);
-                else x = i16(v), y = i16(v + 2), z = i16(v + 4), residual = i16(v + 6);
-                auto& xyz = rec.markers[k].xyz;
-                // A negative residual marks a point that is not valid (occluded); a value that is not a
-                // number is missing too, never a position.
-                if (residual < 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(residual)) {
-                    bad += !(residual < 0);
-                    xyz.insert(xyz.end(), {nan, nan, nan});
-                } else {
-                    xyz.insert(xyz.end(), {x * unit, y * unit, z * unit});
+        }
+        if (mOpt.markers && mPoints > 0) {
+            for (size_t f = 0; f < n; ++f) {
+                const uint8_t* at = &mBuf[start + f * stride];
+                for (size_t k = 0; k < mPoints; ++k, at += 4 * bpv) {
+                    double x, y, z, residual;
+                    if (floats) x = raw32(at), y = raw32(at + 4), z = raw32(at + 8), residual = raw32(at + 12);
+                    else x = raw16(at), y = raw16(at + 2), z = raw16(at + 4), residual = raw16(at + 6);
+                    double* out = &rec.markers[k].xyz[3 * f];
+                    // A negative residual marks a point that is not valid (occluded); a value that is not a
+                    // number is missing too, never a position.
+                    if (residual < 0 || !std::isfinite(x + y + z + residual)) {
+                        bad += !(residual < 0);
+                        out[0] = out[1] = out[2] = nan;
+                    } else {
+                        out[0] = x * unit, out[1] = y * unit, out[2] = z * unit;
+                    }
                 }
             }
         }
@@ -364,6 +420,11 @@ private:
         const size_t at0 = (block - 1) * 512, perSample = segments * 17 * 4;
         const size_t frames = rec.frames.size();
         size_t held = at0 <= mBuf.size() ? (mBuf.size() - at0) / (perSample * size_t(ratio)) : 0;
+        if (held == 0) {
+            mLateWarnings.push_back(mPath + ": warning: the ROTATION section holds no frame: its " + std::to_string(segments) +
+                                    " segments are left out");
+            return;
+        }
         if (held < frames)
             mLateWarnings.push_back(mPath + ": warning: the ROTATION section is cut short: it holds " + std::to_string(held) + " of " +
                                     std::to_string(frames) + " frames; the rest are missing");
@@ -400,7 +461,7 @@ private:
 
     std::string mPath;
     C3dReadOptions mOpt;
-    std::vector<uint8_t> mBuf;
+    MappedFile mBuf;
     Processor mProc = Processor::Intel;
     size_t mParamStart = 0;
     unsigned mPoints = 0, mAnalogPerFrame = 0, mDataStart = 0;

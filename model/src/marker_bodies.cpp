@@ -2,11 +2,15 @@
 // cross-covariance), the translation between their centroids, and the residual that tells a good fit.
 #include "nss/marker_bodies.h"
 
+#include "nss/atomic_file.h"
 #include "nss/error.h"
+#include "nss/json_util.h"
 
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 namespace nss {
 namespace {
@@ -128,6 +132,33 @@ std::vector<MarkerBodyReport> addMarkerBodies(Recording& rec, const ObjectLibrar
         reports.push_back(r);
     }
     return reports;
+}
+
+void addMarkerObject(const std::string& path, const std::string& name, const std::vector<std::string>& markers,
+                     const Recording& take)
+{
+    if (name.empty()) throw std::invalid_argument("a body built from markers needs a name");
+    if (markers.size() < 3) throw std::invalid_argument("a rigid body needs three or more markers");
+    for (const auto& b : take.bodies)
+        if (b.name == name) throw InputError(path, 0, "the take already has a rigid body named '" + name + "'");
+    Json doc = {{"objects", Json::array()}};
+    if (std::filesystem::exists(path)) {
+        const ObjectLibrary current = readObjectLibrary(path);  // refuses a broken library, naming its line
+        for (const auto& o : current.objects)
+            if (o.name == name || o.body == name) throw InputError(path, 0, "there is already an object or body named '" + name + "'");
+        std::ifstream in(path);
+        doc = Json::parse(in);
+    }
+    ObjectLibrary trial;
+    trial.file = path;
+    ObjectDef def{name, name, "", "m", false, {}};
+    def.markers = markers;
+    trial.objects.push_back(def);
+    Recording copy = take;
+    addMarkerBodies(copy, trial);  // throws, naming the library, for a marker not in the take or never all seen
+    Json object = {{"name", name}, {"body", name}, {"markers", markers}, {"geometries", Json::array()}};
+    doc["objects"].push_back(object);
+    writeFileAtomically(path, jsonText(doc));
 }
 
 } // namespace nss

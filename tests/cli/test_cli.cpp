@@ -1,6 +1,8 @@
 // The command-line contract of INTERFACES.md, end to end: synth -> fit -> sample -> distance, exit codes,
 // one-line errors, atomic outputs.
+#include "../model/c3d_writer.h"
 #include "nss/kinematics.h"
+#include "nss/synth.h"
 #include "nss/mesh.h"
 #include "nss/objects.h"
 #include "nss/error.h"
@@ -170,6 +172,51 @@ TEST_F(Cli, FitDetectsShortHoldsWithRestsAndSaysWhatToChangeWhenTheyAreShorterSt
     Outcome relaxed = run("fit " + path("shorter.csv") + " --fixed Table --constrained Cup --min-hold 0.1");
     EXPECT_EQ(relaxed.status, 0) << relaxed.err;
     EXPECT_EQ(nss::Json::parse(relaxed.out)["fit"]["frames"].size(), 8u);
+}
+
+TEST_F(Cli, AC3dTakeOfMarkersOnlyIsFittedThroughBodiesBuiltFromThem)
+{
+    // The grasp as a Vicon-style C3D would hold it: four markers on the cup and on the hand, no rigid
+    // bodies, millimetres, the DEC processor; the bodies are built from the markers (OBJECTS.json).
+    nss::SynthTake take = nss::synthesizeSkill("grasp");
+    const nss::Vec3 tpl[4] = {{0.04, 0, 0}, {-0.02, 0.03, 0.01}, {0, -0.025, 0.035}, {0.01, 0.02, -0.03}};
+    nss::test::C3dSpec s;
+    s.processor = 85;
+    s.rate = float(take.recording.frameRate);
+    s.first = take.recording.frames.front();
+    for (const char* body : {"Cup", "Hand"})
+        for (int k = 1; k <= 4; ++k) s.labels.push_back(std::string(body) + ":" + std::to_string(k));
+    for (size_t f = 0; f < take.recording.frameCount(); ++f) {
+        std::vector<std::array<float, 4>> row;
+        for (const auto& b : take.recording.bodies)
+            for (const auto& m : tpl) {
+                if (!b.valid(f)) { row.push_back({0, 0, 0, -1}); continue; }
+                const nss::Vec3 x = b.pose(f) * m * 1000;
+                row.push_back({float(x.x()), float(x.y()), float(x.z()), 1});
+            }
+        s.data.push_back(row);
+    }
+    nss::test::saveC3d(path("grasp.c3d"), s);
+    std::ofstream(path("markers.json")) << R"({"objects": [
+        {"name": "cup", "body": "Cup", "markers": ["Cup:1", "Cup:2", "Cup:3", "Cup:4"],
+         "marker_positions": [[0.04, 0, 0], [-0.02, 0.03, 0.01], [0, -0.025, 0.035], [0.01, 0.02, -0.03]]},
+        {"name": "hand", "body": "Hand", "markers": ["Hand:1", "Hand:2", "Hand:3", "Hand:4"],
+         "marker_positions": [[0.04, 0, 0], [-0.02, 0.03, 0.01], [0, -0.025, 0.035], [0.01, 0.02, -0.03]]}]})";
+    Outcome info = run("info " + path("grasp.c3d") + " --json");
+    ASSERT_EQ(info.status, 0) << info.err;
+    const nss::Json j = nss::Json::parse(info.out);
+    EXPECT_EQ(j["format"], "c3d");
+    EXPECT_EQ(j["markers"].size(), 8u);
+    EXPECT_EQ(j["units"], "mm");
+    EXPECT_EQ(j["first_frame"], s.first);
+    Outcome fit = run("fit " + path("grasp.c3d") + " --fixed Cup --constrained Hand --objects " + path("markers.json"));
+    ASSERT_EQ(fit.status, 0) << fit.err;
+    EXPECT_EQ(nss::Json::parse(fit.out)["nullspace"]["model"], "cylindrical") << fit.err;
+    // A malformed C3D: exit 3 and the byte at fault.
+    std::ofstream(path("bad.c3d"), std::ios::binary) << std::string(600, '\x01');
+    Outcome bad = run("info " + path("bad.c3d"));
+    EXPECT_EQ(bad.status, 3);
+    EXPECT_NE(bad.err.find("bad.c3d"), std::string::npos) << bad.err;
 }
 
 TEST_F(Cli, FitWithFramesPointAndPooledTakes)

@@ -1,6 +1,7 @@
 // The editor's document, undo commands, panels and project files, under QT_QPA_PLATFORM=offscreen:
 // open a take, fit, edit a constraint, undo/redo, save/reopen, bad files.
 #include "gui_test_main.h"
+#include "../model/c3d_writer.h"
 
 #include "document/fit_runner.h"
 #include "document/project_file.h"
@@ -9,6 +10,7 @@
 #include "panels/constraint_table_model.h"
 #include "panels/demonstrations_panel.h"
 #include "panels/fit_panel.h"
+#include "panels/takes_panel.h"
 #include "panels/timeline_widget.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_presets.h"
@@ -97,6 +99,7 @@ private slots:
     void timelineAddsAndRemovesDemonstrations();
     void typedFrameRangesRoundTripThroughAProject();
     void detectionThatFindsNothingChangesNothing();
+    void aC3dTakeOpensAndItsMarkersMakeARigidBody();
     void projectRoundTripsThroughSaveAndOpen();
     void theRobotPreviewIsSavedWithTheProject();
     void aProjectSaveThatFailsLeavesTheOldFile();
@@ -327,6 +330,50 @@ void TestDocument::typedFrameRangesRoundTripThroughAProject()
         QCOMPARE(w.demonstrationsPanel()->table()->item(int(i), 1)->text(), QString::number(saved.segments[i].first));
     }
     QCOMPARE(w.demonstrationsPanel()->minHold()->value(), 0.4);
+}
+
+void TestDocument::aC3dTakeOpensAndItsMarkersMakeARigidBody()
+{
+    QTemporaryDir dir;
+    // Four markers on a turning cup, one of them hidden now and then.
+    nss::test::C3dSpec s;
+    s.labels = {"Cup:1", "Cup:2", "Cup:3", "Cup:4"};
+    const Vec3 tpl[4] = {Vec3(40, 0, 0), Vec3(-20, 30, 10), Vec3(0, -25, 35), Vec3(10, 20, -30)};
+    for (int f = 0; f < 240; ++f) {
+        const Pose p{expSO3(Vec3(0, 0.01 * f, 0)), Vec3(300, 800 + f, -200)};
+        std::vector<std::array<float, 4>> row;
+        for (int k = 0; k < 4; ++k) {
+            const Vec3 x = p.R * tpl[k] + p.t;
+            row.push_back({float(x.x()), float(x.y()), float(x.z()), k == 3 && f % 9 == 0 ? -1.0f : 1.0f});
+        }
+        s.data.push_back(row);
+    }
+    const QString take = dir.filePath(QStringLiteral("cup.c3d"));
+    nss::test::saveC3d(take.toStdString(), s);
+    MainWindow w;
+    QVERIFY2(w.openFile(take, true), qPrintable(w.lastError()));
+    QCOMPARE(QString::fromStdString(w.document().takes().front().recording->format), QStringLiteral("c3d"));
+    // The takes panel lists the markers; the view draws each, named for its tooltip.
+    QTreeWidgetItemIterator it(w.takesPanel());
+    QStringList listed;
+    for (; *it; ++it)
+        if (!(*it)->data(0, Qt::UserRole + 1).toString().isEmpty()) listed << (*it)->data(0, Qt::UserRole + 1).toString();
+    QCOMPARE(listed, QStringList({"Cup:1", "Cup:2", "Cup:3", "Cup:4"}));
+    // Too few markers, or one the take lacks: refused, nothing written.
+    QVERIFY(!w.makeMarkerBody(QStringLiteral("Cup"), {"Cup:1", "Cup:2"}));
+    QVERIFY(!w.makeMarkerBody(QStringLiteral("Cup"), {"Cup:1", "Cup:2", "Cup:9"}));
+    QVERIFY(w.statusMessage().contains(QStringLiteral("marker 'Cup:9' is not in")));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("objects.json"))));
+    // Four markers: the body exists in the take, and in the library file beside it.
+    QVERIFY2(w.makeMarkerBody(QStringLiteral("Cup"), listed), qPrintable(w.statusMessage()));
+    const BodyTrack* cup = w.document().takes().front().recording->body("Cup");
+    QVERIFY(cup);
+    size_t posed = 0;
+    for (size_t f = 0; f < 240; ++f) posed += cup->valid(f);
+    QCOMPARE(posed, size_t(240));
+    const ObjectLibrary lib = readObjectLibrary(dir.filePath(QStringLiteral("objects.json")).toStdString());
+    QCOMPARE(lib.objects.front().markers.size(), size_t(4));
+    QVERIFY(w.document().frameChoices().contains(QStringLiteral("Cup")));
 }
 
 void TestDocument::detectionThatFindsNothingChangesNothing()

@@ -1,6 +1,7 @@
 // `nullspace-studio fit`: takes -> relative poses -> segments -> model selection -> SKILL.json.
 #include "cli_common.h"
 
+#include "nss/marker_bodies.h"
 #include "nss/take_io.h"
 #include "nss/constraints.h"
 #include "nss/atomic_file.h"
@@ -80,9 +81,13 @@ int runFit(const FitArgs& a)
     TakeReadOptions readOpt;
     readOpt.zUpToYUp = a.zUp;
     readOpt.bodies = {req.fixed.body, req.constrained.body};  // a fit holds only its two bodies in memory
-    readOpt.markers = false;
+    readOpt.markers = lib && hasMarkerBodies(*lib);  // bodies built from markers need them
+    if (readOpt.markers) readOpt.bodies.clear();
     std::vector<Recording> recordings;
-    for (const auto& path : a.takes) recordings.push_back(readTake(path, readOpt));
+    for (const auto& path : a.takes) {
+        recordings.push_back(readTake(path, readOpt));
+        if (lib && hasMarkerBodies(*lib)) addMarkerBodies(recordings.back(), *lib);
+    }
     std::vector<const Recording*> takes;
     for (const auto& r : recordings) takes.push_back(&r);
     FitOutcome out;

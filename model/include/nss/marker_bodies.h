@@ -35,4 +35,11 @@ std::vector<MarkerBodyReport> addMarkerBodies(Recording& rec, const ObjectLibrar
 // Whether any object of the library is built from markers (the take's markers must then be read).
 bool hasMarkerBodies(const ObjectLibrary& objects);
 
+// Adds an object NAME (body NAME) built from these markers to the library file at `path` (created
+// when missing), after checking that the take builds it: the name is free, the markers are in the
+// take and seen together in some frame. The file is written atomically with its other content kept.
+// Throws InputError naming the file (or std::invalid_argument for a bad name) and writes nothing then.
+void addMarkerObject(const std::string& path, const std::string& name, const std::vector<std::string>& markers,
+                     const Recording& take);
+
 } // namespace nss
