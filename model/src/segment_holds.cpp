@@ -115,12 +115,17 @@ std::vector<Hold> findHolds(const RelativePoses& rel, double rate, const Trackin
         return std::pair<double, double>{std::max(0.0, (sumT2[b + 1] - sumT2[a]) / m - mt.squaredNorm()),
                                          std::max(0.0, (3 - MR.squaredNorm()) / 2)};
     };
+    // A window: W tracked frames, across occlusion gaps up to maxGapS (a hold of 0.3 s with a gap in
+    // it is still one), or at a take's end at least 60% of W over W frames.
+    const int64_t maxGap = std::llround(o.maxGapS * rate);
     std::vector<char> covered(n, 0);
     size_t b = 0;
     for (size_t a = 0; a < n; ++a) {
         b = std::max(b, a);
-        while (b + 1 < n && rel.take[b + 1] == rel.take[a] && rel.frame[b + 1] - rel.frame[a] < W) ++b;
-        if (double(b - a + 1) < 0.6 * double(W) || rel.frame[b] - rel.frame[a] < W - 1 - W / 3) continue;
+        while (b + 1 < n && rel.take[b + 1] == rel.take[a] && b + 1 - a < size_t(W) && rel.frame[b + 1] - rel.frame[a] < W + maxGap) ++b;
+        while (b > a && (rel.take[b] != rel.take[a] || rel.frame[b] - rel.frame[a] >= W + maxGap)) --b;
+        const size_t count = b - a + 1;
+        if (count < size_t(W) && (double(count) < 0.6 * double(W) || rel.frame[b] - rel.frame[a] < W - 1 - W / 3)) continue;
         auto [st, sr] = spread(a, b);
         const double sT = std::max(sigmaT(a), sigmaT(b)), sR = std::max(sigmaR(a), sigmaR(b));
         if (st <= c2 * sT * sT && sr <= c2 * sR * sR) std::fill(covered.begin() + long(a), covered.begin() + long(b) + 1, 1);
