@@ -291,7 +291,7 @@ private:
     {
         if (p.type == 2 && p.count() > 0) return u16(p.data);
         const double v = number(p);
-        return v < 0 ? 0u : unsigned(v);
+        return v >= 0 && v < 65536 ? unsigned(v) : 0u;
     }
     static std::string trimmed(std::string s)
     {
@@ -407,10 +407,12 @@ private:
         if (segments == 0) return;
         const size_t block = unsigned16(*start);
         if (block < 2) failParam("ROTATION:DATA_START", "is block " + std::to_string(block));
-        int ratio = 1;
-        if (auto* p = param("ROTATION:RATIO")) ratio = int(number(*p));
-        if (auto* p = param("ROTATION:RATE"); p && ratio == 1 && number(*p) > 0) ratio = int(std::lround(number(*p) / mRate));
-        if (ratio < 1) failParam("ROTATION:RATIO", "is " + std::to_string(ratio) + " (rotation samples per frame)");
+        double ratioValue = 1;
+        if (auto* p = param("ROTATION:RATIO")) ratioValue = number(*p);
+        else if (auto* p = param("ROTATION:RATE"); p && number(*p) > 0) ratioValue = std::round(number(*p) / mRate);
+        if (!(ratioValue >= 1 && ratioValue <= 1000))
+            failParam("ROTATION:RATIO", "is " + std::to_string(ratioValue) + " rotation samples per frame (1 to 1000)");
+        const int ratio = int(ratioValue);
         const std::vector<std::string> names = labels("ROTATION", segments);
         double unit = mToMetres;
         if (auto* p = param("ROTATION:UNITS"); p && p->type == -1) {
