@@ -210,3 +210,22 @@ TEST(C3d, MalformedFilesAreRefusedNamingTheByteOrParameter)
     type[typeAt] = 3;
     refused(type, "parameter USED has type 3");
 }
+
+TEST(C3d, ThreeHundredLabelsFromLabelsAndLabels2AndUnitsInMetres)
+{
+    C3dSpec s;
+    s.units = "m";
+    for (int k = 0; k < 300; ++k) s.labels.push_back("M" + std::to_string(k));
+    for (int f = 0; f < 4; ++f) {
+        std::vector<std::array<float, 4>> row;
+        for (int k = 0; k < 300; ++k) row.push_back({0.001f * float(k), 1.5f, float(f), 1});
+        s.data.push_back(row);
+    }
+    const Recording rec = readSpec(s, "labels2.c3d");
+    ASSERT_EQ(rec.markers.size(), 300u);
+    EXPECT_EQ(rec.markers[254].name, "M254");
+    EXPECT_EQ(rec.markers[255].name, "M255");  // from LABELS2
+    EXPECT_EQ(rec.markers[299].name, "M299");
+    EXPECT_NEAR(rec.markers[299].position(3).x(), 0.299, 1e-6);  // metres as they are
+    EXPECT_NEAR(rec.markers[7].position(2).z(), 2.0, 1e-6);
+}
