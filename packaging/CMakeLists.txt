@@ -35,6 +35,8 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # dependencies from dpkg-shlibdeps
+# Qt's own translations (standard buttons and dialogs in German and Chinese) and a CJK font for Chinese.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qttranslations5-l10n, fonts-noto-cjk")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://nullspace-studio.org")
 set(CPACK_PACKAGE_INSTALL_DIRECTORY nullspace-studio)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

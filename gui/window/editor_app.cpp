@@ -36,16 +36,22 @@ void setEditorAttributes()
     QSurfaceFormat::setDefaultFormat(format);
 }
 
+std::vector<QTranslator*> installTranslations(const QLocale& locale)
+{
+    std::vector<QTranslator*> installed;
+    auto* ours = new QTranslator(qApp);
+    if (ours->load(locale, QStringLiteral("nullspace-studio"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QCoreApplication::installTranslator(ours), installed.push_back(ours);
+    auto* qt = new QTranslator(qApp);
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::location(QLibraryInfo::TranslationsPath)))
+        QCoreApplication::installTranslator(qt), installed.push_back(qt);
+    return installed;
+}
+
 void installTranslations()
 {
     const QString chosen = QSettings().value(QStringLiteral("language")).toString();
-    const QLocale locale = chosen.isEmpty() ? QLocale::system() : QLocale(chosen);
-    auto* ours = new QTranslator(qApp);
-    if (ours->load(locale, QStringLiteral("nullspace-studio"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-        QCoreApplication::installTranslator(ours);
-    auto* qt = new QTranslator(qApp);
-    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::location(QLibraryInfo::TranslationsPath)))
-        QCoreApplication::installTranslator(qt);
+    installTranslations(chosen.isEmpty() ? QLocale::system() : QLocale(chosen));
 }
 
 int runEditor(int argc, char** argv)

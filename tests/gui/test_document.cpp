@@ -16,6 +16,7 @@
 #include "robot/robot_presets.h"
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
+#include "window/editor_app.h"
 #include "window/main_window.h"
 
 #include "nss/coordinates.h"
@@ -25,6 +26,8 @@
 #include "nss/synth.h"
 
 #include <QComboBox>
+#include <QDialogButtonBox>
+#include <QPushButton>
 #include <QLabel>
 #include <QLineEdit>
 #include <QDoubleSpinBox>
@@ -680,6 +683,15 @@ void TestDocument::theEditorSpeaksGermanAndChinese()
             QCOMPARE(w.menuBar()->actions().first()->text(), QString::fromUtf8(menu));
         }
         QCoreApplication::removeTranslator(&t);
+    }
+    // Qt's own catalogues too (Debian's qttranslations5-l10n), so standard buttons are not left in English.
+    for (auto [locale, cancel] : {std::pair{"de", "Abbrechen"}, std::pair{"zh_CN", "取消"}}) {
+        const auto installed = installTranslations(QLocale(QString::fromLatin1(locale)));
+        QCOMPARE(int(installed.size()), 2);
+        QDialogButtonBox box(QDialogButtonBox::Cancel);
+        QVERIFY2(box.button(QDialogButtonBox::Cancel)->text().remove(QLatin1Char('&')).startsWith(QString::fromUtf8(cancel)),
+                 qPrintable(box.button(QDialogButtonBox::Cancel)->text()));
+        for (QTranslator* t : installed) QCoreApplication::removeTranslator(t), delete t;
     }
 }
 
