@@ -850,10 +850,6 @@
 <context>
     <name>nss::gui::TimelineWidget</name>
     <message>
-        <source>Click or drag to scrub; drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
-        <translation>Klicken oder ziehen zum Spulen; Rand einer Demonstration ziehen zum Anpassen; Rechtsklick zum Hinzufügen oder Entfernen</translation>
-    </message>
-    <message>
         <source>Open a take to see its timeline</source>
         <translation>Eine Aufnahme öffnen, um ihre Zeitleiste zu sehen</translation>
     </message>
@@ -883,6 +879,10 @@
     <message>
         <source>demonstration %1: frames %2-%3 (%4 s)</source>
         <translation>Demonstration %1: Bilder %2-%3 (%4 s)</translation>
+    </message>
+    <message>
+        <source>Click or drag to scrub (arrows, Page Up/Down, Home/End step); drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
+        <translation>Klicken oder ziehen zum Spulen (Pfeile, Bild auf/ab, Pos1/Ende springen); Rand einer Demonstration ziehen zum Anpassen; Rechtsklick zum Hinzufügen oder Entfernen</translation>
     </message>
 </context>
 <context>

@@ -845,10 +845,6 @@
 <context>
     <name>nss::gui::TimelineWidget</name>
     <message>
-        <source>Click or drag to scrub; drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
-        <translation>单击或拖动以定位；拖动演示的边缘以调整；右键单击以添加或删除</translation>
-    </message>
-    <message>
         <source>Open a take to see its timeline</source>
         <translation>打开录制以查看其时间轴</translation>
     </message>
@@ -877,6 +873,10 @@
     <message>
         <source>demonstration %1: frames %2-%3 (%4 s)</source>
         <translation>演示 %1：帧 %2-%3（%4 秒）</translation>
+    </message>
+    <message>
+        <source>Click or drag to scrub (arrows, Page Up/Down, Home/End step); drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
+        <translation>单击或拖动以定位（方向键、Page Up/Down、Home/End 跳转）；拖动演示的边缘以调整；右键添加或删除</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@
 #include "undo/document_commands.h"
 
 #include <QContextMenuEvent>
+#include <QKeyEvent>
 #include <QMenu>
 #include <QPainter>
 #include <QTimer>
@@ -27,7 +28,9 @@ TimelineWidget::TimelineWidget(ProjectDocument& doc, QWidget* parent) : QWidget(
             update();
         });
     connect(&mDoc, &ProjectDocument::currentRowChanged, this, [this] { update(); });
-    setToolTip(tr("Click or drag to scrub; drag a demonstration's edge to adjust it; right-click to add or remove one"));
+    setToolTip(tr("Click or drag to scrub (arrows, Page Up/Down, Home/End step); drag a demonstration's edge to adjust it; "
+                  "right-click to add or remove one"));
+    setFocusPolicy(Qt::StrongFocus);
 }
 
 size_t TimelineWidget::rows() const
@@ -184,6 +187,26 @@ void TimelineWidget::mouseMoveEvent(QMouseEvent* e)
     if (s.first == mDoc.segments()[size_t(mDrag->segment)].first && s.last == mDoc.segments()[size_t(mDrag->segment)].last)
         return;
     mDoc.undoStack()->push(setSegmentsCommand(mDoc, segs, tr("Adjust Demonstration"), mDragKey));
+}
+
+void TimelineWidget::keyPressEvent(QKeyEvent* e)
+{
+    const size_t n = rows();
+    if (n == 0) return QWidget::keyPressEvent(e);
+    const long second = long(std::max(1.0, mDoc.takes().front().recording->frameRate));
+    const long row = long(std::min(mDoc.currentRow(), n - 1));
+    long to = row;
+    switch (e->key()) {
+    case Qt::Key_Left: to = row - (e->modifiers() & Qt::ShiftModifier ? 10 : 1); break;
+    case Qt::Key_Right: to = row + (e->modifiers() & Qt::ShiftModifier ? 10 : 1); break;
+    case Qt::Key_PageUp: to = row - second; break;
+    case Qt::Key_PageDown: to = row + second; break;
+    case Qt::Key_Home: to = 0; break;
+    case Qt::Key_End: to = long(n) - 1; break;
+    default: return QWidget::keyPressEvent(e);
+    }
+    mDoc.setCurrentRow(size_t(std::clamp(to, 0L, long(n) - 1)));
+    e->accept();
 }
 
 void TimelineWidget::mouseReleaseEvent(QMouseEvent*)

@@ -14,11 +14,28 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QProxyStyle>
 #include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
 namespace nss::gui {
+namespace {
+
+// Sliders that go where the track is clicked.
+class AbsoluteClickStyle : public QProxyStyle
+{
+public:
+    using QProxyStyle::QProxyStyle;
+    int styleHint(StyleHint hint, const QStyleOption* option, const QWidget* widget, QStyleHintReturn* ret) const override
+    {
+        if (hint == QStyle::SH_Slider_AbsoluteSetButtons) return Qt::LeftButton;
+        return QProxyStyle::styleHint(hint, option, widget, ret);
+    }
+};
+
+} // namespace
+
 namespace {
 
 // Runs f; an error (a bad file names itself) goes to the status line instead. True when f ran through.
@@ -60,6 +77,12 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mClearObstacles = new QPushButton(tr("Remove Obstacles"));
     mSlider = new QSlider(Qt::Horizontal);
     mSlider->setEnabled(false);
+    // A click on the track goes to that pose or step (not a page towards it), the arrows step by one.
+    auto* clickStyle = new AbsoluteClickStyle;  // over the application's style, not owning it
+    clickStyle->setParent(mSlider);
+    mSlider->setStyle(clickStyle);
+    mSlider->setPageStep(1);
+    mSlider->setFocusPolicy(Qt::StrongFocus);
     mStatus = new QLabel;
     mStatus->setWordWrap(true);
     mWarnings = new QLabel;

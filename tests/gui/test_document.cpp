@@ -272,6 +272,18 @@ void TestDocument::timelineAddsAndRemovesDemonstrations()
     QVERIFY2(t->readout().contains(QStringLiteral("demonstration 1: frames %1-").arg(segs.front().first)), qPrintable(t->readout()));
     QTest::mouseRelease(t, Qt::LeftButton, {}, at + QPoint(10, 0));
     QCOMPARE(w.document().undoStack()->index(), steps + 1);
+    // The keyboard steps the playhead: a frame, ten, a second, the ends.
+    w.document().setCurrentRow(100);
+    QTest::keyClick(t, Qt::Key_Right);
+    QCOMPARE(w.document().currentRow(), size_t(101));
+    QTest::keyClick(t, Qt::Key_Left, Qt::ShiftModifier);
+    QCOMPARE(w.document().currentRow(), size_t(91));
+    QTest::keyClick(t, Qt::Key_PageDown);
+    QCOMPARE(w.document().currentRow(), size_t(91 + 120));
+    QTest::keyClick(t, Qt::Key_End);
+    QCOMPARE(w.document().currentRow(), rec.frameCount() - 1);
+    QTest::keyClick(t, Qt::Key_Home);
+    QCOMPARE(w.document().currentRow(), size_t(0));
     QVERIFY(w.document().segments().front().last > segs.front().last);
     QVERIFY2(t->readout().startsWith(QStringLiteral("frame ")), qPrintable(t->readout()));
 }
@@ -781,6 +793,18 @@ void TestDocument::theTeaTaskPlaysStepByStep()
         QVERIFY2(r.translation < 1e-3 && r.rotation < 1e-3, tea.steps[i].name.c_str());
     }
     QVERIFY(w.sceneBuilder().robotShapeCount() > 8);  // the robot, the task's table, the step's frames
+    // The slider takes the keyboard one step at a time, and a click on its track goes there.
+    QSlider* slider = panel->slider();
+    slider->resize(400, 30);
+    slider->setValue(4);
+    QTest::keyClick(slider, Qt::Key_Right);
+    QCOMPARE(preview.current(), 5);
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    QCOMPARE(slider->value(), 6);
+    QTest::keyClick(slider, Qt::Key_Home);
+    QCOMPARE(preview.current(), 0);
+    QTest::mouseClick(slider, Qt::LeftButton, {}, QPoint(slider->width() / 2, slider->height() / 2));
+    QVERIFY2(slider->value() >= 3 && slider->value() <= 5, qPrintable(QString::number(slider->value())));
     // A task file that is not one says so and leaves the panel usable.
     QTemporaryDir dir;
     const QString bad = dir.filePath(QStringLiteral("bad.json"));
