@@ -643,6 +643,22 @@
             <numerusform>Starrkörper %1 aus %n Markern gebildet, gespeichert in %2</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Open Take</source>
+        <translation>Aufnahme öffnen</translation>
+    </message>
+    <message>
+        <source>%1 is a second take. Add it to this project (the fit pools the demonstrations of both), or open it alone in a new project?</source>
+        <translation>%1 ist eine zweite Aufnahme. Zum Projekt hinzufügen (die Anpassung fasst die Demonstrationen beider zusammen) oder allein in einem neuen Projekt öffnen?</translation>
+    </message>
+    <message>
+        <source>Add to Project</source>
+        <translation>Zum Projekt hinzufügen</translation>
+    </message>
+    <message>
+        <source>Open Alone</source>
+        <translation>Allein öffnen</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -800,6 +816,10 @@
     <message>
         <source>solved by the nullspace search</source>
         <translation>durch die Nullraum-Suche gelöst</translation>
+    </message>
+    <message>
+        <source>Task %1: %2</source>
+        <translation>Aufgabe %1: %2</translation>
     </message>
 </context>
 <context>

@@ -640,6 +640,22 @@
             <numerusform>刚体 %1 由 %n 个标记点构成，已保存到 %2</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Open Take</source>
+        <translation>打开录制</translation>
+    </message>
+    <message>
+        <source>%1 is a second take. Add it to this project (the fit pools the demonstrations of both), or open it alone in a new project?</source>
+        <translation>%1 是第二个录制。添加到此项目（拟合将合并两者的演示），还是在新项目中单独打开？</translation>
+    </message>
+    <message>
+        <source>Add to Project</source>
+        <translation>添加到项目</translation>
+    </message>
+    <message>
+        <source>Open Alone</source>
+        <translation>单独打开</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -797,6 +813,10 @@
     <message>
         <source>solved by the nullspace search</source>
         <translation>由零空间搜索求解</translation>
+    </message>
+    <message>
+        <source>Task %1: %2</source>
+        <translation>任务 %1：%2</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,7 @@
 #include "nss/error.h"
 
 #include <QComboBox>
+#include <QFileInfo>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QInputDialog>
@@ -15,6 +16,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QProxyStyle>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -123,6 +125,7 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     connect(&mPreview, &RobotPreview::solved, this, &RobotPanel::refresh);
     connect(&mPreview, &RobotPreview::currentChanged, this, &RobotPanel::refresh);
     connect(&mDoc, &ProjectDocument::skillChanged, this, &RobotPanel::refresh);
+    connect(&mPreview, &RobotPreview::robotChanged, this, &RobotPanel::showDrawnRobot);
     refresh();
 }
 
@@ -150,10 +153,19 @@ bool RobotPanel::chooseRobot(int index)
         }
         return addUrdf(path, model, tip, packagePaths);
     }
-    mRobot->setCurrentIndex(index);
-    const auto presets = robotPresets();
     if (index <= 0 || index >= loadItem()) return false;
-    const RobotPreset& preset = index <= int(presets.size()) ? presets[size_t(index - 1)] : mLoaded[size_t(index - 1) - presets.size()];
+    if (mRobot->itemData(index, Qt::UserRole + 1).toString() == QLatin1String("task")) return true;  // shown already
+    mRobot->setCurrentIndex(index);
+    // By id: the entries are the presets, the URDFs loaded, and a task's robot while it is shown.
+    const QString id = mRobot->itemData(index).toString();
+    const RobotPreset* found = nullptr;
+    static const auto presets = robotPresets();
+    for (const auto& p : presets)
+        if (p.id == id) found = &p;
+    for (const auto& p : mLoaded)
+        if (p.id == id) found = &p;
+    if (!found) return false;
+    const RobotPreset preset = *found;
     if (!tryOrSay(mStatus, [&] { mPreview.setRobot(preset); })) return false;
     placeBeside();
     return true;
@@ -208,6 +220,27 @@ bool RobotPanel::addUrdf(const QString& path, const RobotModel& model, const std
     return chooseRobot(loadItem() - 1);
 }
 
+QString RobotPanel::robotShown() const { return mRobot->currentText(); }
+
+void RobotPanel::showDrawnRobot()
+{
+    // A task's robot has an entry of its own (before Load URDF…) while the task is shown.
+    const int old = mRobot->findData(QStringLiteral("task"), Qt::UserRole + 1);
+    if (old >= 0) mRobot->removeItem(old);
+    QSignalBlocker block(mRobot);
+    if (const TaskSequence* task = mPreview.task()) {
+        const QString label = tr("Task %1: %2").arg(QFileInfo(QString::fromStdString(task->file)).fileName(),
+                                                    QFileInfo(QString::fromStdString(task->robotFile)).completeBaseName());
+        mRobot->insertItem(loadItem(), label, mPreview.preset().id);
+        mRobot->setItemData(loadItem() - 1, QStringLiteral("task"), Qt::UserRole + 1);
+        mRobot->setCurrentIndex(loadItem() - 1);
+        return;
+    }
+    if (!mPreview.hasRobot()) return mRobot->setCurrentIndex(0);
+    const int index = mRobot->findData(mPreview.preset().id);
+    mRobot->setCurrentIndex(index > 0 ? index : 0);
+}
+
 void RobotPanel::placeBeside()
 {
     if (auto at = mScene.fixedFrameWorld()) mPreview.placeBeside(*at);
@@ -240,7 +273,6 @@ bool RobotPanel::openTask(const QString& path)
 {
     if (!tryOrSay(mStatus, [&] { mPreview.playTask(std::make_shared<const TaskSequence>(readTaskSequence(path.toStdString()))); }))
         return false;
-    mRobot->setCurrentIndex(0);  // the task brings its own robot
     mStatus->setText(tr("Solving the task's %1 steps…").arg(mPreview.task()->steps.size()));
     return true;
 }

@@ -53,8 +53,11 @@ public:
     // buttons; empty hides the list.
     void setWarnings(const QStringList& warnings);
     QString warningsText() const;
+    // The robot the box shows: a preset's or a loaded URDF's label, the task's robot, or "No robot".
+    QString robotShown() const;
 
 private:
+    void showDrawnRobot();  // the box follows the preview: the robot drawn is the robot named
     ProjectDocument& mDoc;
     RobotPreview& mPreview;
     SceneBuilder& mScene;

@@ -49,6 +49,8 @@ Json RobotPanel::stateJson(const QString& dir) const
 
 QString RobotPanel::restoreState(const Json& state, const QString& dir)
 {
+    // The project's own preview replaces whatever was shown, none included.
+    mPreview.clear();
     if (state.is_null()) return {};
     try {
         if (!state.is_object()) throw JsonFieldError("must be an object");

@@ -73,6 +73,26 @@ void RobotPreview::load(const RobotPreset& preset, const UrdfOptions& options)
     mCurrent = -1;
 }
 
+void RobotPreview::clear()
+{
+    cancel();
+    wait();
+    mPreset = {};
+    mTask.reset();
+    mModel.reset();
+    mChain.reset();
+    mAllowed.reset();
+    mWorld.reset();
+    mWarnings.clear();
+    mObstacles.clear();
+    mSolutions.clear();
+    mCurrent = -1;
+    mBase = {};
+    emit obstaclesChanged();
+    emit robotChanged();
+    emit currentChanged(-1);
+}
+
 void RobotPreview::rebuildWorld()
 {
     if (!mChain) return;

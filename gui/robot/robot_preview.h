@@ -38,6 +38,8 @@ public:
 
     // Loads a preset's robot; throws nss::InputError for a bad URDF, std::invalid_argument for a chain.
     void setRobot(const RobotPreset& preset);
+    // No robot, no task, no obstacles, no solutions (a project opened without a robot preview).
+    void clear();
     bool hasRobot() const { return bool(mModel); }
     const RobotPreset& preset() const { return mPreset; }
     const RobotModel* model() const { return mModel.get(); }

@@ -399,6 +399,30 @@ bool MainWindow::openFile(const QString& path, bool quiet)
                 homeCamera();
             }
         } else if (kind == QLatin1String("take")) {
+            // A second take: added to the project (its demonstrations pooled) or opened alone, as asked.
+            if (!mDoc.takes().empty()) {
+                SecondTake choice = mSecondTake;
+                if (choice == SecondTake::Ask && !quiet) {
+                    QMessageBox box(QMessageBox::Question, tr("Open Take"),
+                                    tr("%1 is a second take. Add it to this project (the fit pools the demonstrations of "
+                                       "both), or open it alone in a new project?")
+                                        .arg(QFileInfo(path).fileName()),
+                                    QMessageBox::Cancel, this);
+                    QPushButton* add = box.addButton(tr("Add to Project"), QMessageBox::AcceptRole);
+                    QPushButton* alone = box.addButton(tr("Open Alone"), QMessageBox::AcceptRole);
+                    box.exec();
+                    choice = box.clickedButton() == add ? SecondTake::Add : box.clickedButton() == alone ? SecondTake::Alone
+                                                                                                           : SecondTake::Ask;
+                    if (choice == SecondTake::Ask) return false;  // cancelled
+                }
+                if (choice == SecondTake::Alone) {
+                    if (!quiet && !maybeSave()) return false;
+                    mRunner->cancel();
+                    mDoc.clear();
+                    mRobot->clear();
+                    mHomed = false;
+                }
+            }
             if (QFileInfo(path).size() > mBackgroundLoad) {
                 loadTakeInBackground(path);
                 return true;
@@ -563,6 +587,7 @@ void MainWindow::newProject()
     if (!maybeSave()) return;
     mRunner->cancel();
     mDoc.clear();
+    mRobot->clear();  // a new project starts without the robot of the last
     mHomed = false;
 }
 

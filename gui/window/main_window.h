@@ -50,6 +50,10 @@ public:
     // Opens a take (.csv), object library or skill (.json) or project (.nssproj); errors go to a
     // dialog (or, when `quiet`, only to lastError()). Returns whether it opened.
     bool openFile(const QString& path, bool quiet = false);
+    // What opening a take does when the project has one: ask (the default; `quiet` opens add), add
+    // it, or open it alone in a new project.
+    enum class SecondTake { Ask, Add, Alone };
+    void setSecondTakeChoice(SecondTake choice) { mSecondTake = choice; }
     bool saveProjectAs(const QString& path);
     void startFit();
     // Skill > Detect Demonstrations: the found ranges become the demonstrations (one undo step) and
@@ -92,6 +96,7 @@ private:
     ConstraintPanel* mConstraintPanel;
     TimelineWidget* mTimeline;
     TakesPanel* mTakesPanel;
+    SecondTake mSecondTake = SecondTake::Ask;
     DemonstrationsPanel* mDemosPanel;
     QDockWidget* mDemosDock;
     RobotPreview* mRobot;

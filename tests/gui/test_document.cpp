@@ -103,6 +103,8 @@ private slots:
     void typedFrameRangesRoundTripThroughAProject();
     void detectionThatFindsNothingChangesNothing();
     void aC3dTakeOpensAndItsMarkersMakeARigidBody();
+    void theRobotBoxNamesTheRobotDrawn();
+    void aSecondTakeIsAddedOrOpenedAlone();
     void projectRoundTripsThroughSaveAndOpen();
     void theRobotPreviewIsSavedWithTheProject();
     void aProjectSaveThatFailsLeavesTheOldFile();
@@ -389,6 +391,37 @@ void TestDocument::aC3dTakeOpensAndItsMarkersMakeARigidBody()
     const ObjectLibrary lib = readObjectLibrary(dir.filePath(QStringLiteral("objects.json")).toStdString());
     QCOMPARE(lib.objects.front().markers.size(), size_t(4));
     QVERIFY(w.document().frameChoices().contains(QStringLiteral("Cup")));
+}
+
+void TestDocument::theRobotBoxNamesTheRobotDrawn()
+{
+    MainWindow w;
+    RobotPanel* panel = w.robotPanel();
+    QCOMPARE(panel->robotShown(), QStringLiteral("No robot"));
+    QSignalSpy solved(&w.robotPreview(), &RobotPreview::solved);
+    QVERIFY2(panel->openTask(QStringLiteral(NSS_TASKS) + "/tea/tea.ur5.json"), qPrintable(panel->status()));
+    QVERIFY(solved.wait(120000));
+    QVERIFY2(panel->robotShown().startsWith(QStringLiteral("Task tea.ur5.json")), qPrintable(panel->robotShown()));
+    QVERIFY(panel->chooseRobot(1));  // a preset, after the task
+    QCOMPARE(panel->robotShown(), robotPresets().front().label);
+    QVERIFY(!panel->robotShown().startsWith(QStringLiteral("Task")));
+    // Opening a project shows the project's own preview: the demo project has none.
+    QVERIFY2(w.openFile(kDemos + "/grasp.nssproj", true), qPrintable(w.lastError()));
+    QVERIFY(!w.robotPreview().hasRobot());
+    QCOMPARE(panel->robotShown(), QStringLiteral("No robot"));
+}
+
+void TestDocument::aSecondTakeIsAddedOrOpenedAlone()
+{
+    MainWindow w;
+    QVERIFY(w.openFile(kDemos + "/grasp.csv", true));
+    w.setSecondTakeChoice(MainWindow::SecondTake::Alone);
+    QVERIFY(w.openFile(kDemos + "/place.csv", true));
+    QCOMPARE(w.document().takes().size(), size_t(1));
+    QVERIFY(w.document().takes().front().path.endsWith(QStringLiteral("place.csv")));
+    w.setSecondTakeChoice(MainWindow::SecondTake::Add);
+    QVERIFY(w.openFile(kDemos + "/grasp.csv", true));
+    QCOMPARE(w.document().takes().size(), size_t(2));
 }
 
 void TestDocument::detectionThatFindsNothingChangesNothing()
