@@ -659,6 +659,14 @@
         <source>Open Alone</source>
         <translation>Allein öffnen</translation>
     </message>
+    <message>
+        <source>Reset &amp;Layout</source>
+        <translation>&amp;Anordnung zurücksetzen</translation>
+    </message>
+    <message>
+        <source>The docks are back where they start</source>
+        <translation>Die Bereiche stehen wieder wie am Anfang</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>

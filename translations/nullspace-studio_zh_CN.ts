@@ -656,6 +656,14 @@
         <source>Open Alone</source>
         <translation>单独打开</translation>
     </message>
+    <message>
+        <source>Reset &amp;Layout</source>
+        <translation>重置布局(&amp;L)</translation>
+    </message>
+    <message>
+        <source>The docks are back where they start</source>
+        <translation>各面板已恢复到初始位置</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>

@@ -5,6 +5,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollBar>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -15,8 +16,26 @@ ConstraintPanel::ConstraintPanel(ProjectDocument& doc, QWidget* parent) : QWidge
     mModel = new ConstraintTableModel(doc, this);
     mView = new QTableView;
     mView->setModel(mModel);
-    mView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    mView->horizontalHeader()->setStretchLastSection(true);
+    // Values sized to their contents and always in view; geometry names share the rest, elided in the
+    // middle (the whole name in the tooltip).
+    QHeaderView* header = mView->horizontalHeader();
+    header->setSectionResizeMode(QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(ConstraintTableModel::Constrained, QHeaderView::Stretch);
+    header->setSectionResizeMode(ConstraintTableModel::Fixed, QHeaderView::Stretch);
+    header->setMinimumSectionSize(40);
+    mView->setTextElideMode(Qt::ElideMiddle);
+    mView->setWordWrap(false);
+    // An edit resets the model: the edited cell stays current and in view, the table where it was.
+    connect(mModel, &QAbstractItemModel::modelAboutToBeReset, this, [this] {
+        mKeep = {mView->currentIndex().row(), mView->currentIndex().column(), mView->horizontalScrollBar()->value(),
+                 mView->verticalScrollBar()->value()};
+    });
+    connect(mModel, &QAbstractItemModel::modelReset, this, [this] {
+        if (mKeep.row >= 0 && mKeep.row < mModel->rowCount()) mView->setCurrentIndex(mModel->index(mKeep.row, mKeep.column));
+        mView->horizontalScrollBar()->setValue(mKeep.h);
+        mView->verticalScrollBar()->setValue(mKeep.v);
+        if (mView->currentIndex().isValid()) mView->scrollTo(mView->currentIndex());
+    });
     mView->verticalHeader()->hide();
     mView->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                            QAbstractItemView::AnyKeyPressed);

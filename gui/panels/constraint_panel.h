@@ -25,6 +25,10 @@ private:
     ConstraintTableModel* mModel;
     QTableView* mView;
     QLabel *mNotes, *mMessage;
+    struct Kept
+    {
+        int row = -1, column = 0, h = 0, v = 0;
+    } mKeep;  // across a model reset
     void refreshNotes();
 };
 

@@ -85,6 +85,8 @@ QVariant ConstraintTableModel::data(const QModelIndex& index, int role) const
         }
     }
     if (role == Qt::ToolTipRole) {
+        if (index.column() == Constrained || index.column() == Fixed)  // the whole name, elided in the cell
+            return geometryText(index.column() == Constrained ? c.constrained : c.fixed);
         QString tip = QString::fromStdString(describe(c));
         if (isScrew(c)) tip += "\n" + tr("A screw: the turn and the advance along the axis are coupled by the lead.");
         if (!c.scalesWith.empty())

@@ -16,7 +16,8 @@ class ConstraintTableModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { Type, Constrained, Fixed, Minimum, Maximum, Unit, ColumnCount };
+    // The values first (what the operator edits), the geometries after them.
+    enum Column { Type, Minimum, Maximum, Unit, Constrained, Fixed, ColumnCount };
     explicit ConstraintTableModel(ProjectDocument& doc, QObject* parent = nullptr);
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;

@@ -32,6 +32,7 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
@@ -111,7 +112,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
-        d->setWidget(w);
+        // In a scroll area: a dock with less room than its panel wants scrolls, and never lies over
+        // its neighbour (1024x700 screens).
+        auto* scroll = new QScrollArea;
+        scroll->setWidget(w);
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        d->setWidget(scroll);
         addDockWidget(area, d);
         return d;
     };
@@ -255,6 +262,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     buildMenus();
     QSettings settings;
     if (const QScreen* screen = QGuiApplication::primaryScreen()) resize(screen->availableSize() * 0.9);
+    mDefaultLayout = saveState();  // for View > Reset Layout
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     mScene->rebuildAll(mDoc);
@@ -319,6 +327,7 @@ void MainWindow::buildMenus()
     }
     view->addSeparator();
     view->addAction(tr("&Reset Camera"), this, &MainWindow::homeCamera, QKeySequence(Qt::Key_Home));
+    view->addAction(tr("Reset &Layout"), this, &MainWindow::resetLayout);
 
     QMenu* skill = menuBar()->addMenu(tr("&Skill"));
     QAction* fit = skill->addAction(tr("&Fit"), this, &MainWindow::startFit, QKeySequence(Qt::CTRL | Qt::Key_F));
@@ -580,6 +589,13 @@ bool MainWindow::maybeSave()
                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Save) return save();
     return answer == QMessageBox::Discard;
+}
+
+void MainWindow::resetLayout()
+{
+    restoreState(mDefaultLayout);
+    for (QDockWidget* d : findChildren<QDockWidget*>()) d->setFloating(false), d->show();
+    mStatus->setText(tr("The docks are back where they start"));
 }
 
 void MainWindow::newProject()

@@ -64,6 +64,8 @@ public:
     // reason in the status bar, and changes nothing when it cannot be built.
     bool makeMarkerBody(const QString& name, const QStringList& markers);
     TakesPanel* takesPanel() const { return mTakesPanel; }
+    // View > Reset Layout: the docks as they first were (the layout is otherwise kept between runs).
+    void resetLayout();
 
 signals:
     void takeLoaded(const QString& path);
@@ -97,6 +99,7 @@ private:
     TimelineWidget* mTimeline;
     TakesPanel* mTakesPanel;
     SecondTake mSecondTake = SecondTake::Ask;
+    QByteArray mDefaultLayout;
     DemonstrationsPanel* mDemosPanel;
     QDockWidget* mDemosDock;
     RobotPreview* mRobot;

@@ -12,8 +12,11 @@
 #include "viewport/robot_drawing.h"
 
 #include "nss/collision.h"
+#include "panels/constraint_table_model.h"
 #include "window/main_window.h"
 
+#include <QDockWidget>
+#include <QHeaderView>
 #include <QHelpEvent>
 #include <QImage>
 #include <QToolTip>
@@ -35,6 +38,7 @@ private slots:
     void draggingAHandleEditsItsConstraintInOneUndoStep();
     void draggingAnObstacleReSolvesTheGraspAroundIt();
     void aLoadedRobotIsDrawnAndItsMissingMeshIsReported();
+    void docksNeverOverlapAndTheConstraintValuesAreInView();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -374,3 +378,37 @@ void TestRender::aLoadedRobotIsDrawnAndItsMissingMeshIsReported()
 
 NSS_GUI_TEST_MAIN(TestRender)
 #include "test_render.moc"
+
+void TestRender::docksNeverOverlapAndTheConstraintValuesAreInView()
+{
+    MainWindow& w = *mWindow;
+    for (QDockWidget* d : w.findChildren<QDockWidget*>())
+        if (d->objectName() == QLatin1String("ConstraintsDock")) d->raise();
+    for (const QSize size : {QSize(1024, 700), QSize(1600, 1000)}) {
+        w.resize(size);
+        QTest::qWait(200);
+        QVERIFY2(w.width() <= size.width() && w.height() <= size.height(),
+                 qPrintable(QStringLiteral("the window cannot be made %1x%2: it is %3x%4")
+                                .arg(size.width()).arg(size.height()).arg(w.width()).arg(w.height())));
+        std::vector<std::pair<QString, QRect>> docks;
+        for (QDockWidget* d : w.findChildren<QDockWidget*>())
+            if (d->isVisible() && !d->visibleRegion().isEmpty()) docks.push_back({d->objectName(), QRect(d->mapTo(&w, QPoint(0, 0)), d->size())});
+        QVERIFY(docks.size() >= 3);
+        for (size_t i = 0; i < docks.size(); ++i)
+            for (size_t j = i + 1; j < docks.size(); ++j) {
+                const QRect overlap = docks[i].second.intersected(docks[j].second);
+                QVERIFY2(overlap.isEmpty(), qPrintable(QStringLiteral("%1 x %2: %3 and %4 overlap")
+                                                           .arg(size.width()).arg(size.height()).arg(docks[i].first, docks[j].first)));
+            }
+        // The constraint table's Min and Max are in view without scrolling.
+        QTableView* table = w.constraintPanel()->view();
+        QVERIFY(table->model()->rowCount() > 0);
+        const QHeaderView* header = table->horizontalHeader();
+        for (int column : {int(ConstraintTableModel::Minimum), int(ConstraintTableModel::Maximum)}) {
+            const int right = header->sectionViewportPosition(column) + header->sectionSize(column);
+            QVERIFY2(header->sectionViewportPosition(column) >= 0 && right <= table->viewport()->width(),
+                     qPrintable(QStringLiteral("%1 x %2: column %3 ends at %4 of %5").arg(size.width()).arg(size.height())
+                                    .arg(column).arg(right).arg(table->viewport()->width())));
+        }
+    }
+}
