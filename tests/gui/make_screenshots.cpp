@@ -16,6 +16,7 @@
 #include <QSlider>
 
 #include <cstdio>
+#include <cstdlib>
 
 int main(int argc, char** argv)
 {
@@ -25,6 +26,10 @@ int main(int argc, char** argv)
     const QString out = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral(".");
     nss::gui::MainWindow w;
     w.resize(1440, 900);
+    if (const char* size = std::getenv("NSS_SCREENSHOT_SIZE")) {  // e.g. 1024x700, to look at a small screen
+        int width = 0, height = 0;
+        if (std::sscanf(size, "%dx%d", &width, &height) == 2) w.resize(width, height);
+    }
     w.show();
     if (!QTest::qWaitForWindowExposed(&w)) return 1;
     if (!w.openFile(QStringLiteral(NSS_DEMOS "/grasp.nssproj"), true)) {
