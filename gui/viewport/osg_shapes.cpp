@@ -163,7 +163,13 @@ osg::ref_ptr<osg::Drawable> label(const std::string& text, const osg::Vec4& colo
     t->setAxisAlignment(osgText::Text::SCREEN);
     t->setColor(colour);
     t->setPosition({0.01f, 0.01f, 0});
-    unlit(t->getOrCreateStateSet());
+    // Drawn over everything, outlined: a label behind a surface still reads (issue 15).
+    t->setBackdropType(osgText::Text::OUTLINE);
+    t->setBackdropColor({0.05f, 0.05f, 0.08f, 0.9f});
+    osg::StateSet* ss = t->getOrCreateStateSet();
+    unlit(ss);
+    ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+    ss->setRenderBinDetails(1000, "RenderBin");
     return t;
 }
 

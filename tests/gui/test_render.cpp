@@ -5,6 +5,7 @@
 #include "panels/constraint_panel.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
+#include "viewport/osg_shapes.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
 #include "undo/document_commands.h"
@@ -18,6 +19,7 @@
 #include <QDockWidget>
 #include <QHeaderView>
 #include <QHelpEvent>
+#include <osgText/Text>
 #include <QImage>
 #include <QToolTip>
 #include <QTableView>
@@ -39,6 +41,7 @@ private slots:
     void draggingAnObstacleReSolvesTheGraspAroundIt();
     void aLoadedRobotIsDrawnAndItsMissingMeshIsReported();
     void docksNeverOverlapAndTheConstraintValuesAreInView();
+    void labelsAreDrawnOverEverything();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -411,4 +414,15 @@ void TestRender::docksNeverOverlapAndTheConstraintValuesAreInView()
                                     .arg(column).arg(right).arg(table->viewport()->width())));
         }
     }
+}
+
+void TestRender::labelsAreDrawnOverEverything()
+{
+    // A label behind a surface still reads: no depth test, drawn in a bin after the scene, outlined.
+    osg::ref_ptr<osg::Drawable> l = shapes::label("Cup", {1, 1, 1, 1});
+    const osg::StateSet* ss = l->getStateSet();
+    QVERIFY(ss);
+    QVERIFY(!(ss->getMode(GL_DEPTH_TEST) & osg::StateAttribute::ON));
+    QCOMPARE(ss->getBinNumber(), 1000);
+    QCOMPARE(static_cast<osgText::Text*>(l.get())->getBackdropType(), osgText::Text::OUTLINE);
 }
