@@ -43,6 +43,7 @@ add_library(nss_gui STATIC
   panels/constraint_table_model.cpp
   panels/timeline_widget.cpp
   panels/takes_panel.cpp
+  viewport/residual_legend.cpp
   panels/demonstrations_panel.cpp
   robot/robot_presets.cpp
   robot/robot_preview.cpp

@@ -688,6 +688,25 @@
     </message>
 </context>
 <context>
+    <name>nss::gui::ResidualLegend</name>
+    <message>
+        <source>Residual colours</source>
+        <translation>Residuenfarben</translation>
+    </message>
+    <message>
+        <source>Demonstrated poses: green on the nullspace, red at %1 mm / %2° from it or more</source>
+        <translation>Demonstrierte Posen: grün auf dem Nullraum, rot ab %1 mm / %2° Abstand</translation>
+    </message>
+    <message>
+        <source>on the set</source>
+        <translation>auf der Menge</translation>
+    </message>
+    <message>
+        <source>%1 mm / %2°</source>
+        <translation>%1 mm / %2°</translation>
+    </message>
+</context>
+<context>
     <name>nss::gui::RobotPanel</name>
     <message>
         <source>No robot</source>

@@ -685,6 +685,25 @@
     </message>
 </context>
 <context>
+    <name>nss::gui::ResidualLegend</name>
+    <message>
+        <source>Residual colours</source>
+        <translation>残差颜色</translation>
+    </message>
+    <message>
+        <source>Demonstrated poses: green on the nullspace, red at %1 mm / %2° from it or more</source>
+        <translation>演示位姿：绿色在零空间上，红色表示偏离 %1 mm / %2° 或更多</translation>
+    </message>
+    <message>
+        <source>on the set</source>
+        <translation>在集合上</translation>
+    </message>
+    <message>
+        <source>%1 mm / %2°</source>
+        <translation>%1 mm / %2°</translation>
+    </message>
+</context>
+<context>
     <name>nss::gui::RobotPanel</name>
     <message>
         <source>No robot</source>

@@ -6,6 +6,7 @@
 #include "panels/demonstrations_panel.h"
 #include "panels/takes_panel.h"
 #include "panels/timeline_widget.h"
+#include "viewport/residual_legend.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
 #include "undo/document_commands.h"
@@ -81,6 +82,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     mRunner = new FitRunner(this);
 
     mView = new SceneView;
+    mLegend = new ResidualLegend(mView);
+    mLegend->hide();
+    mView->installEventFilter(this);
     mView->setScene(mScene->root());
     mTimeline = new TimelineWidget(mDoc);
     auto* play = new QPushButton;
@@ -195,6 +199,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     });
     connect(&mDoc, &ProjectDocument::segmentsChanged, this, rebuildData);
     connect(&mDoc, &ProjectDocument::thresholdsChanged, this, rebuildFrame);
+    connect(&mDoc, &ProjectDocument::thresholdsChanged, this, &MainWindow::refreshLegend);
+    connect(&mDoc, &ProjectDocument::skillChanged, this, &MainWindow::refreshLegend);
     connect(&mDoc, &ProjectDocument::filePathChanged, this, &MainWindow::refreshTitle);
     connect(mDoc.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::refreshTitle);
     auto rebuildRobot = [this] {
@@ -589,6 +595,20 @@ bool MainWindow::maybeSave()
                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Save) return save();
     return answer == QMessageBox::Discard;
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == mView && event->type() == QEvent::Resize) mLegend->move(10, mView->height() - mLegend->height() - 10);
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::refreshLegend()
+{
+    const Thresholds t = mDoc.thresholds();
+    mLegend->setThresholds(t.translationMm, t.rotationDeg);
+    mLegend->setVisible(mDoc.skill() && mDoc.skill()->nullspace && !mDoc.takes().empty());
+    mLegend->move(10, mView->height() - mLegend->height() - 10);
 }
 
 void MainWindow::resetLayout()

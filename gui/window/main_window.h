@@ -26,6 +26,7 @@ class ConstraintPanel;
 class TimelineWidget;
 class TakesPanel;
 class DemonstrationsPanel;
+class ResidualLegend;
 class RobotPreview;
 class RobotPanel;
 
@@ -64,6 +65,7 @@ public:
     // reason in the status bar, and changes nothing when it cannot be built.
     bool makeMarkerBody(const QString& name, const QStringList& markers);
     TakesPanel* takesPanel() const { return mTakesPanel; }
+    ResidualLegend* residualLegend() const { return mLegend; }
     // View > Reset Layout: the docks as they first were (the layout is otherwise kept between runs).
     void resetLayout();
 
@@ -100,6 +102,9 @@ private:
     TakesPanel* mTakesPanel;
     SecondTake mSecondTake = SecondTake::Ask;
     QByteArray mDefaultLayout;
+    ResidualLegend* mLegend;
+    bool eventFilter(QObject* watched, QEvent* event) override;  // keeps the legend in the view's corner
+    void refreshLegend();
     DemonstrationsPanel* mDemosPanel;
     QDockWidget* mDemosDock;
     RobotPreview* mRobot;

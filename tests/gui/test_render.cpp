@@ -6,6 +6,7 @@
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
 #include "viewport/osg_shapes.h"
+#include "viewport/residual_legend.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
 #include "undo/document_commands.h"
@@ -42,6 +43,7 @@ private slots:
     void aLoadedRobotIsDrawnAndItsMissingMeshIsReported();
     void docksNeverOverlapAndTheConstraintValuesAreInView();
     void labelsAreDrawnOverEverything();
+    void aLegendSaysWhatTheResidualColoursMean();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -425,4 +427,29 @@ void TestRender::labelsAreDrawnOverEverything()
     QVERIFY(!(ss->getMode(GL_DEPTH_TEST) & osg::StateAttribute::ON));
     QCOMPARE(ss->getBinNumber(), 1000);
     QCOMPARE(static_cast<osgText::Text*>(l.get())->getBackdropType(), osgText::Text::OUTLINE);
+}
+
+void TestRender::aLegendSaysWhatTheResidualColoursMean()
+{
+    MainWindow& w = *mWindow;  // the demo project: a skill over its take
+    ResidualLegend* legend = w.residualLegend();
+    QVERIFY(legend->isVisible());
+    QVERIFY2(legend->text().contains(QStringLiteral("green on the nullspace, red at 8 mm / 5°")), qPrintable(legend->text()));
+    // In the view's lower left corner, and it follows the thresholds.
+    const QRect inView(legend->mapTo(w.sceneView(), QPoint(0, 0)), legend->size());
+    QVERIFY(w.sceneView()->rect().contains(inView));
+    Thresholds t = w.document().thresholds();
+    t.translationMm = 12;
+    w.document().setThresholds(t);
+    QVERIFY2(legend->text().contains(QStringLiteral("12 mm")), qPrintable(legend->text()));
+    // Its gradient is drawn: green at the left end, red at the right.
+    const QImage img = legend->grab().toImage();
+    const double dpr = img.devicePixelRatio();  // 2 on the HiDPI run
+    auto at = [&](int x, int y) { return img.pixelColor(int(x * dpr), int(y * dpr)); };
+    const QColor left = at(12, 13), right = at(legend->width() - 12, 13);
+    QVERIFY2(left.green() > 150 && left.red() < 100, qPrintable(left.name()));
+    QVERIFY2(right.red() > 200 && right.green() < 100, qPrintable(right.name()));
+    // No skill, no legend.
+    w.document().clear();
+    QVERIFY(!legend->isVisible());
 }
