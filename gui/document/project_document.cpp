@@ -104,6 +104,14 @@ FitRequest ProjectDocument::fitRequest() const
     return r;
 }
 
+FrameRange ProjectDocument::secondAround(size_t row) const
+{
+    const Recording& rec = *mTakes.front().recording;
+    row = std::min(row, rec.frameCount() - 1);
+    const size_t half = size_t(std::max(1.0, rec.frameRate * 0.5));
+    return {0, rec.frames[row > half ? row - half : 0], rec.frames[std::min(rec.frameCount() - 1, row + half)]};
+}
+
 void ProjectDocument::setCurrentRow(size_t row)
 {
     if (mTakes.empty()) return;

@@ -66,6 +66,9 @@ public:
     // The fit the current state asks for; throws std::invalid_argument / InputError for bad frames.
     FitRequest fitRequest() const;
 
+    // A new demonstration: a second of the first take centred on `row` (clipped to the take).
+    FrameRange secondAround(size_t row) const;
+
     // Playback position: an index into the first take's rows (not part of undo).
     size_t currentRow() const { return mRow; }
     void setCurrentRow(size_t row);

@@ -190,12 +190,9 @@ bool DemonstrationsPanel::applyRanges(const QString& text)
 void DemonstrationsPanel::addRange()
 {
     if (mDoc.takes().empty()) return;
-    const Recording& rec = *mDoc.takes().front().recording;
-    if (rec.frames.empty()) return;
-    const size_t row = std::min(mDoc.currentRow(), rec.frameCount() - 1);
-    const size_t half = size_t(std::max(1.0, rec.frameRate * 0.5));
+    if (mDoc.takes().front().recording->frames.empty()) return;
     std::vector<FrameRange> segs = mDoc.segments();
-    segs.push_back({0, rec.frames[row > half ? row - half : 0], rec.frames[std::min(rec.frameCount() - 1, row + half)]});
+    segs.push_back(mDoc.secondAround(mDoc.currentRow()));
     push(std::move(segs), tr("Add Demonstration"));
 }
 

@@ -217,11 +217,8 @@ void TimelineWidget::mouseReleaseEvent(QMouseEvent*)
 
 void TimelineWidget::addSegmentAt(size_t row)
 {
-    const Recording& rec = *mDoc.takes().front().recording;
-    const size_t half = size_t(std::max(1.0, rec.frameRate * 0.5));
-    const size_t a = row > half ? row - half : 0, b = std::min(rec.frameCount() - 1, row + half);
     std::vector<FrameRange> segs = mDoc.segments();
-    segs.push_back({0, rec.frames[a], rec.frames[b]});
+    segs.push_back(mDoc.secondAround(row));
     mDoc.undoStack()->push(setSegmentsCommand(mDoc, segs, tr("Add Demonstration")));
 }
 
