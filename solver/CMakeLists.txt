@@ -15,3 +15,7 @@ add_library(nss_solver
 target_include_directories(nss_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(nss_solver PUBLIC nss_model PRIVATE urdfdom::urdfdom_model fcl NLopt::nlopt tinyxml2::tinyxml2)
 nss_warnings(nss_solver)
+if(NSS_SANITIZE)
+  # Sanitized code runs several times slower: the solver's wall-clock budgets stretch to match (time_budget.h).
+  target_compile_definitions(nss_solver PRIVATE NSS_TIME_BUDGET_SCALE=8)
+endif()

@@ -1,5 +1,7 @@
 #include "nss/ik.h"
 
+#include "time_budget.h"
+
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
@@ -31,7 +33,7 @@ void clampToLimits(Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::V
 IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::VectorXd& seed, const IkOptions& o)
 {
     using Clock = std::chrono::steady_clock;
-    const auto deadline = Clock::now() + std::chrono::duration<double, std::milli>(o.timeoutMs);
+    const auto deadline = Clock::now() + std::chrono::duration<double, std::milli>(detail::budgetMs(o.timeoutMs));
     const int n = chain.dof();
     const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
     std::mt19937_64 rng(o.seed);

@@ -2,6 +2,7 @@
 
 #include "nss/ik.h"
 #include "nss/skill_solver.h"
+#include "time_budget.h"
 
 #include <nlopt.h>
 
@@ -120,7 +121,7 @@ nlopt_opt slsqp(unsigned n, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi
     nlopt_set_upper_bounds(opt, hi.data());
     nlopt_set_xtol_rel(opt, 1e-8);
     nlopt_set_maxeval(opt, 300);
-    nlopt_set_maxtime(opt, std::max(1e-4, timeoutMs / 1000));
+    nlopt_set_maxtime(opt, std::max(1e-4, detail::budgetMs(timeoutMs) / 1000));
     return opt;
 }
 
@@ -304,7 +305,7 @@ PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, con
     }
     // Out of the obstacle first (penalty), then the margin held as constraints from there.
     solveInCoordinates(a, z, lo, hi, 1e4, timeoutMs / 2);
-    const double left = timeoutMs - std::chrono::duration<double, std::milli>(Clock::now() - began).count();
+    const double left = timeoutMs - std::chrono::duration<double, std::milli>(Clock::now() - began).count() / detail::budgetMs(1);
     if (left > 0) solveInCoordinates(a, z, lo, hi, 0, left);
     polishOnNullspace(a, z, lo, hi);
     return checked(p, z.head(a.n), world);
@@ -313,7 +314,7 @@ PrioritySolution solveAround(const Problem& p, const Eigen::VectorXd& start, con
 PrioritySolution solveFrom(Problem& p, const CollisionWorld& world, Rng& rng, const std::vector<Eigen::VectorXd>& firstStarts)
 {
     const auto start = Clock::now();
-    auto elapsedMs = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); };
+    auto elapsedMs = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - start).count() / detail::budgetMs(1); };
     const PrioritySolveOptions& o = *p.o;
     PrioritySolution best;
     double bestCost = std::numeric_limits<double>::infinity();
