@@ -23,7 +23,15 @@ find_package(tinyxml2 REQUIRED)
 
 option(NSS_SANITIZE "Build our targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NSS_FUZZ "Build the libFuzzer targets (clang; the core only)" OFF)
-option(NSS_BUILD_EDITOR "Build the editor, the executable and the packaging" ON)
+option(NSS_BUILD_EDITOR "Build the editor (Qt5 Widgets, OpenSceneGraph) and the render command" ON)
+option(NSS_BUILD_PYTHON "Build the Python module nullspace_studio (pybind11)" OFF)
+# The core and solver are shared libraries by default: an installed package links them without
+# bringing assimp, urdfdom, FCL or NLopt into its own link line.
+option(BUILD_SHARED_LIBS "Build nss_model and nss_solver as shared libraries" ON)
+# Both libraries are built into one folder (the .deb's dpkg-shlibdeps looks there), and installed
+# programs and modules find them beside themselves, whatever the prefix.
+set(NSS_LIBRARY_DIR ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Per-target warnings (and sanitizers when asked), never global flag edits.
 function(nss_warnings target)
@@ -38,14 +46,25 @@ function(nss_warnings target)
   endif()
 endfunction()
 
+if(NSS_BUILD_PYTHON)
+  # Debian's interpreter, the one python3-numpy and the .deb's module directory are for (not a pyenv one).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+  math(EXPR NSS_PYTHON_NEXT_MINOR "${Python3_VERSION_MINOR} + 1")
+endif()
+
 add_subdirectory(model)
 add_subdirectory(solver)
-if(NSS_BUILD_EDITOR)
-  add_subdirectory(gui)
-  add_subdirectory(packaging)
-  if(BUILD_TESTING)
-    add_subdirectory(tests)
-  endif()
+add_subdirectory(gui)  # the editor when NSS_BUILD_EDITOR, and the executable (gui/app) always
+if(NSS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+add_subdirectory(packaging)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
 endif()
 if(NSS_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)

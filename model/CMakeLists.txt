@@ -40,7 +40,11 @@ add_library(nss_model
   src/translation_manifolds.cpp
 )
 target_include_directories(nss_model
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nss_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
 nss_warnings(nss_model)
+# Installed as libnullspace-studio-model, NullspaceStudio::model for find_package (packaging/).
+set_target_properties(nss_model PROPERTIES OUTPUT_NAME nullspace-studio-model EXPORT_NAME model
+                                           VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                           POSITION_INDEPENDENT_CODE ON LIBRARY_OUTPUT_DIRECTORY ${NSS_LIBRARY_DIR})

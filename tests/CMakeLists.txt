@@ -35,52 +35,61 @@ nss_test(test_way_back model/test_way_back.cpp)
 nss_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli nullspace-studio)
 target_link_libraries(test_cli PRIVATE nss_solver)
+target_compile_definitions(test_cli PRIVATE NSS_WITH_EDITOR=$<BOOL:${NSS_BUILD_EDITOR}>)
 
-# The editor: QtTest suites. Widget and document tests need no display (offscreen platform); the
-# rendering tests need a GL context, so run-tests.sh runs ctest under Xvfb (they skip without one).
-find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-function(nss_gui_test name)
-  add_executable(${name} ${ARGN})
-  set_target_properties(${name} PROPERTIES AUTOMOC ON)
-  target_link_libraries(${name} PRIVATE nss_gui Qt5::Test)
-  target_compile_definitions(${name} PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
-                                             NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks"
-                                             NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects"
-                                             NSS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
-  nss_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 600)
-endfunction()
-nss_gui_test(test_gui_document gui/test_document.cpp)
-nss_gui_test(test_gui_handles gui/test_handles.cpp)
-# Saves a project over and over until test_gui_document kills it (atomic saves under SIGKILL).
-add_executable(save_until_killed gui/save_until_killed.cpp)
-target_link_libraries(save_until_killed PRIVATE nss_gui)
-target_include_directories(save_until_killed PRIVATE ${PROJECT_SOURCE_DIR}/gui)
-nss_warnings(save_until_killed)
-target_compile_definitions(test_gui_document PRIVATE NSS_SAVE_HELPER="$<TARGET_FILE:save_until_killed>")
-add_dependencies(test_gui_document save_until_killed)
-nss_gui_test(test_gui_render gui/test_render.cpp)
-# The same rendering tests at a fractional pixel ratio: catches int devicePixelRatio() and unscaled
-# mouse positions (the scene in a quarter of the view, picks missing).
-add_test(NAME test_gui_render_hidpi COMMAND test_gui_render)
-set_tests_properties(test_gui_render_hidpi PROPERTIES
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1;QT_SCALE_FACTOR=1.5" TIMEOUT 600)
-# Every visible string translated: no unfinished entry in the committed .ts files.
-add_test(NAME translations_complete
-  COMMAND sh -c "! grep -l 'type=\"unfinished\"' ${PROJECT_SOURCE_DIR}/translations/*.ts")
+if(NSS_BUILD_EDITOR)
+  # The editor: QtTest suites. Widget and document tests need no display (offscreen platform); the
+  # rendering tests need a GL context, so run-tests.sh runs ctest under Xvfb (they skip without one).
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+  function(nss_gui_test name)
+    add_executable(${name} ${ARGN})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${name} PRIVATE nss_gui Qt5::Test)
+    target_compile_definitions(${name} PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
+                                               NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks"
+                                               NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects"
+                                               NSS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+    nss_warnings(${name})
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 600)
+  endfunction()
+  nss_gui_test(test_gui_document gui/test_document.cpp)
+  nss_gui_test(test_gui_handles gui/test_handles.cpp)
+  # Saves a project over and over until test_gui_document kills it (atomic saves under SIGKILL).
+  add_executable(save_until_killed gui/save_until_killed.cpp)
+  target_link_libraries(save_until_killed PRIVATE nss_gui)
+  target_include_directories(save_until_killed PRIVATE ${PROJECT_SOURCE_DIR}/gui)
+  nss_warnings(save_until_killed)
+  target_compile_definitions(test_gui_document PRIVATE NSS_SAVE_HELPER="$<TARGET_FILE:save_until_killed>")
+  add_dependencies(test_gui_document save_until_killed)
+  nss_gui_test(test_gui_render gui/test_render.cpp)
+  # The same rendering tests at a fractional pixel ratio: catches int devicePixelRatio() and unscaled
+  # mouse positions (the scene in a quarter of the view, picks missing).
+  add_test(NAME test_gui_render_hidpi COMMAND test_gui_render)
+  set_tests_properties(test_gui_render_hidpi PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1;QT_SCALE_FACTOR=1.5" TIMEOUT 600)
+  # Every visible string translated: no unfinished entry in the committed .ts files.
+  add_test(NAME translations_complete
+    COMMAND sh -c "! grep -l 'type=\"unfinished\"' ${PROJECT_SOURCE_DIR}/translations/*.ts")
 
-# Maintainer tool: the README's screenshots (run under xvfb-run; see docs/).
-add_executable(make_screenshots gui/make_screenshots.cpp)
-set_target_properties(make_screenshots PROPERTIES AUTOMOC ON)
-target_link_libraries(make_screenshots PRIVATE nss_gui Qt5::Test)
-target_compile_definitions(make_screenshots PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
-                                                   NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks")
-target_include_directories(make_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
-nss_warnings(make_screenshots)
+  # Maintainer tool: the README's screenshots (run under xvfb-run; see docs/).
+  add_executable(make_screenshots gui/make_screenshots.cpp)
+  set_target_properties(make_screenshots PROPERTIES AUTOMOC ON)
+  target_link_libraries(make_screenshots PRIVATE nss_gui Qt5::Test)
+  target_compile_definitions(make_screenshots PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
+                                                     NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks")
+  target_include_directories(make_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+  nss_warnings(make_screenshots)
+endif()
 
 # Installing: to a prefix and as a .deb (see tests/packaging/test_package.sh).
 add_test(NAME package_installs_and_runs
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(package_installs_and_runs PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The headless build (-DNSS_BUILD_EDITOR=OFF), built from scratch: no GUI library linked, a consumer
+# project against its install (see tests/packaging/test_headless.sh).
+add_test(NAME headless_build_links_no_gui
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_headless.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(headless_build_links_no_gui PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE)

@@ -11,7 +11,7 @@ SCALE=${1:-1}
 # Leaks inside system libraries (urdfdom keeps a looping model alive through shared_ptr cycles) are
 # not ours.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNSS_FUZZ=ON \
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNSS_FUZZ=ON -DNSS_BUILD_PYTHON=OFF \
     -DNSS_BUILD_EDITOR=OFF -DNSS_BUILD_BENCHMARKS=OFF -DBUILD_TESTING=OFF >/dev/null
 cmake --build build-fuzz
 rm -f build-fuzz/crash-* build-fuzz/leak-* build-fuzz/timeout-* build-fuzz/oom-*

@@ -1,8 +1,10 @@
 // nullspace-studio: with a command, runs it headless (no display needed); with no command, or with
-// files to open, starts the editor.
+// files to open, starts the editor (in a build that has it: NSS_WITH_EDITOR).
 #include "cli_common.h"
 #include "render_command.h"
+#if NSS_WITH_EDITOR
 #include "window/editor_app.h"
+#endif
 
 #include "nss/error.h"
 
@@ -19,10 +21,10 @@ const char* const kCommands[] = {"fit", "sample", "distance", "synth", "mesh-fit
 // The editor opens when no command is named: no arguments, or only existing files (a take, a
 // project...), and only where there is a display; otherwise the arguments are a command line (and a
 // bare word that is neither a command nor a file is a usage error).
-bool wantsEditor(int argc, char** argv)
+bool wantsEditor(int argc, char** argv, bool needsDisplay = true)
 {
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("QT_QPA_PLATFORM");
-    if (!display) return false;
+    if (needsDisplay && !display) return false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a.empty() || a[0] == '-' || !std::filesystem::is_regular_file(a)) return false;
@@ -40,7 +42,14 @@ int main(int argc, char** argv)
     // A file-size limit (or quota) makes writes fail with EFBIG, reported like a full disk, instead of
     // the signal killing the program with a half-written temporary file.
     std::signal(SIGXFSZ, SIG_IGN);
+#if NSS_WITH_EDITOR
     if (wantsEditor(argc, argv)) return nss::gui::runEditor(argc, argv);
+#else
+    if (argc > 1 && wantsEditor(argc, argv, false)) {
+        std::cerr << "nullspace-studio: the editor was not built (-DNSS_BUILD_EDITOR=OFF): give a command (see --help)\n";
+        return BadUsage;
+    }
+#endif
     CLI::App app{"Nullspace Studio: learn robot skills from demonstrations as geometric nullspaces"};
     app.set_version_flag("--version", std::string("nullspace-studio ") + NSS_VERSION);
     app.require_subcommand(1);

@@ -151,7 +151,8 @@ void addMarkerObject(const std::string& path, const std::string& name, const std
     }
     ObjectLibrary trial;
     trial.file = path;
-    ObjectDef def{name, name, "", "m", false, {}};
+    ObjectDef def;
+    def.name = def.body = name;
     def.markers = markers;
     trial.objects.push_back(def);
     Recording copy = take;

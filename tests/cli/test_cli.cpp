@@ -745,6 +745,14 @@ TEST_F(Cli, SolveAndRenderARobotAsItsPackageShipsIt)
     EXPECT_EQ(x.status, 3);
     EXPECT_EQ(x.err, data("urdf/xacro_find.urdf") + ":7: xacro content ($(...) in mesh/@filename = \"$(find arm_description)/meshes/a.stl\"): "
                          "expand it first (xacro FILE > robot.urdf)\n");
+#if !NSS_WITH_EDITOR
+    // A headless build has render, saying it was not built (exit 1), writing nothing.
+    Outcome absent = run("render " + path("g.json") + robot + cup + " -o " + path("shot.png"));
+    EXPECT_EQ(absent.status, 1);
+    EXPECT_NE(absent.err.find("render was not built"), std::string::npos) << absent.err;
+    EXPECT_FALSE(fs::exists(path("shot.png")));
+    return;
+#endif
     // render draws it (needs a display: ctest runs under xvfb-run).
     if (!std::getenv("DISPLAY")) {
         if (std::getenv("NSS_REQUIRE_GL")) FAIL() << "no DISPLAY although NSS_REQUIRE_GL is set";

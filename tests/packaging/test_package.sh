@@ -1,7 +1,8 @@
 #!/bin/sh
-# The installed program works: cmake --install to a fresh prefix and the .deb (cpack, dependencies
-# from dpkg-shlibdeps) unpacked into a clean tree both run --version and a fit on their own demo
-# data and play the tea task on both robots; the desktop entry and the AppStream metainfo validate.
+# The installed program works: cmake --install to a fresh prefix and the .deb packages (cpack
+# components, dependencies from dpkg-shlibdeps) unpacked into a clean tree both run --version and a
+# fit on their own demo data and play the tea task on both robots; a consumer project builds against
+# each (find_package and pkg-config) and runs; the desktop entry and the AppStream metainfo validate.
 # Usage: test_package.sh SOURCE_DIR BUILD_DIR
 set -eu
 SRC=$1
@@ -31,18 +32,53 @@ run_installed() {  # root-of-tree
     [ -f "$1/share/metainfo/org.nullspacestudio.NullspaceStudio.metainfo.xml" ] || fail "metainfo missing"
     [ -f "$1/share/icons/hicolor/scalable/apps/org.nullspacestudio.NullspaceStudio.svg" ] || fail "icon missing"
     [ -f "$1/share/mime/packages/nullspace-studio.xml" ] || fail "MIME type missing"
+    [ -f "$1/share/doc/nullspace-studio/copyright" ] || fail "copyright missing"
+    consumer "$1"
+}
+
+# A lab's own project against the installed libraries: CMake's find_package, then pkg-config alone.
+consumer() {  # root-of-tree
+    hdr="$1/include/nss"
+    [ -f "$hdr/skill_file.h" ] && [ -f "$hdr/kinematics.h" ] || fail "headers not installed in $hdr"
+    if grep -rlE "#include <(urdf|fcl|assimp|nlopt|tinyxml2)" "$hdr"; then fail "a public header includes a private dependency"; fi
+    rm -rf "$T/consumer"
+    cmake -S "$SRC/tests/packaging/consumer" -B "$T/consumer" -DCMAKE_PREFIX_PATH="$1" >"$T/consumer.log" 2>&1 &&
+        cmake --build "$T/consumer" >>"$T/consumer.log" 2>&1 || { cat "$T/consumer.log"; fail "consumer project against $1"; }
+    share="$1/share/nullspace-studio"
+    "$T/consumer/consumer" "$T/grasp.skill.json" "$share/robots/ur5/ur5.urdf" base_link tool0 >"$T/consumer.out" ||
+        fail "consumer run: $(cat "$T/consumer.out")"
+    grep -q "^cylindrical " "$T/consumer.out" && grep -q "6 joints" "$T/consumer.out" || fail "consumer output: $(cat "$T/consumer.out")"
+    pc=$(find "$1" -name nullspace-studio.pc)
+    [ -n "$pc" ] || fail "no pkg-config file"
+    flags=$(PKG_CONFIG_PATH=$(dirname "$pc") pkg-config --cflags --libs nullspace-studio) || fail "pkg-config"
+    # shellcheck disable=SC2086
+    c++ -o "$T/consumer-pc" "$SRC/tests/packaging/consumer/consumer.cpp" $flags -Wl,-rpath,"$(dirname "$(dirname "$pc")")" ||
+        fail "consumer with pkg-config ($flags)"
+    "$T/consumer-pc" "$T/grasp.skill.json" "$share/robots/ur5/ur5.urdf" base_link tool0 >/dev/null || fail "consumer (pkg-config) run"
 }
 
 # 1. cmake --install to an arbitrary prefix.
 cmake --install "$BUILD" --prefix "$T/prefix" >/dev/null
 run_installed "$T/prefix"
 
-# 2. The .deb, unpacked into a clean tree.
+# 2. The .deb packages (the application, the libraries, -dev, Python), unpacked into a clean tree.
 (cd "$BUILD" && cpack -G DEB -B "$T/cpack" >/dev/null) || fail "cpack"
-deb=$(ls "$T"/cpack/*.deb)
-dpkg-deb -f "$deb" Depends | grep -q "libqt5widgets5" || fail "Depends from dpkg-shlibdeps lacks Qt: $(dpkg-deb -f "$deb" Depends)"
-dpkg-deb -f "$deb" Depends | grep -q "libopenscenegraph" || fail "Depends lacks OpenSceneGraph"
-dpkg-deb -x "$deb" "$T/deb"
+v=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$BUILD/CMakeCache.txt")
+app="$T/cpack/nullspace-studio_${v}_amd64.deb" lib="$T/cpack/libnullspace-studio0_${v}_amd64.deb"
+dev="$T/cpack/nullspace-studio-dev_${v}_amd64.deb"
+for d in "$app" "$lib" "$dev"; do [ -f "$d" ] || fail "cpack made no $(basename "$d"): $(ls "$T/cpack")"; done
+dpkg-deb -f "$app" Depends | grep -q "libqt5widgets5" || fail "Depends from dpkg-shlibdeps lacks Qt: $(dpkg-deb -f "$app" Depends)"
+dpkg-deb -f "$app" Depends | grep -q "libopenscenegraph" || fail "Depends lacks OpenSceneGraph"
+dpkg-deb -f "$app" Depends | grep -q "libnullspace-studio0 (= $v)" || fail "the application does not depend on its libraries"
+dpkg-deb -f "$lib" Depends | grep -q "libassimp" || fail "the libraries' Depends lack assimp: $(dpkg-deb -f "$lib" Depends)"
+if dpkg-deb -f "$lib" Depends | grep -q "libqt5"; then fail "the libraries depend on Qt: $(dpkg-deb -f "$lib" Depends)"; fi
+dpkg-deb -f "$dev" Depends | grep -q "libeigen3-dev" || fail "-dev lacks Eigen"
+dpkg-deb -c "$lib" | grep -q "libnullspace-studio-model.so.0" || fail "the libraries' package lacks the core"
+dpkg-deb -c "$dev" | grep -q "NullspaceStudioConfig.cmake" || fail "-dev lacks the CMake package"
+for d in "$T"/cpack/*.deb; do
+    dpkg-deb -c "$d" | grep -q "usr/share/doc/$(dpkg-deb -f "$d" Package)/copyright" || fail "$(basename "$d") has no copyright"
+    dpkg-deb -x "$d" "$T/deb"
+done
 run_installed "$T/deb/usr"
 
 # 3. Desktop integration files validate.
