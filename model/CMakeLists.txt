@@ -9,6 +9,7 @@ add_library(nss_model
   src/csv_lines.cpp
   src/fit_job.cpp
   src/json_util.cpp
+  src/joint_chain.cpp
   src/least_squares.cpp
   src/mesh_io.cpp
   src/mesh_primitives.cpp

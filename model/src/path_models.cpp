@@ -95,6 +95,23 @@ public:
         mC = vec3Field(j, "pivot_in_body");
     }
     std::unique_ptr<NullspaceModel> clone() const override { return std::make_unique<RevoluteOnPath>(*this); }
+    // The pivot along its path (a circle's turn taken back by a mimic joint), the spin about the axis
+    // through it, then the reference rotation with the pivot's offset in the body.
+    std::optional<JointChain> jointChain(std::string*) const override
+    {
+        JointChain c;
+        c.addFixed({Mat3::Identity(), mQ});
+        if (mCircle) {
+            const Vec3 n = mE1.cross(mE2);
+            const int turn = c.addCoordinate(ChainJoint::Type::Revolute, {}, n, mCoords[0], 0, mCoords[0].name);
+            c.addMimic(ChainJoint::Type::Revolute, {Mat3::Identity(), mRadius * mE1}, n, turn, -1, mCoords[0].name + "_turn_back");
+        } else {
+            c.addCoordinate(ChainJoint::Type::Prismatic, {}, mD, mCoords[0], 0, mCoords[0].name);
+        }
+        c.addCoordinate(ChainJoint::Type::Revolute, {}, mA, mCoords[1], 1, mCoords[1].name);
+        c.addFixed({mR0, Vec3(-mR0 * mC)});
+        return c;
+    }
 
 private:
     Vec3 path(double s) const

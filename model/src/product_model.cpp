@@ -42,6 +42,15 @@ Pose ProductModel::fromCoordinates(const double* xi) const
     return {mR->fromCoordinates(xi + mT->dof()), mT->fromCoordinates(xi)};
 }
 
+// The translation's joints (which keep the frame's orientation), then the rotation's.
+std::optional<JointChain> ProductModel::jointChain(std::string* whyNot) const
+{
+    JointChain c;
+    if (!mT->appendJoints(c, mCoords.data(), 0, whyNot)) return std::nullopt;
+    if (!mR->appendJoints(c, mCoords.data() + mT->dof(), mT->dof(), whyNot)) return std::nullopt;
+    return c;
+}
+
 void ProductModel::sampleCoordinates(Rng& rng, double* xi) const
 {
     mT->sample(rng, mCoords.data(), xi);

@@ -20,6 +20,7 @@ public:
     Json parameters() const override;
     void setParameters(const Json& j) override;
     std::unique_ptr<NullspaceModel> clone() const override { return std::make_unique<ProductModel>(*this); }
+    std::optional<JointChain> jointChain(std::string* whyNot = nullptr) const override;
 
     const TranslationManifold& translation() const { return *mT; }
     const RotationManifold& rotation() const { return *mR; }

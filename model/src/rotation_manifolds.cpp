@@ -68,6 +68,19 @@ public:
     Json parameters() const override { return {{"reference", quaternionJson(mRm)}}; }
     void setParameters(const Json& j) override { mRm = rotationField(j, "reference"); }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<SO3Manifold>(*this); }
+    // The whole group only: three revolute joints (Z-Y-X Euler angles) reach every rotation, but a box of
+    // rotation vectors is no chain's range.
+    bool appendJoints(JointChain& c, const Coordinate* k, int, std::string* whyNot) const override
+    {
+        if (!wholeRotationGroup(k)) {
+            if (whyNot) *whyNot = "its rotation bounds are a box of rotation vectors, which no chain of revolute joints holds "
+                                  "(only the whole SO(3) is)";
+            return false;
+        }
+        c.addAnyRotation();
+        c.addFixed({mRm, Vec3::Zero()});
+        return true;
+    }
 
 private:
     Mat3 mRm = Mat3::Identity();
@@ -86,6 +99,11 @@ public:
     Json parameters() const override { return {{"rotation", quaternionJson(mR0)}}; }
     void setParameters(const Json& j) override { mR0 = rotationField(j, "rotation"); }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<FixedRotation>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate*, int, std::string*) const override
+    {
+        c.addFixed({mR0, Vec3::Zero()});
+        return true;
+    }
 
 private:
     Mat3 mR0 = Mat3::Identity();
@@ -130,6 +148,12 @@ public:
         mB = alignVector(rotationField(j, "reference"), mVc, mVf);
     }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<OneParallelRotation>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        c.addCoordinate(ChainJoint::Type::Revolute, {}, mVf, k[0], first, k[0].name);
+        c.addFixed({mB, Vec3::Zero()});
+        return true;
+    }
 
 private:
     void refine(const std::vector<Mat3>& Rs)
@@ -213,6 +237,13 @@ public:
         mA = ontoCone(rotationField(j, "reference"));
     }
     std::unique_ptr<RotationManifold> clone() const override { return std::make_unique<OneAngleRotation>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        c.addCoordinate(ChainJoint::Type::Revolute, {}, mVf, k[0], first, k[0].name);
+        c.addFixed({mA, Vec3::Zero()});
+        c.addCoordinate(ChainJoint::Type::Revolute, {}, mVc, k[1], first + 1, k[1].name);
+        return true;
+    }
 
 private:
     static double meanAngle(const std::vector<Mat3>& Rs, const Vec3& vf, const Vec3& vc)

@@ -184,6 +184,17 @@ public:
         if (mKind == Helical) mPitch = numberField(j, "pitch_m_per_rad");
     }
     std::unique_ptr<NullspaceModel> clone() const override { return std::make_unique<ScrewCoset>(*this); }
+    // About the axis through p, along it (its own slide, or the helix's lead as a mimic), then the reference pose.
+    std::optional<JointChain> jointChain(std::string*) const override
+    {
+        JointChain c;
+        c.addFixed({Mat3::Identity(), mP});
+        const int turn = c.addCoordinate(ChainJoint::Type::Revolute, {}, mA, mCoords[0], 0, mCoords[0].name);
+        if (mKind == Cylindrical) c.addCoordinate(ChainJoint::Type::Prismatic, {}, mA, mCoords[1], 1, mCoords[1].name);
+        if (mKind == Helical) c.addMimic(ChainJoint::Type::Prismatic, {}, mA, turn, mPitch, "lead");
+        c.addFixed({mR0, mT0 - mP});
+        return c;
+    }
 
 private:
     void refine(const std::vector<Pose>& sub)
@@ -288,6 +299,19 @@ public:
         mRm = rotationField(j, "reference_rotation");
     }
     std::unique_ptr<NullspaceModel> clone() const override { return std::make_unique<SphericalCoset>(*this); }
+    std::optional<JointChain> jointChain(std::string* whyNot) const override
+    {
+        if (!wholeRotationGroup(mCoords.data())) {
+            if (whyNot) *whyNot = "its rotation bounds are a box of rotation vectors, which no chain of revolute joints holds "
+                                  "(only the whole SO(3) is)";
+            return std::nullopt;
+        }
+        JointChain c;
+        c.addFixed({Mat3::Identity(), mP});
+        c.addAnyRotation();
+        c.addFixed({mRm, Vec3(-mRm * mC)});
+        return c;
+    }
 
 private:
     static Mat3 skew(const Vec3& v)

@@ -80,6 +80,11 @@ public:
     Json parameters() const override { return Json::object(); }
     void setParameters(const Json&) override {}
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<R3Manifold>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        for (int i = 0; i < 3; ++i) c.addCoordinate(ChainJoint::Type::Prismatic, {}, Vec3::Unit(i), k[i], first + i, k[i].name);
+        return true;
+    }
 };
 
 class PointManifold final : public TranslationManifold
@@ -99,6 +104,11 @@ public:
     Json parameters() const override { return {{"point", vectorJson(mP)}}; }
     void setParameters(const Json& j) override { mP = vec3Field(j, "point"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<PointManifold>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate*, int, std::string*) const override
+    {
+        c.addFixed({Mat3::Identity(), mP});
+        return true;
+    }
 
 private:
     Vec3 mP = Vec3::Zero();
@@ -123,6 +133,12 @@ public:
     Json parameters() const override { return {{"point", vectorJson(mP)}, {"direction", vectorJson(mA)}}; }
     void setParameters(const Json& j) override { mP = vec3Field(j, "point"); mA = unitField(j, "direction"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<LineManifold>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        c.addFixed({Mat3::Identity(), mP});
+        c.addCoordinate(ChainJoint::Type::Prismatic, {}, mA, k[0], first, k[0].name);
+        return true;
+    }
 
 private:
     Vec3 mP = Vec3::Zero(), mA = Vec3::UnitX();
@@ -188,6 +204,13 @@ public:
         mE2 = n.cross(mE1);
     }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<PlaneManifold>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        c.addFixed({Mat3::Identity(), mP});
+        c.addCoordinate(ChainJoint::Type::Prismatic, {}, mE1, k[0], first, k[0].name);
+        c.addCoordinate(ChainJoint::Type::Prismatic, {}, mE2, k[1], first + 1, k[1].name);
+        return true;
+    }
 
 private:
     Vec3 mP = Vec3::Zero(), mE1 = Vec3::UnitX(), mE2 = Vec3::UnitY();
@@ -260,6 +283,16 @@ public:
     Json parameters() const override { return mF.toJson("center", "normal", "phi_zero", mR); }
     void setParameters(const Json& j) override { mR = mF.read(j, "center", "normal", "phi_zero"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<CircleManifold>(*this); }
+    // Turned to the angle about the axis, out along the radius, turned back (a mimic joint): the frame
+    // keeps the fixed frame's orientation for the rotation factor.
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        const Vec3 n = mF.e1.cross(mF.e2);
+        c.addFixed({Mat3::Identity(), mF.p});
+        const int turn = c.addCoordinate(ChainJoint::Type::Revolute, {}, n, k[0], first, k[0].name);
+        c.addMimic(ChainJoint::Type::Revolute, {Mat3::Identity(), mR * mF.e1}, n, turn, -1, k[0].name + "_turn_back");
+        return true;
+    }
 
 private:
     void refine(const std::vector<Vec3>& pts)
@@ -349,6 +382,15 @@ public:
     Json parameters() const override { return mF.toJson("point", "axis", "phi_zero", mR); }
     void setParameters(const Json& j) override { mR = mF.read(j, "point", "axis", "phi_zero"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<CylinderManifold>(*this); }
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        const Vec3 n = mF.e1.cross(mF.e2);
+        c.addFixed({Mat3::Identity(), mF.p});
+        c.addCoordinate(ChainJoint::Type::Prismatic, {}, mF.a, k[1], first + 1, k[1].name);
+        const int turn = c.addCoordinate(ChainJoint::Type::Revolute, {}, n, k[0], first, k[0].name);
+        c.addMimic(ChainJoint::Type::Revolute, {Mat3::Identity(), mR * mF.e1}, n, turn, -1, k[0].name + "_turn_back");
+        return true;
+    }
 
 private:
     void refine(const std::vector<Vec3>& sub)
@@ -438,6 +480,17 @@ public:
     Json parameters() const override { return mF.toJson("center", "pole", "azimuth_zero", mR); }
     void setParameters(const Json& j) override { mR = mF.read(j, "center", "pole", "azimuth_zero"); }
     std::unique_ptr<TranslationManifold> clone() const override { return std::make_unique<SphereManifold>(*this); }
+    // Azimuth about the cap's axis, polar angle away from it, out along the radius, both turned back.
+    bool appendJoints(JointChain& c, const Coordinate* k, int first, std::string*) const override
+    {
+        const Vec3 n = mF.e1.cross(mF.e2), b = mF.a.cross(mF.e1).normalized();
+        c.addFixed({Mat3::Identity(), mF.p});
+        const int azimuth = c.addCoordinate(ChainJoint::Type::Revolute, {}, n, k[1], first + 1, k[1].name);
+        const int polar = c.addCoordinate(ChainJoint::Type::Revolute, {}, b, k[0], first, k[0].name);
+        c.addMimic(ChainJoint::Type::Revolute, {Mat3::Identity(), mR * mF.a}, b, polar, -1, k[0].name + "_turn_back");
+        c.addMimic(ChainJoint::Type::Revolute, {}, n, azimuth, -1, k[1].name + "_turn_back");
+        return true;
+    }
 
 private:
     AxisFrame mF;

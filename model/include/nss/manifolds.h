@@ -1,6 +1,7 @@
 #pragma once
 // The paper's translation manifolds (Table II, plus Sphere) and rotation manifolds (Table III, plus Fixed).
 #include "nss/coordinates.h"
+#include "nss/joint_chain.h"
 #include "nss/json_util.h"
 #include "nss/pose.h"
 
@@ -35,6 +36,9 @@ public:
     virtual Json parameters() const = 0;
     virtual void setParameters(const Json& j) = 0;
     virtual std::unique_ptr<TranslationManifold> clone() const = 0;
+    // Appends joints that move a frame over the bounded manifold (coordinates `first`... of the model,
+    // bounds `c`) and leave it in the fixed frame's orientation; false (and why) where no chain holds it.
+    virtual bool appendJoints(JointChain& chain, const Coordinate* c, int first, std::string* whyNot) const = 0;
 };
 
 // A set of rotations R of the constrained frame in the fixed frame, with chart coordinates.
@@ -55,6 +59,9 @@ public:
     virtual Json parameters() const = 0;
     virtual void setParameters(const Json& j) = 0;
     virtual std::unique_ptr<RotationManifold> clone() const = 0;
+    // Appends joints that turn a frame over the bounded manifold (coordinates `first`... of the model,
+    // bounds `c`), starting from the fixed frame's orientation; false (and why) where no chain holds it.
+    virtual bool appendJoints(JointChain& chain, const Coordinate* c, int first, std::string* whyNot) const = 0;
 };
 
 std::unique_ptr<TranslationManifold> makeTranslationManifold(const std::string& name);  // nullptr if unknown

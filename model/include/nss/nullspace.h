@@ -1,10 +1,12 @@
 #pragma once
 // A nullspace: a bounded set of relative poses (the constrained frame in the fixed frame) with a chart.
 #include "nss/coordinates.h"
+#include "nss/joint_chain.h"
 #include "nss/json_util.h"
 #include "nss/pose.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,10 @@ public:
     virtual Json parameters() const = 0;
     virtual void setParameters(const Json& j) = 0;
     virtual std::unique_ptr<NullspaceModel> clone() const = 0;
+    // The bounded nullspace as a chain of revolute and prismatic joints (mimic joints included), exactly:
+    // every joint value within the limits gives a pose of the set and every pose is reached. None (and
+    // why, in whyNot) for a model no such chain holds.
+    virtual std::optional<JointChain> jointChain(std::string* whyNot = nullptr) const = 0;
 
     // The nearest pose in the model (bounded: coordinates clamped to their ranges).
     Pose project(const Pose& x, bool bounded = true) const;
