@@ -10,6 +10,7 @@ add_library(nss_commands STATIC
   commands/solve_command.cpp
   commands/sequence_command.cpp
   commands/info_command.cpp
+  commands/export_command.cpp
 )
 target_include_directories(nss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/commands)
 target_link_libraries(nss_commands PUBLIC nss_model nss_solver CLI11::CLI11)

@@ -16,7 +16,7 @@
 
 namespace {
 
-const char* const kCommands[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve", "sequence", "render", "info"};
+const char* const kCommands[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve", "sequence", "render", "info", "export"};
 
 // The editor opens when no command is named: no arguments, or only existing files (a take, a
 // project...), and only where there is a display; otherwise the arguments are a command line (and a
@@ -56,7 +56,8 @@ int main(int argc, char** argv)
     app.footer("Without a command (or with files to open), nullspace-studio starts the editor.");
     Action actions[] = {addFitCommand(app), addSampleCommand(app), addDistanceCommand(app), addSynthCommand(app),
                         addMeshFitCommand(app), addRetargetCommand(app), addSolveCommand(app),
-                        addSequenceCommand(app), addRenderCommand(app, argc, argv), addInfoCommand(app)};
+                        addSequenceCommand(app), addRenderCommand(app, argc, argv), addInfoCommand(app),
+                        addExportCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

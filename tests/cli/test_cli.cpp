@@ -1,7 +1,9 @@
 // The command-line contract of INTERFACES.md, end to end: synth -> fit -> sample -> distance, exit codes,
 // one-line errors, atomic outputs.
 #include "../model/c3d_writer.h"
+#include "nss/ik.h"
 #include "nss/kinematics.h"
+#include "nss/robot_model.h"
 #include "nss/synth.h"
 #include "nss/mesh.h"
 #include "nss/objects.h"
@@ -293,6 +295,67 @@ TEST_F(Cli, UsageErrorsExitTwoAndNothingFitsExitsOne)
     EXPECT_EQ(none.status, 1);
     EXPECT_NE(none.err.find("no model explains"), std::string::npos) << none.err;
     EXPECT_FALSE(fs::exists(path("none.json")));
+}
+
+TEST_F(Cli, ExportedUrdfJointsAreTheSkillExactly)
+{
+    // Each of the six skills fitted, exported, and read back as a robot by the URDF loader (urdfdom): random
+    // joint values within the limits land in the skill, and its samples are reached by some joint values.
+    struct Demo
+    {
+        const char *skill, *fixed, *constrained;
+    };
+    const Demo demos[] = {{"grasp", "Cup", "Hand"},   {"place", "Table", "Bottle"},        {"move", "Table", "Cup"},
+                          {"pull", "Table", "Hand"},  {"mix", "Cup", "Spoon/tip"},         {"pour", "Cup", "Bottle"}};
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    nss::Rng rng(5);
+    for (const auto& d : demos) {
+        SCOPED_TRACE(d.skill);
+        ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/" + d.skill + ".csv --fixed " + d.fixed + " --constrained " +
+                      d.constrained + " --objects " + lib + " -o " + path("s.json")).status, 0);
+        Outcome e = run("export " + path("s.json") + " --format urdf --fixed-frame world -o " + path("s.urdf"));
+        ASSERT_EQ(e.status, 0) << e.err;
+        EXPECT_NE(e.err.find("(exact)"), std::string::npos) << e.err;
+        const nss::Skill skill = nss::readSkillFile(path("s.json"));
+        const nss::RobotModel robot = nss::loadUrdf(path("s.urdf"));
+        EXPECT_TRUE(robot.warnings.empty());
+        const nss::KinematicChain chain = nss::makeChain(robot, "world", skill.constrained);
+        ASSERT_EQ(chain.dof(), skill.nullspace->dof());
+        const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+        for (int k = 0; k < 100; ++k) {
+            Eigen::VectorXd q(chain.dof());
+            for (int i = 0; i < chain.dof(); ++i)
+                q[i] = std::isfinite(lo[i]) ? std::uniform_real_distribution<double>(lo[i], hi[i])(rng)
+                                            : std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);  // continuous
+            const nss::PoseResidual r = skill.nullspace->residual(nss::forwardKinematics(chain, q));
+            ASSERT_LT(r.translation, 1e-9);
+            ASSERT_LT(r.rotation, 1e-9);
+        }
+        for (int k = 0; k < 50; ++k) {
+            const nss::Pose target = skill.nullspace->sample(rng);
+            nss::IkOptions ik;
+            ik.tolerance = 1e-10;
+            ik.timeoutMs = 50;
+            const nss::IkResult reached = nss::solveIk(chain, target, chain.midpoint(), ik);
+            ASSERT_TRUE(reached.solved) << "sample " << k;
+            for (int i = 0; i < chain.dof(); ++i) EXPECT_TRUE(reached.q[i] >= lo[i] - 1e-12 && reached.q[i] <= hi[i] + 1e-12);
+        }
+    }
+    // A model no joint chain holds is refused, naming it, and nothing is written.
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand -o " + path("g.json")).status, 0);
+    nss::Json doc = nss::readJsonFile(path("g.json"));
+    auto box = nss::makeModel("point×so3");
+    std::vector<nss::Pose> poses;
+    for (int i = 0; i < 20; ++i) poses.push_back({nss::expSO3(nss::Vec3(0.1 * i, 0.02 * i, -0.03 * i)), nss::Vec3(0.1, 0, 0.2)});
+    box->fit(poses, true);
+    box->setBoundsFrom(poses);
+    doc["nullspace"] = box->toJson();
+    std::ofstream(path("box.json")) << doc.dump(2);
+    Outcome refused = run("export " + path("box.json") + " --format urdf -o " + path("box.urdf"));
+    EXPECT_EQ(refused.status, 1) << refused.err;
+    EXPECT_NE(refused.err.find("point×so3 nullspace cannot be exported as URDF joints: its rotation bounds are a box of rotation vectors"),
+              std::string::npos) << refused.err;
+    EXPECT_FALSE(fs::exists(path("box.urdf")));
 }
 
 TEST_F(Cli, BundledDemosAreReproducibleAndFitAsThePaperSays)

@@ -137,7 +137,9 @@ TEST(WayBack, EveryRebuildableModelWithRandomObjectGeometriesOfEitherSense)
             const InferenceContext bare{"Cup", "Hand", {}, {}, nullptr};
             ObjectLibrary lib;
             lib.file = "random-objects.json";
-            lib.objects = {ObjectDef{"cup", "Cup", "", "m", false, {}}, ObjectDef{"hand", "Hand", "", "m", false, {}}};
+            lib.objects.resize(2);
+            lib.objects[0].name = "cup", lib.objects[0].body = "Cup";
+            lib.objects[1].name = "hand", lib.objects[1].body = "Hand";
             int k = 0;
             for (const auto& c : inferConstraints(*fitted, bare).constraints)
                 for (const GeometryRef* r : {&c.constrained, &c.fixed}) {

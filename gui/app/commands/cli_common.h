@@ -22,6 +22,7 @@ Action addRetargetCommand(CLI::App& app);
 Action addSolveCommand(CLI::App& app);
 Action addSequenceCommand(CLI::App& app);
 Action addInfoCommand(CLI::App& app);
+Action addExportCommand(CLI::App& app);
 
 // Parses n comma-separated numbers (locale-independent); throws std::invalid_argument naming `what`.
 std::vector<double> parseNumbers(const std::string& text, size_t n, const std::string& what);
