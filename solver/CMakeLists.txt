@@ -8,6 +8,7 @@ add_library(nss_solver
   src/kinematics.cpp
   src/priority_solver.cpp
   src/robot_files.cpp
+  src/robot_setup.cpp
   src/skill_export.cpp
   src/skill_solver.cpp
   src/task_sequence.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 namespace nss {
 
@@ -130,6 +131,24 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
     if (!best.solved && o.searches > 0)
         searchNullspace(chain, world, skill, fixedPose, seed, rng, o, seedSolves, seedSolves ? o.searches : 4 * o.searches, best);
     return best;
+}
+
+SkillSolveRun solveSkillPoses(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                              const Pose& fixedPose, long count, unsigned long long seed, const SkillSolveOptions& options)
+{
+    if (count <= 0) throw std::invalid_argument("the number of solutions must be positive");
+    Rng rng(seed);
+    Eigen::VectorXd from = chain.midpoint();
+    SkillSolveRun run;
+    for (long i = 0; i < count; ++i) {
+        SkillSolution s = solveSkillPose(chain, world, skill, fixedPose, from, rng, options);
+        for (const auto& [why, n] : s.rejected) run.rejected[why] += n;
+        if (!s.solved) continue;
+        from = s.q;
+        run.bySearch += s.bySearch;
+        run.solutions.push_back(std::move(s));
+    }
+    return run;
 }
 
 } // namespace nss

@@ -3,8 +3,7 @@
 #include "cli_common.h"
 
 #include "nss/collision.h"
-#include "nss/collision_matrix.h"
-#include "nss/robot_files.h"
+#include "nss/robot_setup.h"
 #include "nss/error.h"
 #include "nss/ik.h"
 #include "nss/skill_solver.h"
@@ -44,38 +43,29 @@ int runSolve(const SolveArgs& a)
     Skill skill = readSkillFile(a.skill);
     const std::unique_ptr<NullspaceModel> rebuilt = a.fromConstraints ? skill.nullspaceFromConstraints() : nullptr;
     const NullspaceModel& nullspace = rebuilt ? *rebuilt : *skill.nullspace;
-    const RobotModel robot = loadUrdf(a.robot, {a.packagePaths});
-    for (const auto& w : robot.warnings) std::cerr << a.robot << ": warning: " << w << "\n";
-    CollisionMatrixOptions matrixOptions;
-    matrixOptions.srdf = a.srdf.empty() ? findSrdf(a.robot, robot.name) : std::optional<std::string>(a.srdf);
-    if (matrixOptions.srdf && a.srdf.empty()) std::cerr << a.robot << ": using the SRDF " << *matrixOptions.srdf << "\n";
-    const AllowedCollisions allowed = robotAllowedCollisions(robot, matrixOptions);
-    const Pose tcp = a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp");
+    RobotSetupOptions ro;
+    ro.urdf = a.robot;
+    ro.srdf = a.srdf;
+    ro.base = a.base;
+    ro.tip = a.tip;
+    ro.packagePaths = a.packagePaths;
+    ro.tcp = a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp");
     const Pose fixedPose = parsePose(a.fixedPose, "--fixed-pose");
-    const KinematicChain chain = makeChain(robot, a.base, a.tip, tcp);
-    const std::vector<SceneObject> scene = a.scene.empty() ? std::vector<SceneObject>{} : readScene(a.scene);
-    const CollisionWorld world(chain, scene, &allowed);
-    for (const auto& w : world.warnings()) std::cerr << a.robot << ": warning: " << w << "\n";
+    if (!a.scene.empty()) ro.scene = readScene(a.scene);
+    const RobotSetup robot(ro);
+    for (const auto& w : robot.warnings()) std::cerr << w << "\n";
+    if (robot.srdfFound()) std::cerr << a.robot << ": using the SRDF " << *robot.srdfFound() << "\n";
 
-    Rng rng(a.seed);
-    Eigen::VectorXd seed = chain.midpoint();
-    std::string out;
-    for (const auto& n : chain.variableNames()) out += n + ",";
-    out += "x,y,z,qx,qy,qz,qw\n";
-    std::map<std::string, long> reasons;
-    long solved = 0, bySearch = 0;
     SkillSolveOptions so;
     so.attempts = a.attempts;
     so.searches = a.searches;
-    for (long i = 0; i < a.count; ++i) {
-        SkillSolution s = solveSkillPose(chain, world, nullspace, fixedPose, seed, rng, so);
-        for (const auto& [why, n] : s.rejected) reasons[why] += n;
-        if (!s.solved) continue;
-        out += formatSolutionRow(s.q, s.reached);
-        seed = s.q;  // the next pose starts from this one: least motion between solutions
-        ++solved;
-        bySearch += s.bySearch;
-    }
+    const SkillSolveRun run = solveSkillPoses(robot.chain(), robot.world(), nullspace, fixedPose, a.count, a.seed, so);
+    std::string out;
+    for (const auto& n : robot.chain().variableNames()) out += n + ",";
+    out += "x,y,z,qx,qy,qz,qw\n";
+    for (const auto& s : run.solutions) out += formatSolutionRow(s.q, s.reached);
+    const long solved = long(run.solutions.size()), bySearch = run.bySearch;
+    const auto& reasons = run.rejected;
     if (solved > 0) emit(a.output, out);
     for (const auto& [why, n] : reasons) std::cerr << "rejected " << n << " sampled pose(s): " << why << "\n";
     std::cerr << solved - bySearch << " solved from sampled poses, " << bySearch << " by the nullspace search\n";

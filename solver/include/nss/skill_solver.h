@@ -7,6 +7,7 @@
 #include "nss/nullspace.h"
 
 #include <map>
+#include <vector>
 #include <string>
 
 namespace nss {
@@ -46,5 +47,16 @@ std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world
 // Sampled poses solved by IK; where none is feasible, the nullspace search (options.searches).
 SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                              const Pose& fixedPose, const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& options = {});
+
+// `count` solutions asked of a skill, each solve starting from the last solution (least motion between
+// them; the first from the limits' middle): what `solve` writes and the Python module returns.
+struct SkillSolveRun
+{
+    std::vector<SkillSolution> solutions;  // the solved ones, in order
+    std::map<std::string, long> rejected;  // why sampled poses failed, over all the solves
+    long bySearch = 0;                     // solutions the nullspace search found
+};
+SkillSolveRun solveSkillPoses(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                              const Pose& fixedPose, long count, unsigned long long seed, const SkillSolveOptions& options = {});
 
 } // namespace nss
