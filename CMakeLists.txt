@@ -24,7 +24,7 @@ find_package(tinyxml2 REQUIRED)
 option(NSS_SANITIZE "Build our targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NSS_FUZZ "Build the libFuzzer targets (clang; the core only)" OFF)
 option(NSS_BUILD_EDITOR "Build the editor (Qt5 Widgets, OpenSceneGraph) and the render command" ON)
-option(NSS_BUILD_PYTHON "Build the Python module nullspace_studio (pybind11)" OFF)
+option(NSS_BUILD_PYTHON "Build the Python module nullspace_studio (pybind11)" ON)
 # The core and solver are shared libraries by default: an installed package links them without
 # bringing assimp, urdfdom, FCL or NLopt into its own link line.
 option(BUILD_SHARED_LIBS "Build nss_model and nss_solver as shared libraries" ON)

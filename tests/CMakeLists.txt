@@ -94,3 +94,11 @@ set_tests_properties(package_installs_and_runs PROPERTIES TIMEOUT 600 RUN_SERIAL
 add_test(NAME headless_build_links_no_gui
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_headless.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(headless_build_links_no_gui PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE)
+
+# The Python module (pytest with Debian's python3-pytest): against the commands, from the build tree.
+if(NSS_BUILD_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NSS_DEMOS=${PROJECT_SOURCE_DIR}/resources/demos;NSS_ROBOTS=${PROJECT_SOURCE_DIR}/robots;NSS_EXE=$<TARGET_FILE:nullspace-studio>;NSS_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache")
+endif()

@@ -1,5 +1,8 @@
 #include "nss/fit_job.h"
 
+#include "nss/marker_bodies.h"
+#include "nss/take_io.h"
+
 #include "nss/error.h"
 #include "nss/json_util.h"
 #include "nss/segments.h"
@@ -95,6 +98,20 @@ Segmentation detectDemonstrations(const std::vector<const Recording*>& takes, co
                                  req.constrained.offset));
     }
     return detectSegments(all, rate > 0 ? rate : 120, req.selection, req.detection);
+}
+
+std::vector<Recording> readTakesForFit(const std::vector<std::string>& paths, const FitRequest& request, bool zUpToYUp)
+{
+    TakeReadOptions o;
+    o.zUpToYUp = zUpToYUp;
+    o.markers = request.objects && hasMarkerBodies(*request.objects);  // bodies built from markers need them
+    if (!o.markers) o.bodies = {request.fixed.body, request.constrained.body};  // only the two bodies in memory
+    std::vector<Recording> takes;
+    for (const auto& path : paths) {
+        takes.push_back(readTake(path, o));
+        if (o.markers) addMarkerBodies(takes.back(), *request.objects);
+    }
+    return takes;
 }
 
 FitOutcome runFit(const std::vector<const Recording*>& takes, const FitRequest& req)

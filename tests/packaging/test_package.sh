@@ -34,6 +34,13 @@ run_installed() {  # root-of-tree
     [ -f "$1/share/mime/packages/nullspace-studio.xml" ] || fail "MIME type missing"
     [ -f "$1/share/doc/nullspace-studio/copyright" ] || fail "copyright missing"
     consumer "$1"
+    # The Python module from the install (not the build tree), finding the libraries beside it.
+    PYTHONPATH="$1/lib/python3/dist-packages" /usr/bin/python3 -c "
+import nullspace_studio as n, sys
+assert n.__file__.startswith('$1'), n.__file__
+s = n.Skill.load('$T/grasp.skill.json')
+assert s.model == 'cylindrical' and s.sample(4, seed=1).shape == (4, 7)
+" || fail "the installed Python module"
 }
 
 # A lab's own project against the installed libraries: CMake's find_package, then pkg-config alone.
@@ -65,8 +72,8 @@ run_installed "$T/prefix"
 (cd "$BUILD" && cpack -G DEB -B "$T/cpack" >/dev/null) || fail "cpack"
 v=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$BUILD/CMakeCache.txt")
 app="$T/cpack/nullspace-studio_${v}_amd64.deb" lib="$T/cpack/libnullspace-studio0_${v}_amd64.deb"
-dev="$T/cpack/nullspace-studio-dev_${v}_amd64.deb"
-for d in "$app" "$lib" "$dev"; do [ -f "$d" ] || fail "cpack made no $(basename "$d"): $(ls "$T/cpack")"; done
+dev="$T/cpack/nullspace-studio-dev_${v}_amd64.deb" py="$T/cpack/python3-nullspace-studio_${v}_amd64.deb"
+for d in "$app" "$lib" "$dev" "$py"; do [ -f "$d" ] || fail "cpack made no $(basename "$d"): $(ls "$T/cpack")"; done
 dpkg-deb -f "$app" Depends | grep -q "libqt5widgets5" || fail "Depends from dpkg-shlibdeps lacks Qt: $(dpkg-deb -f "$app" Depends)"
 dpkg-deb -f "$app" Depends | grep -q "libopenscenegraph" || fail "Depends lacks OpenSceneGraph"
 dpkg-deb -f "$app" Depends | grep -q "libnullspace-studio0 (= $v)" || fail "the application does not depend on its libraries"
@@ -75,6 +82,8 @@ if dpkg-deb -f "$lib" Depends | grep -q "libqt5"; then fail "the libraries depen
 dpkg-deb -f "$dev" Depends | grep -q "libeigen3-dev" || fail "-dev lacks Eigen"
 dpkg-deb -c "$lib" | grep -q "libnullspace-studio-model.so.0" || fail "the libraries' package lacks the core"
 dpkg-deb -c "$dev" | grep -q "NullspaceStudioConfig.cmake" || fail "-dev lacks the CMake package"
+dpkg-deb -f "$py" Depends | grep -q "python3-numpy" || fail "the Python package does not depend on NumPy"
+dpkg-deb -c "$py" | grep -q "usr/lib/python3/dist-packages/nullspace_studio/_core" || fail "the Python package lacks the module"
 for d in "$T"/cpack/*.deb; do
     dpkg-deb -c "$d" | grep -q "usr/share/doc/$(dpkg-deb -f "$d" Package)/copyright" || fail "$(basename "$d") has no copyright"
     dpkg-deb -x "$d" "$T/deb"

@@ -78,16 +78,7 @@ int runFit(const FitArgs& a)
             throw std::invalid_argument("--frames names take " + std::to_string(r.take + 1) + " but only " +
                                         std::to_string(a.takes.size()) + " were given");
 
-    TakeReadOptions readOpt;
-    readOpt.zUpToYUp = a.zUp;
-    readOpt.bodies = {req.fixed.body, req.constrained.body};  // a fit holds only its two bodies in memory
-    readOpt.markers = lib && hasMarkerBodies(*lib);  // bodies built from markers need them
-    if (readOpt.markers) readOpt.bodies.clear();
-    std::vector<Recording> recordings;
-    for (const auto& path : a.takes) {
-        recordings.push_back(readTake(path, readOpt));
-        if (lib && hasMarkerBodies(*lib)) addMarkerBodies(recordings.back(), *lib);
-    }
+    const std::vector<Recording> recordings = readTakesForFit(a.takes, req, a.zUp);
     std::vector<const Recording*> takes;
     for (const auto& r : recordings) takes.push_back(&r);
     FitOutcome out;

@@ -52,6 +52,10 @@ struct FitOutcome
     const CandidateFit* best() const { return selection.best(); }
 };
 
+// The takes a fit reads, as `fit` reads them: only the request's two bodies (every track when the object
+// library builds bodies from markers, which are then added). Throws InputError naming the file.
+std::vector<Recording> readTakesForFit(const std::vector<std::string>& paths, const FitRequest& request, bool zUpToYUp);
+
 // Runs the fit. Throws InputError (missing body, range outside a take), JobError (too few poses, no
 // demonstration found) or Cancelled (from the selection's progress callback). No accepted model is
 // not an error: best() is null and the candidates say how close each came.

@@ -1,0 +1,74 @@
+#include "conversions.h"
+
+#include "nss/error.h"
+
+#include <cmath>
+#include <string>
+
+namespace nss::python {
+
+std::vector<Pose> posesFromArray(const Array& rows)
+{
+    const bool single = rows.ndim() == 1;
+    if (!(single ? rows.shape(0) == 7 : rows.ndim() == 2 && rows.shape(1) == 7))
+        throw py::value_error("poses must be an array of shape (n, 7): rows x, y, z, qx, qy, qz, qw");
+    const py::ssize_t n = single ? 1 : rows.shape(0);
+    const double* d = rows.data();
+    std::vector<Pose> poses;
+    poses.reserve(size_t(n));
+    for (py::ssize_t i = 0; i < n; ++i) {
+        const double* r = d + 7 * i;
+        for (int k = 0; k < 7; ++k)
+            if (!std::isfinite(r[k])) throw py::value_error("poses row " + std::to_string(i) + ": a value is not finite");
+        const Quat q(r[6], r[3], r[4], r[5]);
+        if (q.norm() < 1e-9) throw py::value_error("poses row " + std::to_string(i) + ": the quaternion has no length");
+        poses.push_back(Pose::fromQuat(q.normalized(), Vec3(r[0], r[1], r[2])));
+    }
+    return poses;
+}
+
+Pose poseFromSequence(const py::object& row, const char* what)
+{
+    const Array a = Array::ensure(row);
+    if (!a || a.ndim() != 1 || a.shape(0) != 7)
+        throw py::value_error(std::string(what) + " must be 7 numbers: x, y, z, qx, qy, qz, qw");
+    return posesFromArray(a).front();
+}
+
+Array posesToArray(const std::vector<Pose>& poses)
+{
+    Array out({py::ssize_t(poses.size()), py::ssize_t(7)});
+    double* d = out.mutable_data();
+    for (size_t i = 0; i < poses.size(); ++i) {
+        Quat q = poses[i].quat();
+        if (q.w() < 0) q.coeffs() = -q.coeffs();  // the same rotation, written with qw >= 0 as the commands do
+        const double row[7] = {poses[i].t.x(), poses[i].t.y(), poses[i].t.z(), q.x(), q.y(), q.z(), q.w()};
+        std::copy(row, row + 7, d + 7 * i);
+    }
+    return out;
+}
+
+py::object jsonToPython(const Json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+Json pythonToJson(const py::handle& o)
+{
+    const std::string text = py::module_::import("json").attr("dumps")(o).cast<std::string>();
+    return Json::parse(text);
+}
+
+void registerExceptions(py::module_& m)
+{
+    static py::exception<InputError> input(m, "InputError", PyExc_ValueError);
+    static py::exception<JobError> job(m, "JobError", PyExc_RuntimeError);
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const InputError& e) {
+            PyErr_SetString(input.ptr(), e.message().c_str());
+        } catch (const JobError& e) {
+            PyErr_SetString(job.ptr(), e.what());
+        }
+    });
+}
+
+} // namespace nss::python

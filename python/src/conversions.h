@@ -1,0 +1,29 @@
+#pragma once
+// Between Python and the core: pose rows (x, y, z, qx, qy, qz, qw) as NumPy arrays, JSON documents as
+// Python objects, and our errors as the module's exceptions.
+#include "nss/json_util.h"
+#include "nss/pose.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <vector>
+
+namespace nss::python {
+
+namespace py = pybind11;
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// An (n, 7) array (or one row of 7) as poses; ValueError naming the row for a wrong shape, a value that is
+// not finite or a quaternion of zero length.
+std::vector<Pose> posesFromArray(const Array& rows);
+Pose poseFromSequence(const py::object& row, const char* what);
+Array posesToArray(const std::vector<Pose>& poses);
+
+py::object jsonToPython(const Json& j);
+Json pythonToJson(const py::handle& o);
+
+// InputError (a file's FILE:LINE message) and JobError (the job cannot be done) as Python exceptions.
+void registerExceptions(py::module_& m);
+
+} // namespace nss::python

@@ -1,0 +1,144 @@
+"""The Python module against the commands: the same inputs and seed give the same results, edits rebuild
+the nullspace, bad input raises with the FILE:LINE message. Run by ctest (PYTHONPATH=build/python; the
+demos, robots and the executable passed in the environment)."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import nullspace_studio as nss
+
+DEMOS = os.environ["NSS_DEMOS"]
+ROBOTS = os.environ["NSS_ROBOTS"]
+EXE = os.environ["NSS_EXE"]
+OBJECTS = os.path.join(DEMOS, "..", "objects", "objects.json")
+CUP_POSE = [0.3, 0, 0.15, 0.7071068, 0, 0, 0.7071068]
+
+
+def cli(*args):
+    r = subprocess.run([EXE, *map(str, args)], capture_output=True, text=True, env=dict(os.environ, DISPLAY=""))
+    assert r.returncode == 0, r.stderr
+    return r
+
+
+def csv_rows(path):
+    return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+@pytest.fixture(scope="module")
+def grasp(tmp_path_factory):
+    path = tmp_path_factory.mktemp("skill") / "grasp.skill.json"
+    cli("fit", os.path.join(DEMOS, "grasp.csv"), "--fixed", "Cup", "--constrained", "Hand", "--objects", OBJECTS, "-o", path)
+    return path
+
+
+def test_a_take_reads_with_its_bodies_and_gaps():
+    take = nss.read_take(os.path.join(DEMOS, "grasp.csv"))
+    assert take.format == "motive-csv"
+    assert set(take.bodies) == {"Cup", "Hand"}
+    cup = take.body("Cup")
+    assert cup.shape == (take.frame_count, 7)
+    tracked = ~np.isnan(cup).any(axis=1)
+    assert tracked.sum() > 0.9 * take.frame_count
+    assert np.allclose(np.linalg.norm(cup[tracked, 3:], axis=1), 1)
+    assert take.times.shape == (take.frame_count,)
+    with pytest.raises(KeyError, match="no rigid body 'Teapot'"):
+        take.body("Teapot")
+
+
+def test_fit_from_a_take_is_the_commands_fit(grasp, tmp_path):
+    skill = nss.fit(os.path.join(DEMOS, "grasp.csv"), fixed="Cup", constrained="Hand", objects=OBJECTS)
+    assert skill.model == "cylindrical" and skill.dof == 2
+    assert (skill.fixed, skill.constrained) == ("Cup", "Hand")
+    from_cli = nss.Skill.load(grasp)
+    for mine, theirs in zip(skill.coordinates, from_cli.coordinates):
+        assert mine["name"] == theirs["name"]
+        assert mine["min"] == pytest.approx(theirs["min"], abs=1e-12)
+        assert mine["max"] == pytest.approx(theirs["max"], abs=1e-12)
+    skill.save(tmp_path / "again.skill.json")
+    assert nss.Skill.load(tmp_path / "again.skill.json").model == "cylindrical"
+
+
+def test_sample_gives_the_commands_poses_for_the_same_seed(grasp, tmp_path):
+    skill = nss.Skill.load(grasp)
+    mine = skill.sample(200, seed=42)
+    cli("sample", grasp, "--count", 200, "--seed", 42, "-o", tmp_path / "poses.csv")
+    assert mine.shape == (200, 7)
+    assert np.array_equal(mine, csv_rows(tmp_path / "poses.csv"))
+    assert not np.array_equal(mine, skill.sample(200, seed=43))
+
+
+def test_distance_and_project_mean_what_the_command_means(grasp, tmp_path):
+    skill = nss.Skill.load(grasp)
+    poses = skill.sample(50, seed=3)
+    shifted = poses.copy()
+    shifted[:, 0] += 0.05  # 5 cm off the cylinder sideways, most of the time
+    np.savetxt(tmp_path / "p.csv", shifted, delimiter=",", header="x,y,z,qx,qy,qz,qw", comments="", fmt="%.17g")
+    cli("distance", grasp, tmp_path / "p.csv", "-o", tmp_path / "d.csv")
+    d = skill.distance(shifted)
+    assert d.shape == (50, 2)
+    assert np.allclose(d, csv_rows(tmp_path / "d.csv"), atol=1e-12)
+    assert np.all(skill.distance(poses) < 1e-9)
+    assert d[:, 0].max() > 0.01
+    projected = skill.project(shifted)
+    assert np.all(skill.distance(projected) < 1e-9)
+
+
+def test_an_edited_constraint_rebuilds_a_narrower_nullspace(grasp):
+    skill = nss.Skill.load(grasp)
+    constraints = skill.constraints
+    distance = next(c for c in constraints if c["type"] == "Distance" and "range" in c)
+    lo, hi = distance["range"]
+    distance["range"] = [lo + (hi - lo) / 3, hi - (hi - lo) / 3]
+    skill.constraints = constraints
+    assert distance in skill.constraints
+    rebuilt = skill.from_constraints()
+    assert rebuilt.model == "cylindrical"
+    before = {c["name"]: c["max"] - c["min"] for c in nss.Skill.load(grasp).coordinates}
+    after = {c["name"]: c["max"] - c["min"] for c in rebuilt.coordinates}
+    assert after["h"] == pytest.approx(before["h"] / 3, rel=1e-4)  # the derived geometry is fitted, not exact
+    assert after["theta"] == pytest.approx(before["theta"], rel=1e-4)
+    with pytest.raises(ValueError, match=r"constraints\[0\]"):
+        skill.constraints = [{"type": "Sideways"}]
+
+
+def test_solve_gives_the_commands_solutions_for_the_same_seed(grasp, tmp_path):
+    skill = nss.Skill.load(grasp)
+    ur5 = os.path.join(ROBOTS, "ur5", "ur5.urdf")
+    mine = nss.solve(skill, ur5, "base_link", "tool0", CUP_POSE, count=5, seed=9, search=0)
+    cli("solve", grasp, "--robot", ur5, "--base", "base_link", "--tip", "tool0", "--fixed-pose", ",".join(map(str, CUP_POSE)),
+        "--count", 5, "--seed", 9, "--search", 0, "-o", tmp_path / "sol.csv")
+    theirs = csv_rows(tmp_path / "sol.csv")
+    assert len(mine) == len(theirs) > 0
+    assert mine.joint_names[0] == "shoulder_pan_joint"
+    assert np.allclose(mine.joints, theirs[:, :6], atol=1e-12)
+    assert np.allclose(mine.reached, theirs[:, 6:], atol=1e-12)
+    assert np.all(skill.distance(mine.reached) < 1e-4)
+
+
+def test_the_urdf_export_is_the_commands(grasp, tmp_path):
+    cli("export", grasp, "--format", "urdf", "-o", tmp_path / "g.urdf")
+    assert nss.Skill.load(grasp).export_urdf() == (tmp_path / "g.urdf").read_text()
+
+
+def test_bad_input_raises_with_the_file_and_line(grasp, tmp_path):
+    bad = tmp_path / "bad.skill.json"
+    bad.write_text('{\n  "format": "nullspace-studio.skill",\n  "version": 1,\n  "nullspace": \n}\n')
+    with pytest.raises(nss.InputError, match=r"bad\.skill\.json:5: "):
+        nss.Skill.load(bad)
+    take = tmp_path / "take.csv"
+    take.write_text("Format Version,1.23\n")
+    with pytest.raises(nss.InputError, match=r"take\.csv:\d+: "):
+        nss.read_take(take)
+    skill = nss.Skill.load(grasp)
+    with pytest.raises(ValueError, match=r"shape \(n, 7\)"):
+        skill.distance(np.zeros((3, 6)))
+    with pytest.raises(ValueError, match="row 1: a value is not finite"):
+        skill.distance(np.array([[0, 0, 0, 0, 0, 0, 1], [np.nan, 0, 0, 0, 0, 0, 1]]))
+    with pytest.raises(nss.JobError, match=r"too few relative poses to fit \(4\)"):
+        nss.fit(os.path.join(DEMOS, "grasp.csv"), fixed="Cup", constrained="Hand", frames=[(1000, 1003)])
+    with pytest.raises(nss.InputError, match=r"grasp\.csv: frame range 1-3 is outside the take"):
+        nss.fit(os.path.join(DEMOS, "grasp.csv"), fixed="Cup", constrained="Hand", frames="1-3")
+    with pytest.raises(nss.InputError, match="Teapot"):
+        nss.fit(os.path.join(DEMOS, "grasp.csv"), fixed="Teapot", constrained="Hand")
