@@ -10,6 +10,7 @@ add_library(nss_solver
   src/robot_files.cpp
   src/robot_setup.cpp
   src/skill_export.cpp
+  src/skill_export_regions.cpp
   src/skill_solver.cpp
   src/task_sequence.cpp
   src/urdf_loader.cpp

@@ -151,6 +151,28 @@ void bindSkill(py::module_& m)
             py::arg("fixed_frame") = "", py::arg("constrained_frame") = "",
             "The URDF of the nullspace as virtual joints (as `export --format urdf`). Raises JobError for a model "
             "no joint chain holds.")
+        .def(
+            "export_tsr",
+            [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
+                UrdfExportOptions o;
+                o.fixedLink = fixedLink.empty() ? s.fixed : fixedLink;
+                o.constrainedLink = constrainedLink.empty() ? s.constrained : constrainedLink;
+                py::gil_scoped_release free;
+                return skillTsr(*s.nullspace, o).text;
+            },
+            py::arg("fixed_frame") = "", py::arg("constrained_frame") = "",
+            "The Task Space Region JSON (as `export --format tsr`): exact, or an outer approximation stating its error.")
+        .def(
+            "export_moveit",
+            [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
+                UrdfExportOptions o;
+                o.fixedLink = fixedLink.empty() ? s.fixed : fixedLink;
+                o.constrainedLink = constrainedLink.empty() ? s.constrained : constrainedLink;
+                py::gil_scoped_release free;
+                return skillMoveItConstraints(*s.nullspace, o).text;
+            },
+            py::arg("fixed_frame") = "", py::arg("constrained_frame") = "",
+            "moveit_msgs/Constraints YAML (as `export --format moveit`): an outer approximation stating its error.")
         .def("__repr__", [](const Skill& s) {
             return "<nullspace_studio.Skill " + s.nullspace->name() + " of " + s.constrained + " in " + s.fixed + ">";
         });

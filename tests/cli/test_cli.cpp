@@ -4,6 +4,7 @@
 #include "nss/ik.h"
 #include "nss/kinematics.h"
 #include "nss/robot_model.h"
+#include "nss/skill_export.h"
 #include "nss/synth.h"
 #include "nss/mesh.h"
 #include "nss/objects.h"
@@ -356,6 +357,131 @@ TEST_F(Cli, ExportedUrdfJointsAreTheSkillExactly)
     EXPECT_NE(refused.err.find("point×so3 nullspace cannot be exported as URDF joints: its rotation bounds are a box of rotation vectors"),
               std::string::npos) << refused.err;
     EXPECT_FALSE(fs::exists(path("box.urdf")));
+}
+
+namespace {
+
+// The numbers after `key:` on the first line holding it from `from` on (a flow-style YAML value).
+std::vector<double> yamlNumbers(const std::string& text, const std::string& key, size_t& from)
+{
+    const size_t at = text.find(key + ":", from);
+    if (at == std::string::npos) return {};
+    const size_t end = text.find('\n', at);
+    from = end;
+    std::vector<double> v;
+    std::string line = text.substr(at + key.size() + 1, end - at - key.size() - 1);
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    for (size_t i = 0; i < line.size();) {
+        const size_t j = line.find_first_of("-0123456789.", i);
+        if (j == std::string::npos) break;
+        if (j > 0 && std::isalpha(static_cast<unsigned char>(line[j - 1]))) { i = j + 1; continue; }
+        size_t used = 0;
+        v.push_back(std::stod(line.substr(j), &used));
+        i = j + used;
+    }
+    return v;
+}
+
+nss::Pose poseOf(const nss::Json& rowMajor)
+{
+    nss::Pose p;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) p.R(r, c) = rowMajor[size_t(4 * r + c)].get<double>();
+        p.t[r] = rowMajor[size_t(4 * r + 3)].get<double>();
+    }
+    return p;
+}
+
+} // namespace
+
+TEST_F(Cli, ExportedRegionsHoldTheSkillWithinTheirStatedError)
+{
+    // TSR and MoveIt constraints for the six skills, read back as a planner would: poses drawn over the
+    // region lie within the stated error of the skill, and the skill's own samples lie in the region.
+    struct Demo
+    {
+        const char *skill, *fixed, *constrained;
+        bool exactTsr;
+    };
+    const Demo demos[] = {{"grasp", "Cup", "Hand", true},     {"pour", "Cup", "Bottle", true},   {"place", "Table", "Bottle", false},
+                          {"move", "Table", "Cup", false},    {"mix", "Cup", "Spoon/tip", false}, {"pull", "Table", "Hand", false}};
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    nss::Rng rng(17);
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    for (const auto& d : demos) {
+        SCOPED_TRACE(d.skill);
+        ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/" + d.skill + ".csv --fixed " + d.fixed + " --constrained " +
+                      d.constrained + " --objects " + lib + " -o " + path("s.json")).status, 0);
+        const nss::Skill skill = nss::readSkillFile(path("s.json"));
+        // TSR: T0_w * [R(rpy), xyz] * Tw_e over the box Bw.
+        Outcome e = run("export " + path("s.json") + " --format tsr -o " + path("s.tsr.json"));
+        ASSERT_EQ(e.status, 0) << e.err;
+        const nss::Json tsr = nss::readJsonFile(path("s.tsr.json"));
+        EXPECT_EQ(tsr["approximation"] == "exact", d.exactTsr) << e.err;
+        EXPECT_NE(e.err.find(d.exactTsr ? ": exact" : "outer approximation, largest error"), std::string::npos) << e.err;
+        const nss::Pose T0w = poseOf(tsr["T0_w"]), Twe = poseOf(tsr["Tw_e"]);
+        double B[6][2];
+        for (int k = 0; k < 6; ++k) B[k][0] = tsr["Bw"][size_t(k)][0].get<double>(), B[k][1] = tsr["Bw"][size_t(k)][1].get<double>();
+        const double errM = tsr["max_error_m"].get<double>(), errRad = tsr["max_error_rad"].get<double>();
+        if (d.exactTsr) {
+            EXPECT_TRUE(errM < 1e-9 && errRad < 1e-9);
+        }
+        for (int i = 0; i < 2000; ++i) {
+            double b[6];
+            for (int k = 0; k < 6; ++k) b[k] = uniform(B[k][0], B[k][1]);
+            const nss::Mat3 R = nss::rotAxis(nss::Vec3::UnitZ(), b[5]) * nss::rotAxis(nss::Vec3::UnitY(), b[4]) * nss::rotAxis(nss::Vec3::UnitX(), b[3]);
+            const nss::PoseResidual r = skill.nullspace->residual(T0w * nss::Pose{R, nss::Vec3(b[0], b[1], b[2])} * Twe);
+            ASSERT_LE(r.translation, 1.05 * errM + 1e-9);
+            ASSERT_LE(r.rotation, 1.05 * errRad + 1e-9);
+        }
+        int inside = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const nss::Pose w = T0w.inverse() * skill.nullspace->sample(rng) * Twe.inverse();
+            const nss::Vec3 rpy = nss::urdfRpy(w.R);
+            bool in = true;
+            for (int k = 0; k < 6; ++k) {
+                double v = k < 3 ? w.t[k] : rpy[k - 3];
+                if (k >= 3) v -= 2 * M_PI * std::round((v - 0.5 * (B[k][0] + B[k][1])) / (2 * M_PI));
+                in = in && v >= B[k][0] - 1e-9 && v <= B[k][1] + 1e-9;
+            }
+            inside += in;
+        }
+        EXPECT_GE(inside, 1998);
+        // MoveIt: the link's origin in the oriented box, its rotation vector from the target within the tolerances.
+        Outcome m = run("export " + path("s.json") + " --format moveit -o " + path("s.yaml"));
+        ASSERT_EQ(m.status, 0) << m.err;
+        EXPECT_NE(m.err.find("outer approximation, largest error"), std::string::npos) << m.err;
+        const std::string yaml = slurp(path("s.yaml"));
+        size_t at = 0;
+        const std::vector<double> dims = yamlNumbers(yaml, "dimensions", at), pos = yamlNumbers(yaml, "position", at),
+                                  boxQ = yamlNumbers(yaml, "orientation", at), targetQ = yamlNumbers(yaml, "orientation", at),
+                                  tx = yamlNumbers(yaml, "absolute_x_axis_tolerance", at),
+                                  ty = yamlNumbers(yaml, "absolute_y_axis_tolerance", at),
+                                  tz = yamlNumbers(yaml, "absolute_z_axis_tolerance", at);
+        ASSERT_TRUE(dims.size() == 3 && pos.size() == 3 && boxQ.size() == 4 && targetQ.size() == 4 && tx.size() == 1 && ty.size() == 1 &&
+                    tz.size() == 1) << yaml;
+        double statedM = -1, statedRad = -1;
+        ASSERT_EQ(std::sscanf(yaml.c_str() + yaml.find("lie within ") + 11, "%lf m and %lf rad", &statedM, &statedRad), 2) << yaml;
+        const nss::Mat3 boxR = nss::Quat(boxQ[3], boxQ[0], boxQ[1], boxQ[2]).toRotationMatrix();
+        const nss::Mat3 target = nss::Quat(targetQ[3], targetQ[0], targetQ[1], targetQ[2]).toRotationMatrix();
+        const nss::Vec3 centre(pos[0], pos[1], pos[2]), tol(tx[0], ty[0], tz[0]);
+        int held = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const nss::Pose x = skill.nullspace->sample(rng);
+            const nss::Vec3 u = boxR.transpose() * (x.t - centre), w = nss::logSO3(target.transpose() * x.R);
+            held += std::abs(u.x()) <= dims[0] / 2 + 1e-9 && std::abs(u.y()) <= dims[1] / 2 + 1e-9 && std::abs(u.z()) <= dims[2] / 2 + 1e-9 &&
+                    std::abs(w.x()) <= tol.x() + 1e-9 && std::abs(w.y()) <= tol.y() + 1e-9 && std::abs(w.z()) <= tol.z() + 1e-9;
+        }
+        EXPECT_GE(held, 1998);
+        for (int i = 0; i < 2000; ++i) {
+            nss::Vec3 u, w;
+            for (int k = 0; k < 3; ++k) u[k] = uniform(-0.5, 0.5) * dims[size_t(k)], w[k] = uniform(-1, 1) * tol[k];
+            const nss::PoseResidual r = skill.nullspace->residual({target * nss::expSO3(w), centre + boxR * u});
+            ASSERT_LE(r.translation, 1.05 * statedM + 1e-9);
+            ASSERT_LE(r.rotation, 1.05 * statedRad + 1e-9);
+        }
+    }
 }
 
 TEST_F(Cli, BundledDemosAreReproducibleAndFitAsThePaperSays)

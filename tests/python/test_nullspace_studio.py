@@ -117,9 +117,11 @@ def test_solve_gives_the_commands_solutions_for_the_same_seed(grasp, tmp_path):
     assert np.all(skill.distance(mine.reached) < 1e-4)
 
 
-def test_the_urdf_export_is_the_commands(grasp, tmp_path):
-    cli("export", grasp, "--format", "urdf", "-o", tmp_path / "g.urdf")
-    assert nss.Skill.load(grasp).export_urdf() == (tmp_path / "g.urdf").read_text()
+def test_the_exports_are_the_commands(grasp, tmp_path):
+    skill = nss.Skill.load(grasp)
+    for fmt, mine in (("urdf", skill.export_urdf()), ("tsr", skill.export_tsr()), ("moveit", skill.export_moveit())):
+        cli("export", grasp, "--format", fmt, "-o", tmp_path / fmt)
+        assert mine == (tmp_path / fmt).read_text(), fmt
 
 
 def test_bad_input_raises_with_the_file_and_line(grasp, tmp_path):
