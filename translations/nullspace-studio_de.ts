@@ -409,10 +409,6 @@
         <translation>Projekt speichern &amp;unter…</translation>
     </message>
     <message>
-        <source>&amp;Export Skill…</source>
-        <translation>Fertigkeit &amp;exportieren…</translation>
-    </message>
-    <message>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -527,10 +523,6 @@
     <message>
         <source>There is no skill to export yet: fit one first.</source>
         <translation>Es gibt noch keine Fertigkeit zum Exportieren: zuerst eine anpassen.</translation>
-    </message>
-    <message>
-        <source>Export Skill</source>
-        <translation>Fertigkeit exportieren</translation>
     </message>
     <message>
         <source>Skills (*.json)</source>
@@ -666,6 +658,62 @@
     <message>
         <source>The docks are back where they start</source>
         <translation>Die Bereiche stehen wieder wie am Anfang</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <source>&amp;Skill (SKILL.json)…</source>
+        <translation>&amp;Fertigkeit (SKILL.json)…</translation>
+    </message>
+    <message>
+        <source>&amp;URDF Joints…</source>
+        <translation>&amp;URDF-Gelenke…</translation>
+    </message>
+    <message>
+        <source>&amp;Task Space Region (TSR)…</source>
+        <translation>&amp;Task Space Region (TSR)…</translation>
+    </message>
+    <message>
+        <source>&amp;MoveIt Constraints…</source>
+        <translation>&amp;MoveIt-Bedingungen…</translation>
+    </message>
+    <message>
+        <source>URDF (*.urdf)</source>
+        <translation>URDF (*.urdf)</translation>
+    </message>
+    <message>
+        <source>Task Space Regions (*.json)</source>
+        <translation>Task Space Regions (*.json)</translation>
+    </message>
+    <message>
+        <source>MoveIt constraints (*.yaml)</source>
+        <translation>MoveIt-Bedingungen (*.yaml)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <source>1 joint, exact</source>
+        <translation>1 Gelenk, exakt</translation>
+    </message>
+    <message>
+        <source>%1 joints, exact</source>
+        <translation>%1 Gelenke, exakt</translation>
+    </message>
+    <message>
+        <source>exact</source>
+        <translation>exakt</translation>
+    </message>
+    <message>
+        <source>an outer approximation: its poses lie within %1 mm and %2° of the skill</source>
+        <translation>eine äußere Näherung: ihre Posen liegen höchstens %1 mm und %2° von der Fertigkeit entfernt</translation>
+    </message>
+    <message>
+        <source>Exported %1 (%2)</source>
+        <translation>%1 exportiert (%2)</translation>
     </message>
 </context>
 <context>

@@ -407,10 +407,6 @@
         <translation>项目另存为(&amp;A)…</translation>
     </message>
     <message>
-        <source>&amp;Export Skill…</source>
-        <translation>导出技能(&amp;E)…</translation>
-    </message>
-    <message>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
@@ -525,10 +521,6 @@
     <message>
         <source>There is no skill to export yet: fit one first.</source>
         <translation>尚无可导出的技能：请先拟合。</translation>
-    </message>
-    <message>
-        <source>Export Skill</source>
-        <translation>导出技能</translation>
     </message>
     <message>
         <source>Skills (*.json)</source>
@@ -663,6 +655,62 @@
     <message>
         <source>The docks are back where they start</source>
         <translation>各面板已恢复到初始位置</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>导出(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Skill (SKILL.json)…</source>
+        <translation>技能(SKILL.json)(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>&amp;URDF Joints…</source>
+        <translation>URDF 关节(&amp;U)…</translation>
+    </message>
+    <message>
+        <source>&amp;Task Space Region (TSR)…</source>
+        <translation>任务空间区域 (TSR)(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>&amp;MoveIt Constraints…</source>
+        <translation>MoveIt 约束(&amp;M)…</translation>
+    </message>
+    <message>
+        <source>URDF (*.urdf)</source>
+        <translation>URDF (*.urdf)</translation>
+    </message>
+    <message>
+        <source>Task Space Regions (*.json)</source>
+        <translation>任务空间区域 (*.json)</translation>
+    </message>
+    <message>
+        <source>MoveIt constraints (*.yaml)</source>
+        <translation>MoveIt 约束 (*.yaml)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>1 joint, exact</source>
+        <translation>1 个关节，精确</translation>
+    </message>
+    <message>
+        <source>%1 joints, exact</source>
+        <translation>%1 个关节，精确</translation>
+    </message>
+    <message>
+        <source>exact</source>
+        <translation>精确</translation>
+    </message>
+    <message>
+        <source>an outer approximation: its poses lie within %1 mm and %2° of the skill</source>
+        <translation>外逼近：其位姿与技能相差不超过 %1 mm 和 %2°</translation>
+    </message>
+    <message>
+        <source>Exported %1 (%2)</source>
+        <translation>已导出 %1（%2）</translation>
     </message>
 </context>
 <context>

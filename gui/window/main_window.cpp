@@ -19,6 +19,7 @@
 #include "nss/take_io.h"
 #include "nss/error.h"
 #include "nss/motive_csv.h"
+#include "nss/skill_export.h"
 #include "nss/skill_file.h"
 
 #include <QAction>
@@ -302,7 +303,12 @@ void MainWindow::buildMenus()
     QAction* save = file->addAction(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save Project"), this,
                                     [this] { this->save(); }, QKeySequence::Save);
     file->addAction(tr("Save Project &As…"), this, &MainWindow::saveAsDialog, QKeySequence::SaveAs);
-    file->addAction(tr("&Export Skill…"), this, &MainWindow::exportSkill, QKeySequence(Qt::CTRL | Qt::Key_E));
+    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    exportMenu->addAction(tr("&Skill (SKILL.json)…"), this, [this] { exportDialog(ExportFormat::Skill); },
+                          QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportMenu->addAction(tr("&URDF Joints…"), this, [this] { exportDialog(ExportFormat::Urdf); });
+    exportMenu->addAction(tr("&Task Space Region (TSR)…"), this, [this] { exportDialog(ExportFormat::Tsr); });
+    exportMenu->addAction(tr("&MoveIt Constraints…"), this, [this] { exportDialog(ExportFormat::MoveIt); });
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -573,18 +579,57 @@ void MainWindow::saveAsDialog()
     saveProjectAs(path);
 }
 
-void MainWindow::exportSkill()
+void MainWindow::exportDialog(ExportFormat format)
+{
+    if (!mDoc.skill() || !mDoc.skill()->nullspace) return showError(tr("There is no skill to export yet: fit one first."), false);
+    const QString filters[] = {tr("Skills (*.json)"), tr("URDF (*.urdf)"), tr("Task Space Regions (*.json)"), tr("MoveIt constraints (*.yaml)")};
+    const QString suffixes[] = {QStringLiteral("skill.json"), QStringLiteral("urdf"), QStringLiteral("tsr.json"), QStringLiteral("yaml")};
+    const int k = int(format);
+    QString path = QFileDialog::getSaveFileName(this, tr("Export"), QString(), filters[k]);
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + suffixes[k];
+    exportSkillAs(format, path);
+}
+
+bool MainWindow::exportSkillAs(ExportFormat format, const QString& path, bool quiet)
 {
     auto skill = mDoc.skill();
-    if (!skill || !skill->nullspace) return showError(tr("There is no skill to export yet: fit one first."), false);
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Skill"), QString(), tr("Skills (*.json)"));
-    if (path.isEmpty()) return;
-    try {
-        saveTextFile(path, jsonText(skillDocument(*skill)));
-    } catch (const InputError& e) {
-        return showError(QString::fromStdString(e.message()), false);
+    if (!skill || !skill->nullspace) {
+        showError(tr("There is no skill to export yet: fit one first."), quiet);
+        return false;
     }
-    mStatus->setText(tr("Exported %1").arg(QFileInfo(path).fileName()));
+    UrdfExportOptions names;
+    names.fixedLink = skill->fixed.text();
+    names.constrainedLink = skill->constrained.text();
+    QString how;
+    try {
+        std::string text;
+        if (format == ExportFormat::Skill) {
+            text = jsonText(skillDocument(*skill));
+        } else if (format == ExportFormat::Urdf) {
+            const ExportSummary e = skillUrdf(*skill->nullspace, names);
+            text = e.text;
+            how = e.joints == 1 ? tr("1 joint, exact") : tr("%1 joints, exact").arg(e.joints);
+        } else {
+            const ExportSummary e = format == ExportFormat::Tsr ? skillTsr(*skill->nullspace, names)
+                                                                : skillMoveItConstraints(*skill->nullspace, names);
+            text = e.text;
+            how = e.exact ? tr("exact")
+                          : tr("an outer approximation: its poses lie within %1 mm and %2° of the skill")
+                                .arg(e.errorM * 1000, 0, 'f', 1)
+                                .arg(e.errorRad * 180 / M_PI, 0, 'f', 1);
+        }
+        saveTextFile(path, text);
+    } catch (const InputError& e) {
+        showError(QString::fromStdString(e.message()), quiet);
+        return false;
+    } catch (const JobError& e) {
+        showError(QString::fromStdString(e.what()), quiet);
+        return false;
+    }
+    mStatus->setText(how.isEmpty() ? tr("Exported %1").arg(QFileInfo(path).fileName())
+                                   : tr("Exported %1 (%2)").arg(QFileInfo(path).fileName(), how));
+    return true;
 }
 
 bool MainWindow::maybeSave()

@@ -56,6 +56,10 @@ public:
     enum class SecondTake { Ask, Add, Alone };
     void setSecondTakeChoice(SecondTake choice) { mSecondTake = choice; }
     bool saveProjectAs(const QString& path);
+    // File ▸ Export: the skill as SKILL.json, URDF virtual joints, a Task Space Region or MoveIt
+    // constraints; false (with the reason shown) when there is no skill or the format cannot hold it.
+    enum class ExportFormat { Skill, Urdf, Tsr, MoveIt };
+    bool exportSkillAs(ExportFormat format, const QString& path, bool quiet = false);
     void startFit();
     // Skill > Detect Demonstrations: the found ranges become the demonstrations (one undo step) and
     // are fitted; when none are found nothing changes and the status bar and panel say why.
@@ -137,7 +141,7 @@ private:
     void newProject();
     void openDialog();
     void saveAsDialog();
-    void exportSkill();
+    void exportDialog(ExportFormat format);
     void autosave();
     void fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request);
     void homeCamera();

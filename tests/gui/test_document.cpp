@@ -21,6 +21,8 @@
 
 #include "nss/coordinates.h"
 #include "nss/error.h"
+#include "nss/kinematics.h"
+#include "nss/robot_model.h"
 #include "nss/skill_file.h"
 #include "nss/motive_csv.h"
 #include "nss/synth.h"
@@ -95,6 +97,7 @@ class TestDocument : public QObject
     Q_OBJECT
 private slots:
     void fitsTheGraspAndListsEveryCandidate();
+    void fileExportWritesTheSkillForRobotSoftware();
     void editingAConstraintMovesTheNullspaceAndUndoes();
     void aContradictoryEditIsRefusedWithAReason();
     void dragsMergeIntoOneUndoStep();
@@ -391,6 +394,43 @@ void TestDocument::aC3dTakeOpensAndItsMarkersMakeARigidBody()
     const ObjectLibrary lib = readObjectLibrary(dir.filePath(QStringLiteral("objects.json")).toStdString());
     QCOMPARE(lib.objects.front().markers.size(), size_t(4));
     QVERIFY(w.document().frameChoices().contains(QStringLiteral("Cup")));
+}
+
+void TestDocument::fileExportWritesTheSkillForRobotSoftware()
+{
+    MainWindow w;
+    QTemporaryDir dir;
+    using F = MainWindow::ExportFormat;
+    QVERIFY(!w.exportSkillAs(F::Urdf, dir.filePath("none.urdf"), true));  // nothing fitted yet
+    QVERIFY(w.lastError().contains("fit one first"));
+    QVERIFY(!QFileInfo::exists(dir.filePath("none.urdf")));
+    QVERIFY2(w.openFile(kDemos + "/grasp.nssproj", true), qPrintable(w.lastError()));
+    // The menu offers the four.
+    QMenu* exportMenu = nullptr;
+    for (QAction* a : w.menuBar()->actions())
+        for (QAction* b : a->menu() ? a->menu()->actions() : QList<QAction*>())
+            if (b->menu() && b->text().remove('&') == QStringLiteral("Export")) exportMenu = b->menu();
+    QVERIFY(exportMenu);
+    QCOMPARE(exportMenu->actions().size(), 4);
+    QVERIFY(w.exportSkillAs(F::Skill, dir.filePath("g.skill.json"), true));
+    QCOMPARE(QString::fromStdString(nss::readSkillFile(dir.filePath("g.skill.json").toStdString()).nullspace->name()),
+             QStringLiteral("cylindrical"));
+    // URDF: read back as a robot, the chain from the cup to the hand has the skill's two joints.
+    QVERIFY2(w.exportSkillAs(F::Urdf, dir.filePath("g.urdf"), true), qPrintable(w.lastError()));
+    QVERIFY2(w.statusMessage().contains("2 joints, exact"), qPrintable(w.statusMessage()));
+    const nss::RobotModel robot = nss::loadUrdf(dir.filePath("g.urdf").toStdString());
+    QCOMPARE(nss::makeChain(robot, "Cup", "Hand").dof(), 2);
+    // The TSR holds the cylindrical grasp exactly; MoveIt's box does not, and says how far off it is.
+    QVERIFY(w.exportSkillAs(F::Tsr, dir.filePath("g.tsr.json"), true));
+    QVERIFY2(w.statusMessage().endsWith("(exact)"), qPrintable(w.statusMessage()));
+    QCOMPARE(QString::fromStdString(nss::readJsonFile(dir.filePath("g.tsr.json").toStdString())["approximation"].get<std::string>()),
+             QStringLiteral("exact"));
+    QVERIFY(w.exportSkillAs(F::MoveIt, dir.filePath("g.yaml"), true));
+    QVERIFY2(w.statusMessage().contains("outer approximation") && w.statusMessage().contains(" mm and "), qPrintable(w.statusMessage()));
+    QVERIFY(QFile(dir.filePath("g.yaml")).size() > 200);
+    // An unwritable place is an error, not a half-written file.
+    QVERIFY(!w.exportSkillAs(F::Urdf, dir.filePath("missing/dir/g.urdf"), true));
+    QVERIFY(!w.lastError().isEmpty());
 }
 
 void TestDocument::theRobotBoxNamesTheRobotDrawn()
