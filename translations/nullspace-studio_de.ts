@@ -577,22 +577,6 @@
         <translation>Roboter</translation>
     </message>
     <message>
-        <source>Show Floor and &amp;Trails</source>
-        <translation>Boden und &amp;Spuren zeigen</translation>
-    </message>
-    <message>
-        <source>Show &amp;Bodies and Objects</source>
-        <translation>&amp;Körper und Objekte zeigen</translation>
-    </message>
-    <message>
-        <source>Show &amp;Nullspace</source>
-        <translation>&amp;Nullraum zeigen</translation>
-    </message>
-    <message>
-        <source>Show R&amp;obot</source>
-        <translation>R&amp;oboter zeigen</translation>
-    </message>
-    <message>
         <source>Reading %1…</source>
         <translation>%1 wird gelesen…</translation>
     </message>
@@ -714,6 +698,42 @@
     <message>
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
+    </message>
+    <message>
+        <source>&amp;Show</source>
+        <translation>&amp;Zeigen</translation>
+    </message>
+    <message>
+        <source>&amp;Floor</source>
+        <translation>&amp;Boden</translation>
+    </message>
+    <message>
+        <source>&amp;Trails</source>
+        <translation>&amp;Spuren</translation>
+    </message>
+    <message>
+        <source>&amp;Bodies and Objects</source>
+        <translation>&amp;Körper und Objekte</translation>
+    </message>
+    <message>
+        <source>&amp;Labels</source>
+        <translation>&amp;Beschriftungen</translation>
+    </message>
+    <message>
+        <source>&amp;Nullspace</source>
+        <translation>&amp;Nullraum</translation>
+    </message>
+    <message>
+        <source>&amp;Demonstrated and Sampled Poses</source>
+        <translation>&amp;Demonstrierte und gezogene Posen</translation>
+    </message>
+    <message>
+        <source>Constraint &amp;Handles</source>
+        <translation>&amp;Griffe der Bedingungen</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Roboter</translation>
     </message>
 </context>
 <context>

@@ -575,22 +575,6 @@
         <translation>机器人</translation>
     </message>
     <message>
-        <source>Show Floor and &amp;Trails</source>
-        <translation>显示地面和轨迹(&amp;T)</translation>
-    </message>
-    <message>
-        <source>Show &amp;Bodies and Objects</source>
-        <translation>显示刚体和物体(&amp;B)</translation>
-    </message>
-    <message>
-        <source>Show &amp;Nullspace</source>
-        <translation>显示零空间(&amp;N)</translation>
-    </message>
-    <message>
-        <source>Show R&amp;obot</source>
-        <translation>显示机器人(&amp;O)</translation>
-    </message>
-    <message>
         <source>Reading %1…</source>
         <translation>正在读取 %1…</translation>
     </message>
@@ -711,6 +695,42 @@
     <message>
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
+    </message>
+    <message>
+        <source>&amp;Show</source>
+        <translation>显示(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Floor</source>
+        <translation>地面(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Trails</source>
+        <translation>轨迹(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Bodies and Objects</source>
+        <translation>刚体与物体(&amp;B)</translation>
+    </message>
+    <message>
+        <source>&amp;Labels</source>
+        <translation>标签(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Nullspace</source>
+        <translation>零空间(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Demonstrated and Sampled Poses</source>
+        <translation>示教与采样位姿(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Constraint &amp;Handles</source>
+        <translation>约束手柄(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>机器人(&amp;R)</translation>
     </message>
 </context>
 <context>

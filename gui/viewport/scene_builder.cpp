@@ -63,16 +63,17 @@ osg::ref_ptr<osg::Geode> geometryNode(const ObjectDef& object)
 
 } // namespace
 
-SceneBuilder::SceneBuilder()
-    : mRoot(new osg::Group), mStatic(new osg::Group), mFrame(new osg::Group), mOverlay(new osg::Group),
-      mRobot(new osg::Group)
+SceneBuilder::SceneBuilder() : mRoot(new osg::Group)
 {
-    mRoot->addChild(mRobot);
-    mRobot->setName("robot");
-    mRoot->addChild(mStatic);
-    mRoot->addChild(mFrame);
-    mRoot->addChild(mOverlay);
-    mOverlay->setName("overlay");
+    const char* names[] = {"floor", "trails", "bodies", "labels", "nullspace", "samples", "handles", "robot"};
+    for (size_t k = 0; k < mLayers.size(); ++k) {
+        mLayers[k] = new osg::Group;
+        mLayers[k]->setName(std::string("layer:") + names[k]);
+    }
+    mRobot = group(Layer::Robot);
+    // The robot first (its meshes are opaque), the overlays after.
+    for (Layer l : {Layer::Robot, Layer::Floor, Layer::Trails, Layer::Bodies, Layer::Labels, Layer::Nullspace, Layer::Samples, Layer::Handles})
+        mRoot->addChild(group(l));
     mRoot->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::ON);
 }
 
@@ -226,8 +227,8 @@ void SceneBuilder::rebuildData(const ProjectDocument& doc)
 void SceneBuilder::rebuildAll(const ProjectDocument& doc)
 {
     rebuildData(doc);
-    mStatic->removeChildren(0, mStatic->getNumChildren());
-    mStatic->addChild(shapes::floorGrid(1.5, 0.1));
+    for (Layer l : {Layer::Floor, Layer::Trails}) group(l)->removeChildren(0, group(l)->getNumChildren());
+    group(Layer::Floor)->addChild(shapes::floorGrid(1.5, 0.1));
     if (const Recording* rec = firstTake(doc)) {
         osg::ref_ptr<osg::Geode> trails = new osg::Geode;
         trails->setName("trails");
@@ -247,14 +248,14 @@ void SceneBuilder::rebuildAll(const ProjectDocument& doc)
                 if (i == n) break;
             }
         }
-        mStatic->addChild(trails);
+        group(Layer::Trails)->addChild(trails);
     }
     rebuildFrame(doc);
 }
 
 void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
 {
-    mFrame->removeChildren(0, mFrame->getNumChildren());
+    for (Layer l : {Layer::Bodies, Layer::Labels}) group(l)->removeChildren(0, group(l)->getNumChildren());
     mFixedWorld.reset();
     const Recording* rec = firstTake(doc);
     if (rec && rec->frameCount()) {
@@ -265,8 +266,12 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
             x->setName(bodyNodeName(b.name));
             osg::ref_ptr<osg::Geode> g = new osg::Geode;
             g->addDrawable(shapes::axes(0.06));
-            g->addDrawable(shapes::label(b.name, bodyColour(*rec, b.name)));
             x->addChild(g);
+            osg::ref_ptr<osg::MatrixTransform> at = new osg::MatrixTransform(shapes::toOsg(b.pose(row)));
+            osg::ref_ptr<osg::Geode> name = new osg::Geode;
+            name->addDrawable(shapes::label(b.name, bodyColour(*rec, b.name)));
+            at->addChild(name);
+            group(Layer::Labels)->addChild(at);
             if (const ObjectDef* o = doc.objects() ? doc.objects()->objectForBody(b.name) : nullptr) {
                 if (const Mesh* m = meshFor(*doc.objects(), *o)) {
                     osg::ref_ptr<osg::Geode> mg = new osg::Geode;
@@ -277,7 +282,7 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
                 }
                 x->addChild(geometryNode(*o));
             }
-            mFrame->addChild(x);
+            group(Layer::Bodies)->addChild(x);
         }
         // Markers: small balls, each named so that hovering over one says which it is.
         osg::ref_ptr<osg::Group> markers = new osg::Group;
@@ -291,7 +296,7 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
                                          {0.9f, 0.9f, 0.9f, 1}));
             markers->addChild(g);
         }
-        if (markers->getNumChildren() > 0) mFrame->addChild(markers);
+        if (markers->getNumChildren() > 0) group(Layer::Bodies)->addChild(markers);
         if (auto skill = doc.skill()) {
             if (const BodyTrack* fixed = rec->body(skill->fixed.body); fixed && fixed->valid(row))
                 mFixedWorld = fixed->pose(row) * skill->fixed.offset;
@@ -330,12 +335,12 @@ void SceneBuilder::addHandles(const SkillState& skill)
         guides->addDrawable(shapes::lines(pts, guideColour, 2.5f, GL_LINE_STRIP));
     }
     handles->addChild(guides);
-    mOverlay->addChild(handles);
+    group(Layer::Handles)->addChild(handles);
 }
 
 void SceneBuilder::buildOverlay(const ProjectDocument& doc)
 {
-    mOverlay->removeChildren(0, mOverlay->getNumChildren());
+    for (Layer l : {Layer::Nullspace, Layer::Samples, Layer::Handles}) group(l)->removeChildren(0, group(l)->getNumChildren());
     mManifold.clear();
     mHandles.clear();
     auto skill = doc.skill();
@@ -358,7 +363,10 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
             pts.push_back(W * poses[i].t);
             colours.push_back(shapes::residualColour(share));
         }
-        g->addDrawable(shapes::points(pts, colours, 5.f));
+        osg::ref_ptr<osg::Geode> demonstrated = new osg::Geode;
+        demonstrated->setName("demonstrated poses");
+        demonstrated->addDrawable(shapes::points(pts, colours, 5.f));
+        group(Layer::Samples)->addChild(demonstrated);
     }
 
     // The manifold: the coordinates that move the position span a curve or surface (rotation-only
@@ -401,7 +409,7 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
             }
         g->addDrawable(shapes::surface(mManifold, n + 1, n + 1, surfaceColour));
     }
-    mOverlay->addChild(g);
+    group(Layer::Nullspace)->addChild(g);
     addHandles(*skill);
 
     // Sampled orientations: small frames at poses drawn from the nullspace (rotation cones and arcs).
@@ -412,7 +420,7 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
         osg::ref_ptr<osg::Geode> f = new osg::Geode;
         f->addDrawable(shapes::axes(0.025, 1.5f));
         x->addChild(f);
-        mOverlay->addChild(x);
+        group(Layer::Samples)->addChild(x);
     }
 }
 

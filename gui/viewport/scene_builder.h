@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <array>
 #include <string>
 
 namespace nss::gui {
@@ -28,11 +29,13 @@ class SceneBuilder
 public:
     SceneBuilder();
     osg::Group* root() const { return mRoot.get(); }
-    // What the View menu shows and hides.
-    enum class Layer { FloorAndTrails, Bodies, Nullspace, Robot };
+    // What the View menu shows and hides, each a group of its own under the root: the floor grid, the
+    // bodies' trails, bodies with their objects and markers, their name labels, the nullspace's surface or
+    // curve, the demonstrated poses and sampled frames over it, the constraint handles, the robot.
+    enum class Layer { Floor, Trails, Bodies, Labels, Nullspace, Samples, Handles, Robot, Count };
     void setLayerVisible(Layer layer, bool on) { group(layer)->setNodeMask(on ? ~0u : 0u); }
     bool layerVisible(Layer layer) const { return group(layer)->getNodeMask() != 0; }
-    void setOverlayVisible(bool on) { setLayerVisible(Layer::Nullspace, on); }
+    osg::Group* layer(Layer l) const { return group(l); }
 
     // The take, trails and meshes changed.
     void rebuildAll(const ProjectDocument& doc);
@@ -64,7 +67,9 @@ public:
     static std::string obstacleNodeName(size_t k) { return "obstacle:" + std::to_string(k); }
 
 private:
-    osg::ref_ptr<osg::Group> mRoot, mStatic, mFrame, mOverlay, mRobot;
+    osg::ref_ptr<osg::Group> mRoot;
+    std::array<osg::ref_ptr<osg::Group>, size_t(Layer::Count)> mLayers;
+    osg::Group* mRobot;  // = mLayers[Robot]
     const RobotPreview* mPreview = nullptr;
     RobotDrawing mRobotDrawing;
     std::shared_ptr<const RobotModel> mDrawnModel;
@@ -77,12 +82,7 @@ private:
     void addHandles(const SkillState& skill);
     osg::ref_ptr<osg::Geode> shapeGeode(const LinkShape& shape, const osg::Vec4& colour);
     void addTask(const TaskSequence& task, int step, const Pose& hand);
-    osg::Group* group(Layer l) const
-    {
-        return l == Layer::FloorAndTrails ? mStatic.get() : l == Layer::Bodies ? mFrame.get()
-                                        : l == Layer::Nullspace              ? mOverlay.get()
-                                                                             : mRobot.get();
-    }
+    osg::Group* group(Layer l) const { return mLayers[size_t(l)].get(); }
     const Mesh* meshFor(const ObjectLibrary& lib, const ObjectDef& object);
     const Mesh* meshAt(const std::string& path, const MeshUnits& units);
 };

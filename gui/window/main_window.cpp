@@ -325,15 +325,27 @@ void MainWindow::buildMenus()
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     view->addSeparator();
+    // Each layer of the 3D view on its own; the choice is remembered.
     using Layer = SceneBuilder::Layer;
-    for (auto [layer, text] : {std::pair{Layer::FloorAndTrails, tr("Show Floor and &Trails")},
-                               std::pair{Layer::Bodies, tr("Show &Bodies and Objects")},
-                               std::pair{Layer::Nullspace, tr("Show &Nullspace")}, std::pair{Layer::Robot, tr("Show R&obot")}}) {
-        QAction* a = view->addAction(text);
+    QMenu* show = view->addMenu(tr("&Show"));
+    const std::pair<Layer, QString> layers[] = {
+        {Layer::Floor, tr("&Floor")},
+        {Layer::Trails, tr("&Trails")},
+        {Layer::Bodies, tr("&Bodies and Objects")},
+        {Layer::Labels, tr("&Labels")},
+        {Layer::Nullspace, tr("&Nullspace")},
+        {Layer::Samples, tr("&Demonstrated and Sampled Poses")},
+        {Layer::Handles, tr("Constraint &Handles")},
+        {Layer::Robot, tr("&Robot")}};
+    for (const auto& [layer, text] : layers) {
+        QAction* a = show->addAction(text);
         a->setCheckable(true);
-        a->setChecked(true);
-        connect(a, &QAction::toggled, this, [this, layer = layer](bool on) {
+        const QString key = QStringLiteral("view/show/") + QString::fromStdString(mScene->layer(layer)->getName()).section(':', 1);
+        a->setChecked(QSettings().value(key, true).toBool());
+        mScene->setLayerVisible(layer, a->isChecked());
+        connect(a, &QAction::toggled, this, [this, layer = layer, key](bool on) {
             mScene->setLayerVisible(layer, on);
+            QSettings().setValue(key, on);
             mView->update();
         });
     }

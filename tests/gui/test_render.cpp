@@ -21,7 +21,11 @@
 #include <QHeaderView>
 #include <QHelpEvent>
 #include <osgText/Text>
+#include <QAction>
 #include <QImage>
+#include <QMenu>
+#include <QMenuBar>
+#include <QSettings>
 #include <QToolTip>
 #include <QTableView>
 
@@ -44,6 +48,7 @@ private slots:
     void docksNeverOverlapAndTheConstraintValuesAreInView();
     void labelsAreDrawnOverEverything();
     void aLegendSaysWhatTheResidualColoursMean();
+    void eachLayerHidesFromTheViewMenu();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -123,15 +128,17 @@ void TestRender::rendersTheSceneAndTheManifoldWhereItProjects()
     QVERIFY(manifold.size() > 100);
     SceneBuilder& scene = mWindow->sceneBuilder();
     scene.setLayerVisible(SceneBuilder::Layer::Bodies, false);
-    scene.setLayerVisible(SceneBuilder::Layer::FloorAndTrails, false);
+    scene.setLayerVisible(SceneBuilder::Layer::Floor, false);
+    scene.setLayerVisible(SceneBuilder::Layer::Trails, false);
     view->update();
     const QImage onlyOverlay = grab();
-    scene.setOverlayVisible(false);
+    for (auto l : {SceneBuilder::Layer::Nullspace, SceneBuilder::Layer::Samples, SceneBuilder::Layer::Handles}) scene.setLayerVisible(l, false);
     view->update();
     const QImage without = grab();
-    scene.setOverlayVisible(true);
+    for (auto l : {SceneBuilder::Layer::Nullspace, SceneBuilder::Layer::Samples, SceneBuilder::Layer::Handles}) scene.setLayerVisible(l, true);
     scene.setLayerVisible(SceneBuilder::Layer::Bodies, true);
-    scene.setLayerVisible(SceneBuilder::Layer::FloorAndTrails, true);
+    scene.setLayerVisible(SceneBuilder::Layer::Floor, true);
+    scene.setLayerVisible(SceneBuilder::Layer::Trails, true);
     int near = 0, checked = 0;
     for (size_t i = 0; i < manifold.size(); i += 17) {
         auto p = view->project(manifold[i]);
@@ -427,6 +434,45 @@ void TestRender::labelsAreDrawnOverEverything()
     QVERIFY(!(ss->getMode(GL_DEPTH_TEST) & osg::StateAttribute::ON));
     QCOMPARE(ss->getBinNumber(), 1000);
     QCOMPARE(static_cast<osgText::Text*>(l.get())->getBackdropType(), osgText::Text::OUTLINE);
+}
+
+void TestRender::eachLayerHidesFromTheViewMenu()
+{
+    // View ▸ Show has one entry per layer; each one drawn in the demo project changes pixels when
+    // unchecked, hides its group, is remembered, and comes back when checked again.
+    MainWindow& w = *mWindow;
+    QMenu* show = nullptr;
+    for (QAction* a : w.menuBar()->actions())
+        for (QAction* b : a->menu() ? a->menu()->actions() : QList<QAction*>())
+            if (b->menu() && b->text().remove('&') == QStringLiteral("Show")) show = b->menu();
+    QVERIFY(show);
+    QCOMPARE(show->actions().size(), int(SceneBuilder::Layer::Count));
+    auto* view = w.sceneView();
+    view->update();
+    const QImage all = grab();
+    auto differing = [&](const QImage& a, const QImage& b) {
+        int n = 0;
+        for (int y = 0; y < a.height(); y += 2)
+            for (int x = 0; x < a.width(); x += 2) n += a.pixel(x, y) != b.pixel(x, y);
+        return n;
+    };
+    const QStringList drawn = {"Floor", "Trails", "Bodies and Objects", "Labels", "Nullspace", "Demonstrated and Sampled Poses",
+                               "Constraint Handles"};  // the demo project has no robot
+    for (int k = 0; k < show->actions().size(); ++k) {
+        QAction* a = show->actions()[k];
+        const QString name = a->text().remove('&');
+        QVERIFY(a->isChecked());
+        a->setChecked(false);
+        QVERIFY(!w.sceneBuilder().layerVisible(SceneBuilder::Layer(k)));
+        QVERIFY(!QSettings().value("view/show/" + QString::fromStdString(w.sceneBuilder().layer(SceneBuilder::Layer(k))->getName()).section(':', 1)).toBool());
+        view->update();
+        const int changed = differing(all, grab());
+        if (drawn.contains(name)) QVERIFY2(changed > 3, qPrintable(name + ": " + QString::number(changed)));
+        a->setChecked(true);
+        QVERIFY(w.sceneBuilder().layerVisible(SceneBuilder::Layer(k)));
+    }
+    view->update();
+    QCOMPARE(differing(all, grab()), 0);
 }
 
 void TestRender::aLegendSaysWhatTheResidualColoursMean()
