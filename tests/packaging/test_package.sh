@@ -97,4 +97,4 @@ fi
 if command -v appstreamcli >/dev/null; then
     appstreamcli validate --no-net "$SRC/packaging/org.nullspacestudio.NullspaceStudio.metainfo.xml" >/dev/null || fail "metainfo"
 fi
-echo "package OK: $(basename "$deb")"
+echo "package OK: $(cd "$T/cpack" && ls *.deb | tr "\n" " ")"
