@@ -77,6 +77,15 @@ void setConstraints(Skill& s, const py::list& list)
     s.constraints = std::move(cs);
 }
 
+// The links an export joins: the skill's frame names unless given.
+UrdfExportOptions linkNames(const Skill& s, const std::string& fixedLink, const std::string& constrainedLink)
+{
+    UrdfExportOptions o;
+    o.fixedLink = fixedLink.empty() ? s.fixed : fixedLink;
+    o.constrainedLink = constrainedLink.empty() ? s.constrained : constrainedLink;
+    return o;
+}
+
 SkillPtr fromConstraints(const Skill& s)
 {
     std::unique_ptr<NullspaceModel> rebuilt;
@@ -143,10 +152,7 @@ void bindSkill(py::module_& m)
         .def(
             "export_urdf",
             [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
-                UrdfExportOptions o;
-                o.fixedLink = fixedLink.empty() ? s.fixed : fixedLink;
-                o.constrainedLink = constrainedLink.empty() ? s.constrained : constrainedLink;
-                return skillUrdf(*s.nullspace, o).text;
+                return skillUrdf(*s.nullspace, linkNames(s, fixedLink, constrainedLink)).text;
             },
             py::arg("fixed_frame") = "", py::arg("constrained_frame") = "",
             "The URDF of the nullspace as virtual joints (as `export --format urdf`). Raises JobError for a model "
@@ -154,9 +160,7 @@ void bindSkill(py::module_& m)
         .def(
             "export_tsr",
             [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
-                UrdfExportOptions o;
-                o.fixedLink = fixedLink.empty() ? s.fixed : fixedLink;
-                o.constrainedLink = constrainedLink.empty() ? s.constrained : constrainedLink;
+                const UrdfExportOptions o = linkNames(s, fixedLink, constrainedLink);
                 py::gil_scoped_release free;
                 return skillTsr(*s.nullspace, o).text;
             },
@@ -165,9 +169,7 @@ void bindSkill(py::module_& m)
         .def(
             "export_moveit",
             [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
-                UrdfExportOptions o;
-                o.fixedLink = fixedLink.empty() ? s.fixed : fixedLink;
-                o.constrainedLink = constrainedLink.empty() ? s.constrained : constrainedLink;
+                const UrdfExportOptions o = linkNames(s, fixedLink, constrainedLink);
                 py::gil_scoped_release free;
                 return skillMoveItConstraints(*s.nullspace, o).text;
             },

@@ -148,30 +148,38 @@ std::optional<Region> structuredRegion(const JointChain& chain)
     return g;
 }
 
-// The principal axes of positions (right-handed) and their centroid.
-void principalFrame(const std::vector<Pose>& poses, Vec3& centre, Mat3& axes)
+// Where poses lie: their centroid, the principal axes of their positions (right-handed, largest spread
+// first) and their mean rotation.
+struct PrincipalFrame
 {
-    centre.setZero();
-    for (const auto& p : poses) centre += p.t;
-    centre /= double(poses.size());
+    Vec3 centre = Vec3::Zero();
+    Mat3 axes = Mat3::Identity(), meanRotation = Mat3::Identity();
+};
+
+PrincipalFrame principalFrame(const std::vector<Pose>& poses)
+{
+    PrincipalFrame f;
+    for (const auto& p : poses) f.centre += p.t;
+    f.centre /= double(poses.size());
     Mat3 C = Mat3::Zero();
-    for (const auto& p : poses) C += (p.t - centre) * (p.t - centre).transpose();
+    std::vector<Mat3> Rs;
+    for (const auto& p : poses) {
+        C += (p.t - f.centre) * (p.t - f.centre).transpose();
+        Rs.push_back(p.R);
+    }
     Eigen::SelfAdjointEigenSolver<Mat3> eig(C);
-    axes = eig.eigenvectors().rowwise().reverse();  // largest spread first: x
-    if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+    f.axes = eig.eigenvectors().rowwise().reverse();
+    if (f.axes.determinant() < 0) f.axes.col(2) = -f.axes.col(2);
+    f.meanRotation = meanRotation(Rs.data(), Rs.size());
+    return f;
 }
 
 Region principalRegion(const std::vector<Pose>& samples)
 {
+    const PrincipalFrame f = principalFrame(samples);
     Region g;
-    Vec3 c;
-    Mat3 axes;
-    principalFrame(samples, c, axes);
-    std::vector<Mat3> Rs;
-    for (const auto& s : samples) Rs.push_back(s.R);
-    const Mat3 Rm = meanRotation(Rs.data(), Rs.size());
-    g.T0w = Pose{axes, c};
-    g.Twe = Pose{Mat3(axes.transpose() * Rm), Vec3::Zero()};
+    g.T0w = Pose{f.axes, f.centre};
+    g.Twe = Pose{Mat3(f.axes.transpose() * f.meanRotation), Vec3::Zero()};
     return g;
 }
 
@@ -306,12 +314,10 @@ ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const Urdf
 {
     Rng rng(seed);
     const std::vector<Pose> samples = skillSamples(nullspace, rng, kSkillSamples), fresh = skillSamples(nullspace, rng, 5000);
-    Vec3 c;
-    Mat3 axes;
-    principalFrame(samples, c, axes);
-    std::vector<Mat3> Rs;
-    for (const auto& p : samples) Rs.push_back(p.R);
-    const Mat3 Rm = meanRotation(Rs.data(), Rs.size());
+    const PrincipalFrame f = principalFrame(samples);
+    const Vec3& c = f.centre;
+    const Mat3& axes = f.axes;
+    const Mat3& Rm = f.meanRotation;
     Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo, tol = Vec3::Zero();
     for (const auto& p : samples) {
         const Vec3 u = axes.transpose() * (p.t - c), w = logSO3(Rm.transpose() * p.R);

@@ -3,6 +3,7 @@
 // the model's own pose. Models no chain holds say why.
 #include "nss/joint_chain.h"
 #include "nss/nullspace.h"
+#include "scattered_models.h"
 
 #include <gtest/gtest.h>
 
@@ -12,33 +13,7 @@ using namespace nss;
 
 namespace {
 
-// Poses around a working point: positions in a 30 cm box, rotations within half a radian.
-std::vector<Pose> scatteredPoses(Rng& rng, int n)
-{
-    std::uniform_real_distribution<double> u(-1, 1);
-    std::vector<Pose> poses;
-    for (int i = 0; i < n; ++i) {
-        const Vec3 w(u(rng), u(rng), u(rng));
-        poses.push_back({expSO3(0.5 * w), Vec3(0.4 + 0.15 * u(rng), 0.1 * u(rng), 0.2 + 0.15 * u(rng))});
-    }
-    return poses;
-}
-
-// The model fitted to scattered poses, bounds from their coordinates; with `whole`, every angle a full
-// turn and every rotation vector past pi (the whole group).
-std::unique_ptr<NullspaceModel> fittedModel(const std::string& name, Rng& rng, bool whole)
-{
-    auto m = makeModel(name);
-    const std::vector<Pose> poses = scatteredPoses(rng, 60);
-    m->fit(poses, true);
-    m->setBoundsFrom(poses, 0.01);
-    if (whole)
-        for (Coordinate& c : m->coordinates()) {
-            if (c.angle) c.lo = -M_PI, c.hi = M_PI;
-            if (c.name == "wx" || c.name == "wy" || c.name == "wz") c.lo = -M_PI - 0.1, c.hi = M_PI + 0.1;
-        }
-    return m;
-}
+using test::scatteredModel;
 
 double poseGap(const Pose& a, const Pose& b) { return (a.t - b.t).norm() + rotationAngle(a.R, b.R); }
 
@@ -58,7 +33,7 @@ TEST(JointChain, EveryModelsChainIsItsNullspaceExactly)
     for (bool whole : {false, true})
         for (const std::string& name : candidateModelNames()) {
             SCOPED_TRACE(name + (whole ? " (full turns)" : ""));
-            auto m = fittedModel(name, rng, whole);
+            auto m = scatteredModel(name, rng, whole);
             std::string why;
             const std::optional<JointChain> chain = m->jointChain(&why);
             if (!chain) {
@@ -105,7 +80,7 @@ TEST(JointChain, EveryModelsChainIsItsNullspaceExactly)
 TEST(JointChain, MimicJointsFollowTheirLeaderAndFullTurnsAreContinuous)
 {
     Rng rng(3);
-    auto m = fittedModel("circle×fixed", rng, true);
+    auto m = scatteredModel("circle×fixed", rng, true);
     const std::optional<JointChain> c = m->jointChain();
     ASSERT_TRUE(c);
     ASSERT_EQ(c->ownJoints().size(), 1u);
@@ -121,7 +96,7 @@ TEST(JointChain, MimicJointsFollowTheirLeaderAndFullTurnsAreContinuous)
         }
     EXPECT_EQ(mimics, 1);
     // A cylindrical coset needs none: its turn and slide are joints of their own.
-    auto cyl = fittedModel("cylindrical", rng, false);
+    auto cyl = scatteredModel("cylindrical", rng, false);
     ASSERT_TRUE(cyl->jointChain());
     EXPECT_FALSE(cyl->jointChain()->hasMimics());
     EXPECT_EQ(cyl->jointChain()->ownJoints().size(), 2u);

@@ -6,6 +6,7 @@
 #include "nss/kinematics.h"
 #include "nss/robot_model.h"
 #include "nss/skill_export.h"
+#include "../model/scattered_models.h"
 
 #include <gtest/gtest.h>
 
@@ -16,26 +17,7 @@
 
 using namespace nss;
 
-namespace {
-
-std::unique_ptr<NullspaceModel> fittedModel(const std::string& name, Rng& rng, bool whole)
-{
-    std::uniform_real_distribution<double> u(-1, 1);
-    std::vector<Pose> poses;
-    for (int i = 0; i < 60; ++i)
-        poses.push_back({expSO3(0.5 * Vec3(u(rng), u(rng), u(rng))), Vec3(0.4 + 0.15 * u(rng), 0.1 * u(rng), 0.2 + 0.15 * u(rng))});
-    auto m = makeModel(name);
-    m->fit(poses, true);
-    m->setBoundsFrom(poses, 0.01);
-    if (whole)
-        for (Coordinate& c : m->coordinates()) {
-            if (c.angle) c.lo = -M_PI, c.hi = M_PI;
-            if (c.name == "wx" || c.name == "wy" || c.name == "wz") c.lo = -M_PI - 0.1, c.hi = M_PI + 0.1;
-        }
-    return m;
-}
-
-} // namespace
+using test::scatteredModel;
 
 TEST(SkillExport, EveryExportableModelsUrdfIsItsNullspace)
 {
@@ -46,7 +28,7 @@ TEST(SkillExport, EveryExportableModelsUrdfIsItsNullspace)
     for (bool whole : {false, true})
         for (const std::string& name : candidateModelNames()) {
             SCOPED_TRACE(name + (whole ? " (full turns)" : ""));
-            auto m = fittedModel(name, rng, whole);
+            auto m = scatteredModel(name, rng, whole);
             ExportSummary e;
             try {
                 e = skillUrdf(*m, {"Cup", "Hand"});
