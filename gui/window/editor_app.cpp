@@ -40,7 +40,9 @@ std::vector<QTranslator*> installTranslations(const QLocale& locale)
 {
     std::vector<QTranslator*> installed;
     auto* ours = new QTranslator(qApp);
-    if (ours->load(locale, QStringLiteral("nullspace-studio"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    // A language we have no catalogue for (or the C locale) gets the English plural forms ("1 marker").
+    if (ours->load(locale, QStringLiteral("nullspace-studio"), QStringLiteral("_"), QStringLiteral(":/i18n")) ||
+        ours->load(QStringLiteral("nullspace-studio_en"), QStringLiteral(":/i18n")))
         QCoreApplication::installTranslator(ours), installed.push_back(ours);
     auto* qt = new QTranslator(qApp);
     if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::location(QLibraryInfo::TranslationsPath)))

@@ -778,6 +778,13 @@ void TestDocument::theEditorSpeaksGermanAndChinese()
                  qPrintable(box.button(QDialogButtonBox::Cancel)->text()));
         for (QTranslator* t : installed) QCoreApplication::removeTranslator(t), delete t;
     }
+    // English, and a language without a catalogue of ours, count in English: "1 marker", "3 markers".
+    for (const char* locale : {"en_US", "fr_FR", "C"}) {
+        const auto installed = installTranslations(QLocale(QString::fromLatin1(locale)));
+        QCOMPARE(QCoreApplication::translate("nss::gui::TakesPanel", "%n marker(s)", "", 1), QStringLiteral("1 marker"));
+        QCOMPARE(QCoreApplication::translate("nss::gui::TakesPanel", "%n marker(s)", "", 3), QStringLiteral("3 markers"));
+        for (QTranslator* t : installed) QCoreApplication::removeTranslator(t), delete t;
+    }
 }
 
 void TestDocument::theDemoProjectShowsItsFitReport()
