@@ -43,6 +43,8 @@ function(nss_warnings target)
   endif()
   if(NSS_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+    # The headless executable is built here too: it needs the sanitizers' runtime like the fuzzers.
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
 
