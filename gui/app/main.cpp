@@ -53,7 +53,8 @@ int main(int argc, char** argv)
     CLI::App app{"Nullspace Studio: learn robot skills from demonstrations as geometric nullspaces"};
     app.set_version_flag("--version", std::string("nullspace-studio ") + NSS_VERSION);
     app.require_subcommand(1);
-    app.footer("Without a command (or with files to open), nullspace-studio starts the editor.");
+    app.footer(NSS_WITH_EDITOR ? "Without a command (or with files to open), nullspace-studio starts the editor."
+                               : "This build has no editor (-DNSS_BUILD_EDITOR=OFF): every command but render.");
     Action actions[] = {addFitCommand(app), addSampleCommand(app), addDistanceCommand(app), addSynthCommand(app),
                         addMeshFitCommand(app), addRetargetCommand(app), addSolveCommand(app),
                         addSequenceCommand(app), addRenderCommand(app, argc, argv), addInfoCommand(app),
