@@ -610,7 +610,7 @@ bool MainWindow::exportSkillAs(ExportFormat format, const QString& path, bool qu
         showError(tr("There is no skill to export yet: fit one first."), quiet);
         return false;
     }
-    UrdfExportOptions names;
+    ExportLinks names;
     names.fixedLink = skill->fixed.text();
     names.constrainedLink = skill->constrained.text();
     QString how;

@@ -78,9 +78,9 @@ void setConstraints(Skill& s, const py::list& list)
 }
 
 // The links an export joins: the skill's frame names unless given.
-UrdfExportOptions linkNames(const Skill& s, const std::string& fixedLink, const std::string& constrainedLink)
+ExportLinks linkNames(const Skill& s, const std::string& fixedLink, const std::string& constrainedLink)
 {
-    UrdfExportOptions o;
+    ExportLinks o;
     o.fixedLink = fixedLink.empty() ? s.fixed : fixedLink;
     o.constrainedLink = constrainedLink.empty() ? s.constrained : constrainedLink;
     return o;
@@ -160,7 +160,7 @@ void bindSkill(py::module_& m)
         .def(
             "export_tsr",
             [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
-                const UrdfExportOptions o = linkNames(s, fixedLink, constrainedLink);
+                const ExportLinks o = linkNames(s, fixedLink, constrainedLink);
                 py::gil_scoped_release free;
                 return skillTsr(*s.nullspace, o).text;
             },
@@ -169,7 +169,7 @@ void bindSkill(py::module_& m)
         .def(
             "export_moveit",
             [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
-                const UrdfExportOptions o = linkNames(s, fixedLink, constrainedLink);
+                const ExportLinks o = linkNames(s, fixedLink, constrainedLink);
                 py::gil_scoped_release free;
                 return skillMoveItConstraints(*s.nullspace, o).text;
             },

@@ -5,6 +5,8 @@
 
 #include "nss/error.h"
 
+#include "export_number.h"
+
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -14,15 +16,9 @@
 namespace nss {
 namespace {
 
-std::string number(double v)
-{
-    if (v == 0) v = 0;  // no "-0"
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
+using detail::exportNumber;
 
-std::string triple(const Vec3& v) { return number(v.x()) + " " + number(v.y()) + " " + number(v.z()); }
+std::string triple(const Vec3& v) { return exportNumber(v.x()) + " " + exportNumber(v.y()) + " " + exportNumber(v.z()); }
 
 bool isIdentity(const Pose& p) { return p.t.norm() < 1e-15 && (p.R - Mat3::Identity()).norm() < 1e-15; }
 
@@ -51,7 +47,7 @@ Vec3 urdfRpy(const Mat3& R)
     return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
 }
 
-ExportSummary skillUrdf(const NullspaceModel& nullspace, const UrdfExportOptions& o)
+ExportSummary skillUrdf(const NullspaceModel& nullspace, const ExportLinks& o)
 {
     std::string why;
     const std::optional<JointChain> chain = nullspace.jointChain(&why);
@@ -93,8 +89,8 @@ ExportSummary skillUrdf(const NullspaceModel& nullspace, const UrdfExportOptions
     x.PushHeader(false, true);
     x.PushComment((" Nullspace Studio skill: the " + nullspace.name() + " nullspace of " + constrained + " in " + fixed +
                    " as virtual joints. Joint limits are the skill's bounds; every configuration within them is a pose of"
-                   " the skill and every pose of the skill is reached. Effort and velocity limits are placeholders of"
-                   " virtual joints. ").c_str());
+                   " the skill and every pose of the skill is reached. Effort and velocity limits are nominal:"
+                   " virtual joints have no actuator. ").c_str());
     x.OpenElement("robot");
     x.PushAttribute("name", (fixed + "_" + constrained + "_skill").c_str());
     writeLink(x, fixed);
@@ -119,8 +115,8 @@ ExportSummary skillUrdf(const NullspaceModel& nullspace, const UrdfExportOptions
         x.CloseElement();
         x.OpenElement("limit");
         if (!j.continuous) {
-            x.PushAttribute("lower", number(j.lo).c_str());
-            x.PushAttribute("upper", number(j.hi).c_str());
+            x.PushAttribute("lower", exportNumber(j.lo).c_str());
+            x.PushAttribute("upper", exportNumber(j.hi).c_str());
         }
         x.PushAttribute("effort", "1000");
         x.PushAttribute("velocity", "10");
@@ -128,7 +124,7 @@ ExportSummary skillUrdf(const NullspaceModel& nullspace, const UrdfExportOptions
         if (j.mimic >= 0) {
             x.OpenElement("mimic");
             x.PushAttribute("joint", moving[size_t(writtenIndex[size_t(j.mimic)])].name.c_str());
-            x.PushAttribute("multiplier", number(j.multiplier).c_str());
+            x.PushAttribute("multiplier", exportNumber(j.multiplier).c_str());
             x.PushAttribute("offset", "0");
             x.CloseElement();
             ++s.mimics;

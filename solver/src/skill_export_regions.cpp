@@ -7,6 +7,8 @@
 
 #include "nss/error.h"
 
+#include "export_number.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -22,13 +24,7 @@ constexpr int kRegionSamples = 20000;  // poses drawn over a region to measure i
 constexpr int kSkillSamples = 20000;   // poses of the skill a region is grown to contain
 constexpr double kSnapRad = 0.05;      // axes this close to a frame's axis count as along it
 
-std::string number(double v)
-{
-    if (v == 0) v = 0;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
+using detail::exportNumber;
 
 Mat3 rpyMatrix(double roll, double pitch, double yaw)
 {
@@ -245,7 +241,7 @@ std::string matrixJson(const Pose& p)
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) {
             const double v = r < 3 ? (c < 3 ? p.R(r, c) : p.t[r]) : (c == 3 ? 1 : 0);
-            out += number(v) + (r == 3 && c == 3 ? "]" : ", ");
+            out += exportNumber(v) + (r == 3 && c == 3 ? "]" : ", ");
         }
     return out;
 }
@@ -262,13 +258,13 @@ std::string quoted(const std::string& s)
 
 std::string describe(const ExportSummary& s)
 {
-    return s.exact ? "exact" : "outer approximation: its poses lie within " + number(s.errorM) + " m and " + number(s.errorRad) +
+    return s.exact ? "exact" : "outer approximation: its poses lie within " + exportNumber(s.errorM) + " m and " + exportNumber(s.errorRad) +
                                    " rad of the skill";
 }
 
 } // namespace
 
-ExportSummary skillTsr(const NullspaceModel& nullspace, const UrdfExportOptions& o, unsigned long long seed)
+ExportSummary skillTsr(const NullspaceModel& nullspace, const ExportLinks& o, unsigned long long seed)
 {
     Rng rng(seed);
     const std::vector<Pose> samples = skillSamples(nullspace, rng, kSkillSamples), fresh = skillSamples(nullspace, rng, 5000);
@@ -301,16 +297,16 @@ ExportSummary skillTsr(const NullspaceModel& nullspace, const UrdfExportOptions&
     t += "  \"fixed_frame\": " + quoted(o.fixedLink) + ",\n  \"constrained_frame\": " + quoted(o.constrainedLink) + ",\n";
     t += "  \"model\": " + quoted(nullspace.name()) + ",\n";
     t += "  \"T0_w\": " + matrixJson(g.T0w) + ",\n  \"Tw_e\": " + matrixJson(g.Twe) + ",\n  \"Bw\": [";
-    for (int k = 0; k < 6; ++k) t += "[" + number(g.B[k][0]) + ", " + number(g.B[k][1]) + "]" + (k < 5 ? ", " : "]");
+    for (int k = 0; k < 6; ++k) t += "[" + exportNumber(g.B[k][0]) + ", " + exportNumber(g.B[k][1]) + "]" + (k < 5 ? ", " : "]");
     t += ",\n  \"approximation\": " + quoted(s.exact ? "exact" : "outer") + ",\n";
-    t += "  \"max_error_m\": " + number(s.errorM) + ",\n  \"max_error_rad\": " + number(s.errorRad) + ",\n";
-    t += "  \"skill_samples_inside\": " + number(s.coverage) + ",\n";
+    t += "  \"max_error_m\": " + exportNumber(s.errorM) + ",\n  \"max_error_rad\": " + exportNumber(s.errorRad) + ",\n";
+    t += "  \"skill_samples_inside\": " + exportNumber(s.coverage) + ",\n";
     t += "  \"note\": " + quoted(describe(s)) + "\n}\n";
     s.text = t;
     return s;
 }
 
-ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const UrdfExportOptions& o, unsigned long long seed)
+ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const ExportLinks& o, unsigned long long seed)
 {
     Rng rng(seed);
     const std::vector<Pose> samples = skillSamples(nullspace, rng, kSkillSamples), fresh = skillSamples(nullspace, rng, 5000);
@@ -349,11 +345,11 @@ ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const Urdf
     s.exact = s.errorM < 1e-9 && s.errorRad < 1e-9 && s.coverage == 1;
     const Quat qb(axes), qo(Rm);
     auto quat = [](const Quat& q) {
-        return "{x: " + number(q.x()) + ", y: " + number(q.y()) + ", z: " + number(q.z()) + ", w: " + number(q.w()) + "}";
+        return "{x: " + exportNumber(q.x()) + ", y: " + exportNumber(q.y()) + ", z: " + exportNumber(q.z()) + ", w: " + exportNumber(q.w()) + "}";
     };
     std::string t;
     t += "# moveit_msgs/Constraints for the " + nullspace.name() + " skill of " + o.constrainedLink + " in " + o.fixedLink + ".\n";
-    t += "# " + describe(s) + "; it holds " + number(100 * s.coverage) + "% of fresh samples of the skill.\n";
+    t += "# " + describe(s) + "; it holds " + exportNumber(100 * s.coverage) + "% of fresh samples of the skill.\n";
     t += "# Position: the link's origin in an oriented box; orientation: rotation-vector tolerances about the skill's mean.\n";
     t += "name: " + quoted(o.fixedLink + "_" + o.constrainedLink + "_skill") + "\n";
     t += "joint_constraints: []\n";
@@ -364,9 +360,9 @@ ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const Urdf
     t += "    constraint_region:\n";
     t += "      primitives:\n";
     t += "        - type: 1  # BOX\n";
-    t += "          dimensions: [" + number(dims.x()) + ", " + number(dims.y()) + ", " + number(dims.z()) + "]\n";
+    t += "          dimensions: [" + exportNumber(dims.x()) + ", " + exportNumber(dims.y()) + ", " + exportNumber(dims.z()) + "]\n";
     t += "      primitive_poses:\n";
-    t += "        - position: {x: " + number(centre.x()) + ", y: " + number(centre.y()) + ", z: " + number(centre.z()) + "}\n";
+    t += "        - position: {x: " + exportNumber(centre.x()) + ", y: " + exportNumber(centre.y()) + ", z: " + exportNumber(centre.z()) + "}\n";
     t += "          orientation: " + quat(qb) + "\n";
     t += "      meshes: []\n      mesh_poses: []\n";
     t += "    weight: 1.0\n";
@@ -374,9 +370,9 @@ ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const Urdf
     t += "  - header: {frame_id: " + quoted(o.fixedLink) + "}\n";
     t += "    orientation: " + quat(qo) + "\n";
     t += "    link_name: " + quoted(o.constrainedLink) + "\n";
-    t += "    absolute_x_axis_tolerance: " + number(tolerance.x()) + "\n";
-    t += "    absolute_y_axis_tolerance: " + number(tolerance.y()) + "\n";
-    t += "    absolute_z_axis_tolerance: " + number(tolerance.z()) + "\n";
+    t += "    absolute_x_axis_tolerance: " + exportNumber(tolerance.x()) + "\n";
+    t += "    absolute_y_axis_tolerance: " + exportNumber(tolerance.y()) + "\n";
+    t += "    absolute_z_axis_tolerance: " + exportNumber(tolerance.z()) + "\n";
     t += "    parameterization: 1  # ROTATION_VECTOR\n";
     t += "    weight: 1.0\n";
     t += "visibility_constraints: []\n";

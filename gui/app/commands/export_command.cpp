@@ -24,7 +24,7 @@ int runExport(const ExportArgs& a)
     Skill s = readSkillFile(a.skill);
     const std::unique_ptr<NullspaceModel> rebuilt = a.fromConstraints ? s.nullspaceFromConstraints() : nullptr;
     const NullspaceModel& nullspace = rebuilt ? *rebuilt : *s.nullspace;
-    UrdfExportOptions o;
+    ExportLinks o;
     o.fixedLink = a.fixedFrame.empty() ? s.fixed : a.fixedFrame;
     o.constrainedLink = a.constrainedFrame.empty() ? s.constrained : a.constrainedFrame;
     if (a.format == "urdf") {

@@ -7,9 +7,11 @@
 
 namespace nss {
 
-struct UrdfExportOptions
+// The names an export gives the skill's two frames: the URDF's links, the TSR's and MoveIt's frame and
+// link names (the skill's frame names by default).
+struct ExportLinks
 {
-    std::string fixedLink, constrainedLink;  // the links the chain joins (the skill's frame names by default)
+    std::string fixedLink, constrainedLink;
 };
 
 // What an export wrote, for the command's report.
@@ -27,16 +29,16 @@ struct ExportSummary
 
 // The URDF of a skill's bounded nullspace: every joint configuration within the limits gives a pose of the
 // skill, and every pose is reached. Throws JobError naming the model (and why) when no chain holds it.
-ExportSummary skillUrdf(const NullspaceModel& nullspace, const UrdfExportOptions& options);
+ExportSummary skillUrdf(const NullspaceModel& nullspace, const ExportLinks& options);
 
 // Berenson's Task Space Region (T0_w, Tw_e as 4x4 row-major, Bw 6x2: x, y, z, roll, pitch, yaw) as JSON:
 // exact where the model is a box of translations then rotations about the axes of one frame (a revolute
 // or cylindrical coset, a plane or box with a spin about its normal...), else the tightest outer box found.
-ExportSummary skillTsr(const NullspaceModel& nullspace, const UrdfExportOptions& options, unsigned long long seed = 1);
+ExportSummary skillTsr(const NullspaceModel& nullspace, const ExportLinks& options, unsigned long long seed = 1);
 
 // A moveit_msgs/Constraints message as YAML: the constrained link's origin in an oriented box, its
 // orientation within rotation-vector tolerances of the skill's mean: an outer approximation in general.
-ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const UrdfExportOptions& options,
+ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const ExportLinks& options,
                                      unsigned long long seed = 1);
 
 // URDF's roll, pitch, yaw of a rotation (R = Rz(yaw) Ry(pitch) Rx(roll)), stable at gimbal lock.
