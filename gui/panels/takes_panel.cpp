@@ -89,6 +89,21 @@ void TakesPanel::contextMenuEvent(QContextMenuEvent* e)
     if (menu.exec(e->globalPos()) == make) emit markerBodyRequested(markers);
 }
 
+QStringList TakesPanel::selectMarker(const QString& marker, bool add)
+{
+    for (QTreeWidgetItemIterator it(this); *it; ++it)
+        if ((*it)->data(0, Qt::UserRole + 1).toString() == marker) {
+            if (!add) {
+                setCurrentItem(*it);
+            } else {
+                (*it)->setSelected(!(*it)->isSelected());
+                scrollToItem(*it);
+            }
+            break;
+        }
+    return selectedMarkers();
+}
+
 void TakesPanel::selectBody(const QString& body)
 {
     for (QTreeWidgetItemIterator it(this); *it; ++it)

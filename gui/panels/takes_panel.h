@@ -16,6 +16,9 @@ public:
     void selectBody(const QString& body);
     // The names of the selected markers (of the first take's list).
     QStringList selectedMarkers() const;
+    // Selects a marker of the first take's list (picked in the 3D view); `add` keeps the others selected,
+    // a second add of the same marker deselects it. Returns the markers now selected.
+    QStringList selectMarker(const QString& marker, bool add);
 
 signals:
     // Make a rigid body of these markers (the context menu on three or more selected markers).

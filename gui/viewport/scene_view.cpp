@@ -248,7 +248,7 @@ void SceneView::mouseReleaseEvent(QMouseEvent* e)
                                                  float((height() - e->localPos().y()) * ratio()), osgButton(e->button()));
     if (e->button() == Qt::LeftButton && (e->localPos() - mPressAt).manhattanLength() < 4) {
         const QString name = pick(e->localPos());
-        if (!name.isEmpty()) emit picked(name);
+        if (!name.isEmpty()) emit picked(name, e->modifiers());
     }
     update();
 }

@@ -54,7 +54,8 @@ public:
     void setDescriber(std::function<QString(const QString& name)> describe) { mDescribe = std::move(describe); }
 
 signals:
-    void picked(const QString& name);
+    // A click on a named node; Shift held adds a marker to the ones selected instead of replacing them.
+    void picked(const QString& name, Qt::KeyboardModifiers modifiers);
     // A left-drag that pulls something instead of turning the camera: a handle or an obstacle under the
     // cursor (`what` is its name), or with Ctrl the robot's hand (`what` is "").
     void dragStarted(const QPointF& at, const QString& what);

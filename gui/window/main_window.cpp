@@ -222,8 +222,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     mView->setDescriber([drag](const QString& name) { return drag->describe(name); });
     connect(drag, &ViewDrag::constraintGrabbed, this, [this](int row) { mConstraintPanel->view()->selectRow(row); });
     connect(mRobot, &RobotPreview::obstaclesChanged, this, rebuildRobot);
-    connect(mView, &SceneView::picked, this, [this](const QString& name) {
-        if (name.startsWith(QLatin1String("marker:"))) return mStatus->setText(tr("Marker %1").arg(name.mid(7)));
+    connect(mView, &SceneView::picked, this, [this](const QString& name, Qt::KeyboardModifiers modifiers) {
+        if (name.startsWith(QLatin1String("marker:"))) {
+            // Markers picked here are selected in the Takes panel, ready to become a rigid body.
+            const QStringList selected = mTakesPanel->selectMarker(name.mid(7), modifiers & Qt::ShiftModifier);
+            mMakeMarkerBody->setEnabled(selected.size() >= 3);
+            return mStatus->setText(tr("Marker %1: %n marker(s) selected (Shift+click adds one; three or more make a "
+                                       "rigid body: Edit ▸ Make Rigid Body from Markers)", "", int(selected.size()))
+                                        .arg(name.mid(7)));
+        }
         const QString body = name.section(':', 1);
         mTakesPanel->selectBody(body);
         mStatus->setText(tr("Selected %1").arg(body));
@@ -231,16 +238,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
 
     connect(mFitPanel, &FitPanel::fitRequested, this, &MainWindow::startFit);
     connect(mDemosPanel, &DemonstrationsPanel::detectRequested, this, &MainWindow::detectDemonstrations);
-    connect(mTakesPanel, &TakesPanel::markerBodyRequested, this, [this](const QStringList& markers) {
-        // The name the markers share before their ':' (Motive's "Cup:Marker1"), else "Body".
-        QString suggested = markers.front().section(':', 0, 0);
-        for (const QString& m : markers)
-            if (m.section(':', 0, 0) != suggested) suggested = QStringLiteral("Body");
-        bool ok = false;
-        const QString name = QInputDialog::getText(this, tr("Rigid Body from Markers"), tr("Name of the rigid body:"),
-                                                   QLineEdit::Normal, suggested, &ok);
-        if (ok && !name.trimmed().isEmpty()) makeMarkerBody(name.trimmed(), markers);
-    });
+    connect(mTakesPanel, &TakesPanel::markerBodyRequested, this, &MainWindow::askMarkerBody);
+    connect(mTakesPanel, &QTreeWidget::itemSelectionChanged, this,
+            [this] {
+                if (mMakeMarkerBody) mMakeMarkerBody->setEnabled(mTakesPanel->selectedMarkers().size() >= 3);
+            });
     mRefit = new QTimer(this);
     mRefit->setSingleShot(true);
     mRefit->setInterval(250);
@@ -319,6 +321,11 @@ void MainWindow::buildMenus()
     redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    mMakeMarkerBody = edit->addAction(tr("Make Rigid &Body from Markers…"), this,
+                                      [this] { askMarkerBody(mTakesPanel->selectedMarkers()); });
+    mMakeMarkerBody->setToolTip(tr("Select three or more markers in the 3D view (Shift+click) or the Takes panel"));
+    mMakeMarkerBody->setEnabled(false);
     edit->addSeparator();
     edit->addAction(tr("&Preferences…"), this, [this] { PreferencesDialog(this).exec(); }, QKeySequence::Preferences);
 
@@ -704,6 +711,19 @@ void MainWindow::startFit()
     mCancel->show();
     mStatus->setText(tr("Fitting…"));
     mRunner->start(std::move(takes), std::move(req), std::move(objects));
+}
+
+void MainWindow::askMarkerBody(const QStringList& markers)
+{
+    if (markers.size() < 3) return;
+    // The name the markers share before their ':' (Motive's "Cup:Marker1"), else "Body".
+    QString suggested = markers.front().section(':', 0, 0);
+    for (const QString& m : markers)
+        if (m.section(':', 0, 0) != suggested) suggested = QStringLiteral("Body");
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Rigid Body from Markers"), tr("Name of the rigid body:"),
+                                               QLineEdit::Normal, suggested, &ok);
+    if (ok && !name.trimmed().isEmpty()) makeMarkerBody(name.trimmed(), markers);
 }
 
 bool MainWindow::makeMarkerBody(const QString& name, const QStringList& markers)

@@ -68,6 +68,8 @@ public:
     // or objects.json beside the take when there is none) and built at once. Returns false, with the
     // reason in the status bar, and changes nothing when it cannot be built.
     bool makeMarkerBody(const QString& name, const QStringList& markers);
+    // Asks for the name of a rigid body made of these markers (three or more), then makes it.
+    void askMarkerBody(const QStringList& markers);
     TakesPanel* takesPanel() const { return mTakesPanel; }
     ResidualLegend* residualLegend() const { return mLegend; }
     // View > Reset Layout: the docks as they first were (the layout is otherwise kept between runs).
@@ -114,6 +116,7 @@ private:
     RobotPreview* mRobot;
     RobotPanel* mRobotPanel;
     QLabel* mStatus;
+    QAction* mMakeMarkerBody = nullptr;  // Edit > Make Rigid Body from Markers (three or more selected)
     QProgressBar* mProgress;
     QPushButton* mCancel;
     QTimer *mAutosave, *mRefit;
