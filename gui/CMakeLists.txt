@@ -35,6 +35,7 @@ if(NSS_BUILD_EDITOR)
     document/fit_runner.cpp
     undo/document_commands.cpp
     viewport/scene_view.cpp
+    viewport/manifold_mesh.cpp
     viewport/scene_builder.cpp
     viewport/osg_shapes.cpp
     viewport/robot_drawing.cpp

@@ -1,5 +1,6 @@
 #include "viewport/scene_builder.h"
 
+#include "viewport/manifold_mesh.h"
 #include "viewport/osg_shapes.h"
 #include "robot/robot_preview.h"
 
@@ -17,14 +18,20 @@
 namespace nss::gui {
 namespace {
 
-// Bodies take colours in the order the take lists them, so two bodies of a take never share one.
-osg::Vec4 bodyColour(const Recording& rec, const std::string& name)
+// The colours of bodies and objects, taken in order.
+osg::Vec4 paletteColour(size_t k)
 {
     static const osg::Vec4 palette[] = {{0.95f, 0.6f, 0.2f, 1}, {0.55f, 0.75f, 0.95f, 1}, {0.75f, 0.45f, 0.9f, 1},
                                         {0.95f, 0.85f, 0.3f, 1}, {0.4f, 0.85f, 0.6f, 1}, {0.95f, 0.45f, 0.55f, 1}};
+    return palette[k % 6];
+}
+
+// Bodies take colours in the order the take lists them, so two bodies of a take never share one.
+osg::Vec4 bodyColour(const Recording& rec, const std::string& name)
+{
     size_t k = 0;
     while (k < rec.bodies.size() && rec.bodies[k].name != name) ++k;
-    return palette[k % 6];
+    return paletteColour(k);
 }
 
 const Recording* firstTake(const ProjectDocument& doc)
@@ -190,8 +197,12 @@ void SceneBuilder::addTask(const TaskSequence& task, int step, const Pose& hand)
     g->addDrawable(shapes::label(s.name, osg::Vec4(1.f, 0.9f, 0.5f, 1.f)));
     fixed->addChild(g);
     mRobot->addChild(fixed);
-    // The held object's frame (a bottle's lip, the spoon's tip), joined to the hand.
+    // The step's objects as objects: the fixed one where the step stands it, the held one in the hand.
     const Pose held = hand * s.held;
+    addTaskObject(task, s.fixedBody, base * s.fixedPose * s.fixedOffset.inverse(), "step:fixed-object");
+    if (s.constrainedBody != task.handBody)
+        addTaskObject(task, s.constrainedBody, held * s.constrainedOffset.inverse(), "step:held-object");
+    // The held object's frame (a bottle's lip, the spoon's tip), joined to the hand.
     if ((held.t - hand.t).norm() > 1e-6) {
         osg::ref_ptr<osg::Geode> h = new osg::Geode;
         h->addDrawable(shapes::lines({hand.t, held.t}, osg::Vec4(1.f, 0.9f, 0.5f, 1.f), 2.f, GL_LINES));
@@ -202,6 +213,38 @@ void SceneBuilder::addTask(const TaskSequence& task, int step, const Pose& hand)
         hx->addChild(ha);
         mRobot->addChild(hx);
     }
+}
+
+int SceneBuilder::countNamed(const std::string& prefix) const
+{
+    int n = 0;
+    for (unsigned k = 0; k < mRobot->getNumChildren(); ++k) n += mRobot->getChild(k)->getName().rfind(prefix, 0) == 0;
+    return n;
+}
+
+osg::Vec4 SceneBuilder::taskObjectColour(const ObjectLibrary& lib, const std::string& body)
+{
+    // In the library's order: each object of a task keeps its colour from step to step.
+    size_t k = 0;
+    while (k < lib.objects.size() && lib.objects[k].body != body) ++k;
+    return paletteColour(k);
+}
+
+void SceneBuilder::addTaskObject(const TaskSequence& task, const std::string& body, const Pose& bodyPose, const std::string& name)
+{
+    if (!task.objects) return;
+    const ObjectDef* object = task.objects->objectForBody(body);
+    if (!object) return;
+    osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(bodyPose));
+    x->setName(name + ":" + object->name);
+    if (const Mesh* m = meshFor(*task.objects, *object)) {
+        osg::ref_ptr<osg::Geode> g = new osg::Geode;
+        g->addDrawable(shapes::mesh(*m, taskObjectColour(*task.objects, body)));
+        x->addChild(g);
+    } else {
+        x->addChild(geometryNode(*object));  // an object without a mesh: its geometries
+    }
+    mRobot->addChild(x);
 }
 
 void SceneBuilder::rebuildData(const ProjectDocument& doc)
@@ -342,6 +385,7 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
 {
     for (Layer l : {Layer::Nullspace, Layer::Samples, Layer::Handles}) group(l)->removeChildren(0, group(l)->getNumChildren());
     mManifold.clear();
+    mManifoldGrid = {0, 0};
     mHandles.clear();
     auto skill = doc.skill();
     if (!skill || !skill->nullspace || !mFixedWorld) return;
@@ -370,44 +414,18 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
     }
 
     // The manifold: the coordinates that move the position span a curve or surface (rotation-only
-    // coordinates held at their middle); drawn over their bounds.
-    const int dof = ns.dof();
-    std::vector<double> mid(size_t(std::max(dof, 1)), 0.0);
-    const auto& coords = ns.coordinates();
-    for (int k = 0; k < dof; ++k) mid[size_t(k)] = 0.5 * (coords[size_t(k)].lo + coords[size_t(k)].hi);
-    const Vec3 centre = ns.fromCoordinates(mid.data()).t;
-    std::vector<int> moving;
-    for (int k = 0; k < dof; ++k) {
-        std::vector<double> a = mid;
-        const double span = coords[size_t(k)].hi - coords[size_t(k)].lo;
-        a[size_t(k)] = coords[size_t(k)].lo + 0.9 * span;
-        std::vector<double> b = mid;
-        b[size_t(k)] = coords[size_t(k)].lo + 0.1 * span;
-        if ((ns.fromCoordinates(a.data()).t - ns.fromCoordinates(b.data()).t).norm() > 1e-5) moving.push_back(k);
-    }
+    // coordinates held at their middle); drawn over their bounds, with its bounds outlined.
+    const ManifoldMesh mesh = tessellateManifold(ns, W);
+    mManifold = mesh.points;
+    mManifoldGrid = {mesh.rows, mesh.cols};
     const osg::Vec4 surfaceColour(0.3f, 0.55f, 1.0f, 0.35f), curveColour(0.35f, 0.6f, 1.0f, 1.0f);
-    auto at = [&](std::vector<double> xi) { return Vec3(W * ns.fromCoordinates(xi.data()).t); };
-    if (moving.empty()) {
-        mManifold.push_back(W * centre);
+    if (mesh.moving.empty()) {
         g->addDrawable(shapes::points(mManifold, {curveColour}, 12.f));
-    } else if (moving.size() == 1) {
-        const int k = moving[0];
-        for (int s = 0; s <= 64; ++s) {
-            std::vector<double> xi = mid;
-            xi[size_t(k)] = coords[size_t(k)].lo + (coords[size_t(k)].hi - coords[size_t(k)].lo) * s / 64;
-            mManifold.push_back(at(xi));
-        }
+    } else if (mesh.rows == 1) {
         g->addDrawable(shapes::lines(mManifold, curveColour, 4.f, GL_LINE_STRIP));
     } else {
-        const int a = moving[0], b = moving[1], n = 32;
-        for (int i = 0; i <= n; ++i)
-            for (int j = 0; j <= n; ++j) {
-                std::vector<double> xi = mid;
-                xi[size_t(a)] = coords[size_t(a)].lo + (coords[size_t(a)].hi - coords[size_t(a)].lo) * i / n;
-                xi[size_t(b)] = coords[size_t(b)].lo + (coords[size_t(b)].hi - coords[size_t(b)].lo) * j / n;
-                mManifold.push_back(at(xi));
-            }
-        g->addDrawable(shapes::surface(mManifold, n + 1, n + 1, surfaceColour));
+        g->addDrawable(shapes::surface(mManifold, mesh.rows, mesh.cols, surfaceColour));
+        g->addDrawable(shapes::lines(manifoldOutline(mesh), osg::Vec4(0.35f, 0.6f, 1.0f, 0.8f), 1.5f, GL_LINE_LOOP));
     }
     group(Layer::Nullspace)->addChild(g);
     addHandles(*skill);

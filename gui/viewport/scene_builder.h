@@ -13,6 +13,7 @@
 
 #include <osg/Geode>
 #include <osg/Group>
+#include <osg/Vec4>
 
 #include <map>
 #include <memory>
@@ -50,6 +51,8 @@ public:
     // How the robot shown is drawn (what could not be loaded, which links stand in).
     const RobotDrawing& robotDrawing() const { return mRobotDrawing; }
     size_t robotShapeCount() const { return mRobot->getNumChildren(); }
+    // How many of the robot layer's nodes have a name starting with PREFIX ("step:held-object:").
+    int countNamed(const std::string& prefix) const;
 
     // Where the skill's frames are now (world = Motive's frame): empty when the fixed body is not tracked
     // (and no stand-in is set).
@@ -58,6 +61,8 @@ public:
     void setFixedFrameStandIn(std::optional<Pose> at) { mFixedStandIn = at; }
     // The manifold as drawn (world points of its surface or curve), for tests and picking.
     const std::vector<Vec3>& manifoldPoints() const { return mManifold; }
+    // Their grid: rows x columns (a curve is one row).
+    std::pair<int, int> manifoldGrid() const { return mManifoldGrid; }
     // The constraint handles drawn (world positions where the fixed frame is now).
     const std::vector<ConstraintHandle>& handles() const { return mHandles; }
     // The names picking reports: "body:NAME" for bodies and their objects, "handle:K" for handles()[K],
@@ -65,6 +70,8 @@ public:
     static std::string bodyNodeName(const std::string& body) { return "body:" + body; }
     static std::string handleNodeName(size_t k) { return "handle:" + std::to_string(k); }
     static std::string obstacleNodeName(size_t k) { return "obstacle:" + std::to_string(k); }
+    // The colour a task draws the object of BODY in (one per object of its library).
+    static osg::Vec4 taskObjectColour(const ObjectLibrary& lib, const std::string& body);
 
 private:
     osg::ref_ptr<osg::Group> mRoot;
@@ -76,12 +83,15 @@ private:
     std::map<std::string, Mesh> mMeshCache;  // per resolved path ("" entries: failed to load)
     std::optional<Pose> mFixedWorld, mFixedStandIn;
     std::vector<Vec3> mManifold;
+    std::pair<int, int> mManifoldGrid{0, 0};
     std::vector<ConstraintHandle> mHandles;
     RelativePoses mData;
     void buildOverlay(const ProjectDocument& doc);
     void addHandles(const SkillState& skill);
     osg::ref_ptr<osg::Geode> shapeGeode(const LinkShape& shape, const osg::Vec4& colour);
     void addTask(const TaskSequence& task, int step, const Pose& hand);
+    // The task library's object of BODY (its mesh and geometries) at bodyPose, named NAME:OBJECT.
+    void addTaskObject(const TaskSequence& task, const std::string& body, const Pose& bodyPose, const std::string& name);
     osg::Group* group(Layer l) const { return mLayers[size_t(l)].get(); }
     const Mesh* meshFor(const ObjectLibrary& lib, const ObjectDef& object);
     const Mesh* meshAt(const std::string& path, const MeshUnits& units);

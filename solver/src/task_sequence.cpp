@@ -40,6 +40,8 @@ public:
         }
         if (seq.contains("tcp")) t.tcp = pose(seq, "tcp", {});
         if (seq.contains("scene")) t.scene = readScene(pathOf(seq, "scene", {}));
+        if (seq.contains("objects")) t.objects = std::make_shared<const ObjectLibrary>(readObjectLibrary(pathOf(seq, "objects", {})));
+        if (seq.contains("hand")) t.handBody = text(seq, "hand", {});
         for (size_t i = 0; i < seq["steps"].size(); ++i) {
             const Json& s = seq["steps"][i];
             const std::vector<JsonStep> at = {"steps", i};
@@ -47,7 +49,12 @@ public:
             TaskStep step;
             step.name = s.contains("name") && s["name"].is_string() ? s["name"].get<std::string>() : "step " + std::to_string(i + 1);
             step.skillFile = pathOf(s, "skill", at);
-            step.skill = std::shared_ptr<const NullspaceModel>(readSkillFile(step.skillFile).nullspace.release());
+            Skill skill = readSkillFile(step.skillFile);
+            step.skill = std::shared_ptr<const NullspaceModel>(skill.nullspace.release());
+            step.fixedBody = skill.fixed;
+            step.constrainedBody = skill.constrained;
+            step.fixedOffset = skill.fixedOffset;
+            step.constrainedOffset = skill.constrainedOffset;
             step.fixedPose = pose(s, "fixed_pose", at);
             if (s.contains("tcp")) step.held = pose(s, "tcp", at);
             t.steps.push_back(std::move(step));

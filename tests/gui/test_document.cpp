@@ -15,6 +15,7 @@
 #include "robot/robot_panel.h"
 #include "robot/robot_presets.h"
 #include "robot/robot_preview.h"
+#include "viewport/manifold_mesh.h"
 #include "viewport/scene_builder.h"
 #include "window/editor_app.h"
 #include "window/main_window.h"
@@ -99,6 +100,7 @@ private slots:
     void fitsTheGraspAndListsEveryCandidate();
     void fileExportWritesTheSkillForRobotSoftware();
     void editingAConstraintMovesTheNullspaceAndUndoes();
+    void theNullspaceSurfaceIsSmoothUpToItsBounds();
     void aContradictoryEditIsRefusedWithAReason();
     void dragsMergeIntoOneUndoStep();
     void thresholdEditReselectsAtOnce();
@@ -160,6 +162,42 @@ void TestDocument::fitsTheGraspAndListsEveryCandidate()
     w.document().undoStack()->undo();
     QVERIFY(w.document().segments().empty());
     QVERIFY(!w.document().skill());
+}
+
+void TestDocument::theNullspaceSurfaceIsSmoothUpToItsBounds()
+{
+    MainWindow w;
+    openGrasp(w);
+    const auto skill = w.document().skill();
+    // The view draws the tessellation, at the fixed frame.
+    const auto fixed = w.sceneBuilder().fixedFrameWorld();
+    QVERIFY(fixed);
+    const ManifoldMesh drawn = tessellateManifold(*skill->nullspace, *fixed);
+    QCOMPARE(w.sceneBuilder().manifoldGrid(), std::make_pair(drawn.rows, drawn.cols));
+    QCOMPARE(w.sceneBuilder().manifoldPoints().size(), drawn.points.size());
+    // The grasp's cylinder widened to a whole turn and 30 cm of height: no step of the surface longer
+    // than 2 mm, and its edges on the bounds.
+    Json j = skill->nullspace->toJson();
+    j["coordinates"][0]["min"] = -M_PI;
+    j["coordinates"][0]["max"] = M_PI;
+    j["coordinates"][1]["min"] = -0.15;
+    j["coordinates"][1]["max"] = 0.15;
+    const auto wide = modelFromJson(j);
+    const ManifoldMesh m = tessellateManifold(*wide, Pose{});
+    QCOMPARE(m.moving, std::vector<int>({0, 1}));
+    double longest = 0;
+    for (int i = 0; i < m.rows; ++i)
+        for (int k = 0; k < m.cols; ++k) {
+            const Vec3& p = m.points[size_t(i * m.cols + k)];
+            if (k + 1 < m.cols) longest = std::max(longest, (m.points[size_t(i * m.cols + k + 1)] - p).norm());
+            if (i + 1 < m.rows) longest = std::max(longest, (m.points[size_t((i + 1) * m.cols + k)] - p).norm());
+        }
+    QVERIFY2(longest <= 0.002 + 1e-9, qPrintable(QString::number(longest * 1000) + " mm"));
+    const double lo[2] = {-M_PI, -0.15}, hi[2] = {M_PI, 0.15};
+    QVERIFY((m.points.front() - wide->fromCoordinates(lo).t).norm() < 1e-12);
+    QVERIFY((m.points.back() - wide->fromCoordinates(hi).t).norm() < 1e-12);
+    // The outline runs round the bounds once.
+    QCOMPARE(manifoldOutline(m).size(), size_t(2 * (m.rows + m.cols) - 4));
 }
 
 void TestDocument::editingAConstraintMovesTheNullspaceAndUndoes()

@@ -1,8 +1,10 @@
 // The 3D view renders for real (Xvfb + Mesa's software rasteriser): the scene, the fitted manifold
 // where the projection says it is, picking, and resizing. Skips only where no GL context exists.
 #include "gui_test_main.h"
+#include "../model/c3d_writer.h"
 
 #include "panels/constraint_panel.h"
+#include "panels/takes_panel.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
 #include "viewport/osg_shapes.h"
@@ -26,6 +28,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <QToolTip>
 #include <QTableView>
 
@@ -40,6 +43,7 @@ private slots:
     void cleanup();
     void rendersTheSceneAndTheManifoldWhereItProjects();
     void pickingSelectsTheBodyUnderTheCursor();
+    void markersPickedInTheViewAreSelectedForARigidBody();
     void resizingKeepsRenderingRight();
     void draggingTheHandFollowsInsideTheNullspace();
     void draggingAHandleEditsItsConstraintInOneUndoStep();
@@ -49,6 +53,7 @@ private slots:
     void labelsAreDrawnOverEverything();
     void aLegendSaysWhatTheResidualColoursMean();
     void eachLayerHidesFromTheViewMenu();
+    void aTaskStepDrawsItsObjects();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -169,6 +174,60 @@ void TestRender::pickingSelectsTheBodyUnderTheCursor()
     QCOMPARE(picked.count(), 1);
     QCOMPARE(picked.first().first().toString(), QStringLiteral("body:Cup"));
     QCOMPARE(view->pick(QPointF(3, 3)), QString());
+}
+
+void TestRender::markersPickedInTheViewAreSelectedForARigidBody()
+{
+    QTemporaryDir dir;
+    // A C3D take of four markers standing still, well apart (millimetres, Z up).
+    nss::test::C3dSpec s;
+    s.labels = {"Cup:1", "Cup:2", "Cup:3", "Cup:4"};
+    const Vec3 at[4] = {Vec3(0, 0, 100), Vec3(250, 0, 100), Vec3(0, 250, 100), Vec3(250, 250, 300)};
+    for (int f = 0; f < 60; ++f) {
+        std::vector<std::array<float, 4>> row;
+        for (const Vec3& x : at) row.push_back({float(x.x()), float(x.y()), float(x.z()), 1.0f});
+        s.data.push_back(row);
+    }
+    const QString take = dir.filePath(QStringLiteral("markers.c3d"));
+    nss::test::saveC3d(take.toStdString(), s);
+    mWindow->setSecondTakeChoice(MainWindow::SecondTake::Alone);
+    QVERIFY2(mWindow->openFile(take, true), qPrintable(mWindow->lastError()));
+    QCoreApplication::processEvents();
+    grab();
+    SceneView* view = mWindow->sceneView();
+    const Recording& rec = *mWindow->document().takes().front().recording;
+    QCOMPARE(rec.markers.size(), size_t(4));
+    auto click = [&](int k, Qt::KeyboardModifiers modifiers) {
+        const auto p = view->project(rec.markers[size_t(k)].position(mWindow->document().currentRow()));
+        if (!p) return false;
+        QTest::mouseClick(view, Qt::LeftButton, modifiers, p->toPoint());
+        return true;
+    };
+    auto selected = [&] {
+        QStringList m = mWindow->takesPanel()->selectedMarkers();
+        m.sort();
+        return m;
+    };
+    QAction* make = nullptr;
+    for (QAction* a : mWindow->findChildren<QAction*>())
+        if (a->text().contains(QStringLiteral("Rigid &Body from Markers"))) make = a;
+    QVERIFY(make);
+    QVERIFY(!make->isEnabled());
+    // A click selects one marker, Shift+click adds the next; three make a body.
+    QVERIFY(click(0, {}));
+    QCOMPARE(selected(), QStringList({"Cup:1"}));
+    QVERIFY(mWindow->statusMessage().contains(QStringLiteral("Cup:1")));
+    QVERIFY(click(1, Qt::ShiftModifier));
+    QVERIFY(!make->isEnabled());
+    QVERIFY(click(3, Qt::ShiftModifier));
+    QCOMPARE(selected(), QStringList({"Cup:1", "Cup:2", "Cup:4"}));
+    QVERIFY(make->isEnabled());
+    // Shift+click on a selected marker takes it out again; a plain click starts over.
+    QVERIFY(click(1, Qt::ShiftModifier));
+    QCOMPARE(selected(), QStringList({"Cup:1", "Cup:4"}));
+    QVERIFY(!make->isEnabled());
+    QVERIFY(click(2, {}));
+    QCOMPARE(selected(), QStringList({"Cup:3"}));
 }
 
 void TestRender::resizingKeepsRenderingRight()
@@ -388,8 +447,6 @@ void TestRender::aLoadedRobotIsDrawnAndItsMissingMeshIsReported()
     QVERIFY2(orange > 200, qPrintable(QStringLiteral("%1 orange pixels").arg(orange)));
 }
 
-NSS_GUI_TEST_MAIN(TestRender)
-#include "test_render.moc"
 
 void TestRender::docksNeverOverlapAndTheConstraintValuesAreInView()
 {
@@ -499,3 +556,68 @@ void TestRender::aLegendSaysWhatTheResidualColoursMean()
     w.document().clear();
     QVERIFY(!legend->isVisible());
 }
+
+namespace {
+
+// Share of the pixels within `radius` of p (logical coordinates) whose hue is the colour's: the same
+// direction in RGB to 0.995, whatever the shading's brightness.
+double colourShare(const QImage& img, QPointF p, double ratio, int radius, const osg::Vec4& colour)
+{
+    const Vec3 want = Vec3(colour.r(), colour.g(), colour.b()).normalized();
+    int match = 0, total = 0;
+    const int cx = int(p.x() * ratio), cy = int(p.y() * ratio);
+    for (int y = cy - radius; y <= cy + radius; ++y)
+        for (int x = cx - radius; x <= cx + radius; ++x) {
+            if (x < 0 || y < 0 || x >= img.width() || y >= img.height()) continue;
+            ++total;
+            const QRgb u = img.pixel(x, y);
+            const Vec3 c(qRed(u), qGreen(u), qBlue(u));
+            match += c.norm() > 40 && c.normalized().dot(want) > 0.995;
+        }
+    return total ? double(match) / total : 0;
+}
+
+} // namespace
+
+void TestRender::aTaskStepDrawsItsObjects()
+{
+    MainWindow& w = *mWindow;
+    RobotPreview& preview = w.robotPreview();
+    QSignalSpy solved(&preview, &RobotPreview::solved);
+    QVERIFY2(w.robotPanel()->openTask(QStringLiteral(NSS_TASKS "/tea/tea.ur5.json")), qPrintable(w.robotPanel()->status()));
+    QVERIFY(solved.wait(60000));
+    const TaskSequence& tea = *preview.task();
+    QVERIFY(tea.objects);
+    SceneView* view = w.sceneView();
+    const double ratio = view->devicePixelRatioF();
+    // "pour the tea": the cup where the step stands it, the bottle in the hand.
+    w.robotPanel()->slider()->setValue(2);
+    const TaskStep& pour = tea.steps[2];
+    QCOMPARE(pour.fixedBody, std::string("Cup"));
+    QCOMPARE(pour.constrainedBody, std::string("Bottle"));
+    auto middle = [&](const std::string& body, const Pose& bodyPose) {
+        return bodyPose * tea.objects->objectForBody(body)->geometry("axis")->point;
+    };
+    const Pose cupPose = preview.basePose() * pour.fixedPose * pour.fixedOffset.inverse();
+    const Pose bottlePose = preview.basePose() * forwardKinematics(*preview.chain(), preview.currentJoints()) * pour.held *
+                            pour.constrainedOffset.inverse();
+    // Looking at the cup from nearby, so that it fills a good part of the picture.
+    view->lookAt(middle("Cup", cupPose) + Vec3(0.5, 0.4, 0.5), middle("Cup", cupPose));
+    const QImage img = grab();
+    if (qEnvironmentVariableIsSet("NSS_SAVE_SHOT")) img.save(qEnvironmentVariable("NSS_SAVE_SHOT"));
+    const auto cup = view->project(middle("Cup", cupPose));
+    const auto bottle = view->project(middle("Bottle", bottlePose));
+    QVERIFY(cup && bottle);
+    const double cupShare = colourShare(img, *cup, ratio, 6, SceneBuilder::taskObjectColour(*tea.objects, "Cup"));
+    const double bottleShare = colourShare(img, *bottle, ratio, 4, SceneBuilder::taskObjectColour(*tea.objects, "Bottle"));
+    QVERIFY2(cupShare > 0.3, qPrintable(QStringLiteral("cup colour in %1 of the pixels at the cup").arg(cupShare)));
+    QVERIFY2(bottleShare > 0.3, qPrintable(QStringLiteral("bottle colour in %1 of the pixels at the bottle").arg(bottleShare)));
+    // The hand is the robot's: the demonstrator's hand is never drawn. Grasping, only the cup is.
+    w.robotPanel()->slider()->setValue(1);
+    QCOMPARE(tea.steps[1].constrainedBody, std::string("Hand"));
+    QCOMPARE(w.sceneBuilder().countNamed("step:held-object:"), 0);
+    QCOMPARE(w.sceneBuilder().countNamed("step:fixed-object:cup"), 1);
+}
+
+NSS_GUI_TEST_MAIN(TestRender)
+#include "test_render.moc"

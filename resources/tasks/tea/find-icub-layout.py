@@ -53,7 +53,7 @@ def write(cup, tea, milk, table_yaw, yaws, seed=1):
         ("move the cup", "move", pose(cx, cy, cz, table_yaw), tcp(0, 0, 0.065)),
     ]
     task = {"robot": "../../../robots/icub/icub_upper_body.urdf", "base": "root_link", "tip": "l_hand_dh_frame",
-            "scene": "scene.icub.json",
+            "scene": "scene.icub.json", "objects": "../../objects/objects.json", "hand": "Hand",
             "steps": [{"name": n, "skill": "skills/%s.skill.json" % s, "fixed_pose": p, "tcp": t} for n, s, p, t in steps]}
     with open(TASK, 'w') as f:
         json.dump(task, f, indent=2)

@@ -6,6 +6,7 @@
 #include "nss/collision.h"
 #include "nss/kinematics.h"
 #include "nss/nullspace.h"
+#include "nss/objects.h"
 #include "nss/robot_model.h"
 
 #include <atomic>
@@ -24,6 +25,9 @@ struct TaskStep
     std::shared_ptr<const NullspaceModel> skill;
     Pose fixedPose;  // the skill's fixed frame in the chain's base frame
     Pose held;       // the constrained frame in the hand frame (the tcp): a bottle, a spoon tip
+    // The skill's bodies and its frames on them (from the skill file), so that the objects can be drawn.
+    std::string fixedBody, constrainedBody;
+    Pose fixedOffset, constrainedOffset;
 };
 
 struct TaskSequence
@@ -34,10 +38,15 @@ struct TaskSequence
     Pose tcp;                        // the hand frame in the tip link
     std::vector<SceneObject> scene;  // in the base frame
     std::vector<TaskStep> steps;
+    // The objects the steps' bodies are (drawn where each step puts them), and the demonstrator's body
+    // the robot's hand stands in for (never drawn as an object).
+    std::shared_ptr<const ObjectLibrary> objects;
+    std::string handBody;
 };
 
-// Reads SEQUENCE.json: robot, base, tip, [tcp], [scene], [package_paths], steps [{name, skill,
-// fixed_pose, [tcp]}], paths relative to the file; every skill is read. InputError (FILE:LINE) on bad input.
+// Reads SEQUENCE.json: robot, base, tip, [tcp], [scene], [package_paths], [objects] (an object
+// library), [hand] (a body name), steps [{name, skill, fixed_pose, [tcp]}], paths relative to the
+// file; every skill and the library are read. InputError (FILE:LINE) on bad input.
 TaskSequence readTaskSequence(const std::string& path);
 
 struct TaskStepResult
