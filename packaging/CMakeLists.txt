@@ -9,7 +9,7 @@
 # P/share/nullspace-studio, and its libraries in P/lib, relative to itself.
 set(NSS_APP_ID org.nullspacestudio.NullspaceStudio)
 set(NSS_DATA ${CMAKE_INSTALL_DATADIR}/nullspace-studio)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${NSS_DATA}/robots COMPONENT app)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${NSS_DATA}/robots COMPONENT app PATTERN "*.py" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/demos/ DESTINATION ${NSS_DATA}/demos COMPONENT app
         PATTERN "*.sh" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/objects/ DESTINATION ${NSS_DATA}/objects COMPONENT app)

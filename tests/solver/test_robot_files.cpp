@@ -267,3 +267,39 @@ TEST(UpstreamUrdf, TheSampledMatrixIsCachedByContentAndHoldsUp)
     robotAllowedCollisions(loadUrdf(copy, {{}, false}), o, &fromCache);
     EXPECT_FALSE(fromCache);
 }
+
+// The built-in robots are drawn from meshes of their own (robots/make-link-meshes.py), each link's
+// around its collision geometry: every collision shape's centre inside the link's drawn bounds, and
+// the drawing no more than 8 cm beyond the collision shapes (a mesh in the wrong frame fails both).
+TEST(BuiltInRobots, AreDrawnFromTheirOwnMeshesAroundTheirCollisions)
+{
+    for (const char* file : {"/ur5/ur5.urdf", "/icub/icub_upper_body.urdf"}) {
+        SCOPED_TRACE(file);
+        const RobotModel m = loadUrdf(std::string(NSS_ROBOTS) + file);
+        int meshed = 0;
+        for (const RobotLink& link : m.links) {
+            SCOPED_TRACE(link.name);
+            EXPECT_TRUE(link.unresolvedVisuals.empty());
+            if (link.collisions.empty()) continue;
+            Eigen::AlignedBox3d drawn, collides;
+            for (const LinkShape& v : link.visuals) {
+                if (v.kind != LinkShape::MeshFile) continue;
+                const Mesh mesh = loadMesh(v.meshPath);
+                ASSERT_FALSE(mesh.triangles.empty());
+                for (const Vec3& p : mesh.vertices) drawn.extend(v.origin * p.cwiseProduct(v.meshScale));
+            }
+            if (drawn.isEmpty()) continue;  // a small joint link drawn by its neighbours
+            ++meshed;
+            for (const LinkShape& c : link.collisions) {
+                const double r = c.kind == LinkShape::Box ? 0.5 * c.size.norm() : c.kind == LinkShape::Cylinder ? std::hypot(c.size.x(), 0.5 * c.size.y()) : c.size.x();
+                EXPECT_TRUE(drawn.contains(c.origin.t)) << "collision centre " << c.origin.t.transpose() << " outside the drawing "
+                                                        << drawn.min().transpose() << " .. " << drawn.max().transpose();
+                collides.extend(c.origin.t + Vec3::Constant(r));
+                collides.extend(c.origin.t - Vec3::Constant(r));
+            }
+            const Vec3 beyond = (drawn.max() - collides.max()).cwiseMax(collides.min() - drawn.min());
+            EXPECT_LT(beyond.maxCoeff(), 0.08) << "the drawing reaches " << beyond.transpose() << " beyond the collisions";
+        }
+        EXPECT_GE(meshed, 6);
+    }
+}
