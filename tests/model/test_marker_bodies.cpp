@@ -64,7 +64,9 @@ ObjectLibrary cupFromMarkers(bool positions)
 {
     ObjectLibrary lib;
     lib.file = "objects.json";
-    ObjectDef cup{"cup", "Cup", "", "m", false, {}};
+    ObjectDef cup;
+    cup.name = "cup";
+    cup.body = "Cup";
     cup.markers = {"Cup:1", "Cup:2", "Cup:3", "Cup:4"};
     if (positions) cup.markerPositions = kTemplate;
     lib.objects.push_back(cup);
