@@ -597,10 +597,6 @@
         <translation>Demonstrationen</translation>
     </message>
     <message>
-        <source>Marker %1</source>
-        <translation>Marker %1</translation>
-    </message>
-    <message>
         <source>Rigid Body from Markers</source>
         <translation>Starrkörper aus Markern</translation>
     </message>
@@ -734,6 +730,21 @@
     <message>
         <source>&amp;Robot</source>
         <translation>&amp;Roboter</translation>
+    </message>
+    <message numerus="yes">
+        <source>Marker %1: %n marker(s) selected (Shift+click adds one; three or more make a rigid body: Edit ▸ Make Rigid Body from Markers)</source>
+        <translation>
+            <numerusform>Marker %1: %n Marker ausgewählt (Umschalt+Klick fügt einen hinzu; drei oder mehr ergeben einen starren Körper: Bearbeiten ▸ Starren Körper aus Markern bilden)</numerusform>
+            <numerusform>Marker %1: %n Marker ausgewählt (Umschalt+Klick fügt einen hinzu; drei oder mehr ergeben einen starren Körper: Bearbeiten ▸ Starren Körper aus Markern bilden)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Make Rigid &amp;Body from Markers…</source>
+        <translation>Starren &amp;Körper aus Markern bilden…</translation>
+    </message>
+    <message>
+        <source>Select three or more markers in the 3D view (Shift+click) or the Takes panel</source>
+        <translation>Drei oder mehr Marker in der 3D-Ansicht (Umschalt+Klick) oder unter „Aufnahmen und Objekte“ auswählen</translation>
     </message>
 </context>
 <context>

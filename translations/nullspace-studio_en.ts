@@ -30,6 +30,13 @@
             <numerusform>Rigid body %1 built from %n markers, saved in %2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Marker %1: %n marker(s) selected (Shift+click adds one; three or more make a rigid body: Edit ▸ Make Rigid Body from Markers)</source>
+        <translation>
+            <numerusform>Marker %1: %n marker selected (Shift+click adds one; three or more make a rigid body: Edit ▸ Make Rigid Body from Markers)</numerusform>
+            <numerusform>Marker %1: %n markers selected (Shift+click adds one; three or more make a rigid body: Edit ▸ Make Rigid Body from Markers)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::TakesPanel</name>

@@ -595,10 +595,6 @@
         <translation>演示</translation>
     </message>
     <message>
-        <source>Marker %1</source>
-        <translation>标记点 %1</translation>
-    </message>
-    <message>
         <source>Rigid Body from Markers</source>
         <translation>由标记点构成刚体</translation>
     </message>
@@ -731,6 +727,20 @@
     <message>
         <source>&amp;Robot</source>
         <translation>机器人(&amp;R)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Marker %1: %n marker(s) selected (Shift+click adds one; three or more make a rigid body: Edit ▸ Make Rigid Body from Markers)</source>
+        <translation>
+            <numerusform>标记 %1：已选择 %n 个标记（Shift+单击可添加；三个或更多可组成刚体：编辑 ▸ 由标记创建刚体）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Make Rigid &amp;Body from Markers…</source>
+        <translation>由标记创建刚体(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Select three or more markers in the 3D view (Shift+click) or the Takes panel</source>
+        <translation>在三维视图（Shift+单击）或“录制与物体”面板中选择三个或更多标记</translation>
     </message>
 </context>
 <context>
