@@ -227,7 +227,7 @@ PYBIND11_MODULE(_core, m)
     m.def("solve", &solve, py::arg("skill"), py::arg("robot"), py::arg("base"), py::arg("tip"), py::arg("fixed_pose"),
           py::arg("count") = 10, py::arg("seed") = 1, py::arg("tcp") = py::none(),
           py::arg("package_paths") = std::vector<std::string>{}, py::arg("srdf") = "", py::arg("scene") = "",
-          py::arg("attempts") = 30, py::arg("search") = 3, py::arg("from_constraints") = false,
+          py::arg("attempts") = 30, py::arg("search") = 1, py::arg("from_constraints") = false,
           "Solves skill poses for a robot, as `nullspace-studio solve`: robot a URDF, base and tip links, fixed_pose "
           "(x, y, z, qx, qy, qz, qw: the fixed frame in the base link), tcp (the constrained frame in the tip), "
           "package_paths for package:// URIs, srdf (default: the package's own), scene (SCENE.json obstacles). The "

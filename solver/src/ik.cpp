@@ -28,9 +28,9 @@ void clampToLimits(Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::V
     }
 }
 
-} // namespace
-
-IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::VectorXd& seed, const IkOptions& o)
+// The damped least-squares loop towards target(reached pose): a fixed pose, or the nearest pose of a set.
+template <class Target>
+IkResult solveTowards(const KinematicChain& chain, const Target& targetOf, const Eigen::VectorXd& seed, const IkOptions& o)
 {
     using Clock = std::chrono::steady_clock;
     const auto deadline = Clock::now() + std::chrono::duration<double, std::milli>(detail::budgetMs(o.timeoutMs));
@@ -40,7 +40,11 @@ IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::V
     IkResult r;
     r.q = seed;
     clampToLimits(r.q, lo, hi);
-    Vec6 e = poseError(target, forwardKinematics(chain, r.q));
+    auto errorAt = [&](const Eigen::VectorXd& q) {
+        const Pose reached = forwardKinematics(chain, q);
+        return poseError(targetOf(reached), reached);
+    };
+    Vec6 e = errorAt(r.q);
     double err = e.cwiseAbs().maxCoeff(), best = err;
     Eigen::VectorXd bestQ = r.q;
     int sinceStart = 0;
@@ -69,7 +73,7 @@ IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::V
         for (int k = 0; k < 4; ++k, step *= 0.5) {
             Eigen::VectorXd q = r.q + step * dq;
             clampToLimits(q, lo, hi);
-            const Vec6 e2 = poseError(target, forwardKinematics(chain, q));
+            const Vec6 e2 = errorAt(q);
             if (e2.squaredNorm() < e.squaredNorm()) {
                 r.q = q;
                 e = e2;
@@ -86,7 +90,7 @@ IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::V
                 const double a = std::isfinite(lo[i]) ? lo[i] : -M_PI, b = std::isfinite(hi[i]) ? hi[i] : M_PI;
                 r.q[i] = std::uniform_real_distribution<double>(a, b)(rng);
             }
-            e = poseError(target, forwardKinematics(chain, r.q));
+            e = errorAt(r.q);
             err = e.cwiseAbs().maxCoeff();
             sinceStart = 0;
             ++r.restarts;
@@ -99,6 +103,20 @@ IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::V
     r.error = err;
     r.solved = err <= o.tolerance;
     return r;
+}
+
+} // namespace
+
+IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::VectorXd& seed, const IkOptions& o)
+{
+    return solveTowards(chain, [&](const Pose&) { return target; }, seed, o);
+}
+
+IkResult solveIkOntoSet(const KinematicChain& chain, const NullspaceModel& skill, const Pose& fixedPose,
+                        const Eigen::VectorXd& seed, const IkOptions& o)
+{
+    const Pose toFixed = fixedPose.inverse();
+    return solveTowards(chain, [&](const Pose& reached) { return fixedPose * skill.project(toFixed * reached, true); }, seed, o);
 }
 
 } // namespace nss

@@ -1,5 +1,6 @@
 #include "nss/skill_solver.h"
 
+#include "nss/ik.h"
 #include "nss/priority_solver.h"
 
 #include <algorithm>
@@ -84,16 +85,23 @@ void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, c
 }
 
 // Up to `attempts` sampled poses solved by IK; the nearest feasible one to the seed is kept in `best`.
+// With `ontoSet`, a sampled pose out of reach is followed onto the set from where IK got to (the
+// chain lands where it meets the set nearest that pose): a solution of the nullspace search.
 void solveSampled(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& fixedPose,
-                  const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o, int attempts, int& found,
+                  const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o, int attempts, bool ontoSet, int& found,
                   double& bestMotion, SkillSolution& best)
 {
     for (int attempt = 0; attempt < attempts && found < o.candidates; ++attempt) {
         const Pose x = skill.sample(rng);
         IkOptions ik;
         ik.seed = rng();
-        ik.timeoutMs = o.ikMs;
-        const IkResult r = solveIk(chain, fixedPose * x, seed, ik);
+        ik.timeoutMs = ontoSet ? o.setIkMs : o.ikMs;
+        IkResult r = solveIk(chain, fixedPose * x, seed, ik);
+        bool landed = false;
+        if (!r.solved && ontoSet && r.q.size() == chain.dof() && r.q.allFinite()) {
+            r = solveIkOntoSet(chain, skill, fixedPose, r.q, ik);
+            landed = r.solved;
+        }
         if (!r.solved) { ++best.rejected["out of reach (no joint solution within the limits)"]; continue; }
         if (const std::string why = rejectionOf(chain, world, skill, fixedPose, r.q, o.nullspaceTolerance); !why.empty()) {
             ++best.rejected[why];
@@ -104,10 +112,51 @@ void solveSampled(const KinematicChain& chain, const CollisionWorld& world, cons
         if (motion < bestMotion) {
             bestMotion = motion;
             best.solved = true;
+            best.bySearch = landed;
             best.q = r.q;
             best.reached = fixedPose.inverse() * forwardKinematics(chain, r.q);
         }
     }
+}
+
+// From a previous solution, steps of a walk over the set by IK alone: towards coordinates a random step
+// away (a tenth of each range at most, shrinking after each failure), onto the set from where IK got
+// to when that pose is out of reach. A step must move (a solution is never the seed again).
+bool walkByIk(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& fixedPose,
+              const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o, SkillSolution& out)
+{
+    const size_t dof = size_t(skill.dof());
+    if (dof == 0) return false;
+    std::vector<double> here(dof), towards(dof);
+    skill.toCoordinates(fixedPose.inverse() * forwardKinematics(chain, seed), here.data());
+    double reach = 0.1;
+    for (int k = 0; k < o.walkSteps; ++k, reach *= 0.8) {
+        for (size_t j = 0; j < dof; ++j) {
+            const Coordinate& c = skill.coordinates()[j];
+            const double range = std::isfinite(c.hi - c.lo) && c.hi > c.lo ? c.hi - c.lo : 2 * M_PI;
+            towards[j] = std::clamp(here[j] + std::uniform_real_distribution<double>(-reach, reach)(rng) * range, c.lo, c.hi);
+        }
+        IkOptions ik;
+        ik.seed = rng();
+        ik.timeoutMs = o.setIkMs;
+        ik.iterationsPerStart = 1 << 20;  // a step of a walk never restarts far away
+        IkResult r = solveIk(chain, fixedPose * skill.fromCoordinates(towards.data()), seed, ik);
+        bool landed = r.solved;
+        if (!r.solved && r.q.size() == chain.dof() && r.q.allFinite()) landed = (r = solveIkOntoSet(chain, skill, fixedPose, r.q, ik)).solved;
+        if (!landed || (r.q - seed).cwiseAbs().maxCoeff() < 1e-3) {
+            ++out.rejected["walk: out of reach"];
+            continue;
+        }
+        if (const std::string why = rejectionOf(chain, world, skill, fixedPose, r.q, o.nullspaceTolerance); !why.empty()) {
+            ++out.rejected["walk: " + why];
+            continue;
+        }
+        out.solved = out.bySearch = true;
+        out.q = r.q;
+        out.reached = fixedPose.inverse() * forwardKinematics(chain, r.q);
+        return true;
+    }
+    return false;
 }
 
 } // namespace
@@ -118,17 +167,18 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
     SkillSolution best;
     double bestMotion = HUGE_VAL;
     int found = 0;
-    // From a previous solution, a sampled pose, then a step of the walk over the set, before the rest: where
-    // little of the set is reachable, sampled poses mostly fail and the walk rarely does.
-    const bool seedSolves = o.searches > 0 && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
-    const int first = seedSolves ? std::min(o.attempts, 1) : o.attempts;
-    solveSampled(chain, world, skill, fixedPose, seed, rng, o, first, found, bestMotion, best);
-    if (!best.solved && seedSolves) searchNullspace(chain, world, skill, fixedPose, seed, rng, o, true, 1, best);
-    // A step of the walk is the least motion already; otherwise the rest of the sampled poses (also to
-    // gather `candidates` feasible ones to choose the nearest from).
-    if (!best.bySearch) solveSampled(chain, world, skill, fixedPose, seed, rng, o, o.attempts - first, found, bestMotion, best);
-    // Without a solution to walk from, the first one is the hard one: four times the tries.
-    if (!best.solved && o.searches > 0)
+    const bool search = o.searches > 0;
+    // From a previous solution, a walk over the set first: where little of the set is reachable, sampled
+    // poses mostly fail and a step from a solution rarely does.
+    const bool seedSolves = search && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
+    if (seedSolves && o.candidates <= 1 && walkByIk(chain, world, skill, fixedPose, seed, rng, o, best)) return best;
+    // Sampled poses (with the search: each followed onto the set when out of reach; without a solution
+    // to walk from, `landings` of them), also to gather `candidates` feasible ones to choose the nearest from.
+    solveSampled(chain, world, skill, fixedPose, seed, rng, o, search && !seedSolves ? o.landings : o.attempts, search, found,
+                 bestMotion, best);
+    // Where none of them is feasible (collisions, mostly), the prioritised search steers round them;
+    // without a solution to walk from, the first one is the hard one: four times the tries.
+    if (!best.solved && search)
         searchNullspace(chain, world, skill, fixedPose, seed, rng, o, seedSolves, seedSolves ? o.searches : 4 * o.searches, best);
     return best;
 }

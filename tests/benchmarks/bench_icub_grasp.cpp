@@ -12,9 +12,12 @@
 #include "nss/robot_model.h"
 #include "nss/skill_solver.h"
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 
 using namespace nss;
 using Clock = std::chrono::steady_clock;
@@ -26,6 +29,9 @@ struct Tally
     int positions = 0;
     long solutions = 0, bySearch = 0;
     double seconds = 0, solvedSeconds = 0;  // all calls; the calls that found a solution
+    double failedSeconds = 0;               // the calls that found none
+    long failedCalls = 0;
+    std::map<std::string, long> rejected;   // why tries failed, over all calls
 };
 
 long solveAt(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup,
@@ -38,7 +44,12 @@ long solveAt(const KinematicChain& chain, const CollisionWorld& world, const Nul
     for (int i = 0; i < count; ++i) {
         const auto called = Clock::now();
         const SkillSolution s = solveSkillPose(chain, world, skill, cup, seed, rng, o);
-        if (!s.solved) continue;
+        for (const auto& [why, n] : s.rejected) t.rejected[why] += n;
+        if (!s.solved) {
+            t.failedSeconds += std::chrono::duration<double>(Clock::now() - called).count();
+            ++t.failedCalls;
+            continue;
+        }
         t.solvedSeconds += std::chrono::duration<double>(Clock::now() - called).count();
         ++solved;
         t.bySearch += s.bySearch;
@@ -84,7 +95,38 @@ int main(int argc, char** argv)
     std::printf("iCub %s: %zu links, chain of %d joints, %zu pairs checked; loaded in %.2f s (collision matrix %s)\n",
                 icub.name.c_str(), icub.links.size(), chain.dof(), world.checkedPairs(),
                 std::chrono::duration<double>(Clock::now() - loadStart).count(), cached ? "cached" : "sampled");
+    {
+        // What one check costs: the whole collision test of a configuration, at random joint values.
+        Rng r(3);
+        const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+        const int n = 2000;
+        std::vector<Eigen::VectorXd> qs;
+        for (int i = 0; i < n; ++i) {
+            Eigen::VectorXd q(chain.dof());
+            for (int k = 0; k < chain.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(r);
+            qs.push_back(q);
+        }
+        long hits = 0;
+        const auto t0 = Clock::now();
+        for (const auto& q : qs) hits += world.firstCollision(q).has_value();
+        const double ms = 1000 * std::chrono::duration<double>(Clock::now() - t0).count() / n;
+        std::vector<Eigen::VectorXd> clear;
+        for (const auto& q : qs)
+            if (!world.firstCollision(q)) clear.push_back(q);
+        const auto t1 = Clock::now();
+        for (const auto& q : clear) hits += world.firstCollision(q).has_value();
+        const double clearMs = 1000 * std::chrono::duration<double>(Clock::now() - t1).count() / double(std::max<size_t>(1, clear.size()));
+        std::printf("a collision check takes %.3f ms over random configurations (%zu of %d collide), %.3f ms where none does\n", ms,
+                    n - clear.size(), n, clearMs);
+    }
     SkillSolveOptions sampling, search, thorough;
+    // The search's settings can be varied from the environment when studying them (defaults otherwise).
+    if (const char* e = std::getenv("B_SEARCHES")) search.searches = std::atoi(e);
+    if (const char* e = std::getenv("B_SEARCHMS")) search.searchMs = std::atof(e);
+    if (const char* e = std::getenv("B_ATTEMPTS")) search.attempts = std::atoi(e);
+    if (const char* e = std::getenv("B_WALK")) search.walkSteps = std::atoi(e);
+    if (const char* e = std::getenv("B_LANDINGS")) search.landings = std::atoi(e);
+    if (const char* e = std::getenv("B_SETIK")) search.setIkMs = std::atof(e);
     sampling.searches = 0;
     thorough.searches = 40;
     thorough.searchMs = 60;
@@ -114,6 +156,15 @@ int main(int argc, char** argv)
     };
     line("sampling alone:", s);
     line("sampling + search:", h);
+    for (const Tally* t : {&s, &h}) {
+        std::printf("%s: %ld calls found none, %.2f s in all;", t == &s ? "sampling alone" : "with the search", t->failedCalls,
+                    t->failedSeconds);
+        std::vector<std::pair<long, std::string>> why;
+        for (const auto& [reason, n] : t->rejected) why.emplace_back(n, reason);
+        std::sort(why.rbegin(), why.rend());
+        for (size_t k = 0; k < std::min<size_t>(4, why.size()); ++k) std::printf(" %ld %s;", why[k].first, why[k].second.c_str());
+        std::printf("\n");
+    }
     std::printf("ratio (search / sampling alone): positions %.2f, solutions per second %.2f\n",
                 double(h.positions) / std::max(1, s.positions),
                 (h.solutions / std::max(1e-9, h.seconds)) / std::max(1e-9, s.solutions / std::max(1e-9, s.seconds)));

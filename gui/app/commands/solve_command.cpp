@@ -33,7 +33,7 @@ struct SolveArgs
     std::vector<std::string> packagePaths;
     long count = 10;
     unsigned long long seed = 1;
-    int attempts = 30, searches = 3;
+    int attempts = 30, searches = 1;
     bool fromConstraints = false;
 };
 
@@ -92,7 +92,7 @@ Action addSolveCommand(CLI::App& app)
     c->add_option("--count", a->count, "Number of solutions wanted (default 10)");
     c->add_option("--seed", a->seed, "Random seed");
     c->add_option("--attempts", a->attempts, "Sampled poses tried per solution before the search (default 30)");
-    c->add_option("--search", a->searches, "Nullspace searches per solution when every sampled pose fails (default 3; 0: sampling only)");
+    c->add_option("--search", a->searches, "Prioritised nullspace searches per solution where the walk over the set and IK onto it fail (default 1; 0: sampling only, no search)");
     c->add_flag("--from-constraints", a->fromConstraints, "Use the nullspace of the skill's (edited) constraints");
     c->add_option("-o,--output", a->output, "Write SOLUTIONS.csv here (default: stdout)");
     return [a] { return runSolve(*a); };

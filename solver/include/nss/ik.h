@@ -1,6 +1,7 @@
 #pragma once
 // Inverse kinematics of a chain: joint values that put the TCP at a target pose, within joint limits.
 #include "nss/kinematics.h"
+#include "nss/nullspace.h"
 
 #include <cstdint>
 
@@ -25,5 +26,13 @@ struct IkResult
 // Damped Newton steps with a backtracking line search, joint limits enforced at every step, and random
 // restarts within the limits when a start stalls; time-bounded.
 IkResult solveIk(const KinematicChain& chain, const Pose& target, const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+// IK onto a set (the nullspace search's fast part, as constrained planners project onto Task Space
+// Regions): the same steps, each towards the pose of the skill's bounded nullspace nearest to where the
+// chain is (fixedPose: the fixed frame in the base frame), so the chain lands on the set where it meets
+// it nearest the start; restarts when a start stalls. Solved when the reached pose is within
+// `tolerance` of the set (each component of the offset to its nearest pose).
+IkResult solveIkOntoSet(const KinematicChain& chain, const NullspaceModel& skill, const Pose& fixedPose,
+                        const Eigen::VectorXd& seed, const IkOptions& options = {});
 
 } // namespace nss

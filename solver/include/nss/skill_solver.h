@@ -19,11 +19,18 @@ struct SkillSolveOptions
                           // unreachable one uses all of it)
     int candidates = 1;   // feasible solutions gathered before choosing the one nearest the seed
     double nullspaceTolerance = 1e-4;
-    // Where every sampled pose failed, the nullspace search (paper Sec. III-E): this many sampled poses
-    // are followed inside the nullspace by the prioritised solver (the skill's coordinates and the joints
-    // solved together), each result verified as a sampled one is. 0: sampling only.
-    int searches = 3;
-    double searchMs = 15;  // the prioritised solver's time per search
+    // The nullspace search (paper Sec. III-E), 0: sampling only. Its fast part: from a previous solution,
+    // up to walkSteps steps of a walk over the set by IK; sampled poses out of reach followed onto the
+    // set by IK (setIkMs each; without a solution to walk from, `landings` of them). Where all of those
+    // fail (collisions, mostly), `searches` sampled poses are followed by the prioritised solver (the
+    // skill's coordinates and the joints solved together, clearances as constraints; searchMs each,
+    // twice that and four times as many without a previous solution). Every result is verified as a
+    // sampled one is.
+    int searches = 1;
+    double searchMs = 15;
+    double setIkMs = 0.5;
+    int walkSteps = 30;
+    int landings = 150;  // sampled poses followed onto the set when there is no solution to walk from
 };
 
 struct SkillSolution
