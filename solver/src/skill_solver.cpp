@@ -36,6 +36,17 @@ std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world
 
 namespace {
 
+// Coordinates a random step from `here`: each by up to `reach` of its range (a full turn when unbounded),
+// within its bounds.
+void stepAway(const NullspaceModel& skill, const std::vector<double>& here, double reach, Rng& rng, std::vector<double>& towards)
+{
+    for (size_t j = 0; j < here.size(); ++j) {
+        const Coordinate& c = skill.coordinates()[j];
+        const double range = std::isfinite(c.hi - c.lo) && c.hi > c.lo ? c.hi - c.lo : 2 * M_PI;
+        towards[j] = std::clamp(here[j] + std::uniform_real_distribution<double>(-reach, reach)(rng) * range, c.lo, c.hi);
+    }
+}
+
 // From where IK towards a sampled pose got to, the joints and the skill's coordinates solved together,
 // pulled to the sample's coordinates: the nearest feasible pose of the set to each sample.
 // `searches` tries; with `seedSolves` (the seed is the previous solution) they begin with a step of a walk.
@@ -57,12 +68,7 @@ void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, c
         // pose to them; the others start from where IK towards the sample got to (anywhere in the arm's
         // range), pulled to the sample's coordinates.
         const bool walk = seedSolves && k % 2 == 0;
-        if (walk)
-            for (size_t j = 0; j < here.size(); ++j) {
-                const Coordinate& c = skill.coordinates()[j];
-                const double range = std::isfinite(c.hi - c.lo) && c.hi > c.lo ? c.hi - c.lo : 2 * M_PI;
-                towards[j] = std::clamp(here[j] + std::uniform_real_distribution<double>(-0.2, 0.2)(rng) * range, c.lo, c.hi);
-            }
+        if (walk) stepAway(skill, here, 0.2, rng, towards);
         Eigen::VectorXd start = seed;
         if (!walk) {
             IkOptions ik;
@@ -120,7 +126,7 @@ void solveSampled(const KinematicChain& chain, const CollisionWorld& world, cons
 }
 
 // From a previous solution, steps of a walk over the set by IK alone: towards coordinates a random step
-// away (a tenth of each range at most, shrinking after each failure), onto the set from where IK got
+// away (a tenth of each range at most, shrinking after each failure to a hundredth), onto the set from where IK got
 // to when that pose is out of reach. A step must move (a solution is never the seed again).
 bool walkByIk(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& fixedPose,
               const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o, SkillSolution& out)
@@ -130,12 +136,8 @@ bool walkByIk(const KinematicChain& chain, const CollisionWorld& world, const Nu
     std::vector<double> here(dof), towards(dof);
     skill.toCoordinates(fixedPose.inverse() * forwardKinematics(chain, seed), here.data());
     double reach = 0.1;
-    for (int k = 0; k < o.walkSteps; ++k, reach *= 0.8) {
-        for (size_t j = 0; j < dof; ++j) {
-            const Coordinate& c = skill.coordinates()[j];
-            const double range = std::isfinite(c.hi - c.lo) && c.hi > c.lo ? c.hi - c.lo : 2 * M_PI;
-            towards[j] = std::clamp(here[j] + std::uniform_real_distribution<double>(-reach, reach)(rng) * range, c.lo, c.hi);
-        }
+    for (int k = 0; k < o.walkSteps; ++k, reach = std::max(0.01, 0.85 * reach)) {
+        stepAway(skill, here, reach, rng, towards);
         IkOptions ik;
         ik.seed = rng();
         ik.timeoutMs = o.setIkMs;
@@ -144,7 +146,7 @@ bool walkByIk(const KinematicChain& chain, const CollisionWorld& world, const Nu
         bool landed = r.solved;
         if (!r.solved && r.q.size() == chain.dof() && r.q.allFinite()) landed = (r = solveIkOntoSet(chain, skill, fixedPose, r.q, ik)).solved;
         if (!landed || (r.q - seed).cwiseAbs().maxCoeff() < 1e-3) {
-            ++out.rejected["walk: out of reach"];
+            ++out.rejected[landed ? "walk: no step away from the last solution" : "walk: out of reach"];
             continue;
         }
         if (const std::string why = rejectionOf(chain, world, skill, fixedPose, r.q, o.nullspaceTolerance); !why.empty()) {
