@@ -261,3 +261,68 @@ TEST_F(Ur5, AGraspThatSamplingCannotSolveOnAFourAxisArmIsSolvedBySearch)
     EXPECT_EQ(bySampling, 0);
     EXPECT_GE(bySearch, 8);
 }
+
+TEST_F(Ur5, IkOntoTheSetLandsOnItFromAnywhereItsReachMeetsTheSet)
+{
+    // The four-axis arm above meets the grasp's set in isolated poses: IK towards a sampled pose fails,
+    // IK onto the set lands on it (within the limits, the reached pose on the set to the tolerance).
+    auto grasp = fitted("grasp.csv", "Cup", "Hand");
+    const SkillSolution whole = solveSkillPose(chain, CollisionWorld(chain, {}), *grasp, cup, chain.midpoint(), rng);
+    ASSERT_TRUE(whole.solved);
+    RobotModel four = robot;
+    for (int k : {4, 5}) {
+        RobotJoint& wrist = four.joints[size_t(four.jointIndex(chain.variableNames()[size_t(k)]))];
+        wrist.type = JointType::Fixed;
+        wrist.origin = wrist.origin * Pose{rotAxis(wrist.axis, whole.q[k]), Vec3::Zero()};
+    }
+    const KinematicChain arm = makeChain(four, "base", "tool0");
+    int toPose = 0, ontoSet = 0;
+    for (int i = 0; i < 30; ++i) {
+        IkOptions o;
+        o.seed = uint64_t(i + 1);
+        o.timeoutMs = 20;  // capability, not speed
+        toPose += solveIk(arm, cup * grasp->sample(rng), arm.midpoint(), o).solved;
+        const IkResult r = solveIkOntoSet(arm, *grasp, cup, arm.midpoint(), o);
+        if (!r.solved) continue;
+        ++ontoSet;
+        for (int k = 0; k < arm.dof(); ++k) {
+            EXPECT_GE(r.q[k], arm.lower()[k] - 1e-12);
+            EXPECT_LE(r.q[k], arm.upper()[k] + 1e-12);
+        }
+        const PoseResidual res = grasp->residual(cup.inverse() * forwardKinematics(arm, r.q), true);
+        EXPECT_LT(res.translation, 2e-5);
+        EXPECT_LT(res.rotation, 2e-5);
+    }
+    EXPECT_EQ(toPose, 0);
+    EXPECT_GE(ontoSet, 27);
+    // A set out of the arm's reach is never reported reached.
+    const Pose far = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(-3, 0, 0));
+    IkOptions o;
+    o.timeoutMs = 5;
+    EXPECT_FALSE(solveIkOntoSet(chain, *grasp, far, chain.midpoint(), o).solved);
+}
+
+TEST_F(Ur5, FromASolutionTheNextIsAStepAwayOverTheSet)
+{
+    // Each solution from the last: a different pose of the set each time (the walk moves), verified.
+    auto grasp = fitted("grasp.csv", "Cup", "Hand");
+    const CollisionWorld world(chain, {});
+    SkillSolution s = solveSkillPose(chain, world, *grasp, cup, chain.midpoint(), rng);
+    ASSERT_TRUE(s.solved);
+    std::vector<double> before(2), after(2);
+    for (int i = 0; i < 20; ++i) {
+        const SkillSolution next = solveSkillPose(chain, world, *grasp, cup, s.q, rng);
+        ASSERT_TRUE(next.solved);
+        EXPECT_EQ(rejectionOf(chain, world, *grasp, cup, next.q, 1e-4), "");
+        grasp->toCoordinates(s.reached, before.data());
+        grasp->toCoordinates(next.reached, after.data());
+        const double moved = std::max(std::abs(after[0] - before[0]), std::abs(after[1] - before[1]));
+        EXPECT_GT((next.q - s.q).cwiseAbs().maxCoeff(), 1e-3);
+        EXPECT_GT(moved, 1e-6);
+        // A step of the walk: at most a tenth of each range away.
+        const auto& c = grasp->coordinates();
+        EXPECT_LE(std::abs(after[0] - before[0]), 0.1 * (c[0].hi - c[0].lo) + 1e-9);
+        EXPECT_LE(std::abs(after[1] - before[1]), 0.1 * (c[1].hi - c[1].lo) + 1e-9);
+        s = next;
+    }
+}
