@@ -67,7 +67,8 @@ int runSolve(const SolveArgs& a)
     const long solved = long(run.solutions.size()), bySearch = run.bySearch;
     const auto& reasons = run.rejected;
     if (solved > 0) emit(a.output, out);
-    for (const auto& [why, n] : reasons) std::cerr << "rejected " << n << " sampled pose(s): " << why << "\n";
+    // Sampled poses, steps of the walk ("walk: ...") and searches ("search: ..."), by reason.
+    for (const auto& [why, n] : reasons) std::cerr << "rejected " << n << (n == 1 ? " try: " : " tries: ") << why << "\n";
     std::cerr << solved - bySearch << " solved from sampled poses, " << bySearch << " by the nullspace search\n";
     std::cerr << "solved " << solved << " of " << a.count << "\n";
     return solved > 0 ? Done : JobFailed;
