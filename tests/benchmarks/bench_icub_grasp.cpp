@@ -116,8 +116,13 @@ int main(int argc, char** argv)
         const auto t1 = Clock::now();
         for (const auto& q : clear) hits += world.firstCollision(q).has_value();
         const double clearMs = 1000 * std::chrono::duration<double>(Clock::now() - t1).count() / double(std::max<size_t>(1, clear.size()));
-        std::printf("a collision check takes %.3f ms over random configurations (%zu of %d collide), %.3f ms where none does\n", ms,
-                    n - clear.size(), n, clearMs);
+        const auto t2 = Clock::now();
+        size_t near = 0;
+        for (const auto& q : qs) near += world.clearances(q, 0.01).size();
+        const double clearanceMs = 1000 * std::chrono::duration<double>(Clock::now() - t2).count() / n;
+        std::printf("a collision check takes %.3f ms over random configurations (%zu of %d collide), %.3f ms where none does; "
+                    "the clearances within 1 cm %.3f ms\n", ms, n - clear.size(), n, clearMs, clearanceMs);
+        (void)near;
     }
     SkillSolveOptions sampling, search, thorough;
     // The search's settings can be varied from the environment when studying them (defaults otherwise).
