@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 using namespace nss;
 
 namespace {
@@ -30,6 +32,22 @@ struct Ur5 : ::testing::Test
     // The cup upright (its y along the robot's z) in front of the arm.
     Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(-0.45, -0.1, 0.07));
     Rng rng{5};
+    RobotModel fourAxisModel;  // what fourAxisArm's chain is made of
+
+    // The UR5 with its last two wrist joints fixed where a solution of the whole arm to the skill has
+    // them: it reaches a 4-dimensional set of hand poses, so it meets a grasp's nullspace in isolated poses.
+    std::optional<KinematicChain> fourAxisArm(const NullspaceModel& skill)
+    {
+        const SkillSolution whole = solveSkillPose(chain, CollisionWorld(chain, {}), skill, cup, chain.midpoint(), rng);
+        if (!whole.solved) return std::nullopt;
+        fourAxisModel = robot;
+        for (int k : {4, 5}) {
+            RobotJoint& wrist = fourAxisModel.joints[size_t(fourAxisModel.jointIndex(chain.variableNames()[size_t(k)]))];
+            wrist.type = JointType::Fixed;
+            wrist.origin = wrist.origin * Pose{rotAxis(wrist.axis, whole.q[k]), Vec3::Zero()};
+        }
+        return makeChain(fourAxisModel, "base", "tool0");
+    }
 
     void expectFeasible(const PrioritySolution& s, const NullspaceModel& skill, const Pose& fixed, double tol = 2e-4)
     {
@@ -224,15 +242,9 @@ TEST_F(Ur5, AGraspThatSamplingCannotSolveOnAFourAxisArmIsSolvedBySearch)
     // solves the joints and the skill's coordinates together and finds them. (The wrist is fixed where a
     // solution of the whole arm has it, so that such poses exist.)
     auto grasp = fitted("grasp.csv", "Cup", "Hand");
-    const SkillSolution whole = solveSkillPose(chain, CollisionWorld(chain, {}), *grasp, cup, chain.midpoint(), rng);
-    ASSERT_TRUE(whole.solved);
-    RobotModel four = robot;
-    for (int k : {4, 5}) {
-        RobotJoint& wrist = four.joints[size_t(four.jointIndex(chain.variableNames()[size_t(k)]))];
-        wrist.type = JointType::Fixed;
-        wrist.origin = wrist.origin * Pose{rotAxis(wrist.axis, whole.q[k]), Vec3::Zero()};
-    }
-    const KinematicChain arm = makeChain(four, "base", "tool0");
+    const std::optional<KinematicChain> fourAxis = fourAxisArm(*grasp);
+    ASSERT_TRUE(fourAxis);
+    const KinematicChain& arm = *fourAxis;
     ASSERT_EQ(arm.dof(), 4);
     const CollisionWorld world(arm, {});
     SkillSolveOptions sampling;
@@ -267,15 +279,9 @@ TEST_F(Ur5, IkOntoTheSetLandsOnItFromAnywhereItsReachMeetsTheSet)
     // The four-axis arm above meets the grasp's set in isolated poses: IK towards a sampled pose fails,
     // IK onto the set lands on it (within the limits, the reached pose on the set to the tolerance).
     auto grasp = fitted("grasp.csv", "Cup", "Hand");
-    const SkillSolution whole = solveSkillPose(chain, CollisionWorld(chain, {}), *grasp, cup, chain.midpoint(), rng);
-    ASSERT_TRUE(whole.solved);
-    RobotModel four = robot;
-    for (int k : {4, 5}) {
-        RobotJoint& wrist = four.joints[size_t(four.jointIndex(chain.variableNames()[size_t(k)]))];
-        wrist.type = JointType::Fixed;
-        wrist.origin = wrist.origin * Pose{rotAxis(wrist.axis, whole.q[k]), Vec3::Zero()};
-    }
-    const KinematicChain arm = makeChain(four, "base", "tool0");
+    const std::optional<KinematicChain> fourAxis = fourAxisArm(*grasp);
+    ASSERT_TRUE(fourAxis);
+    const KinematicChain& arm = *fourAxis;
     int toPose = 0, ontoSet = 0;
     for (int i = 0; i < 30; ++i) {
         IkOptions o;
