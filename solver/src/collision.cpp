@@ -43,7 +43,66 @@ struct CollisionWorld::Impl
     {
         return p.link >= 0 ? links[size_t(p.link)] * p.offset : rootToBase * p.offset;
     }
+    Clearance clearanceOf(size_t k, const Eigen::VectorXd& q, const std::vector<Pose>& links, double within) const;
 };
+
+// Pair k's clearance at q (links: linkPoses(chain, q)), its gradient in the chain's variables; pairs
+// farther apart than `within` by their bounding spheres report `within` and a zero gradient.
+CollisionWorld::Clearance CollisionWorld::Impl::clearanceOf(size_t k, const Eigen::VectorXd& q, const std::vector<Pose>& links,
+                                                            double within) const
+{
+    const KinematicChain& chain = *this->chain;
+    const auto [a, b] = pairs[k];
+    const Part &pa = parts[a], &pb = parts[b];
+    const Pose ta = placed(pa, links), tb = placed(pb, links);
+    CollisionWorld::Clearance c;
+    c.gradient = Eigen::VectorXd::Zero(chain.dof());
+    c.self = pa.link >= 0 && pb.link >= 0;
+    // Bounding spheres first: most pairs are far apart.
+    const Vec3 ca = ta * pa.geometry->aabb_center, cb = tb * pb.geometry->aabb_center;
+    const double apart = (ca - cb).norm() - pa.geometry->aabb_radius - pb.geometry->aabb_radius;
+    if (apart > within) {
+        c.distance = within;
+        return c;
+    }
+    // d grows along n (from A's point to B's) as the points move apart: the gradient is n.(J_B - J_A).
+    Vec3 n = Vec3::Zero(), pA, pB;
+    fcl::CollisionRequestd creq(16, true);  // libccd's contacts carry their depth
+    fcl::CollisionResultd cres;
+    fcl::collide(pa.geometry.get(), toFcl(ta), pb.geometry.get(), toFcl(tb), creq, cres);
+    if (!cres.isCollision()) {
+        // Apart. (Unsigned: FCL's signed distance of a penetrating pair asserts on zero-depth contacts,
+        // and at a touch its two solvers may disagree. GST_INDEP at a tight tolerance: libccd's
+        // distances are too noisy to differentiate.)
+        fcl::DistanceRequestd request;
+        request.enable_nearest_points = true;
+        request.gjk_solver_type = fcl::GST_INDEP;
+        request.distance_tolerance = 1e-10;
+        fcl::DistanceResultd result;
+        fcl::distance(pa.geometry.get(), toFcl(ta), pb.geometry.get(), toFcl(tb), request, result);
+        c.distance = std::max(0.0, result.min_distance);
+        pA = result.nearest_points[0];
+        pB = result.nearest_points[1];
+        if ((pB - pA).norm() > 1e-12) n = (pB - pA) / (pB - pA).norm();
+    } else {
+        // Penetrating: the deepest contact, its normal from A to B.
+        c.distance = 0;
+        for (size_t i = 0; i < cres.numContacts(); ++i) {
+            const fcl::Contactd& contact = cres.getContact(i);
+            if (-contact.penetration_depth < c.distance || n.isZero()) {
+                c.distance = -std::max(0.0, contact.penetration_depth);
+                n = contact.normal;
+                pA = pB = contact.pos;
+            }
+        }
+    }
+    if (!n.isZero()) {
+        if (pb.link >= 0) c.gradient += pointJacobian(chain, q, links, pb.link, pB).transpose() * n;
+        if (pa.link >= 0) c.gradient -= pointJacobian(chain, q, links, pa.link, pA).transpose() * n;
+    }
+    return c;
+}
+
 
 CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene, const AllowedCollisions* allowed)
     : d(std::make_unique<Impl>())
@@ -91,60 +150,28 @@ std::optional<std::pair<std::string, std::string>> CollisionWorld::firstCollisio
 
 std::vector<CollisionWorld::Clearance> CollisionWorld::clearances(const Eigen::VectorXd& q, double within) const
 {
-    const KinematicChain& chain = *d->chain;
-    const std::vector<Pose> links = linkPoses(chain, q);
+    const std::vector<Pose> links = linkPoses(*d->chain, q);
     std::vector<Clearance> out;
     out.reserve(d->moving.size());
-    for (size_t k : d->moving) {
+    for (size_t k : d->moving) out.push_back(d->clearanceOf(k, q, links, within));
+    return out;
+}
+
+std::vector<CollisionWorld::Contact> CollisionWorld::collisions(const Eigen::VectorXd& q) const
+{
+    const std::vector<Pose> links = linkPoses(*d->chain, q);
+    std::vector<Contact> out;
+    for (size_t k = 0, m = 0; k < d->pairs.size(); ++k) {
+        const bool moves = m < d->moving.size() && d->moving[m] == k;
+        m += moves;
         const auto [a, b] = d->pairs[k];
-        const Impl::Part &pa = d->parts[a], &pb = d->parts[b];
-        const Pose ta = d->placed(pa, links), tb = d->placed(pb, links);
-        Clearance c;
-        c.gradient = Eigen::VectorXd::Zero(chain.dof());
-        c.self = pa.link >= 0 && pb.link >= 0;
-        // Bounding spheres first: most pairs are far apart.
-        const Vec3 ca = ta * pa.geometry->aabb_center, cb = tb * pb.geometry->aabb_center;
-        const double apart = (ca - cb).norm() - pa.geometry->aabb_radius - pb.geometry->aabb_radius;
-        if (apart > within) {
-            c.distance = within;
-            out.push_back(c);
-            continue;
-        }
-        // d grows along n (from A's point to B's) as the points move apart: the gradient is n.(J_B - J_A).
-        Vec3 n = Vec3::Zero(), pA, pB;
-        fcl::CollisionRequestd creq(16, true);  // libccd's contacts carry their depth
-        fcl::CollisionResultd cres;
-        fcl::collide(pa.geometry.get(), toFcl(ta), pb.geometry.get(), toFcl(tb), creq, cres);
-        if (!cres.isCollision()) {
-            // Apart. (Unsigned: FCL's signed distance of a penetrating pair asserts on zero-depth contacts,
-            // and at a touch its two solvers may disagree. GST_INDEP at a tight tolerance: libccd's
-            // distances are too noisy to differentiate.)
-            fcl::DistanceRequestd request;
-            request.enable_nearest_points = true;
-            request.gjk_solver_type = fcl::GST_INDEP;
-            request.distance_tolerance = 1e-10;
-            fcl::DistanceResultd result;
-            fcl::distance(pa.geometry.get(), toFcl(ta), pb.geometry.get(), toFcl(tb), request, result);
-            c.distance = std::max(0.0, result.min_distance);
-            pA = result.nearest_points[0];
-            pB = result.nearest_points[1];
-            if ((pB - pA).norm() > 1e-12) n = (pB - pA) / (pB - pA).norm();
-        } else {
-            // Penetrating: the deepest contact, its normal from A to B.
-            c.distance = 0;
-            for (size_t i = 0; i < cres.numContacts(); ++i) {
-                const fcl::Contactd& contact = cres.getContact(i);
-                if (-contact.penetration_depth < c.distance || n.isZero()) {
-                    c.distance = -std::max(0.0, contact.penetration_depth);
-                    n = contact.normal;
-                    pA = pB = contact.pos;
-                }
-            }
-        }
-        if (!n.isZero()) {
-            if (pb.link >= 0) c.gradient += pointJacobian(chain, q, links, pb.link, pB).transpose() * n;
-            if (pa.link >= 0) c.gradient -= pointJacobian(chain, q, links, pa.link, pA).transpose() * n;
-        }
+        if (!d->collide(a, b, links)) continue;
+        Contact c;
+        c.first = d->parts[a].name;
+        c.second = d->parts[b].name;
+        if (moves) c.clearance = d->clearanceOf(k, q, links, 0.0);
+        else c.clearance.gradient = Eigen::VectorXd::Zero(d->chain->dof());
+        c.clearance.self = d->parts[a].link >= 0 && d->parts[b].link >= 0;
         out.push_back(std::move(c));
     }
     return out;

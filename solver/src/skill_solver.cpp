@@ -36,6 +36,102 @@ std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world
 
 namespace {
 
+// The set's tangent at the pose the chain reaches (a column per skill coordinate): the twist, in the
+// base frame and in the Jacobian's convention (v; omega), of the set's pose as each coordinate grows.
+Eigen::MatrixXd setTangent(const NullspaceModel& skill, const Pose& fixedPose, const Pose& reached)
+{
+    const int m = skill.dof();
+    std::vector<double> xi(static_cast<size_t>(m));
+    skill.toCoordinates(fixedPose.inverse() * reached, xi.data());
+    const Pose at = fixedPose * skill.fromCoordinates(xi.data());
+    Eigen::MatrixXd T(6, m);
+    const double h = 1e-6;
+    for (int j = 0; j < m; ++j) {
+        std::vector<double> moved = xi;
+        const Coordinate& c = skill.coordinates()[size_t(j)];
+        const double step = moved[size_t(j)] + h > c.hi ? -h : h;  // inside the bounds
+        moved[size_t(j)] += step;
+        const Pose next = fixedPose * skill.fromCoordinates(moved.data());
+        T.col(j).head<3>() = (next.t - at.t) / step;
+        T.col(j).tail<3>() = logSO3(next.R * at.R.transpose()) / step;
+    }
+    return T;
+}
+
+} // namespace
+
+bool pushClearOnSet(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& fixedPose,
+                    Eigen::VectorXd& q, const SkillSolveOptions& o, IkOptions ik)
+{
+    // Each round, the least step of the joints and the skill's coordinates together that parts the
+    // colliding pairs by their depth and 2 mm more (their contacts' gradients G) while the hand moves
+    // along the set (J dq = T dxi: to first order it stays on it), joints resting on a limit the step would
+    // cross held; then IK onto the set from there for what the first order missed. Only the colliding
+    // pairs' contacts are computed, not a distance per near pair.
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    const int n = chain.dof(), m = skill.dof();
+    ik.iterationsPerStart = 1 << 20;  // back onto the set near the pushed pose, never restarted far away
+    double depth = HUGE_VAL;          // the colliding pairs' depths summed: a push that does not lessen it is given up
+    for (int round = 0; round < o.pushRounds; ++round) {
+        const std::vector<CollisionWorld::Contact> hits = world.collisions(q);
+        if (hits.empty()) return true;
+        double now = 0;
+        for (const auto& h : hits) now += 0.002 - h.clearance.distance;
+        if (now >= depth) return false;
+        depth = now;
+        const int k = int(hits.size());
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(k + 6, n + m);
+        Eigen::VectorXd b = Eigen::VectorXd::Zero(k + 6);
+        for (int i = 0; i < k; ++i) {
+            A.block(i, 0, 1, n) = hits[size_t(i)].clearance.gradient.transpose();
+            b[i] = 0.002 - hits[size_t(i)].clearance.distance;
+        }
+        if (A.topRows(k).isZero()) return false;  // a pair the chain cannot part
+        A.block(k, 0, 6, n) = jacobian(chain, q);
+        A.block(k, n, 6, m) = -setTangent(skill, fixedPose, forwardKinematics(chain, q));
+        Eigen::VectorXd step;
+        for (int pass = 0; pass < 2; ++pass) {
+            Eigen::MatrixXd AAt = A * A.transpose();
+            AAt.diagonal().array() += 1e-6;
+            step = A.transpose() * AAt.ldlt().solve(b);
+            bool blocked = false;
+            for (int j = 0; j < n; ++j)
+                if ((q[j] <= lo[j] + 1e-9 && step[j] < 0) || (q[j] >= hi[j] - 1e-9 && step[j] > 0)) {
+                    A.col(j).setZero();
+                    blocked = true;
+                }
+            if (!blocked) break;
+        }
+        Eigen::VectorXd dq = step.head(n);
+        const double largest = dq.cwiseAbs().maxCoeff();
+        if (!std::isfinite(largest) || largest < 1e-9) return false;
+        if (largest > 0.3) dq *= 0.3 / largest;
+        q = (q + dq).cwiseMax(lo).cwiseMin(hi);
+        const IkResult r = solveIkOntoSet(chain, skill, fixedPose, q, ik);
+        if (!r.solved) return false;
+        q = r.q;
+    }
+    return world.collisions(q).empty();
+}
+
+namespace {
+
+// Why joint values on the set are not a solution ("" when they are): where their links collide and
+// `pushes` (a call's count, nullptr: none) is under options.pushes, after pushing them clear (q is then
+// where the push got to, when it succeeded).
+std::string verifiedOrPushed(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& fixedPose,
+                             const SkillSolveOptions& o, const IkOptions& ik, int* pushes, Eigen::VectorXd& q)
+{
+    const std::string why = rejectionOf(chain, world, skill, fixedPose, q, o.nullspaceTolerance);
+    if (why.empty() || !pushes || *pushes >= o.pushes || why.rfind("collision ", 0) != 0) return why;
+    ++*pushes;
+    Eigen::VectorXd pushed = q;
+    if (!pushClearOnSet(chain, world, skill, fixedPose, pushed, o, ik) ||
+        !rejectionOf(chain, world, skill, fixedPose, pushed, o.nullspaceTolerance).empty()) return why;
+    q = pushed;
+    return "";
+}
+
 // Coordinates a random step from `here`: each by up to `reach` of its range (a full turn when unbounded),
 // within its bounds.
 void stepAway(const NullspaceModel& skill, const std::vector<double>& here, double reach, Rng& rng, std::vector<double>& towards)
@@ -97,6 +193,7 @@ void solveSampled(const KinematicChain& chain, const CollisionWorld& world, cons
                   const Eigen::VectorXd& seed, Rng& rng, const SkillSolveOptions& o, int attempts, bool ontoSet, int& found,
                   double& bestMotion, SkillSolution& best)
 {
+    int pushes = 0;
     for (int attempt = 0; attempt < attempts && found < o.candidates; ++attempt) {
         const Pose x = skill.sample(rng);
         IkOptions ik;
@@ -109,10 +206,13 @@ void solveSampled(const KinematicChain& chain, const CollisionWorld& world, cons
             landed = r.solved;
         }
         if (!r.solved) { ++best.rejected["out of reach (no joint solution within the limits)"]; continue; }
-        if (const std::string why = rejectionOf(chain, world, skill, fixedPose, r.q, o.nullspaceTolerance); !why.empty()) {
+        const int pushed = pushes;
+        if (const std::string why = verifiedOrPushed(chain, world, skill, fixedPose, o, ik, ontoSet ? &pushes : nullptr, r.q);
+            !why.empty()) {
             ++best.rejected[why];
             continue;
         }
+        landed = landed || pushes > pushed;
         ++found;
         const double motion = (r.q - seed).norm();
         if (motion < bestMotion) {
@@ -136,6 +236,7 @@ bool walkByIk(const KinematicChain& chain, const CollisionWorld& world, const Nu
     std::vector<double> here(dof), towards(dof);
     skill.toCoordinates(fixedPose.inverse() * forwardKinematics(chain, seed), here.data());
     double reach = 0.1;
+    int pushes = 0;
     for (int k = 0; k < o.walkSteps; ++k, reach = std::max(0.01, 0.85 * reach)) {
         stepAway(skill, here, reach, rng, towards);
         IkOptions ik;
@@ -149,8 +250,12 @@ bool walkByIk(const KinematicChain& chain, const CollisionWorld& world, const Nu
             ++out.rejected[landed ? "walk: no step away from the last solution" : "walk: out of reach"];
             continue;
         }
-        if (const std::string why = rejectionOf(chain, world, skill, fixedPose, r.q, o.nullspaceTolerance); !why.empty()) {
+        if (const std::string why = verifiedOrPushed(chain, world, skill, fixedPose, o, ik, &pushes, r.q); !why.empty()) {
             ++out.rejected["walk: " + why];
+            continue;
+        }
+        if ((r.q - seed).cwiseAbs().maxCoeff() < 1e-3) {  // pushed back to where it began
+            ++out.rejected["walk: no step away from the last solution"];
             continue;
         }
         out.solved = out.bySearch = true;

@@ -2,8 +2,11 @@
 // the cup upright at 25 positions over a table in front of the robot. Where the cup is within the hand's
 // reach (a long search finds a solution), 10 solutions are asked for, each from the last: sampling alone
 // (IK of sampled poses) beside sampling then the nullspace search. Reports the share of those positions
-// solved and solutions per second (the time of the failed tries included). The model is not ours to ship: pass its model.urdf,
+// solved and solutions per second (the time of the failed tries included), and what a call costs that cannot
+// succeed (the cup boxed in). The model is not ours to ship: pass its model.urdf,
 //   bench_icub_grasp .../icub/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf
+// To study it: B_SEED (the solver's seed, default 7), B_ARM=left (the left arm, the scene mirrored), B_TRACE
+// (each call of the search and its rejections), and the search's settings (B_SEARCHES ... B_PUSHROUNDS).
 #include "nss/collision.h"
 #include "nss/collision_matrix.h"
 #include "nss/fit_job.h"
@@ -18,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 
 using namespace nss;
 using Clock = std::chrono::steady_clock;
@@ -37,7 +41,7 @@ struct Tally
 long solveAt(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup,
              const SkillSolveOptions& o, int count, Tally& t)
 {
-    Rng rng(7);
+    Rng rng(std::getenv("B_SEED") ? std::strtoull(std::getenv("B_SEED"), nullptr, 10) : 7);
     Eigen::VectorXd seed = chain.midpoint();
     long solved = 0;
     const auto start = Clock::now();
@@ -45,6 +49,12 @@ long solveAt(const KinematicChain& chain, const CollisionWorld& world, const Nul
         const auto called = Clock::now();
         const SkillSolution s = solveSkillPose(chain, world, skill, cup, seed, rng, o);
         for (const auto& [why, n] : s.rejected) t.rejected[why] += n;
+        if (std::getenv("B_TRACE") && o.searches > 0 && o.searches < 40) {  // each call of the search, to study it
+            std::printf("      call %d from a %s: %s in %.2f ms;", i, i && solved ? "solution" : "start",
+                        s.solved ? "solved" : "none", 1000 * std::chrono::duration<double>(Clock::now() - called).count());
+            for (const auto& [why, n] : s.rejected) std::printf(" %ld %s;", n, why.c_str());
+            std::printf("\n");
+        }
         if (!s.solved) {
             t.failedSeconds += std::chrono::duration<double>(Clock::now() - called).count();
             ++t.failedCalls;
@@ -83,12 +93,16 @@ int main(int argc, char** argv)
     mo.srdf = findSrdf(path, icub.name);
     const AllowedCollisions allowed = robotAllowedCollisions(icub, mo, &cached);
     // The palm frame: the demonstrator's hand turned half a turn about its x (resources/tasks/tea/README.md).
-    const KinematicChain chain = makeChain(icub, "root_link", "r_hand_dh_frame", Pose{rotAxis(Vec3::UnitX(), M_PI), Vec3::Zero()});
+    // B_ARM=left: the left arm, the scene mirrored (y to -y), to see that nothing is tuned to the right one.
+    const bool left = std::getenv("B_ARM") && std::string(std::getenv("B_ARM")) == "left";
+    const double side = left ? -1 : 1;
+    const KinematicChain chain = makeChain(icub, "root_link", left ? "l_hand_dh_frame" : "r_hand_dh_frame",
+                                           Pose{rotAxis(Vec3::UnitX(), M_PI), Vec3::Zero()});
     SceneObject table;
     table.name = "table";
     // Its top at the cup's bottom, in front of the right arm and clear of the left arm hanging at rest
     // (the torso moves with the chain: a table under the left hand would block every pose).
-    table.pose.t = Vec3(-0.25, 0.175, -0.01);
+    table.pose.t = Vec3(-0.25, side * 0.175, -0.01);
     table.shape.kind = LinkShape::Box;
     table.shape.size = Vec3(0.3, 0.35, 0.04);
     const CollisionWorld world(chain, {table}, &allowed);
@@ -120,8 +134,13 @@ int main(int argc, char** argv)
         size_t near = 0;
         for (const auto& q : qs) near += world.clearances(q, 0.01).size();
         const double clearanceMs = 1000 * std::chrono::duration<double>(Clock::now() - t2).count() / n;
+        const auto t3 = Clock::now();
+        size_t contacts = 0;
+        for (const auto& q : qs) contacts += world.collisions(q).size();
+        const double contactMs = 1000 * std::chrono::duration<double>(Clock::now() - t3).count() / n;
         std::printf("a collision check takes %.3f ms over random configurations (%zu of %d collide), %.3f ms where none does; "
-                    "the clearances within 1 cm %.3f ms\n", ms, n - clear.size(), n, clearMs, clearanceMs);
+                    "the clearances within 1 cm %.3f ms; every colliding pair with its contact %.3f ms (%.1f pairs)\n",
+                    ms, n - clear.size(), n, clearMs, clearanceMs, contactMs, double(contacts) / n);
         (void)near;
     }
     SkillSolveOptions sampling, search, thorough;
@@ -132,6 +151,8 @@ int main(int argc, char** argv)
     if (const char* e = std::getenv("B_WALK")) search.walkSteps = std::atoi(e);
     if (const char* e = std::getenv("B_LANDINGS")) search.landings = std::atoi(e);
     if (const char* e = std::getenv("B_SETIK")) search.setIkMs = std::atof(e);
+    if (const char* e = std::getenv("B_PUSHES")) search.pushes = std::atoi(e);
+    if (const char* e = std::getenv("B_PUSHROUNDS")) search.pushRounds = std::atoi(e);
     sampling.searches = 0;
     thorough.searches = 40;
     thorough.searchMs = 60;
@@ -140,7 +161,7 @@ int main(int argc, char** argv)
     std::printf("   x      y    reachable  sampling  +search\n");
     for (double x : {-0.14, -0.19, -0.24, -0.29, -0.34})
         for (double y : {0.04, 0.10, 0.16, 0.22, 0.28}) {
-            const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(x, y, 0.06));
+            const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(x, side * y, 0.06));
             Tally probe;
             const bool reachable = solveAt(chain, world, grasp, cup, thorough, 1, probe) > 0;
             reach.positions += reachable;
@@ -173,5 +194,17 @@ int main(int argc, char** argv)
     std::printf("ratio (search / sampling alone): positions %.2f, solutions per second %.2f\n",
                 double(h.positions) / std::max(1, s.positions),
                 (h.solutions / std::max(1e-9, h.seconds)) / std::max(1e-9, s.solutions / std::max(1e-9, s.seconds)));
+    {
+        // What a call costs that cannot succeed: the cup boxed in, where every grasp collides.
+        const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(-0.24, side * 0.16, 0.06));
+        SceneObject box = table;
+        box.name = "box";
+        box.pose = cup;
+        box.shape.size = Vec3(0.25, 0.25, 0.25);
+        const CollisionWorld boxed(chain, {table, box}, &allowed);
+        Tally none;
+        solveAt(chain, boxed, grasp, cup, search, 5, none);
+        std::printf("the cup boxed in: %ld of 5 solved, %.0f ms per call\n", none.solutions, 1000 * none.seconds / 5);
+    }
     return 0;
 }

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <optional>
 
 using namespace nss;
@@ -331,4 +332,82 @@ TEST_F(Ur5, FromASolutionTheNextIsAStepAwayOverTheSet)
         EXPECT_LE(std::abs(after[1] - before[1]), 0.1 * (c[1].hi - c[1].lo) + 1e-9);
         s = next;
     }
+}
+
+TEST_F(Ur5, EveryCollidingPairIsNamedWithTheWayToPartIt)
+{
+    // A post beside the arm, random joint values: collisions() names every colliding pair, the first as
+    // firstCollision does, and each contact's gradient points the way out (a small step along it makes
+    // the pair shallower or parts it).
+    SceneObject post;
+    post.name = "post";
+    post.pose = Pose{Mat3::Identity(), Vec3(-0.3, 0.1, 0.3)};
+    post.shape.kind = LinkShape::Box;
+    post.shape.size = Vec3(0.08, 0.08, 0.6);
+    const CollisionWorld world(chain, {post});
+    std::uniform_real_distribution<double> u(-1, 1);
+    int colliding = 0, shallow = 0, parted = 0;
+    for (int trial = 0; trial < 1000; ++trial) {
+        Eigen::VectorXd q = chain.midpoint();
+        for (int k = 0; k < chain.dof(); ++k) q[k] += 1.5 * u(rng);
+        const auto first = world.firstCollision(q);
+        const auto hits = world.collisions(q);
+        ASSERT_EQ(hits.empty(), !first.has_value());
+        if (hits.empty()) continue;
+        ++colliding;
+        EXPECT_EQ(std::pair(hits[0].first, hits[0].second), *first);
+        for (const auto& h : hits) {
+            const double g = h.clearance.gradient.norm();
+            if (g < 1e-9 || h.clearance.distance < -0.03) continue;
+            // A step meant to take it 2 mm out.
+            const Eigen::VectorXd next = q + h.clearance.gradient * (0.002 / (g * g));
+            const auto after = world.collisions(next);
+            auto same = std::find_if(after.begin(), after.end(), [&](const auto& a) { return a.first == h.first && a.second == h.second; });
+            if (same == after.end()) ++parted;
+            else if (same->clearance.distance > h.clearance.distance) ++shallow;
+            else ADD_FAILURE() << h.first << " - " << h.second << " from " << h.clearance.distance << " to " << same->clearance.distance;
+        }
+    }
+    EXPECT_GT(colliding, 30);
+    EXPECT_GT(shallow + parted, 30);
+}
+
+TEST_F(Ur5, APoseOfTheSetThatCollidesIsPushedClearAndStaysOnTheSet)
+{
+    auto grasp = fitted("grasp.csv", "Cup", "Hand");
+    const SkillSolution free = solveSkillPose(chain, CollisionWorld(chain, {}), *grasp, cup, chain.midpoint(), rng);
+    ASSERT_TRUE(free.solved);
+    // A post 1 cm into the forearm where it stands.
+    const std::vector<Pose> links = linkPoses(chain, free.q);
+    const int forearm = robot.linkIndex("forearm_link");
+    const Pose shape = links[size_t(forearm)] * robot.links[size_t(forearm)].collisions.at(0).origin;
+    const Vec3 side = -(shape.R * Vec3::UnitZ()).cross(Vec3::UnitZ()).normalized();
+    SceneObject post;
+    post.name = "post";
+    post.shape.kind = LinkShape::Box;
+    post.shape.size = Vec3(0.05, 0.05, 0.5);
+    double touch = 0.3;
+    for (; touch > 0; touch -= 0.001) {
+        post.pose = Pose{Mat3::Identity(), shape.t + touch * side};
+        if (CollisionWorld(chain, {post}).firstCollision(free.q)) break;
+    }
+    post.pose = Pose{Mat3::Identity(), shape.t + (touch - 0.01) * side};
+    const CollisionWorld world(chain, {post});
+    ASSERT_NE(rejectionOf(chain, world, *grasp, cup, free.q, 1e-4).find("collision"), std::string::npos);
+    IkOptions ik;
+    ik.timeoutMs = 20;  // capability, not speed
+    Eigen::VectorXd q = free.q;
+    ASSERT_TRUE(pushClearOnSet(chain, world, *grasp, cup, q, SkillSolveOptions{}, ik));
+    EXPECT_EQ(rejectionOf(chain, world, *grasp, cup, q, 1e-4), "");  // within limits, clear, on the set
+    EXPECT_GT((q - free.q).cwiseAbs().maxCoeff(), 1e-3);
+    // A block where the cup stands: every pose of the set collides, and none is reported clear.
+    SceneObject block;
+    block.name = "block";
+    block.pose = cup;
+    block.shape.kind = LinkShape::Box;
+    block.shape.size = Vec3(0.3, 0.3, 0.3);
+    const CollisionWorld blocked(chain, {block});
+    q = free.q;
+    EXPECT_FALSE(pushClearOnSet(chain, blocked, *grasp, cup, q, SkillSolveOptions{}, ik));
+    EXPECT_TRUE(blocked.firstCollision(q).has_value() || !rejectionOf(chain, blocked, *grasp, cup, q, 1e-4).empty());
 }

@@ -52,6 +52,15 @@ public:
         bool self = false;  // two links of the robot (else a link and a scene object)
     };
     std::vector<Clearance> clearances(const Eigen::VectorXd& q, double within) const;
+    // Every checked pair colliding at q, with its clearance (how deep, the gradient that parts them: zero
+    // for a pair the chain's variables do not move): what a solver pushes apart, at the cost of one
+    // collision check and a contact per colliding pair (not a distance per near pair as clearances()).
+    struct Contact
+    {
+        std::string first, second;
+        Clearance clearance;
+    };
+    std::vector<Contact> collisions(const Eigen::VectorXd& q) const;
     size_t clearanceCount() const;  // clearances()'s size
     size_t checkedPairs() const;
     const std::vector<std::string>& warnings() const;  // robot meshes that could not be loaded

@@ -21,8 +21,9 @@ struct SkillSolveOptions
     double nullspaceTolerance = 1e-4;
     // The nullspace search (paper Sec. III-E), 0: sampling only. Its fast part: from a previous solution,
     // up to walkSteps steps of a walk over the set by IK; sampled poses out of reach followed onto the
-    // set by IK (setIkMs each; without a solution to walk from, `landings` of them). Where all of those
-    // fail (collisions, mostly), `searches` sampled poses are followed by the prioritised solver (the
+    // set by IK (setIkMs each; without a solution to walk from, `landings` of them); a pose of the set
+    // whose links collide pushed clear along its contacts' gradients (`pushes` per call, `pushRounds`
+    // steps each, back onto the set after each). Where all of those fail, `searches` sampled poses are followed by the prioritised solver (the
     // skill's coordinates and the joints solved together, clearances as constraints; searchMs each,
     // twice that and four times as many without a previous solution). Every result is verified as a
     // sampled one is.
@@ -31,6 +32,8 @@ struct SkillSolveOptions
     double setIkMs = 0.5;
     int walkSteps = 30;
     int landings = 150;  // sampled poses followed onto the set when there is no solution to walk from
+    int pushes = 80;
+    int pushRounds = 6;
 };
 
 struct SkillSolution
@@ -50,6 +53,12 @@ inline std::string mostFrequentRejection(const SkillSolution& s) { return mostFr
 // colliding pair, or the reached pose outside the nullspace (translation or rotation above the tolerance).
 std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                         const Pose& fixedPose, const Eigen::VectorXd& q, double nullspaceTolerance);
+
+// A pose of the set (q on it) whose links collide, pushed clear: up to options.pushRounds steps along
+// the colliding pairs' contacts, each followed onto the set by IK (`ik`'s tolerance and time, never
+// restarted far away). True when q ends clear of collisions and on the set; q is where it got to.
+bool pushClearOnSet(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& fixedPose,
+                    Eigen::VectorXd& q, const SkillSolveOptions& options, IkOptions ik);
 
 // Sampled poses solved by IK; where none is feasible, the nullspace search (options.searches).
 SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
