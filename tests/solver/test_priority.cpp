@@ -50,6 +50,39 @@ struct Ur5 : ::testing::Test
         return makeChain(fourAxisModel, "base", "tool0");
     }
 
+    // A post beside the arm: at random joint values some pairs are apart, some penetrate.
+    static SceneObject postBesideTheArm()
+    {
+        SceneObject post;
+        post.name = "post";
+        post.pose = Pose{Mat3::Identity(), Vec3(-0.3, 0.1, 0.3)};
+        post.shape.kind = LinkShape::Box;
+        post.shape.size = Vec3(0.08, 0.08, 0.6);
+        return post;
+    }
+
+    // A post beside the forearm as it stands at q, `d` across the forearm from its collision shape's
+    // centre, level; and the largest such d (from 0.3 m in by 1 mm) at which it touches the arm at q.
+    SceneObject postBesideTheForearm(const Eigen::VectorXd& q, double d) const
+    {
+        const std::vector<Pose> links = linkPoses(chain, q);
+        const int forearm = robot.linkIndex("forearm_link");
+        const Pose shape = links[size_t(forearm)] * robot.links[size_t(forearm)].collisions.at(0).origin;
+        const Vec3 side = -(shape.R * Vec3::UnitZ()).cross(Vec3::UnitZ()).normalized();
+        SceneObject post;
+        post.name = "post";
+        post.shape.kind = LinkShape::Box;
+        post.shape.size = Vec3(0.05, 0.05, 0.5);
+        post.pose = Pose{Mat3::Identity(), shape.t + d * side};
+        return post;
+    }
+    double touchingOffset(const Eigen::VectorXd& q) const
+    {
+        double d = 0.3;
+        while (d > 0 && !CollisionWorld(chain, {postBesideTheForearm(q, d)}).firstCollision(q)) d -= 0.001;
+        return d;
+    }
+
     void expectFeasible(const PrioritySolution& s, const NullspaceModel& skill, const Pose& fixed, double tol = 2e-4)
     {
         ASSERT_TRUE(s.solved) << s.reason;
@@ -155,13 +188,7 @@ TEST_F(Ur5, ABlockedOrDistantSkillSaysWhy)
 
 TEST_F(Ur5, ClearancesAndTheirGradientsMatchFiniteDifferences)
 {
-    // A post beside the arm: some pairs apart, some penetrating, over random joint values.
-    SceneObject post;
-    post.name = "post";
-    post.pose = Pose{Mat3::Identity(), Vec3(-0.3, 0.1, 0.3)};
-    post.shape.kind = LinkShape::Box;
-    post.shape.size = Vec3(0.08, 0.08, 0.6);
-    const CollisionWorld world(chain, {post});
+    const CollisionWorld world(chain, {postBesideTheArm()});
     ASSERT_GT(world.clearanceCount(), 6u);
     std::uniform_real_distribution<double> u(-1, 1);
     int apart = 0, inside = 0;
@@ -201,28 +228,18 @@ TEST_F(Ur5, AnObstaclePushedIntoTheArmIsAvoidedInsideTheSolve)
     ASSERT_TRUE(free.solved);
     // A post beside the forearm where it stands now, pushed sideways towards it 3 mm at a time (an
     // operator dragging it), to 1 cm past where it would touch the arm that stood still.
-    const std::vector<Pose> links = linkPoses(chain, free.q);
-    const int forearm = robot.linkIndex("forearm_link");
-    const Pose shape = links[size_t(forearm)] * robot.links[size_t(forearm)].collisions.at(0).origin;
-    const Vec3 side = -(shape.R * Vec3::UnitZ()).cross(Vec3::UnitZ()).normalized();  // across the forearm, level
-    SceneObject post;
-    post.name = "post";
-    post.shape.kind = LinkShape::Box;
-    post.shape.size = Vec3(0.05, 0.05, 0.5);
-    auto at = [&](double d) {
-        post.pose = Pose{Mat3::Identity(), shape.t + d * side};
-        return post;
-    };
-    double touch = 0.3;
-    while (touch > 0 && !CollisionWorld(chain, {at(touch)}).firstCollision(free.q)) touch -= 0.001;
+    auto at = [&](double d) { return postBesideTheForearm(free.q, d); };
+    const double touch = touchingOffset(free.q);
     ASSERT_GT(touch, 0.0);
     // Each step from the last solution alone (no sampled starts): the optimisation itself steers around.
     PrioritySolveOptions o;
     o.sampledStarts = 0;
     o.timeoutMs = 100;
     Eigen::VectorXd q = free.q;
+    SceneObject post;
     for (double d = touch + 0.02; d >= touch - 0.01; d -= 0.003) {
-        const CollisionWorld world(chain, {at(d)});
+        post = at(d);
+        const CollisionWorld world(chain, {post});
         const PrioritySolution s = solvePrioritised(chain, world, *grasp, cup, q, rng, o);
         expectFeasible(s, *grasp, cup);
         ASSERT_FALSE(world.firstCollision(s.q).has_value()) << "post at " << d;
@@ -336,15 +353,10 @@ TEST_F(Ur5, FromASolutionTheNextIsAStepAwayOverTheSet)
 
 TEST_F(Ur5, EveryCollidingPairIsNamedWithTheWayToPartIt)
 {
-    // A post beside the arm, random joint values: collisions() names every colliding pair, the first as
+    // Random joint values by a post: collisions() names every colliding pair, the first as
     // firstCollision does, and each contact's gradient points the way out (a small step along it makes
     // the pair shallower or parts it).
-    SceneObject post;
-    post.name = "post";
-    post.pose = Pose{Mat3::Identity(), Vec3(-0.3, 0.1, 0.3)};
-    post.shape.kind = LinkShape::Box;
-    post.shape.size = Vec3(0.08, 0.08, 0.6);
-    const CollisionWorld world(chain, {post});
+    const CollisionWorld world(chain, {postBesideTheArm()});
     std::uniform_real_distribution<double> u(-1, 1);
     int colliding = 0, shallow = 0, parted = 0;
     for (int trial = 0; trial < 1000; ++trial) {
@@ -378,20 +390,9 @@ TEST_F(Ur5, APoseOfTheSetThatCollidesIsPushedClearAndStaysOnTheSet)
     const SkillSolution free = solveSkillPose(chain, CollisionWorld(chain, {}), *grasp, cup, chain.midpoint(), rng);
     ASSERT_TRUE(free.solved);
     // A post 1 cm into the forearm where it stands.
-    const std::vector<Pose> links = linkPoses(chain, free.q);
-    const int forearm = robot.linkIndex("forearm_link");
-    const Pose shape = links[size_t(forearm)] * robot.links[size_t(forearm)].collisions.at(0).origin;
-    const Vec3 side = -(shape.R * Vec3::UnitZ()).cross(Vec3::UnitZ()).normalized();
-    SceneObject post;
-    post.name = "post";
-    post.shape.kind = LinkShape::Box;
-    post.shape.size = Vec3(0.05, 0.05, 0.5);
-    double touch = 0.3;
-    for (; touch > 0; touch -= 0.001) {
-        post.pose = Pose{Mat3::Identity(), shape.t + touch * side};
-        if (CollisionWorld(chain, {post}).firstCollision(free.q)) break;
-    }
-    post.pose = Pose{Mat3::Identity(), shape.t + (touch - 0.01) * side};
+    const double touch = touchingOffset(free.q);
+    ASSERT_GT(touch, 0.0);
+    const SceneObject post = postBesideTheForearm(free.q, touch - 0.01);
     const CollisionWorld world(chain, {post});
     ASSERT_NE(rejectionOf(chain, world, *grasp, cup, free.q, 1e-4).find("collision"), std::string::npos);
     IkOptions ik;
