@@ -6,7 +6,6 @@
 #include "nss/c3d.h"
 
 #include "nss/error.h"
-#include "nss/motive_csv.h"  // availableMemory
 
 #include <algorithm>
 #include <cmath>
@@ -328,15 +327,8 @@ private:
 
     void reserveOrRefuse(size_t frames, size_t bodies, size_t markers) const
     {
-        const double need = double(frames) * double(sizeof(int64_t) + sizeof(double) + sizeof(long) + 7 * sizeof(double) * bodies +
-                                                     3 * sizeof(double) * markers);
-        const size_t budget = mOpt.memoryBudget ? mOpt.memoryBudget : availableMemory();
-        if (need > double(budget)) {
-            char what[256];
-            std::snprintf(what, sizeof what, "the take needs about %.2f GB of memory (%zu frames, %zu markers) and %.2f GB are available",
-                          need / 1e9, frames, markers, double(budget) / 1e9);
-            throw InputError(mPath, 0, what);
-        }
+        if (const std::string shortfall = takeMemoryShortfall(frames, bodies, markers, mOpt.memoryBudget); !shortfall.empty())
+            throw InputError(mPath, 0, shortfall);
     }
 
     // ---- data ----

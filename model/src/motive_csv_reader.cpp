@@ -11,12 +11,9 @@
 #include <memory>
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
 #include <new>
 #include <set>
-#include <sys/resource.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 namespace nss {
 namespace {
@@ -305,13 +302,6 @@ void Reader::parseDataRow(std::string_view line, long lineNo, const Layout& layo
             }
             v[0] = q.x(); v[1] = q.y(); v[2] = q.z(); v[3] = q.w();
             for (int k = 0; k < 3; ++k) v[4 + k] = mRow[bc.pos[k]] * mLengthScale;
-            if (mOpt.zUpToYUp) {  // (x, y, z)_zup -> (x, z, -y)_yup: a rotation of -90 deg about X
-                static const Quat fix(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()));
-                Vec3 t = fix * Vec3(v[4], v[5], v[6]);
-                Quat qq = fix * q;
-                v[0] = qq.x(); v[1] = qq.y(); v[2] = qq.z(); v[3] = qq.w();
-                v[4] = t.x(); v[5] = t.y(); v[6] = t.z();
-            }
         }
         track.insert(track.end(), v, v + 7);
     }
@@ -324,7 +314,6 @@ void Reader::parseDataRow(std::string_view line, long lineNo, const Layout& layo
             ok = ok && v[k] == v[k];
         }
         if (!ok) v[0] = v[1] = v[2] = kNaN;
-        else if (mOpt.zUpToYUp) { double y = v[1]; v[1] = v[2]; v[2] = -y; }
         xyz.insert(xyz.end(), v, v + 3);
     }
 }
@@ -390,33 +379,11 @@ Recording Reader::read()
     if (rec.frames.empty()) fail(lines.lineNumber(), "take has no data rows");
     if (rec.bodies.empty() && rec.markers.empty()) fail(lineNos.front(), "take has no rigid bodies or markers");
     warnIfCutShort(rec);
+    if (mOpt.zUpToYUp) turnZUpToYUp(rec);
     return rec;
 }
 
 } // namespace
-
-size_t availableMemory()
-{
-    size_t avail = SIZE_MAX;
-    std::ifstream meminfo("/proc/meminfo");
-    std::string key;
-    size_t kb = 0;
-    while (meminfo >> key >> kb) {
-        if (key == "MemAvailable:") {
-            avail = kb * 1024;
-            break;
-        }
-        meminfo.ignore(64, '\n');
-    }
-    rlimit lim{};
-    if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) {
-        size_t pages = 0;
-        std::ifstream("/proc/self/statm") >> pages;
-        const size_t used = pages * size_t(sysconf(_SC_PAGESIZE));
-        avail = std::min(avail, size_t(lim.rlim_cur) > used ? size_t(lim.rlim_cur) - used : 0);
-    }
-    return avail;
-}
 
 void Reader::keepOnlyWanted(Layout& layout, Recording& rec, long line) const
 {
@@ -450,19 +417,8 @@ void Reader::keepOnlyWanted(Layout& layout, Recording& rec, long line) const
 // Reserves the tracks for the expected frames so they never reallocate, unless they would not fit.
 void Reader::reserveOrRefuse(Recording& rec, size_t expect, long line) const
 {
-    size_t perFrame = sizeof(int64_t) + sizeof(double) + sizeof(long);
-    perFrame += 7 * sizeof(double) * rec.bodies.size();
-    perFrame += 3 * sizeof(double) * rec.markers.size();
-    const double need = double(expect) * double(perFrame);
-    const size_t budget = mOpt.memoryBudget ? mOpt.memoryBudget : availableMemory();
-    if (need > double(budget)) {
-        char what[320];
-        std::snprintf(what, sizeof what,
-                      "the take needs about %.2f GB of memory (%zu frames, %zu rigid bodies, %zu markers) and %.2f GB are available: "
-                      "split the take, or export only the bodies needed without markers",
-                      need / 1e9, expect, rec.bodies.size(), rec.markers.size(), double(budget) / 1e9);
-        fail(line, what);
-    }
+    const std::string shortfall = takeMemoryShortfall(expect, rec.bodies.size(), rec.markers.size(), mOpt.memoryBudget);
+    if (!shortfall.empty()) fail(line, shortfall + ": split the take, or export only the bodies needed without markers");
     rec.frames.reserve(expect); rec.times.reserve(expect); rec.lines.reserve(expect);
     for (auto& b : rec.bodies) b.data.reserve(7 * expect);
     for (auto& m : rec.markers) m.xyz.reserve(3 * expect);

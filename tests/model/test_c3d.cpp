@@ -113,6 +113,28 @@ TEST(C3d, SeventyThousandFramesAreReadFromTrialAndFloatFrames)
     expectSame(s, rec, 1e-6, "70,000 frames");
 }
 
+TEST(C3d, ATakeThatWouldNotFitInMemoryIsRefusedWithWhatItNeeds)
+{
+    // 3000 frames x 3 markers need ~0.3 MB: refused within 0.1 MB, one line naming the file; read within 1 MB.
+    const std::string path = tempPath("big.c3d");
+    nss::test::saveC3d(path, circles(3000, 84, true));
+    C3dReadOptions small;
+    small.memoryBudget = 100 << 10;
+    try {
+        readC3d(path, small);
+        ADD_FAILURE() << "a take needing more than the budget was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.message().rfind(path + ":", 0), 0u) << e.message();
+        EXPECT_NE(e.message().find("needs about"), std::string::npos) << e.message();
+        EXPECT_NE(e.message().find("3000 frames"), std::string::npos) << e.message();
+        EXPECT_NE(e.message().find("3 markers"), std::string::npos) << e.message();
+        EXPECT_EQ(e.message().find('\n'), std::string::npos);
+    }
+    small.memoryBudget = 1 << 20;
+    EXPECT_EQ(readC3d(path, small).frameCount(), 3000u);
+    std::filesystem::remove(path);
+}
+
 TEST(C3d, AFileCutShortIsReadToItsEndWithAWarning)
 {
     C3dSpec s = circles(500, 84, true);

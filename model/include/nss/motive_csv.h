@@ -20,9 +20,6 @@ struct MotiveReadOptions
     size_t memoryBudget = 0;
 };
 
-// Bytes of memory this process can still take: MemAvailable, within RLIMIT_AS (SIZE_MAX if unknown).
-size_t availableMemory();
-
 // Reads a take. Throws InputError("FILE", line, what) on anything malformed.
 Recording readMotiveCsv(const std::string& path, const MotiveReadOptions& options = {});
 

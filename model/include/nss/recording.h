@@ -60,4 +60,15 @@ struct Recording
     std::optional<size_t> indexOfFrame(int64_t frame) const;
 };
 
+// A take recorded Z-up turned to the Y-up the editor draws: (x, y, z) -> (x, z, -y), a rotation of -90 deg
+// about X, of every body pose and marker; its header's "Up Axis" says so. Both readers, on request or when
+// a C3D file says +Z is up.
+void turnZUpToYUp(Recording& rec);
+
+// Bytes of memory this process can still take: MemAvailable, within RLIMIT_AS (SIZE_MAX if unknown).
+size_t availableMemory();
+// Why a take of `frames` frames with these tracks would not fit in `budget` bytes (0: availableMemory()),
+// or "" when it fits: what a reader refuses a take with before it reserves the tracks.
+std::string takeMemoryShortfall(size_t frames, size_t bodies, size_t markers, size_t budget);
+
 } // namespace nss
