@@ -22,11 +22,11 @@ struct SkillSolveOptions
     // The nullspace search (paper Sec. III-E), 0: sampling only. Its fast part: from a previous solution,
     // up to walkSteps steps of a walk over the set by IK; sampled poses out of reach followed onto the
     // set by IK (setIkMs each; without a solution to walk from, `landings` of them); a pose of the set
-    // whose links collide pushed clear along its contacts' gradients (`pushes` per call, `pushRounds`
-    // steps each, back onto the set after each). Where all of those fail, `searches` sampled poses are followed by the prioritised solver (the
-    // skill's coordinates and the joints solved together, clearances as constraints; searchMs each,
-    // twice that and four times as many without a previous solution). Every result is verified as a
-    // sampled one is.
+    // whose links collide pushed clear by its contacts, along the set (pushClearOnSet: `pushes` per
+    // call, `pushRounds` steps each). Where all of those fail, `searches` sampled poses are followed by
+    // the prioritised solver (the skill's coordinates and the joints solved together, clearances as
+    // constraints; searchMs each, twice that and four times as many without a previous solution).
+    // Every result is verified as a sampled one is.
     int searches = 1;
     double searchMs = 15;
     double setIkMs = 0.5;
