@@ -103,7 +103,6 @@ CollisionWorld::Clearance CollisionWorld::Impl::clearanceOf(size_t k, const Eige
     return c;
 }
 
-
 CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<SceneObject>& scene, const AllowedCollisions* allowed)
     : d(std::make_unique<Impl>())
 {
@@ -169,9 +168,12 @@ std::vector<CollisionWorld::Contact> CollisionWorld::collisions(const Eigen::Vec
         Contact c;
         c.first = d->parts[a].name;
         c.second = d->parts[b].name;
-        if (moves) c.clearance = d->clearanceOf(k, q, links, 0.0);
-        else c.clearance.gradient = Eigen::VectorXd::Zero(d->chain->dof());
-        c.clearance.self = d->parts[a].link >= 0 && d->parts[b].link >= 0;
+        if (moves) {
+            c.clearance = d->clearanceOf(k, q, links, 0.0);
+        } else {  // its depth unknown: nothing the chain does parts it
+            c.clearance.gradient = Eigen::VectorXd::Zero(d->chain->dof());
+            c.clearance.self = d->parts[a].link >= 0 && d->parts[b].link >= 0;
+        }
         out.push_back(std::move(c));
     }
     return out;

@@ -75,10 +75,6 @@ bool pushClearOnSet(const KinematicChain& chain, const CollisionWorld& world, co
     for (int round = 0; round < o.pushRounds; ++round) {
         const std::vector<CollisionWorld::Contact> hits = world.collisions(q);
         if (hits.empty()) return true;
-        double now = 0;
-        for (const auto& h : hits) now += 0.002 - h.clearance.distance;
-        if (now >= depth) return false;
-        depth = now;
         const int k = int(hits.size());
         Eigen::MatrixXd A = Eigen::MatrixXd::Zero(k + 6, n + m);
         Eigen::VectorXd b = Eigen::VectorXd::Zero(k + 6);
@@ -86,6 +82,8 @@ bool pushClearOnSet(const KinematicChain& chain, const CollisionWorld& world, co
             A.block(i, 0, 1, n) = hits[size_t(i)].clearance.gradient.transpose();
             b[i] = 0.002 - hits[size_t(i)].clearance.distance;
         }
+        if (b.head(k).sum() >= depth) return false;
+        depth = b.head(k).sum();
         if (A.topRows(k).isZero()) return false;  // a pair the chain cannot part
         A.block(k, 0, 6, n) = jacobian(chain, q);
         A.block(k, n, 6, m) = -setTangent(skill, fixedPose, forwardKinematics(chain, q));
