@@ -60,7 +60,10 @@ endif()
 
 add_subdirectory(model)
 add_subdirectory(solver)
-add_subdirectory(gui)  # the editor when NSS_BUILD_EDITOR, and the executable (gui/app) always
+if(NSS_BUILD_EDITOR)
+  add_subdirectory(gui)  # the editor, as a library
+endif()
+add_subdirectory(app)    # the executable: the commands over the libraries, and the editor when built
 if(NSS_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

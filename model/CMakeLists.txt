@@ -1,44 +1,47 @@
-# The headless core: recordings, geometry, nullspace models, fitting, object meshes. No Qt.
-# assimp stays private: only src/mesh_io.cpp includes it.
+# The headless core, by stage of the data path (see README.md here): io/ reads and writes takes,
+# meshes, skills and projects; manifolds/ are the nullspace models; fitting/ turns a take into a
+# fitted nullspace; constraints/ maps nullspaces to the operator's constraints and back. No Qt.
+# assimp stays private: only src/io/mesh_io.cpp includes it.
 add_library(nss_model
-  src/atomic_file.cpp
-  src/constraint_inference.cpp
-  src/constraint_check.cpp
-  src/constraint_solver.cpp
-  src/coordinates.cpp
-  src/csv_lines.cpp
-  src/fit_job.cpp
-  src/json_util.cpp
-  src/joint_chain.cpp
-  src/least_squares.cpp
-  src/mesh_io.cpp
-  src/mesh_primitives.cpp
-  src/model_selection.cpp
-  src/motive_csv_reader.cpp
-  src/motive_csv_writer.cpp
-  src/nullspace.cpp
-  src/object_library_writer.cpp
-  src/object_meshes.cpp
-  src/path_models.cpp
-  src/objects.cpp
   src/pose.cpp
-  src/project_format.cpp
-  src/product_model.cpp
-  src/recording.cpp
-  src/relative_poses.cpp
-  src/segments.cpp
-  src/c3d_reader.cpp
-  src/take_io.cpp
-  src/marker_bodies.cpp
-  src/segment_holds.cpp
-  src/segment_stretches.cpp
-  src/skill_file.cpp
-  src/rotation_manifolds.cpp
-  src/subgroup_models.cpp
-  src/symmetry.cpp
-  src/synth.cpp
-  src/synth_sequence.cpp
-  src/translation_manifolds.cpp
+  # io: takes (Motive CSV, C3D), meshes, object libraries' JSON, skill and project files, atomic writes
+  src/io/atomic_file.cpp
+  src/io/c3d_reader.cpp
+  src/io/csv_lines.cpp
+  src/io/json_util.cpp
+  src/io/mesh_io.cpp
+  src/io/motive_csv_reader.cpp
+  src/io/motive_csv_writer.cpp
+  src/io/project_format.cpp
+  src/io/recording.cpp
+  src/io/skill_file.cpp
+  src/io/take_io.cpp
+  # manifolds: the nullspace models (translation x rotation products, subgroups, paths), their charts and chains
+  src/manifolds/coordinates.cpp
+  src/manifolds/joint_chain.cpp
+  src/manifolds/least_squares.cpp
+  src/manifolds/nullspace.cpp
+  src/manifolds/path_models.cpp
+  src/manifolds/product_model.cpp
+  src/manifolds/rotation_manifolds.cpp
+  src/manifolds/subgroup_models.cpp
+  src/manifolds/translation_manifolds.cpp
+  # fitting: relative poses, finding the demonstrations, model selection, the whole fit job
+  src/fitting/fit_job.cpp
+  src/fitting/marker_bodies.cpp
+  src/fitting/model_selection.cpp
+  src/fitting/relative_poses.cpp
+  src/fitting/segment_holds.cpp
+  src/fitting/segment_stretches.cpp
+  src/fitting/segments.cpp
+  src/fitting/symmetry.cpp
+  # constraints: objects and their geometries, inference from a nullspace, the nullspace rebuilt from them
+  src/constraints/constraint_check.cpp
+  src/constraints/constraint_inference.cpp
+  src/constraints/constraint_solver.cpp
+  src/constraints/mesh_primitives.cpp
+  src/constraints/objects.cpp
+  src/constraints/proposed_geometries.cpp
 )
 target_include_directories(nss_model
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -49,3 +52,17 @@ nss_warnings(nss_model)
 set_target_properties(nss_model PROPERTIES OUTPUT_NAME nullspace-studio-model EXPORT_NAME model
                                            VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                            POSITION_INDEPENDENT_CODE ON LIBRARY_OUTPUT_DIRECTORY ${NSS_LIBRARY_DIR})
+
+# The demo generator (synthetic takes with known truth, the paper's object meshes and library): the
+# `synth` command, the bundled demos and the tests use it; nothing in the core does, and it is not
+# installed as a library (its headers stay out of the -dev package).
+add_library(nss_synth STATIC
+  src/synth/bundled_objects.cpp
+  src/synth/object_meshes.cpp
+  src/synth/synth.cpp
+  src/synth/synth_sequence.cpp
+)
+target_include_directories(nss_synth PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(nss_synth PUBLIC nss_model)
+set_target_properties(nss_synth PROPERTIES POSITION_INDEPENDENT_CODE ON)
+nss_warnings(nss_synth)

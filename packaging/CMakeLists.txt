@@ -51,8 +51,10 @@ endforeach()
 install(TARGETS nss_model nss_solver EXPORT NullspaceStudioTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT lib NAMELINK_COMPONENT dev
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/model/include/nss ${PROJECT_SOURCE_DIR}/solver/include/nss
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+# Under our own name (include/nullspace_studio/, by stage): /usr/include/nss is Mozilla NSS's. The demo
+# generator's headers (synth/) are not installed: it is not part of the libraries.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/model/include/nullspace_studio ${PROJECT_SOURCE_DIR}/solver/include/nullspace_studio
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev PATTERN synth EXCLUDE)
 set(NSS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/NullspaceStudio)
 install(EXPORT NullspaceStudioTargets NAMESPACE NullspaceStudio:: DESTINATION ${NSS_CMAKE_DIR} COMPONENT dev)
 include(CMakePackageConfigHelpers)

@@ -1,22 +1,26 @@
-# Robots and the solver. urdfdom, FCL, NLopt and tinyxml2 stay private: only urdf_loader.cpp, the collision
-# files (fcl_shapes, collision, collision_matrix), priority_solver.cpp and robot_files.cpp include them.
+# Robots and the solver, by stage (see README.md here): kinematics/ loads robots and solves IK,
+# collision/ checks links against each other and the scene, skills/ solves a skill's poses and task
+# sequences, export/ hands a skill to robot software (URDF, TSR, MoveIt). urdfdom, FCL, NLopt and
+# tinyxml2 stay private: only kinematics/urdf_loader.cpp and robot_files.cpp, the collision files,
+# skills/priority_solver.cpp and export/skill_export.cpp include them.
 add_library(nss_solver
-  src/collision.cpp
-  src/collision_matrix.cpp
-  src/fcl_shapes.cpp
-  src/ik.cpp
-  src/kinematics.cpp
-  src/priority_solver.cpp
-  src/robot_files.cpp
-  src/robot_setup.cpp
-  src/skill_export.cpp
-  src/skill_export_regions.cpp
-  src/skill_solver.cpp
-  src/task_sequence.cpp
-  src/urdf_loader.cpp
+  src/kinematics/ik.cpp
+  src/kinematics/kinematics.cpp
+  src/kinematics/robot_files.cpp
+  src/kinematics/urdf_loader.cpp
+  src/collision/collision.cpp
+  src/collision/collision_matrix.cpp
+  src/collision/fcl_shapes.cpp
+  src/skills/priority_solver.cpp
+  src/skills/robot_setup.cpp
+  src/skills/skill_solver.cpp
+  src/skills/task_sequence.cpp
+  src/export/skill_export.cpp
+  src/export/skill_export_regions.cpp
 )
-target_include_directories(nss_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(nss_solver
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nss_solver PUBLIC nss_model PRIVATE urdfdom::urdfdom_model fcl NLopt::nlopt tinyxml2::tinyxml2)
 nss_warnings(nss_solver)
 # Installed as libnullspace-studio-solver, NullspaceStudio::solver for find_package (packaging/).

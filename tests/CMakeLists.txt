@@ -4,7 +4,7 @@ include(GoogleTest)
 # One executable per topic; fixtures are passed in as a compile definition (only files of this repository).
 function(nss_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE nss_model GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE nss_model nss_synth GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE NSS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
                                              NSS_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
@@ -47,7 +47,7 @@ if(NSS_BUILD_EDITOR)
   function(nss_gui_test name)
     add_executable(${name} ${ARGN})
     set_target_properties(${name} PROPERTIES AUTOMOC ON)
-    target_link_libraries(${name} PRIVATE nss_gui Qt5::Test)
+    target_link_libraries(${name} PRIVATE nss_gui nss_synth Qt5::Test)
     target_compile_definitions(${name} PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
                                                NSS_TASKS="${PROJECT_SOURCE_DIR}/resources/tasks"
                                                NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects"
@@ -85,6 +85,9 @@ if(NSS_BUILD_EDITOR)
   target_include_directories(make_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   nss_warnings(make_screenshots)
 endif()
+
+# The layout's floors (gui -> solver -> model, synth apart, headers under nullspace_studio/).
+add_test(NAME layers_hold COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.sh ${PROJECT_SOURCE_DIR})
 
 # Installing: to a prefix and as a .deb (see tests/packaging/test_package.sh).
 add_test(NAME package_installs_and_runs

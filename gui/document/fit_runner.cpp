@@ -1,6 +1,6 @@
 #include "document/fit_runner.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <QCoreApplication>
 

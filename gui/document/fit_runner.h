@@ -1,8 +1,8 @@
 #pragma once
 // Runs a fit off the GUI thread (a fit of 10^6 poses takes about a second) with progress and Cancel.
 // One job at a time: starting a new one cancels the running one, whose result is dropped.
-#include "nss/fit_job.h"
-#include "nss/recording.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/io/recording.h"
 
 #include <QFutureWatcher>
 #include <QObject>

@@ -1,8 +1,8 @@
 #include "document/project_document.h"
 
-#include "nss/marker_bodies.h"
-#include "nss/take_io.h"
-#include "nss/motive_csv.h"
+#include "nullspace_studio/fitting/marker_bodies.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/io/take_io.h"
 
 #include <cmath>
 #include <set>

@@ -4,9 +4,9 @@
 // set* methods, which emit what changed so views repaint.
 #include "document/skill_state.h"
 
-#include "nss/objects.h"
-#include "nss/recording.h"
-#include "nss/segments.h"
+#include "nullspace_studio/constraints/objects.h"
+#include "nullspace_studio/fitting/segments.h"
+#include "nullspace_studio/io/recording.h"
 
 #include <QObject>
 #include <QString>

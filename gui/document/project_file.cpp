@@ -1,10 +1,10 @@
 #include "document/project_file.h"
 
-#include "nss/take_io.h"
-#include "nss/error.h"
-#include "nss/json_util.h"
-#include "nss/motive_csv.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/json_util.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/io/skill_file.h"
+#include "nullspace_studio/io/take_io.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -3,7 +3,7 @@
 // library, frames, demonstrations, thresholds, the edited skill and the view. Saved atomically.
 #include "document/project_document.h"
 
-#include "nss/project_format.h"
+#include "nullspace_studio/io/project_format.h"
 
 #include <QString>
 

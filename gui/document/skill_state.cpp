@@ -1,8 +1,8 @@
 #include "document/skill_state.h"
 
-#include "nss/error.h"
-#include "nss/json_util.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/json_util.h"
+#include "nullspace_studio/io/skill_file.h"
 
 namespace nss::gui {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // One immutable version of the skill being edited: constraints and the nullspace they allow, with the
 // fit that produced it. Every edit makes a new one, so undo commands just swap shared pointers.
-#include "nss/constraints.h"
-#include "nss/fit_job.h"
-#include "nss/nullspace.h"
+#include "nullspace_studio/constraints/constraints.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/manifolds/nullspace.h"
 
 #include <memory>
 #include <string>

@@ -3,7 +3,7 @@
 #include "document/project_document.h"
 #include "undo/document_commands.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <QColor>
 #include <QLocale>

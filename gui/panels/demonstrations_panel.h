@@ -1,7 +1,7 @@
 #pragma once
 // The demonstrations as frame ranges: typed into the table, added, removed, or pasted in the
 // command line's --frames syntax; each edit is one undo step. Shows each detected one's confidence.
-#include "nss/segments.h"
+#include "nullspace_studio/fitting/segments.h"
 
 #include <QWidget>
 

@@ -4,7 +4,7 @@
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <QComboBox>
 #include <QFileInfo>

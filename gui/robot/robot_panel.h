@@ -3,7 +3,7 @@
 // of the skill, and step through them (each with its status: solved, or why not).
 #include "robot/robot_presets.h"
 
-#include "nss/json_util.h"
+#include "nullspace_studio/io/json_util.h"
 
 #include <QWidget>
 

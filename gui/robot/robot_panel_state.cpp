@@ -3,7 +3,7 @@
 
 #include "robot/robot_preview.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <QComboBox>
 #include <QDir>

@@ -4,8 +4,8 @@
 #include <QDir>
 #include <QFileInfo>
 
-#include "nss/coordinates.h"
-#include "nss/kinematics.h"
+#include "nullspace_studio/kinematics/kinematics.h"
+#include "nullspace_studio/manifolds/coordinates.h"
 
 #include <algorithm>
 #include <cmath>

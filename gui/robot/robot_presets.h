@@ -2,8 +2,8 @@
 // The robots the editor offers ready to use (our descriptions in robots/), each with its chain, the
 // hand frame the demonstrator's hand maps to, and a spot in its workspace where a skill's fixed
 // object sits when the robot is placed beside it.
-#include "nss/pose.h"
-#include "nss/robot_model.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/pose.h"
 
 #include <QString>
 

@@ -1,8 +1,8 @@
 #include "robot/robot_preview.h"
 
-#include "nss/priority_solver.h"
-#include "nss/robot_files.h"
-#include "nss/skill_solver.h"
+#include "nullspace_studio/kinematics/robot_files.h"
+#include "nullspace_studio/skills/priority_solver.h"
+#include "nullspace_studio/skills/skill_solver.h"
 
 #include <QtConcurrent>
 

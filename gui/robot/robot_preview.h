@@ -5,12 +5,12 @@
 // through the results; a failure says why (out of reach, the colliding pair).
 #include "robot/robot_presets.h"
 
-#include "nss/collision.h"
-#include "nss/collision_matrix.h"
-#include "nss/kinematics.h"
-#include "nss/nullspace.h"
-#include "nss/robot_model.h"
-#include "nss/task_sequence.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/collision/collision_matrix.h"
+#include "nullspace_studio/kinematics/kinematics.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/manifolds/nullspace.h"
+#include "nullspace_studio/skills/task_sequence.h"
 
 #include <QFutureWatcher>
 #include <QObject>

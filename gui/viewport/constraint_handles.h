@@ -5,7 +5,7 @@
 // dragging it to a point gives the value that puts the geometry there. CPU-only, no GL.
 #include "document/skill_state.h"
 
-#include "nss/pose.h"
+#include "nullspace_studio/pose.h"
 
 #include <optional>
 #include <vector>

@@ -3,8 +3,8 @@
 // or a rows x cols grid over the coordinates that move the position (the others at their middle),
 // finely enough that no step along it is longer than a given chord, so that a widened range stays
 // smooth up to its bounds.
-#include "nss/nullspace.h"
-#include "nss/pose.h"
+#include "nullspace_studio/manifolds/nullspace.h"
+#include "nullspace_studio/pose.h"
 
 #include <vector>
 

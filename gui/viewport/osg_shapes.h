@@ -1,8 +1,8 @@
 #pragma once
 // Small OpenSceneGraph builders for what the 3D view draws: frames, lines, points, meshes, surfaces.
 // CPU-only (no GL calls): safe to use outside the GL callbacks.
-#include "nss/mesh.h"
-#include "nss/pose.h"
+#include "nullspace_studio/io/mesh.h"
+#include "nullspace_studio/pose.h"
 
 #include <osg/Geode>
 #include <osg/Geometry>

@@ -2,7 +2,7 @@
 
 #include "viewport/osg_shapes.h"
 
-#include "nss/mesh.h"
+#include "nullspace_studio/io/mesh.h"
 
 #include <osg/Geode>
 #include <osg/MatrixTransform>

@@ -3,7 +3,7 @@
 // colours and scale, primitives); where a visual cannot be loaded, the link's collision geometry, else a
 // skeleton bone to its children, so that a robot is never invisible. Built once per robot (each mesh file
 // read once and shared), placed per configuration. CPU-only: safe outside GL callbacks.
-#include "nss/robot_model.h"
+#include "nullspace_studio/kinematics/robot_model.h"
 
 #include <osg/Geometry>
 #include <osg/Group>

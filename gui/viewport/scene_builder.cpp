@@ -4,7 +4,7 @@
 #include "viewport/osg_shapes.h"
 #include "robot/robot_preview.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <osg/Geode>
 #include <osg/MatrixTransform>

@@ -7,9 +7,9 @@
 #include "viewport/constraint_handles.h"
 #include "viewport/robot_drawing.h"
 
-#include "nss/mesh.h"
-#include "nss/robot_model.h"
-#include "nss/task_sequence.h"
+#include "nullspace_studio/io/mesh.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/skills/task_sequence.h"
 
 #include <osg/Geode>
 #include <osg/Group>

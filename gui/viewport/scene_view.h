@@ -3,8 +3,8 @@
 // demand, HiDPI-aware, the default FBO set on every paint: see STYLE.md's Qt + OSG pitfalls).
 #include "viewport/constraint_handles.h"
 
-#include "nss/json_util.h"
-#include "nss/pose.h"
+#include "nullspace_studio/io/json_util.h"
+#include "nullspace_studio/pose.h"
 
 #include <QOpenGLWidget>
 

@@ -15,12 +15,12 @@
 #include "window/preferences_dialog.h"
 #include "window/view_drag.h"
 
-#include "nss/marker_bodies.h"
-#include "nss/take_io.h"
-#include "nss/error.h"
-#include "nss/motive_csv.h"
-#include "nss/skill_export.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/fitting/marker_bodies.h"
+#include "nullspace_studio/io/take_io.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/export/skill_export.h"
+#include "nullspace_studio/io/skill_file.h"
 
 #include <QAction>
 #include <QApplication>

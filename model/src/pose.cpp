@@ -1,4 +1,4 @@
-#include "nss/pose.h"
+#include "nullspace_studio/pose.h"
 
 #include <Eigen/SVD>
 #include <cmath>

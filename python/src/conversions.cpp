@@ -1,6 +1,6 @@
 #include "conversions.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <cmath>
 #include <string>

@@ -1,8 +1,8 @@
 #pragma once
 // Between Python and the core: pose rows (x, y, z, qx, qy, qz, qw) as NumPy arrays, JSON documents as
 // Python objects, and our errors as the module's exceptions.
-#include "nss/json_util.h"
-#include "nss/pose.h"
+#include "nullspace_studio/io/json_util.h"
+#include "nullspace_studio/pose.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>

@@ -3,14 +3,14 @@
 #include "conversions.h"
 #include "skill_bindings.h"
 
-#include "nss/collision.h"
-#include "nss/error.h"
-#include "nss/fit_job.h"
-#include "nss/objects.h"
-#include "nss/robot_setup.h"
-#include "nss/segments.h"
-#include "nss/skill_solver.h"
-#include "nss/take_io.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/constraints/objects.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/fitting/segments.h"
+#include "nullspace_studio/io/take_io.h"
+#include "nullspace_studio/skills/robot_setup.h"
+#include "nullspace_studio/skills/skill_solver.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>

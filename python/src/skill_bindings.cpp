@@ -2,10 +2,10 @@
 // the nullspace the constraints allow, and the URDF export, with the commands' meanings and units.
 #include "skill_bindings.h"
 
-#include "nss/atomic_file.h"
-#include "nss/constraints.h"
-#include "nss/error.h"
-#include "nss/skill_export.h"
+#include "nullspace_studio/constraints/constraints.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/export/skill_export.h"
+#include "nullspace_studio/io/atomic_file.h"
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>

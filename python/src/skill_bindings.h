@@ -2,7 +2,7 @@
 // The Python Skill: a SKILL.json in memory (nullspace, constraints, document), shared with Python.
 #include "conversions.h"
 
-#include "nss/skill_file.h"
+#include "nullspace_studio/io/skill_file.h"
 
 #include <memory>
 

@@ -3,7 +3,7 @@
 # Usage: resources/demos/regenerate.sh [path/to/nullspace-studio]
 set -eu
 D=$(dirname "$0")
-NSS=${1:-build/gui/app/nullspace-studio}
+NSS=${1:-build/app/nullspace-studio}
 for skill in grasp place move pull mix pour; do
     "$NSS" synth "$skill" --seed 2026 -o "$D/$skill.csv" --truth "$D/$skill.truth.json"
 done

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/../.."
 sh packaging/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build --target nullspace-studio
-NSS=build/gui/app/nullspace-studio
+NSS=build/app/nullspace-studio
 D=resources/demos
 OUT=build/demo-skills
 OBJ=resources/objects/objects.json

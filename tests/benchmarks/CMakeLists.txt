@@ -1,7 +1,7 @@
 # Benchmarks: separate executables (not part of ctest), each prints its figures beside a baseline.
 foreach(b bench_motive_parse bench_model_selection bench_c3d_read)
   add_executable(${b} ${b}.cpp)
-  target_link_libraries(${b} PRIVATE nss_model)
+  target_link_libraries(${b} PRIVATE nss_model nss_synth)
   nss_warnings(${b})
 endforeach()
 

@@ -2,7 +2,7 @@
 // float and int16 data. Usage: bench_c3d_read [FRAMES]  (default 100,000 frames of 40 markers, ~64 MB float)
 #include "../model/c3d_writer.h"
 
-#include "nss/c3d.h"
+#include "nullspace_studio/io/c3d.h"
 
 #include <chrono>
 #include <cstdio>

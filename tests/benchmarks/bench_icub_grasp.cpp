@@ -7,13 +7,13 @@
 //   bench_icub_grasp .../icub/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf
 // To study it: B_SEED (the solver's seed, default 7), B_ARM=left (the left arm, the scene mirrored), B_TRACE
 // (each call of the search and its rejections), and the search's settings (B_SEARCHES ... B_PUSHROUNDS).
-#include "nss/collision.h"
-#include "nss/collision_matrix.h"
-#include "nss/fit_job.h"
-#include "nss/motive_csv.h"
-#include "nss/robot_files.h"
-#include "nss/robot_model.h"
-#include "nss/skill_solver.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/collision/collision_matrix.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/kinematics/robot_files.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/skills/skill_solver.h"
 
 #include <algorithm>
 #include <chrono>

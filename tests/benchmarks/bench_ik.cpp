@@ -1,7 +1,7 @@
 // Benchmark (issue 4 protocol): 10,000 random joint configurations within limits -> FK -> targets; seed at
 // the joint-limit midpoint; tolerance 1e-5 per position and rotation component; 5 ms timeout. Our solver
 // beside Orocos KDL's ChainIkSolverPos_NR_JL on the same targets, in the same run (when KDL is built in).
-#include "nss/ik.h"
+#include "nullspace_studio/kinematics/ik.h"
 
 #include <algorithm>
 #include <chrono>

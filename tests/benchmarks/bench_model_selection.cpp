@@ -1,7 +1,7 @@
 // Benchmark: full model selection over N relative poses (all candidates), against fitting one model
 // (the baseline, measured in the same run); scaling from 10^3 to 10^6 poses.
-#include "nss/model_selection.h"
-#include "nss/synth.h"
+#include "nullspace_studio/fitting/model_selection.h"
+#include "nullspace_studio/synth/synth.h"
 
 #include <chrono>
 #include <cstdio>

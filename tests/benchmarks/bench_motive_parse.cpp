@@ -1,6 +1,6 @@
 // Benchmark: Motive CSV parsing speed and memory on a ~300 MB take, against a raw read of the same file.
 // Usage: bench_motive_parse [FILE] [MEGABYTES]   (the take is generated first when FILE does not exist)
-#include "nss/motive_csv.h"
+#include "nullspace_studio/io/motive_csv.h"
 
 #include <chrono>
 #include <cstdio>

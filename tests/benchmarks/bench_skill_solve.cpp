@@ -2,12 +2,12 @@
 // bundled take, the cup on a table beside an obstacle, the UR5: sampled nullspace pose -> IK within the
 // limits -> collision (robot vs. table and obstacle, self) -> nullspace membership. Reports feasible
 // solutions per second beside the same loop without collision checking (the baseline, same run).
-#include "nss/collision.h"
-#include "nss/fit_job.h"
-#include "nss/kinematics.h"
-#include "nss/motive_csv.h"
-#include "nss/robot_model.h"
-#include "nss/skill_solver.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/kinematics/kinematics.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/skills/skill_solver.h"
 
 #include <chrono>
 #include <cstdio>

@@ -1,17 +1,17 @@
 // The command-line contract of INTERFACES.md, end to end: synth -> fit -> sample -> distance, exit codes,
 // one-line errors, atomic outputs.
 #include "../model/c3d_writer.h"
-#include "nss/ik.h"
-#include "nss/kinematics.h"
-#include "nss/robot_model.h"
-#include "nss/skill_export.h"
-#include "nss/synth.h"
-#include "nss/mesh.h"
-#include "nss/objects.h"
-#include "nss/error.h"
-#include "nss/project_format.h"
-#include "nss/json_util.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/constraints/objects.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/export/skill_export.h"
+#include "nullspace_studio/io/json_util.h"
+#include "nullspace_studio/io/mesh.h"
+#include "nullspace_studio/io/project_format.h"
+#include "nullspace_studio/io/skill_file.h"
+#include "nullspace_studio/kinematics/ik.h"
+#include "nullspace_studio/kinematics/kinematics.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/synth/synth.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // libFuzzer target: the C3D reader (any bytes: a clear error or a take, never a crash).
 #include "fuzz_input.h"
-#include "nss/c3d.h"
+#include "nullspace_studio/io/c3d.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

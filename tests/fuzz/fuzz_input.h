@@ -1,8 +1,8 @@
 #pragma once
 // Shared by the fuzz targets: our readers take file paths (their errors name them), so each input
 // is written to a file in memory-backed /dev/shm first. Only our documented errors may come out.
-#include "nss/error.h"
-#include "nss/json_util.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/json_util.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // libFuzzer target: the Motive CSV reader (any bytes: a clear error or a take, never a crash).
 #include "fuzz_input.h"
-#include "nss/motive_csv.h"
+#include "nullspace_studio/io/motive_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

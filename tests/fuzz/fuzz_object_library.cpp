@@ -1,6 +1,6 @@
 // libFuzzer target: object libraries (OBJECTS.json).
 #include "fuzz_input.h"
-#include "nss/objects.h"
+#include "nullspace_studio/constraints/objects.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

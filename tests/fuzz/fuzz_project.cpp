@@ -1,7 +1,7 @@
 // libFuzzer target: project files (.nssproj) as the core reads them.
 #include "fuzz_input.h"
-#include "nss/project_format.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/io/project_format.h"
+#include "nullspace_studio/io/skill_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

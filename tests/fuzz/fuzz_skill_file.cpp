@@ -1,6 +1,6 @@
 // libFuzzer target: skill files, and the way back from their constraints to a nullspace.
 #include "fuzz_input.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/io/skill_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

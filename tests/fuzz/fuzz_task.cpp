@@ -1,8 +1,8 @@
 // libFuzzer target: task sequences (SEQUENCE.json with its skills and scene) and scenes (SCENE.json):
 // each input is read as both.
 #include "fuzz_input.h"
-#include "nss/collision.h"
-#include "nss/task_sequence.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/skills/task_sequence.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

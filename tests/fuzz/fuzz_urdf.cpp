@@ -1,7 +1,7 @@
 // libFuzzer target: URDF loading (urdfdom underneath) and building chains from what it returns.
 #include "fuzz_input.h"
-#include "nss/kinematics.h"
-#include "nss/robot_model.h"
+#include "nullspace_studio/kinematics/kinematics.h"
+#include "nullspace_studio/kinematics/robot_model.h"
 
 #include <stdexcept>
 

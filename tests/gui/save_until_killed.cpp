@@ -4,7 +4,7 @@
 #include "document/project_document.h"
 #include "document/project_file.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <QCoreApplication>
 #include <cstdio>

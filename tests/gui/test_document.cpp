@@ -20,13 +20,13 @@
 #include "window/editor_app.h"
 #include "window/main_window.h"
 
-#include "nss/coordinates.h"
-#include "nss/error.h"
-#include "nss/kinematics.h"
-#include "nss/robot_model.h"
-#include "nss/skill_file.h"
-#include "nss/motive_csv.h"
-#include "nss/synth.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/io/skill_file.h"
+#include "nullspace_studio/kinematics/kinematics.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/manifolds/coordinates.h"
+#include "nullspace_studio/synth/synth.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>

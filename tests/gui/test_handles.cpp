@@ -5,8 +5,8 @@
 
 #include "viewport/constraint_handles.h"
 
-#include "nss/objects.h"
-#include "nss/synth.h"
+#include "nullspace_studio/constraints/objects.h"
+#include "nullspace_studio/synth/synth.h"
 
 using namespace nss;
 using namespace nss::gui;

@@ -15,7 +15,7 @@
 
 #include "viewport/robot_drawing.h"
 
-#include "nss/collision.h"
+#include "nullspace_studio/collision/collision.h"
 #include "panels/constraint_table_model.h"
 #include "window/main_window.h"
 

@@ -2,7 +2,7 @@
 // Test models with parameters nobody chose: each candidate fitted to poses scattered around a working
 // point (a 30 cm box, rotations within half a radian), bounds from their coordinates; with `whole`, every
 // angle a full turn and every rotation vector past pi (the whole group).
-#include "nss/nullspace.h"
+#include "nullspace_studio/manifolds/nullspace.h"
 
 #include <cmath>
 #include <memory>

@@ -4,9 +4,9 @@
 // ROTATION group; and malformed files refused with the byte or parameter at fault.
 #include "c3d_writer.h"
 
-#include "nss/c3d.h"
-#include "nss/error.h"
-#include "nss/take_io.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/c3d.h"
+#include "nullspace_studio/io/take_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Constraint inference: the paper's skill figure, from the true nullspaces and from fits of the
 // bundled takes, with the bundled object library.
-#include "nss/constraints.h"
-#include "nss/synth.h"
+#include "nullspace_studio/constraints/constraints.h"
+#include "nullspace_studio/synth/synth.h"
 
-#include "nss/error.h"
+#include "nullspace_studio/error.h"
 
 #include <gtest/gtest.h>
 #include <set>

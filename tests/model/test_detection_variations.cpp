@@ -5,11 +5,11 @@
 // model for all six skills in >= 95% of the variations (the criterion); how many variations have
 // every skill's own precision and recall >= 0.95 too is printed. Seeded; NSS_VARIATIONS sets the count
 // (48; sanitiser builds run a few).
-#include "nss/error.h"
-#include "nss/fit_job.h"
-#include "nss/motive_csv.h"
-#include "nss/segments.h"
-#include "nss/synth.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/fitting/segments.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/synth/synth.h"
 
 #include <gtest/gtest.h>
 

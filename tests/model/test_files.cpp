@@ -1,7 +1,7 @@
 // Object libraries and skill files: valid ones load, malformed ones give one clear line naming the file.
-#include "nss/error.h"
-#include "nss/objects.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/constraints/objects.h"
+#include "nullspace_studio/io/skill_file.h"
 
 #include <gtest/gtest.h>
 

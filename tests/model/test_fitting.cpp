@@ -1,9 +1,9 @@
 // Fitting accuracy on synthetic demonstrations with known truth (2 mm / 1.5 deg per-demo scatter,
 // 0.3 mm / 0.15 deg tracking noise, occlusion gaps, approach motions): each of the paper's six skills.
-#include "nss/model_selection.h"
-#include "nss/relative_poses.h"
-#include "nss/segments.h"
-#include "nss/synth.h"
+#include "nullspace_studio/fitting/model_selection.h"
+#include "nullspace_studio/fitting/relative_poses.h"
+#include "nullspace_studio/fitting/segments.h"
+#include "nullspace_studio/synth/synth.h"
 
 #include <gtest/gtest.h>
 

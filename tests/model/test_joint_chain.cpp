@@ -1,8 +1,8 @@
 // Every model's joint chain (what export --format urdf writes) is its nullspace exactly: joint values
 // within the limits give poses of the bounded set, and the chart's coordinates as joint values give
 // the model's own pose. Models no chain holds say why.
-#include "nss/joint_chain.h"
-#include "nss/nullspace.h"
+#include "nullspace_studio/manifolds/joint_chain.h"
+#include "nullspace_studio/manifolds/nullspace.h"
 #include "scattered_models.h"
 
 #include <gtest/gtest.h>

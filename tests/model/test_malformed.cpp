@@ -1,8 +1,8 @@
 // Mutated takes and skill files: every mutation either reads or fails with one InputError line naming
 // the file; never a crash, never an exception of another kind, never NaN in what was read.
-#include "nss/error.h"
-#include "nss/motive_csv.h"
-#include "nss/skill_file.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/io/skill_file.h"
 
 #include <filesystem>
 #include <fstream>

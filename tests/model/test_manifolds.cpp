@@ -1,7 +1,7 @@
 // Every nullspace model, by property: charts round-trip, projections are idempotent and land on the model,
 // the distance is zero there and exact off it, and samples satisfy the model and cover its bounds.
-#include "nss/manifolds.h"
-#include "nss/nullspace.h"
+#include "nullspace_studio/manifolds/manifolds.h"
+#include "nullspace_studio/manifolds/nullspace.h"
 
 #include <algorithm>
 #include <gtest/gtest.h>

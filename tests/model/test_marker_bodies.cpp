@@ -3,11 +3,11 @@
 // marker-only CSV and from a C3D file.
 #include "c3d_writer.h"
 
-#include "nss/coordinates.h"
-#include "nss/error.h"
-#include "nss/marker_bodies.h"
-#include "nss/motive_csv.h"
-#include "nss/take_io.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/fitting/marker_bodies.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/io/take_io.h"
+#include "nullspace_studio/manifolds/coordinates.h"
 
 #include <gtest/gtest.h>
 

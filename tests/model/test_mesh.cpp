@@ -1,8 +1,8 @@
 // Mesh import through assimp (STL, OBJ, PLY, Collada, glTF; units; Z-up) and primitive fitting on meshes.
-#include "nss/error.h"
-#include "nss/mesh.h"
-#include "nss/mesh_primitives.h"
-#include "nss/object_meshes.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/constraints/mesh_primitives.h"
+#include "nullspace_studio/io/mesh.h"
+#include "nullspace_studio/synth/object_meshes.h"
 
 #include <filesystem>
 #include <fstream>

@@ -1,6 +1,6 @@
 // The Motive CSV reader against fixtures that reproduce what real exports look like (see tests/data/motive).
-#include "nss/error.h"
-#include "nss/motive_csv.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/motive_csv.h"
 
 #include <cmath>
 #include <filesystem>

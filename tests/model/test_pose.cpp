@@ -1,5 +1,5 @@
 // SE(3)/SO(3) helpers: checked by algebraic properties on identity, tiny and random inputs.
-#include "nss/pose.h"
+#include "nullspace_studio/pose.h"
 
 #include <gtest/gtest.h>
 #include <random>

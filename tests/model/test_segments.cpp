@@ -1,9 +1,9 @@
 // The segment detector on takes unlike our defaults: its noise estimate, holds as short as people make
 // them with rests between, carried holds, and what it says when it finds nothing.
-#include "nss/fit_job.h"
-#include "nss/relative_poses.h"
-#include "nss/segments.h"
-#include "nss/synth.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/fitting/relative_poses.h"
+#include "nullspace_studio/fitting/segments.h"
+#include "nullspace_studio/synth/synth.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The way back never flips: fit -> constraints -> rebuilt nullspace holds the fitted one exactly, for
 // random offsets between each body's tracked frame and its geometry (a marker cluster is put on an
 // object any way round) and for object geometries made at random, whatever their sense.
-#include "nss/constraints.h"
-#include "nss/synth.h"
+#include "nullspace_studio/constraints/constraints.h"
+#include "nullspace_studio/synth/synth.h"
 
 #include <gtest/gtest.h>
 

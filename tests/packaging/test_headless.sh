@@ -12,7 +12,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 cmake -S "$SRC" -B "$T/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DNSS_BUILD_EDITOR=OFF -DNSS_BUILD_PYTHON=OFF \
     -DBUILD_TESTING=OFF -DNSS_BUILD_BENCHMARKS=OFF >"$T/configure.log" 2>&1 || { cat "$T/configure.log"; fail "configure"; }
 cmake --build "$T/build" >"$T/build.log" 2>&1 || { tail -30 "$T/build.log"; fail "build"; }
-exe="$T/build/gui/app/nullspace-studio"
+exe="$T/build/app/nullspace-studio"
 [ -x "$exe" ] || fail "no executable at $exe"
 if ldd "$exe" | grep -iE "libQt5|libosg|libOpenThreads|libGL"; then fail "the headless executable links a GUI library"; fi
 ldd "$exe" | grep -q "libnullspace-studio-solver" || fail "the executable does not link the solver library"

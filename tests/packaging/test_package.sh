@@ -45,8 +45,10 @@ assert s.model == 'cylindrical' and s.sample(4, seed=1).shape == (4, 7)
 
 # A lab's own project against the installed libraries: CMake's find_package, then pkg-config alone.
 consumer() {  # root-of-tree
-    hdr="$1/include/nss"
-    [ -f "$hdr/skill_file.h" ] && [ -f "$hdr/kinematics.h" ] || fail "headers not installed in $hdr"
+    hdr="$1/include/nullspace_studio"
+    [ -f "$hdr/io/skill_file.h" ] && [ -f "$hdr/kinematics/kinematics.h" ] || fail "headers not installed in $hdr"
+    [ ! -e "$1/include/nss" ] || fail "headers installed in include/nss (Mozilla NSS's folder)"
+    [ ! -e "$hdr/synth" ] || fail "the demo generator's headers installed (it is not in the libraries)"
     if grep -rlE "#include <(urdf|fcl|assimp|nlopt|tinyxml2)" "$hdr"; then fail "a public header includes a private dependency"; fi
     rm -rf "$T/consumer"
     cmake -S "$SRC/tests/packaging/consumer" -B "$T/consumer" -DCMAKE_PREFIX_PATH="$1" >"$T/consumer.log" 2>&1 &&

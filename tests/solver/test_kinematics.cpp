@@ -1,9 +1,9 @@
 // Our robot descriptions against the published FK test vectors; Jacobians against finite differences;
 // URDF edge cases (package URIs, mimic, missing limits, xacro, bad XML).
-#include "nss/error.h"
-#include "nss/collision.h"
-#include "nss/ik.h"
-#include "nss/kinematics.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/kinematics/ik.h"
+#include "nullspace_studio/kinematics/kinematics.h"
 
 #include <gtest/gtest.h>
 #include <random>

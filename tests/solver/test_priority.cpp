@@ -1,11 +1,11 @@
 // The prioritised NLopt solve, dynamic re-solving and shared control on the UR5 with skills fitted
 // from the bundled takes (paper Sec. III-E and IV-E).
-#include "nss/collision.h"
-#include "nss/fit_job.h"
-#include "nss/motive_csv.h"
-#include "nss/priority_solver.h"
-#include "nss/robot_model.h"
-#include "nss/skill_solver.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/fitting/fit_job.h"
+#include "nullspace_studio/io/motive_csv.h"
+#include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/skills/priority_solver.h"
+#include "nullspace_studio/skills/skill_solver.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // Robot descriptions as packages ship them (fixtures in data/urdf/upstream reproduce what upstream URDFs
 // hold): xacro-expanded files, package:// URIs by each route, Collada units and up axis, STL in
 // millimetres, geometry-less frames between meshed links, SRDFs and the sampled collision matrix.
-#include "nss/collision.h"
-#include "nss/collision_matrix.h"
-#include "nss/error.h"
-#include "nss/mesh.h"
-#include "nss/robot_files.h"
-#include "nss/robot_model.h"
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/collision/collision_matrix.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/mesh.h"
+#include "nullspace_studio/kinematics/robot_files.h"
+#include "nullspace_studio/kinematics/robot_model.h"
 
 #include <gtest/gtest.h>
 

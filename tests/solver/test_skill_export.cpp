@@ -1,11 +1,11 @@
 // The URDF export of every exportable model, read back by the URDF loader (urdfdom) and our kinematics,
 // as a planner would use it: joint values within the limits land in the skill, and the skill's samples
 // are reached by joint values within the limits.
-#include "nss/error.h"
-#include "nss/ik.h"
-#include "nss/kinematics.h"
-#include "nss/robot_model.h"
-#include "nss/skill_export.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/export/skill_export.h"
+#include "nullspace_studio/kinematics/ik.h"
+#include "nullspace_studio/kinematics/kinematics.h"
+#include "nullspace_studio/kinematics/robot_model.h"
 #include "../model/scattered_models.h"
 
 #include <gtest/gtest.h>

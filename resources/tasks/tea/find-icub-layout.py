@@ -18,7 +18,7 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-NSS = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, '../../../build/gui/app/nullspace-studio')
+NSS = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, '../../../build/app/nullspace-studio')
 TASK, SCENE = os.path.join(HERE, 'tea.icub.json'), os.path.join(HERE, 'scene.icub.json')
 
 

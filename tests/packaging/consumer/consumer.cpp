@@ -1,9 +1,9 @@
 // A consumer of the installed libraries: SKILL.json in, five sampled poses and their distances out,
 // then the first pose solved on a URDF arm (base and tip link given). Usage: consumer SKILL.json URDF BASE TIP
-#include "nss/error.h"
-#include "nss/kinematics.h"
-#include "nss/robot_model.h"
-#include "nss/skill_file.h"
+#include <nullspace_studio/error.h>
+#include <nullspace_studio/kinematics/kinematics.h>
+#include <nullspace_studio/kinematics/robot_model.h>
+#include <nullspace_studio/io/skill_file.h>
 
 #include <cstdio>
 #include <iostream>

@@ -1,0 +1,102 @@
+// `nullspace-studio solve`: poses from a skill's nullspace, placed in the scene, solved for a robot;
+// only solutions within joint limits, collision-free and in the nullspace are written.
+#include "cli_common.h"
+
+#include "nullspace_studio/collision/collision.h"
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/io/skill_file.h"
+#include "nullspace_studio/kinematics/ik.h"
+#include "nullspace_studio/skills/robot_setup.h"
+#include "nullspace_studio/skills/skill_solver.h"
+
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace nss::cli {
+
+std::string formatSolutionRow(const Eigen::VectorXd& q, const Pose& reached)
+{
+    std::string row;
+    for (int k = 0; k < q.size(); ++k) row += formatNumber(q[k]) + ",";
+    Quat r = reached.quat();
+    if (r.w() < 0) r.coeffs() = -r.coeffs();
+    return row + formatNumber(reached.t.x()) + "," + formatNumber(reached.t.y()) + "," + formatNumber(reached.t.z()) + "," +
+           formatNumber(r.x()) + "," + formatNumber(r.y()) + "," + formatNumber(r.z()) + "," + formatNumber(r.w()) + "\n";
+}
+
+namespace {
+
+struct SolveArgs
+{
+    std::string skill, robot, srdf, base, tip, tcp, fixedPose, scene, output;
+    std::vector<std::string> packagePaths;
+    long count = 10;
+    unsigned long long seed = 1;
+    int attempts = 30, searches = 1;
+    bool fromConstraints = false;
+};
+
+int runSolve(const SolveArgs& a)
+{
+    if (a.count <= 0) throw std::invalid_argument("--count must be positive");
+    Skill skill = readSkillFile(a.skill);
+    const std::unique_ptr<NullspaceModel> rebuilt = a.fromConstraints ? skill.nullspaceFromConstraints() : nullptr;
+    const NullspaceModel& nullspace = rebuilt ? *rebuilt : *skill.nullspace;
+    RobotSetupOptions ro;
+    ro.urdf = a.robot;
+    ro.srdf = a.srdf;
+    ro.base = a.base;
+    ro.tip = a.tip;
+    ro.packagePaths = a.packagePaths;
+    ro.tcp = a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp");
+    const Pose fixedPose = parsePose(a.fixedPose, "--fixed-pose");
+    if (!a.scene.empty()) ro.scene = readScene(a.scene);
+    const RobotSetup robot(ro);
+    for (const auto& w : robot.warnings()) std::cerr << w << "\n";
+    if (robot.srdfFound()) std::cerr << a.robot << ": using the SRDF " << *robot.srdfFound() << "\n";
+
+    SkillSolveOptions so;
+    so.attempts = a.attempts;
+    so.searches = a.searches;
+    const SkillSolveRun run = solveSkillPoses(robot.chain(), robot.world(), nullspace, fixedPose, a.count, a.seed, so);
+    std::string out;
+    for (const auto& n : robot.chain().variableNames()) out += n + ",";
+    out += "x,y,z,qx,qy,qz,qw\n";
+    for (const auto& s : run.solutions) out += formatSolutionRow(s.q, s.reached);
+    const long solved = long(run.solutions.size()), bySearch = run.bySearch;
+    const auto& reasons = run.rejected;
+    if (solved > 0) emit(a.output, out);
+    // Sampled poses, steps of the walk ("walk: ...") and searches ("search: ..."), by reason.
+    for (const auto& [why, n] : reasons) std::cerr << "rejected " << n << (n == 1 ? " try: " : " tries: ") << why << "\n";
+    std::cerr << solved - bySearch << " solved from sampled poses, " << bySearch << " by the nullspace search\n";
+    std::cerr << "solved " << solved << " of " << a.count << "\n";
+    return solved > 0 ? Done : JobFailed;
+}
+
+} // namespace
+
+Action addSolveCommand(CLI::App& app)
+{
+    auto a = std::make_shared<SolveArgs>();
+    auto* c = app.add_subcommand("solve", "Solve a skill's poses for a robot (joint limits, collisions, nullspace)");
+    c->add_option("skill", a->skill, "SKILL.json")->required()->check(CLI::ExistingFile);
+    c->add_option("--robot", a->robot, "Robot description (URDF)")->required()->check(CLI::ExistingFile);
+    c->add_option("--package-path", a->packagePaths, "Where package://NAME/... mesh URIs resolve (DIR/NAME/...)");
+    c->add_option("--srdf", a->srdf, "MoveIt's SRDF: its disable_collisions pairs are not checked (default: the package's own, if found)")
+        ->check(CLI::ExistingFile);
+    c->add_option("--base", a->base, "Base link of the chain")->required();
+    c->add_option("--tip", a->tip, "Tip link of the chain")->required();
+    c->add_option("--tcp", a->tcp, "x,y,z,qx,qy,qz,qw: the constrained frame in the tip link (default identity)");
+    c->add_option("--fixed-pose", a->fixedPose, "x,y,z,qx,qy,qz,qw: the fixed frame in the base link")->required();
+    c->add_option("--scene", a->scene, "SCENE.json: obstacles in the base link frame")->check(CLI::ExistingFile);
+    c->add_option("--count", a->count, "Number of solutions wanted (default 10)");
+    c->add_option("--seed", a->seed, "Random seed");
+    c->add_option("--attempts", a->attempts, "Sampled poses tried per solution before the search (default 30)");
+    c->add_option("--search", a->searches, "Prioritised nullspace searches per solution where the walk over the set and IK onto it fail (default 1; 0: sampling only, no search)");
+    c->add_flag("--from-constraints", a->fromConstraints, "Use the nullspace of the skill's (edited) constraints");
+    c->add_option("-o,--output", a->output, "Write SOLUTIONS.csv here (default: stdout)");
+    return [a] { return runSolve(*a); };
+}
+
+} // namespace nss::cli

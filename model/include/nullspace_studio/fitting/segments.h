@@ -1,0 +1,91 @@
+#pragma once
+// Finding where in a take the skill is performed, when the operator gives no frame ranges.
+#include "nullspace_studio/error.h"
+#include "nullspace_studio/fitting/model_selection.h"
+#include "nullspace_studio/fitting/relative_poses.h"
+
+#include <string>
+#include <vector>
+
+namespace nss {
+
+struct SegmentOptions
+{
+    double minHoldS = 0.25;      // a hold shorter than this is not a demonstration (people hold 0.3-1 s)
+    double stillWindowS = 0.15;  // stillness is tested on windows this long; a hold is the union of its still windows
+    double stillness = 1.6;      // a window is still while its RMS spread is within this many times the noise's
+    double maxGapS = 0.5;        // occlusion gaps up to this long (two bursts, say) do not split a demonstration
+    double minStretchS = 0.25;   // shortest continuous stretch kept
+    double hypothesisWindowS = 0.5;  // continuous skills: model hypotheses are fitted on windows this long
+};
+
+// The tracking noise of a take's relative poses (per axis, one standard deviation), estimated from the
+// residuals of a local cubic fit: it holds for still and moving stretches alike.
+struct TrackingNoise
+{
+    double translation = 0, rotation = 0;  // metres, radians: the whole take's (median)
+    size_t samples = 0;                    // frames the estimate rests on
+    // The same around each frame (over about a quarter second), for the noise of a relative pose grows
+    // with the distance from the fixed body (its rotation noise times the lever): 0 where unknown.
+    std::vector<float> localTranslation, localRotation;
+};
+TrackingNoise estimateTrackingNoise(const RelativePoses& rel, double frameRate);
+
+// A stretch where the relative pose stays still within the noise (one still window or more).
+struct Hold
+{
+    size_t first = 0, last = 0;  // indices into the relative poses
+    double seconds = 0;          // from its first to its last frame
+    Pose mean;
+    double spread = 0;           // RMS spread, in units of the still threshold (<= 1)
+};
+std::vector<Hold> findHolds(const RelativePoses& rel, double frameRate, const TrackingNoise& noise,
+                            const SegmentOptions& options);
+
+struct Segmentation
+{
+    std::string mode;                 // "dwell" (discrete skill) or "continuous"
+    std::vector<FrameRange> ranges;   // inclusive Frame ranges, per take
+    std::vector<double> confidence;   // per range, 0-1: how clearly it is a demonstration
+    std::string model;                // continuous: the low-DoF model whose stretch was found
+    TrackingNoise noise;
+    std::string seen;                 // one line: what the detector saw (holds, rests, the best stretch)
+};
+
+// Nothing was found. `seen` says what the take showed; the message ends with what to change in the
+// detector's own terms, and each front end adds its way to give the frames.
+class NoDemonstrationsError : public JobError
+{
+public:
+    NoDemonstrationsError(std::string seen, const std::string& change)
+        : JobError("found no demonstrations: " + seen + "; " + change), mSeen(std::move(seen))
+    {
+    }
+    const std::string& seen() const { return mSeen; }
+
+private:
+    std::string mSeen;
+};
+
+// Discrete skills: holds (from minHoldS, thresholds from the take's own noise, carried or not) at poses
+// that differ between demonstrations; a pose held again and again (a rest) or outside the cluster the
+// other holds form is not a demonstration. Otherwise continuous: the model of 1-2 DoF that explains the
+// most frames, hypothesised from short windows and grown across demonstrations that differ in a
+// coordinate constant within each (a consensus step), and the stretches it explains. Throws
+// NoDemonstrationsError when neither is found.
+Segmentation detectSegments(const RelativePoses& rel, double frameRate, const SelectionOptions& selection,
+                            const SegmentOptions& options = {});
+
+namespace detail {
+// The continuous hypothesis and its stretches; mode stays empty when none explains enough frames, and
+// `seen` then says how close the best came.
+// Frames marked in `ignore` (rests) do not count for or against a hypothesis.
+Segmentation detectStretches(const RelativePoses& rel, double frameRate, const SelectionOptions& selection,
+                             const SegmentOptions& options, const std::vector<char>& ignore = {});
+// Runs of marked poses, consecutive in one take; only untracked gaps up to maxGap frames are bridged
+// (maxGapAny: any gap, tracked or not, up to that many frames).
+std::vector<std::pair<size_t, size_t>> markedRuns(const RelativePoses& rel, const std::vector<char>& mark,
+                                                  int64_t maxGap, int64_t maxGapAny = 0);
+} // namespace detail
+
+} // namespace nss
