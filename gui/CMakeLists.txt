@@ -51,6 +51,10 @@ add_library(nss_gui STATIC
   robot/robot_panel.cpp
   robot/robot_panel_state.cpp
   window/main_window.cpp
+  window/main_window_docks.cpp
+  window/main_window_files.cpp
+  window/main_window_menus.cpp
+  window/main_window_skill.cpp
   window/view_drag.cpp
   window/editor_app.cpp
   window/preferences_dialog.cpp

@@ -1,7 +1,9 @@
 #pragma once
 // The editor's main window: the 3D view and timeline in the centre, the takes, fit and constraint
 // panels docked, menus with shortcuts, recent files, drag and drop, autosave and recovery, and fits
-// run off the GUI thread with progress and Cancel.
+// run off the GUI thread with progress and Cancel. Its definitions are split by what they do:
+// main_window.cpp (construction, wiring, camera), _menus (menus and actions), _files (files,
+// recent files, autosave), _docks (central view, docks and layout, status line), _skill (fitting).
 #include "document/project_document.h"
 #include "document/project_file.h"
 
@@ -134,7 +136,17 @@ private:
     void loadTakeInBackground(const QString& path);
     bool mHomed = false;
 
+    // Construction, in order (each in the file of its part).
+    void buildCentralView();   // the 3D view, its legend, the timeline and play button
+    void buildDocks();         // the panels, each in a scrolling dock
+    void buildStatusLine();    // message, progress bar and Cancel
+    void connectTakeLoader();  // a take read in the background lands in the document
+    void connectScene();       // document and robot changes rebuild the 3D scene
+    void connectViewInput();   // drags and picks in the 3D view
+    void connectFitting();     // panels ask for fits; the runner's progress and results
+    void startAutosave();
     void buildMenus();
+    void restoreLayout();      // the window's size and the docks as they were last time
     void refreshTitle();
     void refreshRecent();
     void addRecent(const QString& path);

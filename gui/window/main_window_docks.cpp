@@ -1,0 +1,163 @@
+// The main window's layout: the 3D view with its legend and the timeline in the centre, the panels
+// in docks (kept between runs, View ▸ Reset Layout), and the status line (message, progress, Cancel).
+#include "window/main_window.h"
+
+#include "document/fit_runner.h"
+#include "panels/constraint_panel.h"
+#include "panels/demonstrations_panel.h"
+#include "panels/fit_panel.h"
+#include "panels/takes_panel.h"
+#include "panels/timeline_widget.h"
+#include "robot/robot_panel.h"
+#include "robot/robot_preview.h"
+#include "viewport/residual_legend.h"
+#include "viewport/scene_builder.h"
+#include "viewport/scene_view.h"
+
+#include <QDockWidget>
+#include <QGuiApplication>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QVBoxLayout>
+
+namespace nss::gui {
+
+void MainWindow::buildCentralView()
+{
+    mView = new SceneView;
+    mLegend = new ResidualLegend(mView);
+    mLegend->hide();
+    mView->installEventFilter(this);
+    mView->setScene(mScene->root());
+    mTimeline = new TimelineWidget(mDoc);
+    auto* play = new QPushButton;
+    play->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+    play->setCheckable(true);
+    play->setToolTip(tr("Play or pause the take (Space)"));
+    connect(play, &QPushButton::toggled, mTimeline, &TimelineWidget::setPlaying);
+    connect(mTimeline, &TimelineWidget::playingChanged, play, [play](bool on) {
+        play->setChecked(on);
+        play->setIcon(play->style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    });
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(play);
+    bottom->addWidget(mTimeline, 1);
+    auto* central = new QWidget;
+    auto* cl = new QVBoxLayout(central);
+    cl->setContentsMargins(0, 0, 0, 0);
+    cl->addWidget(mView, 1);
+    cl->addLayout(bottom);
+    setCentralWidget(central);
+}
+
+void MainWindow::buildDocks()
+{
+    mTakesPanel = new TakesPanel(mDoc);
+    mDemosPanel = new DemonstrationsPanel(mDoc);
+    mRobot = new RobotPreview(this);
+    mScene->setRobot(mRobot);
+    mRobotPanel = new RobotPanel(mDoc, *mRobot, *mScene);
+    mFitPanel = new FitPanel(mDoc);
+    mConstraintPanel = new ConstraintPanel(mDoc);
+    auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        // In a scroll area: a dock with less room than its panel wants scrolls, and never lies over
+        // its neighbour (1024x700 screens).
+        auto* scroll = new QScrollArea;
+        scroll->setWidget(w);
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        d->setWidget(scroll);
+        addDockWidget(area, d);
+        return d;
+    };
+    QDockWidget* takesDock = dock(mTakesPanel, tr("Takes and Objects"), QStringLiteral("TakesDock"), Qt::LeftDockWidgetArea);
+    mDemosDock = dock(mDemosPanel, tr("Demonstrations"), QStringLiteral("DemonstrationsDock"), Qt::LeftDockWidgetArea);
+    tabifyDockWidget(takesDock, mDemosDock);
+    takesDock->raise();
+    QDockWidget* fitDock = dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
+    QDockWidget* constraintsDock =
+        dock(mConstraintPanel, tr("Constraints"), QStringLiteral("ConstraintsDock"), Qt::RightDockWidgetArea);
+    QDockWidget* robotDock = dock(mRobotPanel, tr("Robot"), QStringLiteral("RobotDock"), Qt::RightDockWidgetArea);
+    tabifyDockWidget(constraintsDock, robotDock);
+    constraintsDock->raise();
+    resizeDocks({takesDock, fitDock}, {240, 440}, Qt::Horizontal);
+    resizeDocks({fitDock, constraintsDock}, {560, 300}, Qt::Vertical);
+}
+
+void MainWindow::restoreLayout()
+{
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) resize(screen->availableSize() * 0.9);
+    mDefaultLayout = saveState();  // for View > Reset Layout
+    restoreGeometry(QSettings().value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(QSettings().value(QStringLiteral("window/state")).toByteArray());
+}
+
+void MainWindow::resetLayout()
+{
+    restoreState(mDefaultLayout);
+    for (QDockWidget* d : findChildren<QDockWidget*>()) d->setFloating(false), d->show();
+    mStatus->setText(tr("The docks are back where they start"));
+}
+
+void MainWindow::buildStatusLine()
+{
+    mStatus = new QLabel;
+    mProgress = new QProgressBar;
+    mProgress->setMaximumWidth(180);
+    mProgress->setRange(0, 100);
+    mProgress->hide();
+    mCancel = new QPushButton(tr("Cancel"));
+    mCancel->hide();
+    statusBar()->addWidget(mStatus, 1);
+    statusBar()->addPermanentWidget(mProgress);
+    statusBar()->addPermanentWidget(mCancel);
+    connect(mCancel, &QPushButton::clicked, mRunner, &FitRunner::cancel);
+    connect(mCancel, &QPushButton::clicked, this, &MainWindow::cancelLoading);
+}
+
+QString MainWindow::statusMessage() const { return mStatus->text(); }
+
+void MainWindow::showError(const QString& message, bool quiet)
+{
+    mLastError = message;
+    mStatus->setText(message);
+    if (!quiet) QMessageBox::warning(this, tr("Nullspace Studio"), message);
+}
+
+void MainWindow::reportRobotWarnings()
+{
+    QStringList warnings;
+    for (const auto& w : mRobot->warnings()) warnings << QString::fromStdString(w);
+    for (const auto& w : mScene->robotDrawing().warnings())
+        if (!warnings.contains(QString::fromStdString(w))) warnings << QString::fromStdString(w);
+    mRobotPanel->setWarnings(warnings);
+    if (warnings.isEmpty()) return;
+    mStatus->setText(warnings.size() == 1 ? warnings.front()
+                                          : tr("%1 (and %2 more: see the Robot panel)").arg(warnings.front()).arg(warnings.size() - 1));
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == mView && event->type() == QEvent::Resize) mLegend->move(10, mView->height() - mLegend->height() - 10);
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::refreshLegend()
+{
+    const Thresholds t = mDoc.thresholds();
+    mLegend->setThresholds(t.translationMm, t.rotationDeg);
+    mLegend->setVisible(mDoc.skill() && mDoc.skill()->nullspace && !mDoc.takes().empty());
+    mLegend->move(10, mView->height() - mLegend->height() - 10);
+}
+
+} // namespace nss::gui
