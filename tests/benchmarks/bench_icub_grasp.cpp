@@ -1,9 +1,11 @@
 // Benchmark (issue 12): the grasp on a real iCub model (right arm and torso, from root_link to the palm),
-// the cup upright at 25 positions over a table in front of the robot. Where the cup is within the hand's
-// reach (a long search finds a solution), 10 solutions are asked for, each from the last: sampling alone
-// (IK of sampled poses) beside sampling then the nullspace search. Reports the share of those positions
-// solved and solutions per second (the time of the failed tries included), and what a call costs that cannot
-// succeed (the cup boxed in). The model is not ours to ship: pass its model.urdf,
+// the cup upright at 25 positions over a table in front of the robot. At each, 10 solutions are asked for:
+// sampling alone (IK of sampled poses) and sampling then the nullspace search, each call from the last
+// solution (warm), and the search with every call from the limits' middle (cold). Whether a position is
+// within the hand's reach is judged by an oracle that is not the solver graded (oracleReaches: a grid over
+// the skill's coordinates, IK with restarts). Reports the share of the positions within reach solved and
+// solutions per second (the time of the failed tries included), and what a call costs that cannot succeed
+// (the cup boxed in). The model is not ours to ship: pass its model.urdf,
 //   bench_icub_grasp .../icub/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf
 // To study it: B_SEED (the solver's seed, default 7), B_ARM=left (the left arm, the scene mirrored), B_TRACE
 // (each call of the search and its rejections), and the search's settings (B_SEARCHES ... B_PUSHROUNDS).
@@ -38,8 +40,10 @@ struct Tally
     std::map<std::string, long> rejected;   // why tries failed, over all calls
 };
 
+// `count` calls at one cup position; warm: each from the last solution (as `solve` runs), else each from
+// the limits' middle (what every first call costs).
 long solveAt(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup,
-             const SkillSolveOptions& o, int count, Tally& t)
+             const SkillSolveOptions& o, int count, Tally& t, bool warm = true)
 {
     Rng rng(std::getenv("B_SEED") ? std::strtoull(std::getenv("B_SEED"), nullptr, 10) : 7);
     Eigen::VectorXd seed = chain.midpoint();
@@ -63,12 +67,112 @@ long solveAt(const KinematicChain& chain, const CollisionWorld& world, const Nul
         t.solvedSeconds += std::chrono::duration<double>(Clock::now() - called).count();
         ++solved;
         t.bySearch += s.bySearch;
-        seed = s.q;
+        if (warm) seed = s.q;
     }
     t.seconds += std::chrono::duration<double>(Clock::now() - start).count();
     t.solutions += solved;
     t.positions += solved > 0;
     return solved;
+}
+
+// The judge of "within reach", independent of the solver graded here (no sampling, walk, push or
+// prioritised search): a grid over the skill's coordinates, each pose given to IK from 20 random joint
+// configurations within the limits (a redundant arm has many solutions per pose, and most collide), a
+// solution verified as every solution is (limits, collisions, inside the nullspace). Slow and exhaustive
+// on purpose; a position it misses but a graded run solves counts as within reach too (a verified
+// solution is proof), and is reported.
+bool oracleReaches(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup)
+{
+    const auto& coords = skill.coordinates();
+    const int per = coords.size() <= 2 ? 12 : coords.size() == 3 ? 6 : 4, starts = 20;
+    std::vector<double> xi(coords.size());
+    long cells = 1;
+    for (size_t k = 0; k < coords.size(); ++k) cells *= per;
+    std::mt19937_64 rng(5);
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    IkOptions ik;
+    ik.timeoutMs = 2;
+    for (long cell = 0; cell < cells; ++cell) {
+        long rest = cell;
+        for (size_t k = 0; k < coords.size(); ++k, rest /= per)
+            xi[k] = coords[k].lo + (coords[k].hi - coords[k].lo) * (0.5 + double(rest % per)) / per;
+        const Pose target = cup * skill.fromCoordinates(xi.data());
+        for (int s = 0; s < starts; ++s) {
+            Eigen::VectorXd start(chain.dof());
+            for (int k = 0; k < chain.dof(); ++k) start[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+            ik.seed = rng();
+            const IkResult r = solveIk(chain, target, start, ik);
+            if (r.solved && rejectionOf(chain, world, skill, cup, r.q, 1e-4).empty()) return true;
+        }
+    }
+    return false;
+}
+
+// What one check costs: the whole collision test of a configuration, at random joint values; the
+// clearances within 1 cm; every colliding pair with its contact.
+void reportCheckCosts(const KinematicChain& chain, const CollisionWorld& world)
+{
+    Rng r(3);
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    const int n = 2000;
+    std::vector<Eigen::VectorXd> qs;
+    for (int i = 0; i < n; ++i) {
+        Eigen::VectorXd q(chain.dof());
+        for (int k = 0; k < chain.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(r);
+        qs.push_back(q);
+    }
+    long hits = 0;
+    const auto t0 = Clock::now();
+    for (const auto& q : qs) hits += world.firstCollision(q).has_value();
+    const double ms = 1000 * std::chrono::duration<double>(Clock::now() - t0).count() / n;
+    std::vector<Eigen::VectorXd> clear;
+    for (const auto& q : qs)
+        if (!world.firstCollision(q)) clear.push_back(q);
+    const auto t1 = Clock::now();
+    for (const auto& q : clear) hits += world.firstCollision(q).has_value();
+    const double clearMs = 1000 * std::chrono::duration<double>(Clock::now() - t1).count() / double(std::max<size_t>(1, clear.size()));
+    const auto t2 = Clock::now();
+    size_t near = 0;
+    for (const auto& q : qs) near += world.clearances(q, 0.01).size();
+    const double clearanceMs = 1000 * std::chrono::duration<double>(Clock::now() - t2).count() / n;
+    const auto t3 = Clock::now();
+    size_t contacts = 0;
+    for (const auto& q : qs) contacts += world.collisions(q).size();
+    const double contactMs = 1000 * std::chrono::duration<double>(Clock::now() - t3).count() / n;
+    std::printf("a collision check takes %.3f ms over random configurations (%zu of %d collide), %.3f ms where none does; "
+                "the clearances within 1 cm %.3f ms; every colliding pair with its contact %.3f ms (%.1f pairs)\n",
+                ms, n - clear.size(), n, clearMs, clearanceMs, contactMs, double(contacts) / n);
+    (void)near;
+}
+
+// The search's settings, varied from the environment when studying them (defaults otherwise).
+SkillSolveOptions searchOptions()
+{
+    SkillSolveOptions search;
+    if (const char* e = std::getenv("B_SEARCHES")) search.searches = std::atoi(e);
+    if (const char* e = std::getenv("B_SEARCHMS")) search.searchMs = std::atof(e);
+    if (const char* e = std::getenv("B_ATTEMPTS")) search.attempts = std::atoi(e);
+    if (const char* e = std::getenv("B_WALK")) search.walkSteps = std::atoi(e);
+    if (const char* e = std::getenv("B_LANDINGS")) search.landings = std::atoi(e);
+    if (const char* e = std::getenv("B_SETIK")) search.setIkMs = std::atof(e);
+    if (const char* e = std::getenv("B_PUSHES")) search.pushes = std::atoi(e);
+    if (const char* e = std::getenv("B_PUSHROUNDS")) search.pushRounds = std::atoi(e);
+    return search;
+}
+
+// What a call costs that cannot succeed: the cup boxed in, where every grasp collides.
+void reportBoxedIn(const KinematicChain& chain, const SceneObject& table, const AllowedCollisions& allowed,
+                   const NullspaceModel& grasp, const SkillSolveOptions& search, double side)
+{
+    const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(-0.24, side * 0.16, 0.06));
+    SceneObject box = table;
+    box.name = "box";
+    box.pose = cup;
+    box.shape.size = Vec3(0.25, 0.25, 0.25);
+    const CollisionWorld boxed(chain, {table, box}, &allowed);
+    Tally none;
+    solveAt(chain, boxed, grasp, cup, search, 5, none);
+    std::printf("the cup boxed in: %ld of 5 solved, %.0f ms per call\n", none.solutions, 1000 * none.seconds / 5);
 }
 
 } // namespace
@@ -109,102 +213,73 @@ int main(int argc, char** argv)
     std::printf("iCub %s: %zu links, chain of %d joints, %zu pairs checked; loaded in %.2f s (collision matrix %s)\n",
                 icub.name.c_str(), icub.links.size(), chain.dof(), world.checkedPairs(),
                 std::chrono::duration<double>(Clock::now() - loadStart).count(), cached ? "cached" : "sampled");
-    {
-        // What one check costs: the whole collision test of a configuration, at random joint values.
-        Rng r(3);
-        const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
-        const int n = 2000;
-        std::vector<Eigen::VectorXd> qs;
-        for (int i = 0; i < n; ++i) {
-            Eigen::VectorXd q(chain.dof());
-            for (int k = 0; k < chain.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(r);
-            qs.push_back(q);
-        }
-        long hits = 0;
-        const auto t0 = Clock::now();
-        for (const auto& q : qs) hits += world.firstCollision(q).has_value();
-        const double ms = 1000 * std::chrono::duration<double>(Clock::now() - t0).count() / n;
-        std::vector<Eigen::VectorXd> clear;
-        for (const auto& q : qs)
-            if (!world.firstCollision(q)) clear.push_back(q);
-        const auto t1 = Clock::now();
-        for (const auto& q : clear) hits += world.firstCollision(q).has_value();
-        const double clearMs = 1000 * std::chrono::duration<double>(Clock::now() - t1).count() / double(std::max<size_t>(1, clear.size()));
-        const auto t2 = Clock::now();
-        size_t near = 0;
-        for (const auto& q : qs) near += world.clearances(q, 0.01).size();
-        const double clearanceMs = 1000 * std::chrono::duration<double>(Clock::now() - t2).count() / n;
-        const auto t3 = Clock::now();
-        size_t contacts = 0;
-        for (const auto& q : qs) contacts += world.collisions(q).size();
-        const double contactMs = 1000 * std::chrono::duration<double>(Clock::now() - t3).count() / n;
-        std::printf("a collision check takes %.3f ms over random configurations (%zu of %d collide), %.3f ms where none does; "
-                    "the clearances within 1 cm %.3f ms; every colliding pair with its contact %.3f ms (%.1f pairs)\n",
-                    ms, n - clear.size(), n, clearMs, clearanceMs, contactMs, double(contacts) / n);
-        (void)near;
-    }
-    SkillSolveOptions sampling, search, thorough;
-    // The search's settings can be varied from the environment when studying them (defaults otherwise).
-    if (const char* e = std::getenv("B_SEARCHES")) search.searches = std::atoi(e);
-    if (const char* e = std::getenv("B_SEARCHMS")) search.searchMs = std::atof(e);
-    if (const char* e = std::getenv("B_ATTEMPTS")) search.attempts = std::atoi(e);
-    if (const char* e = std::getenv("B_WALK")) search.walkSteps = std::atoi(e);
-    if (const char* e = std::getenv("B_LANDINGS")) search.landings = std::atoi(e);
-    if (const char* e = std::getenv("B_SETIK")) search.setIkMs = std::atof(e);
-    if (const char* e = std::getenv("B_PUSHES")) search.pushes = std::atoi(e);
-    if (const char* e = std::getenv("B_PUSHROUNDS")) search.pushRounds = std::atoi(e);
+    reportCheckCosts(chain, world);
+    SkillSolveOptions sampling;
+    const SkillSolveOptions search = searchOptions();
     sampling.searches = 0;
-    thorough.searches = 40;
-    thorough.searchMs = 60;
-    Tally s, h, reach;
+    Tally s, h, cold, reach;
     const int count = 10;
-    std::printf("   x      y    reachable  sampling  +search\n");
+    long oracleSeconds = 0, beyondOracle = 0;
+    std::printf("   x      y    oracle  sampling  +search  +search, each from the middle\n");
     for (double x : {-0.14, -0.19, -0.24, -0.29, -0.34})
         for (double y : {0.04, 0.10, 0.16, 0.22, 0.28}) {
             const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(x, side * y, 0.06));
-            Tally probe;
-            const bool reachable = solveAt(chain, world, grasp, cup, thorough, 1, probe) > 0;
-            reach.positions += reachable;
-            if (!reachable) {
-                std::printf("%6.2f %6.2f   no\n", x, y);
-                continue;
+            const auto judged = Clock::now();
+            const bool oracle = oracleReaches(chain, world, grasp, cup);
+            oracleSeconds += long(1000 * std::chrono::duration<double>(Clock::now() - judged).count());
+            Tally ps, ph, pc;
+            const long a = solveAt(chain, world, grasp, cup, sampling, count, ps);
+            const long b = solveAt(chain, world, grasp, cup, search, count, ph);
+            const long c = solveAt(chain, world, grasp, cup, search, count, pc, false);
+            const bool reachable = oracle || a > 0 || b > 0 || c > 0;
+            beyondOracle += reachable && !oracle;
+            std::printf("%6.2f %6.2f   %-4s    %5ld/%d   %5ld/%d   %5ld/%d%s\n", x, y, oracle ? "yes" : "no", a, count, b, count, c,
+                        count, reachable && !oracle ? "   (solved where the oracle found nothing)" : "");
+            if (!reachable) continue;
+            reach.positions += 1;
+            for (auto [from, to] : {std::pair{&ps, &s}, {&ph, &h}, {&pc, &cold}}) {
+                to->positions += from->positions;
+                to->solutions += from->solutions;
+                to->bySearch += from->bySearch;
+                to->seconds += from->seconds;
+                to->solvedSeconds += from->solvedSeconds;
+                to->failedSeconds += from->failedSeconds;
+                to->failedCalls += from->failedCalls;
+                for (const auto& [why, n] : from->rejected) to->rejected[why] += n;
             }
-            const long a = solveAt(chain, world, grasp, cup, sampling, count, s);
-            const long b = solveAt(chain, world, grasp, cup, search, count, h);
-            std::printf("%6.2f %6.2f   yes       %5ld/%d   %5ld/%d\n", x, y, a, count, b, count);
         }
+    std::printf("within reach: %d of 25 positions (the oracle: %.1f s in all; %ld more solved by the graded solver)\n",
+                reach.positions, oracleSeconds / 1000.0, beyondOracle);
+    auto rate = [](const Tally& t) { return t.seconds > 0 ? t.solutions / t.seconds : 0.0; };
     auto line = [&](const char* name, const Tally& t) {
-        std::printf("%-22s %2d of %2d reachable positions (%.0f%%), %ld solutions (%ld by search) in %.2f s: %.1f solutions/s, "
+        std::printf("%-34s %2d of %2d positions within reach (%.0f%%), %ld solutions (%ld by search) in %.2f s: %.1f solutions/s, "
                     "%.2f ms per solution; a call that finds one takes %.2f ms\n",
                     name, t.positions, reach.positions, reach.positions ? 100.0 * t.positions / reach.positions : 0.0, t.solutions,
-                    t.bySearch, t.seconds, t.solutions / std::max(1e-9, t.seconds), 1000 * t.seconds / std::max(1L, t.solutions),
-                    1000 * t.solvedSeconds / std::max(1L, t.solutions));
+                    t.bySearch, t.seconds, rate(t), t.solutions ? 1000 * t.seconds / t.solutions : 0.0,
+                    t.solutions ? 1000 * t.solvedSeconds / t.solutions : 0.0);
     };
     line("sampling alone:", s);
-    line("sampling + search:", h);
-    for (const Tally* t : {&s, &h}) {
-        std::printf("%s: %ld calls found none, %.2f s in all;", t == &s ? "sampling alone" : "with the search", t->failedCalls,
-                    t->failedSeconds);
+    line("sampling + search, warm:", h);
+    line("sampling + search, cold:", cold);
+    for (const auto& [name, t] : {std::pair{"sampling alone", &s}, {"the search, warm", &h}, {"the search, cold", &cold}}) {
+        std::printf("%s: %ld calls found none, %.2f s in all;", name, t->failedCalls, t->failedSeconds);
         std::vector<std::pair<long, std::string>> why;
         for (const auto& [reason, n] : t->rejected) why.emplace_back(n, reason);
         std::sort(why.rbegin(), why.rend());
         for (size_t k = 0; k < std::min<size_t>(4, why.size()); ++k) std::printf(" %ld %s;", why[k].first, why[k].second.c_str());
         std::printf("\n");
     }
-    std::printf("ratio (search / sampling alone): positions %.2f, solutions per second %.2f\n",
-                double(h.positions) / std::max(1, s.positions),
-                (h.solutions / std::max(1e-9, h.seconds)) / std::max(1e-9, s.solutions / std::max(1e-9, s.seconds)));
-    {
-        // What a call costs that cannot succeed: the cup boxed in, where every grasp collides.
-        const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(-0.24, side * 0.16, 0.06));
-        SceneObject box = table;
-        box.name = "box";
-        box.pose = cup;
-        box.shape.size = Vec3(0.25, 0.25, 0.25);
-        const CollisionWorld boxed(chain, {table, box}, &allowed);
-        Tally none;
-        solveAt(chain, boxed, grasp, cup, search, 5, none);
-        std::printf("the cup boxed in: %ld of 5 solved, %.0f ms per call\n", none.solutions, 1000 * none.seconds / 5);
-    }
+    // Ratios only where the baseline found something (no division by zero dressed up as a figure).
+    auto ratio = [](double a, double b, const char* none) {
+        static char text[64];
+        if (b > 0) std::snprintf(text, sizeof text, "%.2f", a / b);
+        else std::snprintf(text, sizeof text, "n/a (%s)", none);
+        return std::string(text);
+    };
+    std::printf("ratio (search, warm / sampling alone): positions %s, solutions per second %s\n",
+                ratio(h.positions, s.positions, "sampling alone reached none").c_str(),
+                ratio(rate(h), rate(s), "sampling alone solved none").c_str());
+    std::printf("ratio (search, warm / cold): solutions per second %s\n", ratio(rate(h), rate(cold), "cold solved none").c_str());
+    reportBoxedIn(chain, table, allowed, grasp, search, side);
     return 0;
 }

@@ -75,6 +75,13 @@ void run(const char* name, const KinematicChain& chain, int n)
         targets.push_back(forwardKinematics(chain, q));
     }
     std::printf("%s (%d DoF), %d targets:\n", name, chain.dof(), n);
+    // Either solver's answer verified the same way: the joints within limits and the FK within tolerance.
+    auto verified = [&](const Eigen::VectorXd& q, const Pose& target) {
+        for (int k = 0; k < chain.dof(); ++k)
+            if (q[k] < lo[k] - 1e-12 || q[k] > hi[k] + 1e-12) return false;
+        const Pose p = forwardKinematics(chain, q);
+        return std::max((p.t - target.t).cwiseAbs().maxCoeff(), logSO3(target.R * p.R.transpose()).cwiseAbs().maxCoeff()) <= 1e-5;
+    };
     Stats ours;
     IkOptions o;
     for (int i = 0; i < n; ++i) {
@@ -82,13 +89,7 @@ void run(const char* name, const KinematicChain& chain, int n)
         auto t0 = Clock::now();
         IkResult r = solveIk(chain, targets[size_t(i)], seed, o);
         ours.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        // Verified independently: the returned joints within limits and the FK within tolerance.
-        bool inLimits = true;
-        for (int k = 0; k < chain.dof(); ++k) inLimits = inLimits && r.q[k] >= lo[k] - 1e-12 && r.q[k] <= hi[k] + 1e-12;
-        const Pose p = forwardKinematics(chain, r.q);
-        const double err = std::max((p.t - targets[size_t(i)].t).cwiseAbs().maxCoeff(),
-                                    logSO3(targets[size_t(i)].R * p.R.transpose()).cwiseAbs().maxCoeff());
-        ours.solved += r.solved && inLimits && err <= 1e-5;
+        ours.solved += r.solved && verified(r.q, targets[size_t(i)]);
     }
     ours.print("nullspace-studio solveIk", n);
 #ifdef NSS_WITH_KDL
@@ -97,13 +98,23 @@ void run(const char* name, const KinematicChain& chain, int n)
     for (int k = 0; k < chain.dof(); ++k) { qmin(k) = lo[k]; qmax(k) = hi[k]; qs(k) = seed[k]; }
     KDL::ChainFkSolverPos_recursive fk(kc);
     KDL::ChainIkSolverVel_pinv vel(kc);
-    KDL::ChainIkSolverPos_NR_JL ik(kc, qmin, qmax, fk, vel, 100, 1e-5);
+    // As TRAC-IK's ik_tests runs KDL: one Newton iteration per call, called again from where it stopped until it
+    // converges or the same 5 ms our solver has run out (100 iterations once stop long before the time is up).
+    KDL::ChainIkSolverPos_NR_JL ik(kc, qmin, qmax, fk, vel, 1, 1e-5);
     Stats kdl;
     for (int i = 0; i < n; ++i) {
+        const KDL::Frame target = toKdl(targets[size_t(i)]);
+        KDL::JntArray from = qs;
+        int rc = -1;
         auto t0 = Clock::now();
-        int rc = ik.CartToJnt(qs, toKdl(targets[size_t(i)]), qout);
-        kdl.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        kdl.solved += rc >= 0;
+        double elapsed = 0;
+        do {
+            rc = ik.CartToJnt(from, target, qout);
+            from = qout;
+            elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+        } while (rc < 0 && elapsed < o.timeoutMs / 1000);
+        kdl.ms.push_back(1000 * elapsed);
+        kdl.solved += rc >= 0 && verified(qout.data, targets[size_t(i)]);
     }
     kdl.print("KDL ChainIkSolverPos_NR_JL", n);
     double a = 0, b = 0;

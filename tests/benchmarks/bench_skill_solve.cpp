@@ -1,7 +1,8 @@
 // Benchmark (issue 4): skill-constrained solving with collision on one core. The grasp fitted from the
 // bundled take, the cup on a table beside an obstacle, the UR5: sampled nullspace pose -> IK within the
 // limits -> collision (robot vs. table and obstacle, self) -> nullspace membership. Reports feasible
-// solutions per second beside the same loop without collision checking (the baseline, same run).
+// solutions per second with and without collision checking, each from the limits' middle and from the
+// last solution; every ratio compares two runs that differ in one thing only (same run, same seed).
 #include "nullspace_studio/collision/collision.h"
 #include "nullspace_studio/fitting/fit_job.h"
 #include "nullspace_studio/io/motive_csv.h"
@@ -9,6 +10,7 @@
 #include "nullspace_studio/kinematics/robot_model.h"
 #include "nullspace_studio/skills/skill_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -70,18 +72,27 @@ int main()
     const CollisionWorld empty(chain, {});
     std::printf("skill: %s (%d DoF) fitted to %zu poses; scene: table + obstacle, %zu pairs checked\n",
                 skill.name().c_str(), skill.dof(), fit.used.size(), scene.checkedPairs());
-    const Rate base = run(chain, empty, skill, cup, 3.0, false);
-    const Rate full = run(chain, scene, skill, cup, 3.0, false);
-    const Rate warm = run(chain, scene, skill, cup, 3.0, true);
-    auto show = [](const char* what, const Rate& r) {
-        std::printf("  %-34s %8.0f feasible/s  (%ld of %ld sampled poses feasible, %.1f us per try)\n", what,
-                    r.feasible / r.seconds, r.feasible, r.tried, 1e6 * r.seconds / r.tried);
+    // Four runs, so that each ratio changes one thing: collision checking (at either seed) and seeding
+    // from the last solution (with or without the scene).
+    const Rate coldEmpty = run(chain, empty, skill, cup, 3.0, false);
+    const Rate coldScene = run(chain, scene, skill, cup, 3.0, false);
+    const Rate warmEmpty = run(chain, empty, skill, cup, 3.0, true);
+    const Rate warmScene = run(chain, scene, skill, cup, 3.0, true);
+    auto rate = [](const Rate& r) { return r.seconds > 0 ? r.feasible / r.seconds : 0.0; };
+    auto show = [&](const char* what, const Rate& r) {
+        std::printf("  %-44s %8.0f feasible/s  (%ld of %ld sampled poses feasible, %.1f us per try)\n", what, rate(r),
+                    r.feasible, r.tried, 1e6 * r.seconds / double(std::max(1L, r.tried)));
     };
-    show("baseline: no obstacles", base);
-    show("with table, obstacle, self", full);
-    show("... seeded from the last solution", warm);
-    std::printf("  ratios to the baseline: with collision %.2f, seeded %.2f; goal >= 2000 feasible/s\n",
-                (full.feasible / full.seconds) / (base.feasible / base.seconds),
-                (warm.feasible / warm.seconds) / (base.feasible / base.seconds));
+    show("from the limits' middle, no obstacles", coldEmpty);
+    show("from the limits' middle, table, obstacle, self", coldScene);
+    show("from the last solution, no obstacles", warmEmpty);
+    show("from the last solution, table, obstacle, self", warmScene);
+    auto ratio = [&](const Rate& a, const Rate& b) { return rate(b) > 0 ? rate(a) / rate(b) : 0.0; };
+    std::printf("  collision checking (with / without): %.2f from the middle, %.2f from the last solution\n",
+                ratio(coldScene, coldEmpty), ratio(warmScene, warmEmpty));
+    std::printf("  seeding from the last solution (with / without): %.2f without obstacles, %.2f with them\n",
+                ratio(warmEmpty, coldEmpty), ratio(warmScene, coldScene));
+    std::printf("  goal >= 2000 feasible/s with collision checking: %s\n",
+                std::max(rate(coldScene), rate(warmScene)) >= 2000 ? "met" : "NOT met");
     return 0;
 }
