@@ -341,73 +341,108 @@ private:
         return modelFromJson(j);
     }
 
-    std::unique_ptr<NullspaceModel> product()
+    // The parts of a product model as the constraints give them, filled in three steps.
+    struct ProductDraft
     {
         std::string tName = "r3", rName = "so3";
         Json tp = Json::object(), rp = Json::object(), tCoords = Json::array(), rCoords = Json::array();
         std::vector<std::pair<Vec3, Vec3>> parallels;  // (constrained, fixed) directions
         const Constraint* planeMate = nullptr;
         const Constraint* cone = nullptr;
+    };
+
+    std::unique_ptr<NullspaceModel> product()
+    {
+        ProductDraft pd;
+        translationAndDirections(pd);
+        rotationFactor(pd);
+        translationBounds(pd);
+        if (pd.rName == "so3") {  // the rotation is free: the whole group
+            pd.rp = {{"reference", quaternionJson(Mat3::Identity())}};
+            for (const char* w : {"wx", "wy", "wz"}) pd.rCoords.push_back(coordinate(w, -M_PI, M_PI));
+        }
+        Json coords = pd.tCoords;
+        for (const auto& c : pd.rCoords) coords.push_back(c);
+        Json j = {{"model", pd.tName + "×" + pd.rName}, {"parameters", {{"translation", pd.tp}, {"rotation", pd.rp}}}, {"coordinates", coords}};
+        try {
+            return modelFromJson(j);
+        } catch (const JsonFieldError& e) {
+            unsupported(e.what());
+        }
+    }
+
+    // The translation manifold from point, plane and distance relations; the direction pairs and the
+    // cone the rotation is built from.
+    void translationAndDirections(ProductDraft& pd)
+    {
         for (const auto& c : mCs) {
             const FrameGeometry gc = constrainedG(c.constrained), gf = fixedG(c.fixed);
             if (c.type == ConstraintType::Coincident && gc.type == "plane" && gf.type == "plane") {
-                if (planeMate) continue;  // a second mate is checked against the first
-                planeMate = &c;
+                if (pd.planeMate) continue;  // a second mate is checked against the first
+                pd.planeMate = &c;
                 used.insert(&c);
-                tName = "plane";
+                pd.tName = "plane";
                 // The constrained origin stays at the height that puts its plane on the fixed one.
                 const auto [vc, vf] = pairDirs(c);
-                tp = {{"point", vectorJson(Vec3(gf.point - vc.dot(gc.point) * vf))}, {"normal", vectorJson(vf)}};
-                parallels.push_back({vc, vf});
+                pd.tp = {{"point", vectorJson(Vec3(gf.point - vc.dot(gc.point) * vf))}, {"normal", vectorJson(vf)}};
+                pd.parallels.push_back({vc, vf});
             } else if (c.type == ConstraintType::Coincident && isOrigin(gc)) {
-                if (tName != "r3") continue;  // the first point relation decides; the rest are checked
+                if (pd.tName != "r3") continue;  // the first point relation decides; the rest are checked
                 used.insert(&c);
-                tName = gf.type;
-                if (gf.type == "point") tp = {{"point", vectorJson(gf.point)}};
-                else if (gf.type == "line") tp = {{"point", vectorJson(gf.point)}, {"direction", vectorJson(gf.dir)}};
-                else if (gf.type == "plane") tp = {{"point", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}};
-                else if (gf.type == "circle") tp = {{"center", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}, {"radius", gf.radius}};
+                pd.tName = gf.type;
+                if (gf.type == "point") pd.tp = {{"point", vectorJson(gf.point)}};
+                else if (gf.type == "line") pd.tp = {{"point", vectorJson(gf.point)}, {"direction", vectorJson(gf.dir)}};
+                else if (gf.type == "plane") pd.tp = {{"point", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}};
+                else if (gf.type == "circle") pd.tp = {{"center", vectorJson(gf.point)}, {"normal", vectorJson(gf.dir)}, {"radius", gf.radius}};
                 else unsupported("a point coincident with a " + gf.type);
             } else if (c.type == ConstraintType::Distance && c.hasValue && c.min == c.max && isOrigin(gc) &&
-                       (gf.type == "line" || gf.type == "cylinder") && tName == "r3") {
+                       (gf.type == "line" || gf.type == "cylinder") && pd.tName == "r3") {
                 used.insert(&c);  // at a fixed distance from an axis: on a cylinder
-                tName = "cylinder";
-                tp = {{"point", vectorJson(gf.point)}, {"axis", vectorJson(gf.dir)}, {"radius", c.min}};
+                pd.tName = "cylinder";
+                pd.tp = {{"point", vectorJson(gf.point)}, {"axis", vectorJson(gf.dir)}, {"radius", c.min}};
             } else if (c.type == ConstraintType::Distance && c.hasValue && c.min == c.max && isOrigin(gc) &&
-                       gf.type == "point" && tName == "r3") {
+                       gf.type == "point" && pd.tName == "r3") {
                 used.insert(&c);  // at a fixed distance from a point: on a sphere
-                tName = "sphere";
-                tp = {{"center", vectorJson(gf.point)}, {"pole", vectorJson(Vec3::UnitZ())}, {"radius", c.min},
+                pd.tName = "sphere";
+                pd.tp = {{"center", vectorJson(gf.point)}, {"pole", vectorJson(Vec3::UnitZ())}, {"radius", c.min},
                       {"azimuth_zero", vectorJson(Vec3::UnitX())}};
-            } else if (c.type == ConstraintType::Angle && c.about.empty() && c.hasValue && c.min == c.max && !cone) {
+            } else if (c.type == ConstraintType::Angle && c.about.empty() && c.hasValue && c.min == c.max && !pd.cone) {
                 used.insert(&c);  // a fixed angle between directions: a cone, spun about the constrained one
-                cone = &c;
+                pd.cone = &c;
             } else if (c.type == ConstraintType::Parallel) {
-                if (parallels.size() >= 2) continue;
+                if (pd.parallels.size() >= 2) continue;
                 used.insert(&c);
-                parallels.push_back(pairDirs(c));
+                pd.parallels.push_back(pairDirs(c));
             } else if (c.type == ConstraintType::Coincident || c.type == ConstraintType::Concentric) {
                 unsupported(std::string(constraintTypeName(c.type)) + " of a " + gc.type + " off the constrained frame's origin");
             }
         }
+    }
+
+    void rotationFactor(ProductDraft& pd)
+    {
         // Rotation: one parallel direction pair spins about the fixed direction, two fix the rotation.
-        if (cone) {
-            if (!parallels.empty()) unsupported("an Angle between directions together with a Parallel pair");
-            rName = "oneangle";
-            const Vec3 vc = constrainedG(cone->constrained).dir, vf = fixedG(cone->fixed).dir;
-            const Mat3 A = rotAxis(vf.unitOrthogonal(), cone->min) * rotationBetween(vc, vf);
-            rp = {{"fixed_vector", vectorJson(vf)}, {"constrained_vector", vectorJson(vc)}, {"angle", cone->min}, {"reference", quaternionJson(A)}};
-            rCoords.push_back(coordinate("cone", -M_PI, M_PI));
-            rCoords.push_back(coordinate("spin", -M_PI, M_PI));
-        } else if (parallels.size() == 1) {
-            rName = "oneparallel";
-            const auto [vc, vf] = parallels[0];
-            rp = {{"fixed_vector", vectorJson(vf)}, {"constrained_vector", vectorJson(vc)}, {"reference", quaternionJson(reference(vc, vf))}};
-            rCoords.push_back(spinCoordinate("spin"));
-        } else if (parallels.size() >= 2) {
-            rName = "fixed";
-            rp = {{"rotation", quaternionJson(triad(parallels[0].first, parallels[1].first, parallels[0].second, parallels[1].second))}};
+        if (pd.cone) {
+            if (!pd.parallels.empty()) unsupported("an Angle between directions together with a Parallel pair");
+            pd.rName = "oneangle";
+            const Vec3 vc = constrainedG(pd.cone->constrained).dir, vf = fixedG(pd.cone->fixed).dir;
+            const Mat3 A = rotAxis(vf.unitOrthogonal(), pd.cone->min) * rotationBetween(vc, vf);
+            pd.rp = {{"fixed_vector", vectorJson(vf)}, {"constrained_vector", vectorJson(vc)}, {"angle", pd.cone->min}, {"reference", quaternionJson(A)}};
+            pd.rCoords.push_back(coordinate("cone", -M_PI, M_PI));
+            pd.rCoords.push_back(coordinate("spin", -M_PI, M_PI));
+        } else if (pd.parallels.size() == 1) {
+            pd.rName = "oneparallel";
+            const auto [vc, vf] = pd.parallels[0];
+            pd.rp = {{"fixed_vector", vectorJson(vf)}, {"constrained_vector", vectorJson(vc)}, {"reference", quaternionJson(reference(vc, vf))}};
+            pd.rCoords.push_back(spinCoordinate("spin"));
+        } else if (pd.parallels.size() >= 2) {
+            pd.rName = "fixed";
+            pd.rp = {{"rotation", quaternionJson(triad(pd.parallels[0].first, pd.parallels[1].first, pd.parallels[0].second, pd.parallels[1].second))}};
         }
+    }
+
+    void translationBounds(ProductDraft& pd)
+    {
         // Translation bounds: signed distances of the origin from planes across the free directions.
         std::vector<const Constraint*> bounds;
         const Constraint* arc = nullptr;
@@ -419,47 +454,47 @@ private:
         for (const Constraint* b : bounds) used.insert(b);
         if (arc) used.insert(arc);
         auto plane = [&](size_t k) { return fixedG(bounds[k]->fixed); };
-        if (tName == "line") {
+        if (pd.tName == "line") {
             if (bounds.size() != 1) unsupported("a point on a line needs one Distance range from a plane across the line");
             const FrameGeometry b = plane(0);
-            Vec3 p = vec3Field(tp, "point"), d = vec3Field(tp, "direction");
+            Vec3 p = vec3Field(pd.tp, "point"), d = vec3Field(pd.tp, "direction");
             if (d.dot(b.dir) < 0) d = -d;
             p += ((b.point - p).dot(b.dir) / d.dot(b.dir)) * d;  // s = 0 on the bounding plane
-            tp = {{"point", vectorJson(p)}, {"direction", vectorJson(d)}};
-            tCoords.push_back(coordinate("s", bounds[0]->min, bounds[0]->max));
-        } else if (tName == "plane") {
+            pd.tp = {{"point", vectorJson(p)}, {"direction", vectorJson(d)}};
+            pd.tCoords.push_back(coordinate("s", bounds[0]->min, bounds[0]->max));
+        } else if (pd.tName == "plane") {
             if (bounds.size() != 2) unsupported("a point on a plane needs two Distance ranges from planes across it");
-            const Vec3 n = vec3Field(tp, "normal");
+            const Vec3 n = vec3Field(pd.tp, "normal");
             const FrameGeometry b1 = plane(0), b2 = plane(1);
             Eigen::Matrix3d A;
             A << n.transpose(), b1.dir.transpose(), b2.dir.transpose();
-            const Vec3 rhs(n.dot(vec3Field(tp, "point")), b1.dir.dot(b1.point), b2.dir.dot(b2.point));
+            const Vec3 rhs(n.dot(vec3Field(pd.tp, "point")), b1.dir.dot(b1.point), b2.dir.dot(b2.point));
             const Vec3 p = A.fullPivLu().solve(rhs);
             if (!b1.dir.cross(b2.dir).allFinite() || std::abs(A.determinant()) < 1e-9) unsupported("the plane's bounding planes are not independent");
             if (std::abs(b1.dir.dot(b2.dir)) > 1e-6) unsupported("the plane's bounding planes are not perpendicular");
             // u along b1's normal, v along b2's: (e1, e2, n) must be right-handed.
             const double sign = n.cross(b1.dir).dot(b2.dir) > 0 ? 1 : -1;
-            tp = {{"point", vectorJson(p)}, {"normal", vectorJson(Vec3(sign * n))}, {"u_axis", vectorJson(b1.dir)}};
-            tCoords.push_back(coordinate("u", bounds[0]->min, bounds[0]->max));
-            tCoords.push_back(coordinate("v", bounds[1]->min, bounds[1]->max));
-        } else if (tName == "circle") {
-            const Vec3 n = vec3Field(tp, "normal");
+            pd.tp = {{"point", vectorJson(p)}, {"normal", vectorJson(Vec3(sign * n))}, {"u_axis", vectorJson(b1.dir)}};
+            pd.tCoords.push_back(coordinate("u", bounds[0]->min, bounds[0]->max));
+            pd.tCoords.push_back(coordinate("v", bounds[1]->min, bounds[1]->max));
+        } else if (pd.tName == "circle") {
+            const Vec3 n = vec3Field(pd.tp, "normal");
             Vec3 ref = arc ? fixedG(arc->fixed).dir : Vec3(n.unitOrthogonal());
-            tp["phi_zero"] = vectorJson(ref);
-            tCoords.push_back(arc ? coordinate("phi", arc->min, arc->max) : coordinate("phi", -M_PI, M_PI));
-        } else if (tName == "cylinder") {
+            pd.tp["phi_zero"] = vectorJson(ref);
+            pd.tCoords.push_back(arc ? coordinate("phi", arc->min, arc->max) : coordinate("phi", -M_PI, M_PI));
+        } else if (pd.tName == "cylinder") {
             if (bounds.size() != 1) unsupported("a point on a cylinder needs one Distance range from a plane across its axis");
             const FrameGeometry b = plane(0);
-            Vec3 p = vec3Field(tp, "point"), a = vec3Field(tp, "axis");
+            Vec3 p = vec3Field(pd.tp, "point"), a = vec3Field(pd.tp, "axis");
             if (a.dot(b.dir) < 0) a = -a;
             p += ((b.point - p).dot(b.dir) / a.dot(b.dir)) * a;  // h = 0 on the bounding plane
-            const double r = tp["radius"].get<double>();
+            const double r = pd.tp["radius"].get<double>();
             Vec3 ref = arc ? fixedG(arc->fixed).dir : Vec3(a.unitOrthogonal());
             if (a.dot(b.dir) < 1 - 1e-9) unsupported("the cylinder's height plane is not across its axis");
-            tp = {{"point", vectorJson(p)}, {"axis", vectorJson(a)}, {"radius", r}, {"phi_zero", vectorJson(ref)}};
-            tCoords.push_back(arc ? coordinate("phi", arc->min, arc->max) : coordinate("phi", -M_PI, M_PI));
-            tCoords.push_back(coordinate("h", bounds[0]->min, bounds[0]->max));
-        } else if (tName == "r3") {
+            pd.tp = {{"point", vectorJson(p)}, {"axis", vectorJson(a)}, {"radius", r}, {"phi_zero", vectorJson(ref)}};
+            pd.tCoords.push_back(arc ? coordinate("phi", arc->min, arc->max) : coordinate("phi", -M_PI, M_PI));
+            pd.tCoords.push_back(coordinate("h", bounds[0]->min, bounds[0]->max));
+        } else if (pd.tName == "r3") {
             if (bounds.size() != 3) unsupported("free positions need three Distance ranges from planes across x, y and z");
             double lo[3], hi[3];
             for (size_t k = 0; k < 3; ++k) {
@@ -472,24 +507,11 @@ private:
                 lo[axis] = sgn > 0 ? bounds[k]->min + off : -(bounds[k]->max + off);
                 hi[axis] = sgn > 0 ? bounds[k]->max + off : -(bounds[k]->min + off);
             }
-            for (int i = 0; i < 3; ++i) tCoords.push_back(coordinate(std::string(1, "xyz"[i]).c_str(), lo[i], hi[i]));
-        } else if (tName == "sphere") {
+            for (int i = 0; i < 3; ++i) pd.tCoords.push_back(coordinate(std::string(1, "xyz"[i]).c_str(), lo[i], hi[i]));
+        } else if (pd.tName == "sphere") {
             // Where on the sphere was demonstrated is not a constraint: the way back gives the whole sphere.
-            tCoords.push_back(coordinate("polar", 0, M_PI));
-            tCoords.push_back(coordinate("azimuth", -M_PI, M_PI));
-        }
-        (void)planeMate;
-        if (rName == "so3") {  // the rotation is free: the whole group
-            rp = {{"reference", quaternionJson(Mat3::Identity())}};
-            for (const char* w : {"wx", "wy", "wz"}) rCoords.push_back(coordinate(w, -M_PI, M_PI));
-        }
-        Json coords = tCoords;
-        for (const auto& c : rCoords) coords.push_back(c);
-        Json j = {{"model", tName + "×" + rName}, {"parameters", {{"translation", tp}, {"rotation", rp}}}, {"coordinates", coords}};
-        try {
-            return modelFromJson(j);
-        } catch (const JsonFieldError& e) {
-            unsupported(e.what());
+            pd.tCoords.push_back(coordinate("polar", 0, M_PI));
+            pd.tCoords.push_back(coordinate("azimuth", -M_PI, M_PI));
         }
     }
 
