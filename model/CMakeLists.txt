@@ -47,6 +47,9 @@ target_include_directories(nss_model
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nss_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
+# One ABI whatever a consumer's flags (-march=native, ASan): Eigen aligns to 16 bytes and allocates with
+# plain malloc/free, in the libraries and in everything built against them (nullspace_studio/eigen_abi.h).
+target_compile_definitions(nss_model PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
 nss_warnings(nss_model)
 # Installed as libnullspace-studio-model, NullspaceStudio::model for find_package (packaging/).
 set_target_properties(nss_model PROPERTIES OUTPUT_NAME nullspace-studio-model EXPORT_NAME model

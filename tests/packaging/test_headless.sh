@@ -40,6 +40,6 @@ cmake --install "$T/build" --prefix "$T/prefix" >/dev/null
 [ ! -e "$T/prefix/share/applications" ] || fail "a headless install has a desktop entry"
 cmake -S "$SRC/tests/packaging/consumer" -B "$T/consumer" -DCMAKE_PREFIX_PATH="$T/prefix" >"$T/consumer.log" 2>&1 &&
     cmake --build "$T/consumer" >>"$T/consumer.log" 2>&1 || { cat "$T/consumer.log"; fail "consumer project"; }
-"$T/consumer/consumer" "$T/grasp.skill.json" "$SRC/robots/ur5/ur5.urdf" base_link tool0 | grep -q "^cylindrical " ||
-    fail "consumer run"
+"$T/consumer/consumer" "$T/grasp.skill.json" "$SRC/resources/demos/grasp.csv" "$SRC/robots/ur5/ur5.urdf" base tool0 |
+    grep -q "^exported: URDF" || fail "consumer run"
 echo "headless OK: $(ldd "$exe" | wc -l) libraries, none of Qt or OpenSceneGraph"

@@ -11,7 +11,7 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-run_installed() {  # root-of-tree
+run_installed() {  # root-of-tree [matrix]
     exe="$1/bin/nullspace-studio"
     [ -x "$exe" ] || fail "$exe missing"
     env -u DISPLAY "$exe" --version | grep -q "nullspace-studio" || fail "$exe --version"
@@ -33,7 +33,7 @@ run_installed() {  # root-of-tree
     [ -f "$1/share/icons/hicolor/scalable/apps/org.nullspacestudio.NullspaceStudio.svg" ] || fail "icon missing"
     [ -f "$1/share/mime/packages/nullspace-studio.xml" ] || fail "MIME type missing"
     [ -f "$1/share/doc/nullspace-studio/copyright" ] || fail "copyright missing"
-    consumer "$1"
+    consumer "$1" "${2:-}"
     # The Python module from the install (not the build tree), finding the libraries beside it.
     PYTHONPATH="$1/lib/python3/dist-packages" /usr/bin/python3 -c "
 import nullspace_studio as n, sys
@@ -43,32 +43,52 @@ assert s.model == 'cylindrical' and s.sample(4, seed=1).shape == (4, 7)
 " || fail "the installed Python module"
 }
 
-# A lab's own project against the installed libraries: CMake's find_package, then pkg-config alone.
-consumer() {  # root-of-tree
+# A lab's own project against the installed libraries, the whole public path (load, sample, fit, solve,
+# export): with CMake's find_package built as the project builds (Release), with -march=native (where the
+# CPU has AVX2: Eigen would align to 32-64 bytes there) and with -O0 -g, each under AddressSanitizer
+# (whose Eigen frees through its own aligned allocator); then with pkg-config alone.
+consumer_run() {  # binary root-of-tree what
+    share="$2/share/nullspace-studio"
+    ASAN_OPTIONS="detect_leaks=1" LSAN_OPTIONS="suppressions=$SRC/tests/lsan.supp:print_suppressions=0" \
+        "$1" "$T/grasp.skill.json" "$share/demos/grasp.csv" "$share/robots/ur5/ur5.urdf" base tool0 >"$T/consumer.out" 2>&1 ||
+        fail "consumer ($3) run: $(cat "$T/consumer.out")"
+    grep -q "^cylindrical " "$T/consumer.out" && grep -q "6 joints" "$T/consumer.out" && grep -q "^fitted cylindrical" "$T/consumer.out" &&
+        grep -qE "^solved [1-4] of 4" "$T/consumer.out" && grep -q "^exported: URDF 2 joints" "$T/consumer.out" ||
+        fail "consumer ($3) output: $(cat "$T/consumer.out")"
+}
+consumer() {  # root-of-tree [matrix: the three ASan builds; else the Release one]
     hdr="$1/include/nullspace_studio"
     [ -f "$hdr/io/skill_file.h" ] && [ -f "$hdr/kinematics/kinematics.h" ] || fail "headers not installed in $hdr"
     [ ! -e "$1/include/nss" ] || fail "headers installed in include/nss (Mozilla NSS's folder)"
     [ ! -e "$hdr/synth" ] || fail "the demo generator's headers installed (it is not in the libraries)"
     if grep -rlE "#include <(urdf|fcl|assimp|nlopt|tinyxml2)" "$hdr"; then fail "a public header includes a private dependency"; fi
-    rm -rf "$T/consumer"
-    cmake -S "$SRC/tests/packaging/consumer" -B "$T/consumer" -DCMAKE_PREFIX_PATH="$1" >"$T/consumer.log" 2>&1 &&
-        cmake --build "$T/consumer" >>"$T/consumer.log" 2>&1 || { cat "$T/consumer.log"; fail "consumer project against $1"; }
-    share="$1/share/nullspace-studio"
-    "$T/consumer/consumer" "$T/grasp.skill.json" "$share/robots/ur5/ur5.urdf" base_link tool0 >"$T/consumer.out" ||
-        fail "consumer run: $(cat "$T/consumer.out")"
-    grep -q "^cylindrical " "$T/consumer.out" && grep -q "6 joints" "$T/consumer.out" || fail "consumer output: $(cat "$T/consumer.out")"
+    for name in release debug native; do
+        case "$name" in
+            release) flags="-O3 -DNDEBUG" ;;
+            debug) flags="-O0 -g" ;;
+            native) grep -qw avx2 /proc/cpuinfo || continue; flags="-O2 -march=native" ;;
+        esac
+        [ "${2:-}" = matrix ] || [ "$name" = release ] || continue
+        dir="$T/consumer-$name"
+        rm -rf "$dir"
+        cmake -S "$SRC/tests/packaging/consumer" -B "$dir" -DCMAKE_PREFIX_PATH="$1" -DCMAKE_BUILD_TYPE=None \
+            "-DCMAKE_CXX_FLAGS=$flags -fsanitize=address -fno-omit-frame-pointer" >"$T/consumer.log" 2>&1 &&
+            cmake --build "$dir" >>"$T/consumer.log" 2>&1 || { cat "$T/consumer.log"; fail "consumer project ($name: $flags) against $1"; }
+        consumer_run "$dir/consumer" "$1" "$name: $flags, ASan"
+        echo "consumer built with $flags -fsanitize=address: the whole public path ran clean"
+    done
     pc=$(find "$1" -name nullspace-studio.pc)
     [ -n "$pc" ] || fail "no pkg-config file"
     flags=$(PKG_CONFIG_PATH=$(dirname "$pc") pkg-config --cflags --libs nullspace-studio) || fail "pkg-config"
     # shellcheck disable=SC2086
-    c++ -o "$T/consumer-pc" "$SRC/tests/packaging/consumer/consumer.cpp" $flags -Wl,-rpath,"$(dirname "$(dirname "$pc")")" ||
+    c++ -O2 -o "$T/consumer-pc" "$SRC/tests/packaging/consumer/consumer.cpp" $flags -Wl,-rpath,"$(dirname "$(dirname "$pc")")" ||
         fail "consumer with pkg-config ($flags)"
-    "$T/consumer-pc" "$T/grasp.skill.json" "$share/robots/ur5/ur5.urdf" base_link tool0 >/dev/null || fail "consumer (pkg-config) run"
+    consumer_run "$T/consumer-pc" "$1" "pkg-config"
 }
 
 # 1. cmake --install to an arbitrary prefix.
 cmake --install "$BUILD" --prefix "$T/prefix" >/dev/null
-run_installed "$T/prefix"
+run_installed "$T/prefix" matrix
 
 # 2. The .deb packages (the application, the libraries, -dev, Python), unpacked into a clean tree.
 (cd "$BUILD" && cpack -G DEB -B "$T/cpack" >/dev/null) || fail "cpack"

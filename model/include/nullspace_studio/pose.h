@@ -1,5 +1,7 @@
 #pragma once
 // Rigid transforms (SE(3)) as rotation matrix + translation, and the small Lie-group helpers we need.
+#include "nullspace_studio/eigen_abi.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

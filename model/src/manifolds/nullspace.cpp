@@ -7,6 +7,8 @@
 
 namespace nss {
 
+NullspaceModel::~NullspaceModel() = default;
+
 Pose NullspaceModel::nearest(const Pose& x) const
 {
     double xi[8];

@@ -285,6 +285,8 @@ const std::vector<std::string>& rotationManifoldNames()
     return names;
 }
 
+RotationManifold::~RotationManifold() = default;
+
 std::unique_ptr<RotationManifold> makeRotationManifold(const std::string& n)
 {
     if (n == "so3") return std::make_unique<SO3Manifold>();

@@ -505,6 +505,8 @@ const std::vector<std::string>& translationManifoldNames()
     return names;
 }
 
+TranslationManifold::~TranslationManifold() = default;
+
 std::unique_ptr<TranslationManifold> makeTranslationManifold(const std::string& n)
 {
     if (n == "r3") return std::make_unique<R3Manifold>();

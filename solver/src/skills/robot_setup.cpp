@@ -4,6 +4,8 @@
 
 namespace nss {
 
+RobotSetup::~RobotSetup() = default;
+
 RobotSetup::RobotSetup(const RobotSetupOptions& o) : mModel(loadUrdf(o.urdf, {o.packagePaths}))
 {
     CollisionMatrixOptions matrix;

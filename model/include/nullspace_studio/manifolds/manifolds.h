@@ -15,7 +15,7 @@ namespace nss {
 class TranslationManifold
 {
 public:
-    virtual ~TranslationManifold() = default;
+    virtual ~TranslationManifold();  // out of line: the library destroys what it allocates
     virtual std::string name() const = 0;
     virtual std::vector<Coordinate> coordinateSpecs() const = 0;
     int dof() const { return int(coordinateSpecs().size()); }
@@ -45,7 +45,7 @@ public:
 class RotationManifold
 {
 public:
-    virtual ~RotationManifold() = default;
+    virtual ~RotationManifold();  // out of line: the library destroys what it allocates
     virtual std::string name() const = 0;
     virtual std::vector<Coordinate> coordinateSpecs() const = 0;
     int dof() const { return int(coordinateSpecs().size()); }

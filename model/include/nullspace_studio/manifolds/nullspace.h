@@ -29,7 +29,7 @@ struct PoseMetric
 class NullspaceModel
 {
 public:
-    virtual ~NullspaceModel() = default;
+    virtual ~NullspaceModel();  // out of line: the library destroys what it allocates
     virtual std::string name() const = 0;       // e.g. "cylindrical", "plane×oneparallel"
     virtual std::string subgroup() const = 0;   // the displacement subgroup the set is a coset of, or ""
     int dof() const { return int(mCoords.size()); }

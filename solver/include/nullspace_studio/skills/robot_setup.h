@@ -27,6 +27,7 @@ class RobotSetup
 public:
     // Throws InputError naming the file (URDF, SRDF) or std::invalid_argument (a link not in the robot).
     explicit RobotSetup(const RobotSetupOptions& options);
+    ~RobotSetup();  // out of line: the library destroys what it allocates
     RobotSetup(const RobotSetup&) = delete;
     RobotSetup& operator=(const RobotSetup&) = delete;
 
