@@ -38,7 +38,28 @@ struct Tally
     double failedSeconds = 0;               // the calls that found none
     long failedCalls = 0;
     std::map<std::string, long> rejected;   // why tries failed, over all calls
+
+    void add(const Tally& o)
+    {
+        positions += o.positions;
+        solutions += o.solutions;
+        bySearch += o.bySearch;
+        seconds += o.seconds;
+        solvedSeconds += o.solvedSeconds;
+        failedSeconds += o.failedSeconds;
+        failedCalls += o.failedCalls;
+        for (const auto& [why, n] : o.rejected) rejected[why] += n;
+    }
 };
+
+// Joint values drawn uniformly within the chain's limits.
+Eigen::VectorXd randomConfiguration(const KinematicChain& chain, Rng& rng)
+{
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    Eigen::VectorXd q(chain.dof());
+    for (int k = 0; k < chain.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+    return q;
+}
 
 // `count` calls at one cup position; warm: each from the last solution (as `solve` runs), else each from
 // the limits' middle (what every first call costs).
@@ -88,8 +109,7 @@ bool oracleReaches(const KinematicChain& chain, const CollisionWorld& world, con
     std::vector<double> xi(coords.size());
     long cells = 1;
     for (size_t k = 0; k < coords.size(); ++k) cells *= per;
-    std::mt19937_64 rng(5);
-    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    Rng rng(5);
     IkOptions ik;
     ik.timeoutMs = 2;
     for (long cell = 0; cell < cells; ++cell) {
@@ -98,8 +118,7 @@ bool oracleReaches(const KinematicChain& chain, const CollisionWorld& world, con
             xi[k] = coords[k].lo + (coords[k].hi - coords[k].lo) * (0.5 + double(rest % per)) / per;
         const Pose target = cup * skill.fromCoordinates(xi.data());
         for (int s = 0; s < starts; ++s) {
-            Eigen::VectorXd start(chain.dof());
-            for (int k = 0; k < chain.dof(); ++k) start[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+            const Eigen::VectorXd start = randomConfiguration(chain, rng);
             ik.seed = rng();
             const IkResult r = solveIk(chain, target, start, ik);
             if (r.solved && rejectionOf(chain, world, skill, cup, r.q, 1e-4).empty()) return true;
@@ -113,14 +132,9 @@ bool oracleReaches(const KinematicChain& chain, const CollisionWorld& world, con
 void reportCheckCosts(const KinematicChain& chain, const CollisionWorld& world)
 {
     Rng r(3);
-    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
     const int n = 2000;
     std::vector<Eigen::VectorXd> qs;
-    for (int i = 0; i < n; ++i) {
-        Eigen::VectorXd q(chain.dof());
-        for (int k = 0; k < chain.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(r);
-        qs.push_back(q);
-    }
+    for (int i = 0; i < n; ++i) qs.push_back(randomConfiguration(chain, r));
     long hits = 0;
     const auto t0 = Clock::now();
     for (const auto& q : qs) hits += world.firstCollision(q).has_value();
@@ -219,14 +233,17 @@ int main(int argc, char** argv)
     sampling.searches = 0;
     Tally s, h, cold, reach;
     const int count = 10;
-    long oracleSeconds = 0, beyondOracle = 0;
+    double oracleSeconds = 0;
+    long beyondOracle = 0;
+    int tried = 0;
     std::printf("   x      y    oracle  sampling  +search  +search, each from the middle\n");
     for (double x : {-0.14, -0.19, -0.24, -0.29, -0.34})
         for (double y : {0.04, 0.10, 0.16, 0.22, 0.28}) {
             const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(x, side * y, 0.06));
             const auto judged = Clock::now();
             const bool oracle = oracleReaches(chain, world, grasp, cup);
-            oracleSeconds += long(1000 * std::chrono::duration<double>(Clock::now() - judged).count());
+            oracleSeconds += std::chrono::duration<double>(Clock::now() - judged).count();
+            ++tried;
             Tally ps, ph, pc;
             const long a = solveAt(chain, world, grasp, cup, sampling, count, ps);
             const long b = solveAt(chain, world, grasp, cup, search, count, ph);
@@ -237,19 +254,12 @@ int main(int argc, char** argv)
                         count, reachable && !oracle ? "   (solved where the oracle found nothing)" : "");
             if (!reachable) continue;
             reach.positions += 1;
-            for (auto [from, to] : {std::pair{&ps, &s}, {&ph, &h}, {&pc, &cold}}) {
-                to->positions += from->positions;
-                to->solutions += from->solutions;
-                to->bySearch += from->bySearch;
-                to->seconds += from->seconds;
-                to->solvedSeconds += from->solvedSeconds;
-                to->failedSeconds += from->failedSeconds;
-                to->failedCalls += from->failedCalls;
-                for (const auto& [why, n] : from->rejected) to->rejected[why] += n;
-            }
+            s.add(ps);
+            h.add(ph);
+            cold.add(pc);
         }
-    std::printf("within reach: %d of 25 positions (the oracle: %.1f s in all; %ld more solved by the graded solver)\n",
-                reach.positions, oracleSeconds / 1000.0, beyondOracle);
+    std::printf("within reach: %d of %d positions (the oracle: %.1f s in all; %ld more solved by the graded solver)\n",
+                reach.positions, tried, oracleSeconds, beyondOracle);
     auto rate = [](const Tally& t) { return t.seconds > 0 ? t.solutions / t.seconds : 0.0; };
     auto line = [&](const char* name, const Tally& t) {
         std::printf("%-34s %2d of %2d positions within reach (%.0f%%), %ld solutions (%ld by search) in %.2f s: %.1f solutions/s, "

@@ -1,6 +1,5 @@
 #pragma once
 // Forward kinematics and Jacobians of a chain from a base link to a tip link (with a TCP offset).
-#include "nullspace_studio/eigen_abi.h"
 #include "nullspace_studio/kinematics/robot_model.h"
 
 #include <Eigen/Core>
