@@ -8,6 +8,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# Libraries go to the multiarch folder (lib/x86_64-linux-gnu on Debian) whatever the prefix, as Debian's
+# packages and cross-compiling pkg-config expect; GNUInstallDirs does that only for the prefix /usr.
+if(CMAKE_LIBRARY_ARCHITECTURE AND NOT DEFINED CMAKE_INSTALL_LIBDIR)
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE} CACHE PATH "Object code libraries (lib/MULTIARCH)")
+endif()
 include(GNUInstallDirs)
 include(CTest)
 option(NSS_BUILD_BENCHMARKS "Build the benchmark executables" ON)

@@ -1,7 +1,9 @@
 #!/bin/sh
 # A compute server's build: -DNSS_BUILD_EDITOR=OFF -DNSS_BUILD_PYTHON=OFF makes nullspace-studio with
 # every headless command and no Qt or OpenSceneGraph library linked (ldd); render and the editor say
-# they were not built; installed, a consumer project builds against it (find_package) and runs.
+# they were not built; installed, a consumer project builds against it (find_package) and runs. Built with
+# debug information (RelWithDebInfo), its packages are stripped and come with -dbgsym packages that hold
+# the symbols, all passing lintian (when it is installed).
 # Usage: test_headless.sh SOURCE_DIR
 set -eu
 SRC=$1
@@ -9,7 +11,7 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-cmake -S "$SRC" -B "$T/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DNSS_BUILD_EDITOR=OFF -DNSS_BUILD_PYTHON=OFF \
+cmake -S "$SRC" -B "$T/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNSS_BUILD_EDITOR=OFF -DNSS_BUILD_PYTHON=OFF \
     -DBUILD_TESTING=OFF -DNSS_BUILD_BENCHMARKS=OFF >"$T/configure.log" 2>&1 || { cat "$T/configure.log"; fail "configure"; }
 cmake --build "$T/build" >"$T/build.log" 2>&1 || { tail -30 "$T/build.log"; fail "build"; }
 exe="$T/build/app/nullspace-studio"
@@ -42,4 +44,21 @@ cmake -S "$SRC/tests/packaging/consumer" -B "$T/consumer" -DCMAKE_PREFIX_PATH="$
     cmake --build "$T/consumer" >>"$T/consumer.log" 2>&1 || { cat "$T/consumer.log"; fail "consumer project"; }
 "$T/consumer/consumer" "$T/grasp.skill.json" "$SRC/resources/demos/grasp.csv" "$SRC/robots/ur5/ur5.urdf" base tool0 |
     grep -q "^exported: URDF" || fail "consumer run"
+
+# The packages of a build with debug information: stripped binaries, the symbols in -dbgsym packages.
+(cd "$T/build" && cpack -G DEB -B "$T/cpack" >"$T/cpack.log" 2>&1) || { cat "$T/cpack.log"; fail "cpack"; }
+for p in nullspace-studio libnullspace-studio-model0 libnullspace-studio-solver0; do
+    deb=$(ls "$T/cpack/${p}_"*.deb) ddeb=$(ls "$T/cpack/${p}-dbgsym_"*.ddeb) || fail "no $p package with its -dbgsym: $(ls "$T/cpack")"
+    dpkg-deb -x "$deb" "$T/deb-$p" && dpkg-deb -x "$ddeb" "$T/ddeb-$p"
+    for f in $(find "$T/deb-$p/usr/bin" "$T/deb-$p/usr/lib" -type f -name "*nullspace-studio*" 2>/dev/null); do
+        file "$f" | grep -q ", stripped" || fail "$f is not stripped"
+        id=$(file "$f" | sed -n 's/.*BuildID\[sha1\]=\([0-9a-f]*\).*/\1/p')
+        dbg=$T/ddeb-$p/usr/lib/debug/.build-id/$(echo "$id" | cut -c1-2)/$(echo "$id" | cut -c3-).debug
+        [ -f "$dbg" ] || fail "$(basename "$f")'s symbols (build id $id) are not in $(basename "$ddeb")"
+        readelf -S "$dbg" 2>/dev/null | grep -q "\.debug_info" || fail "$dbg holds no debug information"
+    done
+done
+if command -v lintian >/dev/null; then
+    sh "$SRC/tests/packaging/test_lintian.sh" "$T"/cpack/*.deb "$T"/cpack/*.ddeb || fail "lintian"
+fi
 echo "headless OK: $(ldd "$exe" | wc -l) libraries, none of Qt or OpenSceneGraph"

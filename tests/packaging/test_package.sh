@@ -10,6 +10,7 @@ BUILD=$2
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+listing() { dpkg-deb -c "$1" >"$T/listing"; cat "$T/listing"; }  # whole, so that grep -q stops no dpkg-deb
 
 run_installed() {  # root-of-tree [matrix]
     exe="$1/bin/nullspace-studio"
@@ -27,7 +28,7 @@ run_installed() {  # root-of-tree [matrix]
             { cat "$T/seq.err"; fail "the installed tea task on the $robot"; }
         grep -q "solved 9 of 9 steps" "$T/seq.err" || fail "the installed tea task on the $robot: $(tail -1 "$T/seq.err")"
     done
-    [ -f "$1/share/man/man1/nullspace-studio.1" ] || fail "man page missing"
+    [ -f "$1/share/man/man1/nullspace-studio.1.gz" ] || fail "man page missing"
     [ -f "$1/share/applications/org.nullspacestudio.NullspaceStudio.desktop" ] || fail "desktop entry missing"
     [ -f "$1/share/metainfo/org.nullspacestudio.NullspaceStudio.metainfo.xml" ] || fail "metainfo missing"
     [ -f "$1/share/icons/hicolor/scalable/apps/org.nullspacestudio.NullspaceStudio.svg" ] || fail "icon missing"
@@ -90,26 +91,49 @@ consumer() {  # root-of-tree [matrix: the three ASan builds; else the Release on
 cmake --install "$BUILD" --prefix "$T/prefix" >/dev/null
 run_installed "$T/prefix" matrix
 
-# 2. The .deb packages (the application, the libraries, -dev, Python), unpacked into a clean tree.
+# 2. The .deb packages (the application, one per library, -dev, Python), unpacked into a clean tree.
 (cd "$BUILD" && cpack -G DEB -B "$T/cpack" >/dev/null) || fail "cpack"
 v=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$BUILD/CMakeCache.txt")
-app="$T/cpack/nullspace-studio_${v}_amd64.deb" lib="$T/cpack/libnullspace-studio0_${v}_amd64.deb"
-dev="$T/cpack/nullspace-studio-dev_${v}_amd64.deb" py="$T/cpack/python3-nullspace-studio_${v}_amd64.deb"
-for d in "$app" "$lib" "$dev" "$py"; do [ -f "$d" ] || fail "cpack made no $(basename "$d"): $(ls "$T/cpack")"; done
+multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
+app="$T/cpack/nullspace-studio_${v}_amd64.deb" dev="$T/cpack/nullspace-studio-dev_${v}_amd64.deb"
+model="$T/cpack/libnullspace-studio-model0_${v}_amd64.deb" solver="$T/cpack/libnullspace-studio-solver0_${v}_amd64.deb"
+py="$T/cpack/python3-nullspace-studio_${v}_amd64.deb"
+for d in "$app" "$model" "$solver" "$dev" "$py"; do [ -f "$d" ] || fail "cpack made no $(basename "$d"): $(ls "$T/cpack")"; done
 dpkg-deb -f "$app" Depends | grep -q "libqt5widgets5" || fail "Depends from dpkg-shlibdeps lacks Qt: $(dpkg-deb -f "$app" Depends)"
 dpkg-deb -f "$app" Depends | grep -q "libopenscenegraph" || fail "Depends lacks OpenSceneGraph"
-dpkg-deb -f "$app" Depends | grep -q "libnullspace-studio0 (= $v)" || fail "the application does not depend on its libraries"
-dpkg-deb -f "$lib" Depends | grep -q "libassimp" || fail "the libraries' Depends lack assimp: $(dpkg-deb -f "$lib" Depends)"
-if dpkg-deb -f "$lib" Depends | grep -q "libqt5"; then fail "the libraries depend on Qt: $(dpkg-deb -f "$lib" Depends)"; fi
+for p in model solver; do
+    dpkg-deb -f "$app" Depends | grep -q "libnullspace-studio-${p}0 (= $v)" || fail "the application does not depend on its $p library"
+done
+dpkg-deb -f "$model" Depends | grep -q "libassimp" || fail "the core library's Depends lack assimp: $(dpkg-deb -f "$model" Depends)"
+dpkg-deb -f "$solver" Depends | grep -q "libfcl" || fail "the solver library's Depends lack FCL: $(dpkg-deb -f "$solver" Depends)"
+dpkg-deb -f "$solver" Depends | grep -q "libnullspace-studio-model0 (= $v)" || fail "the solver library does not depend on the core"
+for d in "$model" "$solver"; do
+    if dpkg-deb -f "$d" Depends | grep -q "libqt5"; then fail "$(basename "$d") depends on Qt: $(dpkg-deb -f "$d" Depends)"; fi
+    dpkg-deb -I "$d" triggers | grep -qx "activate-noawait ldconfig" || fail "$(basename "$d") has no ldconfig trigger"
+done
+listing "$model" | grep -q "usr/lib/$multiarch/libnullspace-studio-model.so.0" || fail "the core library is not in usr/lib/$multiarch"
+listing "$solver" | grep -q "usr/lib/$multiarch/libnullspace-studio-solver.so.0" || fail "the solver library is not in usr/lib/$multiarch"
 dpkg-deb -f "$dev" Depends | grep -q "libeigen3-dev" || fail "-dev lacks Eigen"
-dpkg-deb -c "$lib" | grep -q "libnullspace-studio-model.so.0" || fail "the libraries' package lacks the core"
-dpkg-deb -c "$dev" | grep -q "NullspaceStudioConfig.cmake" || fail "-dev lacks the CMake package"
+listing "$dev" | grep -q "NullspaceStudioConfig.cmake" || fail "-dev lacks the CMake package"
 dpkg-deb -f "$py" Depends | grep -q "python3-numpy" || fail "the Python package does not depend on NumPy"
-dpkg-deb -c "$py" | grep -q "usr/lib/python3/dist-packages/nullspace_studio/_core" || fail "the Python package lacks the module"
+listing "$py" | grep -q "usr/lib/python3/dist-packages/nullspace_studio/_core" || fail "the Python package lacks the module"
 for d in "$T"/cpack/*.deb; do
-    dpkg-deb -c "$d" | grep -q "usr/share/doc/$(dpkg-deb -f "$d" Package)/copyright" || fail "$(basename "$d") has no copyright"
+    for f in copyright changelog.gz; do
+        listing "$d" | grep -q "usr/share/doc/$(dpkg-deb -f "$d" Package)/$f" || fail "$(basename "$d") has no $f"
+    done
     dpkg-deb -x "$d" "$T/deb"
 done
+# Stripped (a build with debug information keeps it in -dbgsym packages: test_headless.sh checks those).
+for f in "$T/deb/usr/bin/nullspace-studio" "$T/deb/usr/lib/$multiarch"/libnullspace-studio-*.so.0.*; do
+    file "$f" | grep -q ", stripped" || fail "$f is not stripped: $(file "$f")"
+done
+[ -f "$T/deb/usr/share/man/man1/nullspace-studio.1.gz" ] || fail "the man page is not compressed"
+gzip -t "$T/deb/usr/share/man/man1/nullspace-studio.1.gz" || fail "the man page is not gzip"
+if command -v lintian >/dev/null; then
+    sh "$SRC/tests/packaging/test_lintian.sh" "$T"/cpack/*.deb || fail "lintian"
+else
+    echo "lintian is not installed: the packages' policy check is skipped"
+fi
 run_installed "$T/deb/usr"
 
 # 3. Desktop integration files validate.
