@@ -100,6 +100,13 @@ add_test(NAME headless_build_links_no_gui
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_headless.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(headless_build_links_no_gui PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE)
 
+# The Python module with pip, offline, into venvs and as a wheel (see tests/packaging/test_pip.sh).
+if(NSS_BUILD_PYTHON)
+  add_test(NAME python_installs_with_pip
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_pip.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(python_installs_with_pip PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE)
+endif()
+
 # The Python module (pytest with Debian's python3-pytest): against the commands, from the build tree.
 if(NSS_BUILD_PYTHON)
   add_test(NAME python_module
