@@ -5,7 +5,7 @@
 // within the hand's reach is judged by an oracle that is not the solver graded (oracleReaches: a grid over
 // the skill's coordinates, IK with restarts). Reports the share of the positions within reach solved and
 // solutions per second (the time of the failed tries included), and what a call costs that cannot succeed
-// (the cup boxed in). The model is not ours to ship: pass its model.urdf,
+// (the cup boxed in, or out of reach) beside one that can. The model is not ours to ship: pass its model.urdf,
 //   bench_icub_grasp .../icub/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf
 // To study it: B_SEED (the solver's seed, default 7), B_ARM=left (the left arm, the scene mirrored), B_TRACE
 // (each call of the search and its rejections), and the search's settings (B_SEARCHES ... B_PUSHROUNDS).
@@ -174,19 +174,36 @@ SkillSolveOptions searchOptions()
     return search;
 }
 
-// What a call costs that cannot succeed: the cup boxed in, where every grasp collides.
-void reportBoxedIn(const KinematicChain& chain, const SceneObject& table, const AllowedCollisions& allowed,
-                   const NullspaceModel& grasp, const SkillSolveOptions& search, double side)
+// What a call costs that cannot succeed (the cup boxed in, where every grasp collides; the cup 2 m away)
+// beside one that can (the same position without the box), each call from the limits' middle, in the same
+// run; and the same hopeless calls with the verdict off (hopelessDraws = 0), as the solver was before it.
+void reportHopeless(const KinematicChain& chain, const SceneObject& table, const AllowedCollisions& allowed,
+                    const NullspaceModel& grasp, const SkillSolveOptions& search, double side)
 {
     const Pose cup = Pose::fromQuat(Quat(0.7071068, 0.7071068, 0, 0), Vec3(-0.24, side * 0.16, 0.06));
     SceneObject box = table;
     box.name = "box";
     box.pose = cup;
     box.shape.size = Vec3(0.25, 0.25, 0.25);
-    const CollisionWorld boxed(chain, {table, box}, &allowed);
-    Tally none;
-    solveAt(chain, boxed, grasp, cup, search, 5, none);
-    std::printf("the cup boxed in: %ld of 5 solved, %.0f ms per call\n", none.solutions, 1000 * none.seconds / 5);
+    const CollisionWorld boxed(chain, {table, box}, &allowed), open(chain, {table}, &allowed);
+    Pose far = cup;
+    far.t.x() -= 2;
+    SkillSolveOptions before = search;
+    before.hopelessDraws = 0;
+    const int calls = 5;
+    auto perCall = [&](const CollisionWorld& world, const Pose& at, const SkillSolveOptions& o, const char* what) {
+        Tally t;
+        solveAt(chain, world, grasp, at, o, calls, t, false);
+        std::printf("%-44s %ld of %d solved, %7.1f ms per call; %s\n", what, t.solutions, calls, 1000 * t.seconds / calls,
+                    mostFrequentReason(t.rejected).c_str());
+        return t.seconds / calls;
+    };
+    const double solvable = perCall(open, cup, search, "solvable (no box), each from the middle:");
+    const double hopeless = perCall(boxed, cup, search, "the cup boxed in:");
+    const double distant = perCall(open, far, search, "the cup 2 m away:");
+    const double searched = perCall(boxed, cup, before, "the cup boxed in, the verdict off:");
+    std::printf("ratio (boxed in / solvable): %.2f; (boxed in, verdict on / off): %.3f; (2 m away / solvable): %.2f\n",
+                hopeless / solvable, hopeless / searched, distant / solvable);
 }
 
 } // namespace
@@ -290,6 +307,6 @@ int main(int argc, char** argv)
                 ratio(h.positions, s.positions, "sampling alone reached none").c_str(),
                 ratio(rate(h), rate(s), "sampling alone solved none").c_str());
     std::printf("ratio (search, warm / cold): solutions per second %s\n", ratio(rate(h), rate(cold), "cold solved none").c_str());
-    reportBoxedIn(chain, table, allowed, grasp, search, side);
+    reportHopeless(chain, table, allowed, grasp, search, side);
     return 0;
 }

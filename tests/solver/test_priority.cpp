@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <random>
 
 using namespace nss;
 
@@ -184,6 +185,84 @@ TEST_F(Ur5, ABlockedOrDistantSkillSaysWhy)
     const PrioritySolution out = solvePrioritised(chain, world, *grasp, far, chain.midpoint(), rng);
     EXPECT_FALSE(out.solved);
     EXPECT_NE(out.reason.find("out of reach"), std::string::npos) << out.reason;
+}
+
+TEST_F(Ur5, ACallThatCannotSucceedSaysWhyWithoutSearching)
+{
+    auto grasp = fitted("grasp.csv", "Cup", "Hand");
+    SceneObject cage;
+    cage.name = "cage";
+    cage.pose = Pose{Mat3::Identity(), Vec3(-0.45, -0.1, 0.1)};
+    cage.shape.kind = LinkShape::Box;
+    cage.shape.size = Vec3(0.4, 0.4, 0.3);
+    const CollisionWorld caged(chain, {cage});
+    // Every grasp puts the hand into the cage: told at once, by name, and no IK or search is tried (the
+    // only reason counted is the verdict, once per pose drawn).
+    const SkillSolution blocked = solveSkillPose(chain, caged, *grasp, cup, chain.midpoint(), rng);
+    EXPECT_FALSE(blocked.solved);
+    EXPECT_TRUE(blocked.hopeless);
+    ASSERT_EQ(blocked.rejected.size(), 1u);
+    EXPECT_EQ(blocked.rejected.begin()->first.rfind("blocked: ", 0), 0u) << blocked.rejected.begin()->first;
+    EXPECT_NE(blocked.rejected.begin()->first.find("- cage)"), std::string::npos) << blocked.rejected.begin()->first;
+    // Asked for ten solutions, it gives up after the first verdict.
+    const SkillSolveRun run = solveSkillPoses(chain, caged, *grasp, cup, 10, 3);
+    EXPECT_TRUE(run.solutions.empty());
+    ASSERT_EQ(run.rejected.size(), 1u);
+    EXPECT_EQ(run.rejected.begin()->second, SkillSolveOptions{}.hopelessDraws);
+    // A cup 3 m away is beyond the arm's reach ball.
+    const CollisionWorld world(chain, {});
+    Pose far = cup;
+    far.t = Vec3(3, 0, 0);
+    const SkillSolution out = solveSkillPose(chain, world, *grasp, far, chain.midpoint(), rng);
+    EXPECT_TRUE(out.hopeless);
+    ASSERT_EQ(out.rejected.size(), 1u);
+    EXPECT_EQ(out.rejected.begin()->first.rfind("out of reach: ", 0), 0u) << out.rejected.begin()->first;
+    // Where the skill can be done, the verdict is "" after the first free draw and the call solves;
+    // with the verdict off, a caged call searches (and fails) as before.
+    Rng draws(1);
+    EXPECT_EQ(hopelessReason(chain, world, *grasp, cup, draws, 512), "");
+    EXPECT_TRUE(solveSkillPose(chain, world, *grasp, cup, chain.midpoint(), rng).solved);
+    SkillSolveOptions searchAnyway;
+    searchAnyway.hopelessDraws = 0;
+    const SkillSolution searched = solveSkillPose(chain, caged, *grasp, cup, chain.midpoint(), rng, searchAnyway);
+    EXPECT_FALSE(searched.solved);
+    EXPECT_FALSE(searched.hopeless);
+    EXPECT_GT(searched.rejected.size(), 1u);
+}
+
+TEST_F(Ur5, TheVerdictsBoundsHoldForEveryJointValue)
+{
+    // The reach ball holds every TCP position the joints give, and is not loose (the sum of the lengths
+    // between the joints is 1.19 m, and the TCP gets 1.03 m from the shoulder, the ball's centre); what the TCP carries meeting an object at
+    // the TCP's pose means the robot meets it at any joint values that put the TCP there.
+    const ReachBall ball = reachBall(chain);
+    EXPECT_EQ(robot.links[size_t(ball.link)].name, "shoulder_link");
+    EXPECT_GT(ball.radius, 1.0);
+    EXPECT_LT(ball.radius, 1.25);
+    SceneObject slab;
+    slab.name = "slab";
+    slab.pose = Pose{Mat3::Identity(), Vec3(-0.3, -0.2, 0.3)};
+    slab.shape.kind = LinkShape::Box;
+    slab.shape.size = Vec3(0.5, 0.5, 0.1);
+    const CollisionWorld world(chain, {slab});
+    double farthest = 0;
+    int carriedHits = 0;
+    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    for (int k = 0; k < 4000; ++k) {
+        Eigen::VectorXd q(chain.dof());
+        for (int j = 0; j < chain.dof(); ++j) q[j] = std::uniform_real_distribution<double>(std::max(lo[j], -M_PI), std::min(hi[j], M_PI))(rng);
+        const Pose tcp = forwardKinematics(chain, q);
+        const double away = (tcp.t - ball.centre).norm();
+        farthest = std::max(farthest, away);
+        ASSERT_LE(away, ball.radius + 1e-9) << q.transpose();
+        if (const auto hit = world.carriedCollision(tcp)) {
+            ++carriedHits;
+            ASSERT_TRUE(world.firstCollision(q).has_value()) << hit->first << " - " << hit->second << " at " << q.transpose();
+            EXPECT_EQ(hit->second, "slab");
+        }
+    }
+    EXPECT_GT(farthest, 0.85 * ball.radius);
+    EXPECT_GT(carriedHits, 20);
 }
 
 TEST_F(Ur5, ClearancesAndTheirGradientsMatchFiniteDifferences)

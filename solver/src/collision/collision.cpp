@@ -33,6 +33,8 @@ struct CollisionWorld::Impl
     std::vector<std::pair<size_t, size_t>> pairs;
     std::vector<size_t> moving;  // pairs (indices into `pairs`) with a part the chain's variables move
     Pose rootToBase;  // the chain's base link in the root frame
+    size_t firstObject = 0;  // parts from here on are scene objects
+    std::vector<std::pair<size_t, Pose>> carried;  // the parts rigid with the TCP, each in the TCP's frame
     std::vector<std::string> warnings;
 
     bool collide(size_t a, size_t b, const std::vector<Pose>& links) const
@@ -113,6 +115,7 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
     for (const auto& o : scene) d->parts.push_back({o.name, -1, o.pose * o.shape.origin, makeGeometry(o.shape, o.name)});
     const std::vector<Pose> links0 = linkPoses(chain, chain.neutral());
     d->rootToBase = links0[size_t(chain.baseLink)];  // the base does not move with the chain
+    d->firstObject = robotParts;
     // The robot's pairs that its collision matrix allows are never checked; all robot-object pairs are.
     // A pair that the chain's variables cannot move against each other (two fingers of a hand the chain
     // carries, a link off the chain and an object) is decided once, here: kept only if it collides (then
@@ -121,6 +124,12 @@ CollisionWorld::CollisionWorld(const KinematicChain& chain, const std::vector<Sc
     const AllowedCollisions& matrix = allowed ? *allowed : basic;
     std::vector<char> moves(m.links.size(), 0);
     for (size_t l = 0; l < m.links.size(); ++l) moves[l] = movesWithChain(chain, int(l));
+    const Pose tcpInverse = (links0[size_t(chain.tipLink)] * chain.tcp).inverse();
+    for (size_t a = 0; a < robotParts; ++a) {
+        const int l = d->parts[a].link;
+        if (moves[size_t(l)] && !movesRelative(chain, l, chain.tipLink))
+            d->carried.push_back({a, tcpInverse * links0[size_t(l)] * d->parts[a].offset});
+    }
     for (size_t a = 0; a < d->parts.size(); ++a)
         for (size_t b = a + 1; b < d->parts.size(); ++b) {
             const Impl::Part &pa = d->parts[a], &pb = d->parts[b];
@@ -177,6 +186,16 @@ std::vector<CollisionWorld::Contact> CollisionWorld::collisions(const Eigen::Vec
         out.push_back(std::move(c));
     }
     return out;
+}
+
+std::optional<std::pair<std::string, std::string>> CollisionWorld::carriedCollision(const Pose& tcp) const
+{
+    const Pose tcpInRoot = d->rootToBase * tcp;
+    for (const auto& [a, inTcp] : d->carried)
+        for (size_t b = d->firstObject; b < d->parts.size(); ++b)
+            if (fclshapes::collide(*d->parts[a].geometry, tcpInRoot * inTcp, *d->parts[b].geometry, d->rootToBase * d->parts[b].offset))
+                return std::pair{d->parts[a].name, d->parts[b].name};
+    return std::nullopt;
 }
 
 size_t CollisionWorld::clearanceCount() const { return d->moving.size(); }

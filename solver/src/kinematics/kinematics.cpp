@@ -1,6 +1,7 @@
 #include "nullspace_studio/kinematics/kinematics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -222,6 +223,39 @@ bool movesRelative(const KinematicChain& c, int a, int b)
     for (int j : upB)
         if (std::find(upA.begin(), upA.end(), j) == upA.end() && drives(j)) return true;
     return false;
+}
+
+ReachBall reachBall(const KinematicChain& c)
+{
+    const RobotModel& m = *c.model;
+    const Eigen::VectorXd q0 = c.neutral();
+    const std::vector<Pose> links = linkPoses(c, q0);
+    const Pose baseInverse = links[size_t(c.baseLink)].inverse();
+    ReachBall ball;
+    double radius = 0;
+    Vec3 last = Vec3::Zero();
+    for (int j : c.joints) {
+        const RobotJoint& joint = m.joints[size_t(j)];
+        if (joint.type == JointType::Fixed || valueOf(c, j, q0).variable < 0) continue;
+        const Vec3 origin = links[size_t(joint.childLink)].t;  // on the joint's axis: a revolute joint keeps it
+        if (ball.link < 0) {
+            ball.link = joint.childLink;
+            ball.centre = baseInverse * origin;
+        } else {
+            radius += (origin - last).norm();
+        }
+        if (joint.type == JointType::Prismatic) {
+            // A mimic joint travels its multiple of its master's range.
+            const RobotJoint& driver = joint.mimic ? m.joints[size_t(joint.mimic->master)] : joint;
+            if (!driver.limits) return ball;  // unbounded travel: the radius stays infinite
+            const double factor = joint.mimic ? std::abs(joint.mimic->multiplier) : 1.0;
+            radius += factor * (driver.limits->upper - driver.limits->lower);
+        }
+        last = origin;
+    }
+    if (ball.link < 0) return ball;  // nothing moves
+    ball.radius = radius + ((links[size_t(c.tipLink)] * c.tcp).t - last).norm();
+    return ball;
 }
 
 Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& c, const Eigen::VectorXd& q,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -32,6 +33,46 @@ std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world
     const PoseResidual res = skill.residual(fixedPose.inverse() * forwardKinematics(chain, q), true);
     if (res.translation > tolerance || res.rotation > tolerance) return "outside the skill's nullspace";
     return "";
+}
+
+std::string hopelessReason(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                           const Pose& fixedPose, Rng& rng, int draws)
+{
+    if (draws <= 0) return "";
+    const ReachBall ball = reachBall(chain);
+    int beyond = 0;
+    double nearest = HUGE_VAL;
+    std::map<std::string, int> blockers;  // "link - object" met, counted
+    for (int k = 0; k < draws; ++k) {
+        const Pose tcp = fixedPose * skill.sample(rng);
+        const double away = (tcp.t - ball.centre).norm();
+        if (away > ball.radius + 1e-6) {
+            ++beyond;
+            nearest = std::min(nearest, away);
+        } else if (const auto hit = world.carriedCollision(tcp)) {
+            ++blockers[hit->first + " - " + hit->second];
+        } else {
+            return "";  // a pose that some joint values may reach
+        }
+    }
+    char text[200];
+    const std::string& centre = chain.model->links[size_t(ball.link)].name;
+    if (beyond == draws) {
+        std::snprintf(text, sizeof text, "out of reach: every pose of the skill lies %.2f m or more from %s; the chain reaches %.2f m from it",
+                      nearest, centre.c_str(), ball.radius);
+        return text;
+    }
+    std::string met;
+    int most = 0;
+    for (const auto& [pair, n] : blockers)
+        if (n > most) {
+            most = n;
+            met = pair;
+        }
+    if (beyond == 0) return "blocked: at every pose of the skill the hand meets the scene (" + met + ")";
+    std::snprintf(text, sizeof text, "no pose of the skill is free: %d of %d drawn beyond the chain's reach, the others meeting the scene (",
+                  beyond, draws);
+    return text + met + ")";
 }
 
 namespace {
@@ -276,6 +317,16 @@ SkillSolution solveSkillPose(const KinematicChain& chain, const CollisionWorld& 
     // From a previous solution, a walk over the set first: where little of the set is reachable, sampled
     // poses mostly fail and a step from a solution rarely does.
     const bool seedSolves = search && rejectionOf(chain, world, skill, fixedPose, seed, o.nullspaceTolerance).empty();
+    // Unless the seed solves, a call that cannot succeed is told apart first; its draws have a seed of their
+    // own, so that they change nothing the solver draws.
+    if (!seedSolves && o.hopelessDraws > 0) {
+        Rng own(0x6e756c6cULL);
+        if (std::string why = hopelessReason(chain, world, skill, fixedPose, own, o.hopelessDraws); !why.empty()) {
+            best.hopeless = true;
+            best.rejected[why] = o.hopelessDraws;
+            return best;
+        }
+    }
     if (seedSolves && o.candidates <= 1 && walkByIk(chain, world, skill, fixedPose, seed, rng, o, best)) return best;
     // Sampled poses (with the search: each followed onto the set when out of reach; without a solution
     // to walk from, `landings` of them), also to gather `candidates` feasible ones to choose the nearest from.
@@ -298,6 +349,7 @@ SkillSolveRun solveSkillPoses(const KinematicChain& chain, const CollisionWorld&
     for (long i = 0; i < count; ++i) {
         SkillSolution s = solveSkillPose(chain, world, skill, fixedPose, from, rng, options);
         for (const auto& [why, n] : s.rejected) run.rejected[why] += n;
+        if (s.hopeless) break;  // so is every other call: the verdict does not depend on the seed
         if (!s.solved) continue;
         from = s.q;
         run.bySearch += s.bySearch;

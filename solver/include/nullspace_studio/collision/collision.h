@@ -61,6 +61,10 @@ public:
         Clearance clearance;
     };
     std::vector<Contact> collisions(const Eigen::VectorXd& q) const;
+    // The first scene object that the parts the TCP carries rigidly (the tip link and the links fixed
+    // to it, fingers at rest) meet when the TCP is at `tcp` (in the base frame), as (link, object): such
+    // a pose is no solution whatever the joints. Costs a few shape checks, no kinematics.
+    std::optional<std::pair<std::string, std::string>> carriedCollision(const Pose& tcp) const;
     size_t clearanceCount() const;  // clearances()'s size
     size_t checkedPairs() const;
     const std::vector<std::string>& warnings() const;  // robot meshes that could not be loaded

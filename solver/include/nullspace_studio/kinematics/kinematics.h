@@ -3,6 +3,7 @@
 #include "nullspace_studio/kinematics/robot_model.h"
 
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,17 @@ bool movesWithChain(const KinematicChain& chain, int link);
 // Whether the chain's variables change the pose of link `b` relative to link `a` (a variable, or a joint
 // mimicking one, lies between them in the tree).
 bool movesRelative(const KinematicChain& chain, int a, int b);
+// A ball that holds every position the TCP can take, whatever the joints: centred on the first moving
+// joint's origin (in the base frame), as wide as the lengths from each moving joint's origin to the next
+// and on to the TCP (which no revolute joint changes) plus every prismatic joint's travel. Infinite
+// when a prismatic joint has no limits. No position outside it can be reached.
+struct ReachBall
+{
+    Vec3 centre = Vec3::Zero();
+    double radius = HUGE_VAL;
+    int link = -1;  // the link the centre is fixed to (the first moving joint's child)
+};
+ReachBall reachBall(const KinematicChain& chain);
 // The linear Jacobian, in the root frame, of a point fixed to `link` (at `pointInRoot` now) for the chain's
 // variables; `links` are linkPoses(chain, q). Zero columns for variables that do not move the link.
 Eigen::Matrix<double, 3, Eigen::Dynamic> pointJacobian(const KinematicChain& chain, const Eigen::VectorXd& q,

@@ -34,12 +34,16 @@ struct SkillSolveOptions
     int landings = 150;  // sampled poses followed onto the set when there is no solution to walk from
     int pushes = 80;
     int pushRounds = 6;
+    // Poses drawn (with a seed of their own) to decide that a call cannot succeed before any IK
+    // (hopelessReason); 0: never decided, every call searches.
+    int hopelessDraws = 512;
 };
 
 struct SkillSolution
 {
     bool solved = false;
     bool bySearch = false;                 // found by the nullspace search, not by a sampled pose's IK
+    bool hopeless = false;                 // no pose of the skill can be solved (hopelessReason, in rejected)
     Eigen::VectorXd q;
     Pose reached;                          // the constrained frame in the fixed frame
     std::map<std::string, long> rejected;  // why sampled poses failed, counted
@@ -53,6 +57,13 @@ inline std::string mostFrequentRejection(const SkillSolution& s) { return mostFr
 // colliding pair, or the reached pose outside the nullspace (translation or rotation above the tolerance).
 std::string rejectionOf(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
                         const Pose& fixedPose, const Eigen::VectorXd& q, double nullspaceTolerance);
+
+// Why no pose of the skill can be a solution whatever the joints ("" when one may be): each of `draws` poses
+// drawn from the set lies beyond the chain's reach (reachBall) or puts the parts the TCP carries into a
+// scene object (carriedCollision). Stops at the first pose that is neither, so a solvable call pays one
+// or a few draws; a call that cannot succeed ends here in milliseconds instead of searching for a second.
+std::string hopelessReason(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill,
+                           const Pose& fixedPose, Rng& rng, int draws);
 
 // A pose of the set (q on it) whose links collide, pushed clear: up to options.pushRounds steps along
 // the colliding pairs' contacts, each followed onto the set by IK (`ik`'s tolerance and time, never
