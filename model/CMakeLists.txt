@@ -31,6 +31,7 @@ add_library(nss_model
   src/fitting/marker_bodies.cpp
   src/fitting/model_selection.cpp
   src/fitting/relative_poses.cpp
+  src/fitting/segment_consensus.cpp
   src/fitting/segment_holds.cpp
   src/fitting/segment_stretches.cpp
   src/fitting/segments.cpp

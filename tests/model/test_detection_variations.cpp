@@ -5,11 +5,17 @@
 // model for all six skills in >= 95% of the variations (the criterion); how many variations have
 // every skill's own precision and recall >= 0.95 too is printed. Seeded; NSS_VARIATIONS sets the count
 // (48; sanitiser builds run a few).
+// The second study has takes of another generator (human_takes.h: a person at a table, in world
+// coordinates) that does what ours never does: rests at a different place and turn each time, 0.15-0.6 m
+// from the object, 0.2-1 s, half or more of all holds; a hand that creeps 1-3 mm/s while it holds; reaches
+// that pause halfway; demonstrations of differing lengths; two takes with different habits pooled. The
+// same bar: the right model for all six skills in >= 95% of the variations, precision and recall >= 0.95.
 #include "nullspace_studio/error.h"
 #include "nullspace_studio/fitting/fit_job.h"
 #include "nullspace_studio/fitting/segments.h"
 #include "nullspace_studio/io/motive_csv.h"
 #include "nullspace_studio/synth/synth.h"
+#include "human_takes.h"
 
 #include <gtest/gtest.h>
 
@@ -133,7 +139,123 @@ Score run(const std::string& skill, const Variation& v, const std::string& dir)
     }
 }
 
+// The second study's habits for variation i: drawn apart from the first study's.
+human::Habits habits(int i, int take)
+{
+    Rng rng(uint64_t(104729 * i + 31 * take + 7));
+    auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    human::Habits h;
+    h.seed = uint64_t(5000 + 17 * i + take);
+    const double rates[4] = {100, 120, 180, 240};
+    h.frameRate = rates[i % 4];  // pooled takes at one rate (a lab records at one)
+    h.demonstrations = int(std::lround(uniform(6, 12)));
+    h.restProbability = i % 3 == 2 ? uniform(0.5, 0.9) : 1.0;
+    h.restNearM = 0.15, h.restFarM = 0.6;
+    h.restMinS = uniform(0.2, 0.5), h.restMaxS = h.restMinS + uniform(0.1, 0.5);
+    h.pauseProbability = i % 4 == 1 ? uniform(0.2, 0.5) : 0.0;
+    h.driftMps = i % 2 ? uniform(0.001, 0.003) : 0.0;
+    h.holdMinS = uniform(0.3, 0.6), h.holdMaxS = h.holdMinS + uniform(0.2, 0.9);
+    h.noiseM = uniform(0.0001, 0.0008), h.noiseRad = uniform(0.05, 0.4) * M_PI / 180;
+    h.firstFrame = int64_t(uniform(1, 3000));
+    return h;
+}
+
+struct HumanRun
+{
+    Score score;
+    std::string text;
+};
+
+// One skill in variation i: one take, or (every fourth) two takes of different habits fitted together.
+HumanRun runHuman(const std::string& skill, int i)
+{
+    const int takes = i % 4 == 3 ? 2 : 1;
+    std::vector<human::Take> made;
+    for (int t = 0; t < takes; ++t) {
+        human::Habits h = habits(i, t);
+        h.demonstrations = std::max(h.demonstrations, int(distinctPosesNeeded(*skillTruth(skill))) + 2);
+        made.push_back(human::perform(skill, h));
+    }
+    HumanRun r;
+    char b[200];
+    const human::Habits h = habits(i, 0);
+    std::snprintf(b, sizeof b, "%3.0f Hz hold %.2f-%.2f s rest %.2f-%.2f s p %.2f pause %.2f drift %.1f mm/s %s", h.frameRate,
+                  h.holdMinS, h.holdMaxS, h.restMinS, h.restMaxS, h.restProbability, h.pauseProbability, h.driftMps * 1000,
+                  takes > 1 ? "2 takes" : "1 take ");
+    r.text = b;
+    std::vector<const Recording*> recs;
+    for (const auto& m : made) recs.push_back(&m.recording);
+    FitRequest req;
+    req.fixed.body = made[0].fixedBody;
+    req.constrained.body = made[0].constrainedBody;
+    req.constrained.offset = {Mat3::Identity(), made[0].point.value_or(Vec3::Zero())};
+    Score& s = r.score;
+    for (const auto& m : made) s.truth += m.segments.size();
+    FitOutcome fit;
+    try {
+        fit = runFit(recs, req);
+    } catch (const std::exception& e) {
+        s.error = e.what();
+        return r;
+    }
+    s.detected = fit.segments.size();
+    std::vector<char> used(fit.segments.size(), 0);
+    for (int t = 0; t < takes; ++t)
+        for (auto [a, z] : made[size_t(t)].segments)
+            for (size_t k = 0; k < fit.segments.size(); ++k) {
+                const FrameRange& f = fit.segments[k];
+                const double inter = double(std::min(z, f.last) - std::max(a, f.first) + 1);
+                if (!used[k] && f.take == t && inter >= 0.5 * double(z - a + 1) && inter >= 0.5 * double(f.last - f.first + 1)) {
+                    used[k] = 1, ++s.matched;
+                    break;
+                }
+            }
+    s.model = fit.best() ? fit.best()->model->name() : "none";
+    s.rightModel = s.model == made[0].model;
+    s.seen = fit.segmentMode + ": " + fit.detection.seen;
+    return r;
+}
+
 } // namespace
+
+TEST(DetectionVariations, PeopleWhoRestAnywhereAndPauseAreReadRightToo)
+{
+    const int count = std::getenv("NSS_VARIATIONS") ? std::max(1, std::atoi(std::getenv("NSS_VARIATIONS"))) : 24;
+    int modelsRight = 0, passed = 0;
+    size_t truth = 0, detected = 0, matched = 0;
+    const char* only = std::getenv("NSS_VARIATION_ONLY");
+    for (int i = only ? std::atoi(only) : 0; i < (only ? std::atoi(only) + 1 : count); ++i) {
+        int right = 0;
+        bool all = true;
+        std::string text;
+        size_t vt = 0, vd = 0, vm = 0;
+        for (const auto& skill : synthSkillNames()) {
+            const HumanRun r = runHuman(skill, i);
+            const Score& s = r.score;
+            text = r.text;
+            truth += s.truth, detected += s.detected, matched += s.matched;
+            vt += s.truth, vd += s.detected, vm += s.matched;
+            right += s.rightModel;
+            all &= s.pass();
+            if (!s.pass())
+                std::printf("%2d %s %-6s %.2f  %.2f  %s%s%s\n", i, r.text.c_str(), skill.c_str(), s.precision(), s.recall(),
+                            s.model.c_str(), s.error.empty() ? "" : ": ", s.error.c_str());
+            if (!s.pass() && std::getenv("NSS_VARIATIONS_VERBOSE")) std::printf("     %s\n", s.seen.c_str());
+        }
+        modelsRight += right == 6;
+        passed += all;
+        std::printf("%2d %s | models %d/6 | precision %.3f recall %.3f\n", i, text.c_str(), right, vd ? double(vm) / double(vd) : 0.0,
+                    vt ? double(vm) / double(vt) : 0.0);
+    }
+    const double precision = double(matched) / double(std::max<size_t>(1, detected));
+    const double recall = double(matched) / double(std::max<size_t>(1, truth));
+    std::printf("people unlike our generator: the right model for all six skills in %d of %d variations; every skill's segments "
+                "too in %d; segments: precision %.3f, recall %.3f (%zu true, %zu found)\n",
+                modelsRight, count, passed, precision, recall, truth, detected);
+    EXPECT_GE(precision, 0.95);
+    EXPECT_GE(recall, 0.95);
+    EXPECT_GE(double(modelsRight), 0.95 * count);
+}
 
 TEST(DetectionVariations, SegmentsAndModelsCarryOverToTakesUnlikeOurDefaults)
 {

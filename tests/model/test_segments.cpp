@@ -4,6 +4,7 @@
 #include "nullspace_studio/fitting/relative_poses.h"
 #include "nullspace_studio/fitting/segments.h"
 #include "nullspace_studio/synth/synth.h"
+#include "human_takes.h"
 
 #include <gtest/gtest.h>
 
@@ -110,6 +111,36 @@ TEST(Segments, HoldsCarriedWithTheObjectCount)
     EXPECT_EQ(d.seg.mode, "dwell");
     ASSERT_EQ(d.seg.ranges.size(), d.take.segments.size()) << d.seg.seen;
     for (const auto& s : d.take.segments) EXPECT_GE(covered(s, d.seg.ranges), 0.95);
+}
+
+// Frames where both the truth and a detected range lie, over the truth's.
+double recallOf(const std::vector<std::pair<int64_t, int64_t>>& truth, const std::vector<FrameRange>& found)
+{
+    int matched = 0;
+    for (const auto& t : truth) matched += covered(t, found) >= 0.5;
+    return truth.empty() ? 0 : double(matched) / double(truth.size());
+}
+
+TEST(Segments, RestsAtADifferentPlaceEachTimeAreLeftOutByConsensus)
+{
+    // The case: after each of ten grasps the hand is put down somewhere else on the table,
+    // 0.15-0.6 m from the cup, turned differently, for 0.3-0.5 s: twenty holds, half of them rests.
+    for (uint64_t seed : {1, 2, 3}) {
+        human::Habits h;
+        h.seed = seed;
+        const human::Take take = human::perform("grasp", h);
+        ASSERT_EQ(take.rests, 11);
+        Recording rec = take.recording;
+        FitRequest req;
+        req.fixed.body = take.fixedBody;
+        req.constrained.body = take.constrainedBody;
+        const FitOutcome fit = runFit({&rec}, req);
+        ASSERT_NE(fit.best(), nullptr) << fit.detection.seen;
+        EXPECT_EQ(fit.best()->model->name(), "cylindrical") << fit.detection.seen;
+        EXPECT_EQ(fit.segments.size(), 10u) << fit.detection.seen;
+        EXPECT_GE(recallOf(take.segments, fit.segments), 0.95) << fit.detection.seen;
+        EXPECT_NE(fit.detection.seen.find("left out as rests"), std::string::npos) << fit.detection.seen;
+    }
 }
 
 TEST(Segments, NothingFoundSaysWhatWasSeenAndWhatToChange)

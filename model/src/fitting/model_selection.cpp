@@ -51,10 +51,10 @@ void robustFit(const std::vector<Item>& items, Fit fit, Score normalisedResidual
 // Residual dimensions the distinct poses offer per geometric parameter: two per parameter for a set
 // with freedom (else a surface through a handful of demonstrations fits by chance), one for a single
 // pose or rotation (one demonstration does define "exactly this").
-bool hasSupport(const NullspaceModel& m, size_t distinct)
+bool hasSupport(const NullspaceModel& m, size_t distinct, bool determinedOnly = false)
 {
-    auto enough = [distinct](int params, int dof, int dims) {
-        return params == 0 || double(distinct) * (dims - dof) >= (dof == 0 ? 1.0 : 2.0) * params;
+    auto enough = [distinct, determinedOnly](int params, int dof, int dims) {
+        return params == 0 || double(distinct) * (dims - dof) >= (dof == 0 || determinedOnly ? 1.0 : 2.0) * params;
     };
     if (auto* p = dynamic_cast<const ProductModel*>(&m))
         return enough(p->translation().parameterCount(), p->translation().dof(), 3) &&
@@ -224,6 +224,13 @@ size_t distinctPosesNeeded(const NullspaceModel& m)
 {
     size_t n = 1;
     while (!hasSupport(m, n) && n < 1000) ++n;
+    return n;
+}
+
+size_t posesToDetermine(const NullspaceModel& m)
+{
+    size_t n = 1;
+    while (!hasSupport(m, n, true) && n < 1000) ++n;
     return n;
 }
 

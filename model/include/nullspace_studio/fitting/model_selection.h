@@ -60,5 +60,8 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
 Json candidateToJson(const CandidateFit& c);
 // How many distinct poses (demonstrations, for a discrete skill) a model needs to be supported.
 size_t distinctPosesNeeded(const NullspaceModel& model);
+// How many poses determine a model's geometry at all (as many constraints as parameters): the size of
+// a minimal sample for a consensus over poses.
+size_t posesToDetermine(const NullspaceModel& model);
 
 } // namespace nss

@@ -42,6 +42,13 @@ struct Hold
 std::vector<Hold> findHolds(const RelativePoses& rel, double frameRate, const TrackingNoise& noise,
                             const SegmentOptions& options);
 
+// A hold that is not a demonstration, and why (the report and the editor's Demonstrations panel say so).
+struct LeftOutHold
+{
+    FrameRange range;
+    std::string why;  // "rest", "too short", "not explained by the model"
+};
+
 struct Segmentation
 {
     std::string mode;                 // "dwell" (discrete skill) or "continuous"
@@ -50,6 +57,7 @@ struct Segmentation
     std::string model;                // continuous: the low-DoF model whose stretch was found
     TrackingNoise noise;
     std::string seen;                 // one line: what the detector saw (holds, rests, the best stretch)
+    std::vector<LeftOutHold> leftOut; // dwell: the holds not taken as demonstrations
 };
 
 // Nothing was found. `seen` says what the take showed; the message ends with what to change in the
@@ -68,8 +76,9 @@ private:
 };
 
 // Discrete skills: holds (from minHoldS, thresholds from the take's own noise, carried or not) at poses
-// that differ between demonstrations; a pose held again and again (a rest) or outside the cluster the
-// other holds form is not a demonstration. Otherwise continuous: the model of 1-2 DoF that explains the
+// that differ between demonstrations, chosen by consensus: the largest set one model of 1-5 DoF explains
+// (detail::holdConsensus); a pose held again and again (a rest) is not a demonstration, nor is a hold the
+// model leaves out (a rest somewhere on the table, a pause on the way). Otherwise continuous: the model of 1-2 DoF that explains the
 // most frames, hypothesised from short windows and grown across demonstrations that differ in a
 // coordinate constant within each (a consensus step), and the stretches it explains. Throws
 // NoDemonstrationsError when neither is found.
@@ -77,6 +86,21 @@ Segmentation detectSegments(const RelativePoses& rel, double frameRate, const Se
                             const SegmentOptions& options = {});
 
 namespace detail {
+// The demonstrations among holds (their mean poses): for each model of 1-5 DoF, the largest set of holds
+// it explains within the thresholds, found as RANSAC finds one with holds as the units (minimal samples
+// fitted in closed form, scored on all holds, the best set refitted); a set counts when it is enough (what
+// the model needs to be supported, and two more than define it) at poses that differ. Of those, the one
+// that describes all the holds in the fewest bits wins (the members by their coordinates, the others as
+// whole poses): a compact set at the object beats rests strewn over the table, and a model that explains
+// only some of the demonstrations loses to one that explains them all. `model` is empty when none counts.
+struct HoldConsensus
+{
+    std::string model;
+    int dof = 0;
+    std::vector<size_t> members;  // indices into the holds given, ascending
+    double bits = 0;              // its description length
+};
+HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptions& selection);
 // The continuous hypothesis and its stretches; mode stays empty when none explains enough frames, and
 // `seen` then says how close the best came.
 // Frames marked in `ignore` (rests) do not count for or against a hypothesis.
