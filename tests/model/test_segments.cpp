@@ -140,6 +140,12 @@ TEST(Segments, RestsAtADifferentPlaceEachTimeAreLeftOutByConsensus)
         EXPECT_EQ(fit.segments.size(), 10u) << fit.detection.seen;
         EXPECT_GE(recallOf(take.segments, fit.segments), 0.95) << fit.detection.seen;
         EXPECT_NE(fit.detection.seen.find("left out as rests"), std::string::npos) << fit.detection.seen;
+        // Each rest is listed with why, for the editor and the report.
+        int rests = 0;
+        for (const LeftOutHold& h : fit.detection.leftOut) rests += h.why == "not explained by the cylindrical model with the others";
+        EXPECT_GE(rests, 9) << fit.detection.seen;
+        const Json report = fitReportJson(fit, req);
+        EXPECT_EQ(report["detection"]["left_out"].size(), fit.detection.leftOut.size());
     }
 }
 

@@ -55,6 +55,8 @@ void dropHoldsOffTheSet(FitOutcome& out, const SelectionOptions& sel)
     Selection again = selectModel(used.poses, sel);
     // Leaving them out must not cost the model its support (too few demonstrations left).
     if (!again.best() || again.best()->model->dof() > model.dof()) return;
+    for (size_t k = 0; k < out.segments.size(); ++k)
+        if (!keepRange[k]) out.detection.leftOut.push_back({out.segments[k], "off the fitted " + model.name() + " set"});
     out.used = std::move(used);
     out.selection = std::move(again);
     out.segments = out.detection.ranges = segments;
@@ -189,8 +191,12 @@ Json fitReportJson(const FitOutcome& o, const FitRequest& req)
             {"constraint_notes", o.inferred.notes},
             {"generalised", generalised},
             {"candidates", candidates}};
+    Json leftOut = Json::array();
+    for (const LeftOutHold& h : o.detection.leftOut)
+        leftOut.push_back({{"take", h.range.take}, {"first", h.range.first}, {"last", h.range.last}, {"why", h.why}});
     if (o.segmentMode != "given")
         report["detection"] = {{"seen", o.detection.seen},
+                               {"left_out", leftOut},
                                {"confidence", o.detection.confidence},
                                {"noise", {{"translation_m", o.detection.noise.translation},
                                           {"rotation_rad", o.detection.noise.rotation}}},
