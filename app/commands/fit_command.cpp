@@ -107,6 +107,7 @@ int runFit(const FitArgs& a)
         p.fixed = a.fixed;
         p.constrained = a.constrained;
         p.segments = out.segments;
+        p.leftOut = out.detection.leftOut;  // what the detection did not take, for the editor's panel
         p.translationMm = sel.maxTranslation * 1000;
         p.rotationDeg = sel.maxRotation * 180 / M_PI;
         p.minInliers = sel.minInlierFraction;

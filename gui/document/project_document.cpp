@@ -63,6 +63,7 @@ void ProjectDocument::clear()
     mFixed.clear();
     mConstrained.clear();
     mSegments.clear();
+    mLeftOut.clear();
     mThresholds = {};
     mSkill.reset();
     mRow = 0;
@@ -133,6 +134,12 @@ void ProjectDocument::setFrames(const QString& fixed, const QString& constrained
     mFixed = fixed;
     mConstrained = constrained;
     emit framesChanged();
+}
+
+void ProjectDocument::setLeftOut(std::vector<LeftOutHold> leftOut)
+{
+    mLeftOut = std::move(leftOut);
+    emit segmentsChanged();
 }
 
 void ProjectDocument::setSegments(const std::vector<FrameRange>& segments)

@@ -60,6 +60,10 @@ public:
     QString fixedFrame() const { return mFixed; }
     QString constrainedFrame() const { return mConstrained; }
     const std::vector<FrameRange>& segments() const { return mSegments; }
+    // The holds the last detection did not take as demonstrations, with why (saved with the project; the
+    // detector's verdict, not an edit: taking one in is a change of the demonstrations).
+    const std::vector<LeftOutHold>& leftOut() const { return mLeftOut; }
+    void setLeftOut(std::vector<LeftOutHold> leftOut);
     Thresholds thresholds() const { return mThresholds; }
     std::shared_ptr<const SkillState> skill() const { return mSkill; }
 
@@ -99,6 +103,7 @@ private:
     std::shared_ptr<const ObjectLibrary> mObjects;
     QString mObjectsPath, mFixed, mConstrained, mFilePath;
     std::vector<FrameRange> mSegments;
+    std::vector<LeftOutHold> mLeftOut;
     Thresholds mThresholds;
     std::shared_ptr<const SkillState> mSkill;
     size_t mRow = 0;

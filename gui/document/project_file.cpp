@@ -35,6 +35,7 @@ Json projectJson(const ProjectDocument& doc, const ViewState& view, const QStrin
     p.fixed = doc.fixedFrame().toStdString();
     p.constrained = doc.constrainedFrame().toStdString();
     p.segments = doc.segments();
+    p.leftOut = doc.leftOut();
     const Thresholds th = doc.thresholds();
     p.translationMm = th.translationMm;
     p.rotationDeg = th.rotationDeg;
@@ -91,6 +92,7 @@ ViewState openProject(ProjectDocument& doc, const QString& path)
     doc.setObjects(objectsPath, objects);
     doc.setFrames(QString::fromStdString(p.fixed), QString::fromStdString(p.constrained));
     doc.setSegments(p.segments);
+    doc.setLeftOut(p.leftOut);
     doc.setThresholds(Thresholds{p.translationMm, p.rotationDeg, p.minInliers, p.minHoldS});
     doc.setSkill(skill);
     doc.undoStack()->clear();

@@ -85,9 +85,32 @@ DemonstrationsPanel::DemonstrationsPanel(ProjectDocument& doc, QWidget* parent) 
     mMessage->setWordWrap(true);
     mMessage->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+    // The holds the detection did not take, and why; double-click or Take In makes one a demonstration.
+    mLeftOutTitle = new QLabel;
+    mLeftOut = new QTableWidget(0, 4);
+    mLeftOut->setHorizontalHeaderLabels({tr("Take"), tr("First"), tr("Last"), tr("Why left out")});
+    mLeftOut->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mLeftOut->horizontalHeader()->setStretchLastSection(true);
+    mLeftOut->verticalHeader()->hide();
+    mLeftOut->setSelectionBehavior(QAbstractItemView::SelectRows);
+    mLeftOut->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    mLeftOut->setToolTip(tr("Holds the detection did not take as demonstrations; double-click one to take it in"));
+    connect(mLeftOut, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
+        mLeftOut->selectRow(row);
+        takeInSelected();
+    });
+    auto* takeIn = new QPushButton(tr("Take In"));
+    takeIn->setToolTip(tr("Make the selected holds demonstrations"));
+    connect(takeIn, &QPushButton::clicked, this, &DemonstrationsPanel::takeInSelected);
+    auto* leftOutButtons = new QHBoxLayout;
+    leftOutButtons->addWidget(mLeftOutTitle, 1);
+    leftOutButtons->addWidget(takeIn);
+
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(mTable, 1);
+    layout->addWidget(mTable, 2);
     layout->addLayout(buttons);
+    layout->addLayout(leftOutButtons);
+    layout->addWidget(mLeftOut, 1);
     layout->addLayout(form);
     layout->addWidget(mMessage);
     for (auto sig : {&ProjectDocument::segmentsChanged, &ProjectDocument::takesChanged, &ProjectDocument::skillChanged,
@@ -133,7 +156,44 @@ void DemonstrationsPanel::refresh()
                         readOnly(i < confidence.size() ? QString::number(confidence[i], 'f', 2) : QStringLiteral("–")));
     }
     mMinHold->setValue(mDoc.thresholds().minHoldS);
+    refreshLeftOut();
     mRefreshing = false;
+}
+
+void DemonstrationsPanel::refreshLeftOut()
+{
+    // The detection's left-out holds that are not demonstrations now (one taken in is not listed).
+    mShownLeftOut.clear();
+    for (const LeftOutHold& h : mDoc.leftOut()) {
+        bool in = false;
+        for (const FrameRange& r : mDoc.segments()) in |= r.take == h.range.take && r.first <= h.range.last && h.range.first <= r.last;
+        if (!in) mShownLeftOut.push_back(h);
+    }
+    mLeftOut->setRowCount(int(mShownLeftOut.size()));
+    mLeftOut->setColumnHidden(0, mDoc.takes().size() < 2);
+    for (size_t i = 0; i < mShownLeftOut.size(); ++i) {
+        const LeftOutHold& h = mShownLeftOut[i];
+        const int row = int(i);
+        mLeftOut->setItem(row, 0, readOnly(QString::number(h.range.take + 1)));
+        mLeftOut->setItem(row, 1, readOnly(QString::number(h.range.first)));
+        mLeftOut->setItem(row, 2, readOnly(QString::number(h.range.last)));
+        auto* why = readOnly(QString::fromStdString(h.why));
+        why->setToolTip(why->text());
+        mLeftOut->setItem(row, 3, why);
+    }
+    mLeftOutTitle->setText(mShownLeftOut.empty() ? tr("Left out: none") : tr("Left out: %n hold(s)", nullptr, int(mShownLeftOut.size())));
+}
+
+void DemonstrationsPanel::takeInSelected()
+{
+    std::set<int> rows;
+    for (const auto& index : mLeftOut->selectionModel()->selectedRows()) rows.insert(index.row());
+    if (rows.empty() && mLeftOut->currentRow() >= 0) rows.insert(mLeftOut->currentRow());
+    if (rows.empty()) return;
+    std::vector<FrameRange> segs = mDoc.segments();
+    for (int row : rows)
+        if (row >= 0 && size_t(row) < mShownLeftOut.size()) segs.push_back(mShownLeftOut[size_t(row)].range);
+    push(std::move(segs), rows.size() == 1 ? tr("Take In Hold") : tr("Take In Holds"));
 }
 
 void DemonstrationsPanel::setDetection(const Segmentation& detection)
@@ -203,8 +263,18 @@ void DemonstrationsPanel::removeSelected()
     if (rows.empty() && mTable->currentRow() >= 0) rows.insert(mTable->currentRow());
     if (rows.empty()) return;
     std::vector<FrameRange> segs;
-    for (size_t i = 0; i < mDoc.segments().size(); ++i)
+    std::vector<LeftOutHold> out = mDoc.leftOut();
+    for (size_t i = 0; i < mDoc.segments().size(); ++i) {
         if (!rows.count(int(i))) segs.push_back(mDoc.segments()[i]);
+        else if (std::none_of(out.begin(), out.end(), [&](const LeftOutHold& h) {
+                     const FrameRange& r = mDoc.segments()[i];
+                     return h.range.take == r.take && h.range.first == r.first && h.range.last == r.last;
+                 }))
+            out.push_back({mDoc.segments()[i], tr("taken out by hand").toStdString()});
+    }
+    // Listed as left out, so that one click takes it back in (the list is the detector's and yours, not
+    // an edit: undoing the removal makes it a demonstration again, and it drops off the list).
+    mDoc.setLeftOut(std::move(out));
     push(std::move(segs), tr("Remove Demonstration"));
 }
 

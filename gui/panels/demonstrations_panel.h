@@ -1,6 +1,8 @@
 #pragma once
 // The demonstrations as frame ranges: typed into the table, added, removed, or pasted in the
-// command line's --frames syntax; each edit is one undo step. Shows each detected one's confidence.
+// command line's --frames syntax; each edit is one undo step. Shows each detected one's confidence,
+// and below them the holds the detection left out, each with why; one click takes one in (or Remove
+// takes a demonstration out, and it is listed there).
 #include "nullspace_studio/fitting/segments.h"
 
 #include <QWidget>
@@ -25,12 +27,14 @@ public:
     QLineEdit* rangesField() const { return mRanges; }
     QDoubleSpinBox* minHold() const { return mMinHold; }
     QLabel* message() const { return mMessage; }
+    QTableWidget* leftOutTable() const { return mLeftOut; }
 
     // Replaces the demonstrations with ranges in --frames syntax ("A-B,C-D", "2:A-B" for the second
     // take). Returns false, with the reason in message(), when the text or a range is not valid.
     bool applyRanges(const QString& text);
     void addRange();         // a second's worth at the playhead, in the first take
-    void removeSelected();
+    void removeSelected();   // out of the demonstrations, into the left-out list ("taken out")
+    void takeInSelected();   // the selected left-out holds become demonstrations (one undo step)
     // The last detection, whose confidences are shown while the demonstrations are still its ranges.
     void setDetection(const Segmentation& detection);
 
@@ -40,12 +44,16 @@ signals:
 private:
     ProjectDocument& mDoc;
     QTableWidget* mTable;
+    QTableWidget* mLeftOut;
+    QLabel* mLeftOutTitle;
+    std::vector<LeftOutHold> mShownLeftOut;  // mLeftOut's rows
     QLineEdit* mRanges;
     QDoubleSpinBox* mMinHold;
     QLabel* mMessage;
     bool mRefreshing = false;
     Segmentation mDetection;
     void refresh();
+    void refreshLeftOut();
     void cellEdited(int row, int column);
     // Checks every range against its take; pushes them as one undo step or says why not.
     bool push(std::vector<FrameRange> segments, const QString& text);

@@ -84,7 +84,10 @@ void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitReque
     request.objects = mDoc.objects();
     auto skill = skillFromFit(outcome, request);
     auto* macro = new QUndoCommand(tr("Fit Skill"));
-    if (mDoc.segments().empty()) setSegmentsCommand(mDoc, outcome->segments, QString(), -1, macro);
+    if (mDoc.segments().empty()) {
+        setSegmentsCommand(mDoc, outcome->segments, QString(), -1, macro);
+        mDoc.setLeftOut(outcome->detection.leftOut);  // what the fit's own detection left out
+    }
     setSkillCommand(mDoc, skill, QString(), -1, macro);
     mDoc.undoStack()->push(macro);
     if (const CandidateFit* best = outcome->best())
@@ -108,6 +111,7 @@ bool MainWindow::detectDemonstrations()
     try {
         const Segmentation found = nss::detectDemonstrations(takes, mDoc.fitRequest());
         mDemosPanel->setDetection(found);
+        mDoc.setLeftOut(found.leftOut);
         mDoc.undoStack()->push(setSegmentsCommand(mDoc, found.ranges, tr("Detect Demonstrations")));
         startFit();
         return true;

@@ -2,6 +2,7 @@
 // open a take, fit, edit a constraint, undo/redo, save/reopen, bad files.
 #include "gui_test_main.h"
 #include "../model/c3d_writer.h"
+#include "../model/human_takes.h"
 
 #include "document/fit_runner.h"
 #include "document/project_file.h"
@@ -107,6 +108,7 @@ private slots:
     void timelineAddsAndRemovesDemonstrations();
     void typedFrameRangesRoundTripThroughAProject();
     void detectionThatFindsNothingChangesNothing();
+    void theHoldsLeftOutAreListedAndTakenInOrOut();
     void aC3dTakeOpensAndItsMarkersMakeARigidBody();
     void theRobotBoxNamesTheRobotDrawn();
     void aSecondTakeIsAddedOrOpenedAlone();
@@ -533,6 +535,63 @@ void TestDocument::detectionThatFindsNothingChangesNothing()
     QVERIFY(w.document().segments().size() >= take.segments.size());
     QVERIFY(w.demonstrationsPanel()->table()->item(0, 4)->text() != QStringLiteral("–"));
     w.fitRunner().wait();
+}
+
+void TestDocument::theHoldsLeftOutAreListedAndTakenInOrOut()
+{
+    // Ten grasps, each followed by a rest somewhere else on the table: Detect takes the grasps and lists
+    // the rests with why; one is taken in and out again (undoable), a demonstration taken out is listed;
+    // the list comes back with the project.
+    QTemporaryDir dir;
+    human::Habits h;
+    h.seed = 2;
+    const human::Take take = human::perform("grasp", h);
+    const QString csv = dir.filePath(QStringLiteral("rests.csv"));
+    writeMotiveCsv(csv.toStdString(), take.recording);
+    const QString path = dir.filePath(QStringLiteral("rests.nssproj"));
+    int listed = 0;
+    {
+        MainWindow w;
+        QVERIFY2(w.openFile(csv, true), qPrintable(w.lastError()));
+        w.document().setFrames(QStringLiteral("Cup"), QStringLiteral("Hand"));
+        QVERIFY(w.detectDemonstrations());
+        w.fitRunner().wait();
+        DemonstrationsPanel* p = w.demonstrationsPanel();
+        QCOMPARE(w.document().segments().size(), size_t(10));
+        QTableWidget* out = p->leftOutTable();
+        listed = out->rowCount();
+        QVERIFY2(listed >= 9, qPrintable(QString::number(listed)));
+        int rests = 0;
+        for (int r = 0; r < listed; ++r) rests += out->item(r, 3)->text().contains(QStringLiteral("not explained by the cylindrical model"));
+        QVERIFY2(rests >= 9, qPrintable(out->item(0, 3)->text()));
+        // Taken in: one more demonstration, one row fewer, one undo step; undone, as it was.
+        const int steps = w.document().undoStack()->count();
+        out->selectRow(0);
+        p->takeInSelected();
+        QCOMPARE(w.document().segments().size(), size_t(11));
+        QCOMPARE(out->rowCount(), listed - 1);
+        QCOMPARE(w.document().undoStack()->count(), steps + 1);
+        w.document().undoStack()->undo();
+        QCOMPARE(w.document().segments().size(), size_t(10));
+        QCOMPARE(out->rowCount(), listed);
+        // A demonstration taken out is listed as such, and a double-click takes it back in.
+        p->table()->selectRow(0);
+        p->removeSelected();
+        QCOMPARE(w.document().segments().size(), size_t(9));
+        QCOMPARE(out->rowCount(), listed + 1);
+        int taken = -1;
+        for (int r = 0; r < out->rowCount(); ++r)
+            if (out->item(r, 3)->text() == QStringLiteral("taken out by hand")) taken = r;
+        QVERIFY(taken >= 0);
+        emit out->cellDoubleClicked(taken, 1);
+        QCOMPARE(w.document().segments().size(), size_t(10));
+        QCOMPARE(out->rowCount(), listed);
+        QVERIFY(w.saveProjectAs(path));
+    }
+    MainWindow w;
+    QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+    QCOMPARE(w.document().segments().size(), size_t(10));
+    QCOMPARE(w.demonstrationsPanel()->leftOutTable()->rowCount(), listed);
 }
 
 void TestDocument::projectRoundTripsThroughSaveAndOpen()

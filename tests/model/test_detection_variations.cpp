@@ -211,6 +211,11 @@ HumanRun runHuman(const std::string& skill, int i)
                 }
             }
     s.model = fit.best() ? fit.best()->model->name() : "none";
+    if (std::getenv("NSS_VARIATION_ONLY"))
+        for (const auto& c : fit.selection.candidates)
+            if (c.inlierFraction > 0.5)
+                std::printf("     %-6s %-22s dof %d inliers %.3f on %zu supported %d accepted %d cost %.1f\n", skill.c_str(),
+                            c.model->name().c_str(), c.model->dof(), c.inlierFraction, c.scoredOn, c.supported, c.accepted, c.cost);
     s.rightModel = s.model == made[0].model;
     s.seen = fit.segmentMode + ": " + fit.detection.seen;
     return r;

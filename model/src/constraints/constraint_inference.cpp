@@ -435,8 +435,10 @@ private:
                     true, gap, gap);
             }
         // The axial range: from a plane of the fixed object across its axis (its bottom, say) to the plane
-        // across the grasp axis through the constrained frame's own origin.
-        GeometryRef fp = planeAcross(Side::Fixed, a, p, "plane across the axis");
+        // across the grasp axis through the constrained frame's own origin. Without an object, the plane
+        // goes through the fixed frame's origin (the foot of it on the axis), not through wherever the fit
+        // put the axis point, so the range reads as heights on the object (a few cm, not -9.3 m).
+        GeometryRef fp = planeAcross(Side::Fixed, a, p - a * (a.dot(p) / a.squaredNorm()), "plane across the axis");
         const Vec3 nf = mC.fixedOffset.inverse().R * fp.geometry.direction, qf = mC.fixedOffset.inverse() * fp.geometry.point;
         const Vec3 cp = R0.transpose() * (p - t0), dc = R0.transpose() * a;
         const double shift = -cp.dot(dc);  // from the axis point to the foot of the frame origin

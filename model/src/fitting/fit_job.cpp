@@ -8,6 +8,7 @@
 #include "nullspace_studio/io/json_util.h"
 #include "nullspace_studio/io/skill_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -22,13 +23,10 @@ std::string fmt(double v, int decimals)
     return b;
 }
 
-// Detected holds that the chosen model does not explain (a pause on the way, not a demonstration) are
-// left out and the model chosen again from the others.
-void dropHoldsOffTheSet(FitOutcome& out, const SelectionOptions& sel)
+// Which detected demonstrations `model` explains (most of their frames within the thresholds).
+std::vector<char> rangesExplained(const NullspaceModel& model, const FitOutcome& out, const SelectionOptions& sel)
 {
-    const NullspaceModel& model = *out.best()->model;
     std::vector<char> keepRange(out.segments.size(), 1);
-    size_t dropped = 0;
     for (size_t k = 0; k < out.segments.size(); ++k) {
         const FrameRange& r = out.segments[k];
         size_t n = 0, in = 0;
@@ -37,8 +35,40 @@ void dropHoldsOffTheSet(FitOutcome& out, const SelectionOptions& sel)
                 auto res = model.residual(out.used.poses[i], false);
                 ++n, in += res.translation <= sel.maxTranslation && res.rotation <= sel.maxRotation;
             }
-        if (2 * in < n) keepRange[k] = 0, ++dropped;
+        if (2 * in < n) keepRange[k] = 0;
     }
+    return keepRange;
+}
+
+// Detected holds that the chosen model does not explain (a pause on the way, not a demonstration) are
+// left out and the model chosen again from the others. But first, of the accepted models the one that
+// explains the most holds is chosen, among those of the chosen one's DoF or, where a consensus chose
+// the holds, of up to its model's DoF (it judged them all: a model that fits the frames a little better,
+// or a helix through seven of nine grasps, may yet miss whole demonstrations the cylinder explains).
+void dropHoldsOffTheSet(FitOutcome& out, const SelectionOptions& sel)
+{
+    auto offCount = [](const std::vector<char>& keep) { return size_t(std::count(keep.begin(), keep.end(), 0)); };
+    std::vector<char> keepRange = rangesExplained(*out.best()->model, out, sel);
+    int dof = out.best()->model->dof();
+    if (!out.detection.model.empty())
+        if (const auto consensus = makeModel(out.detection.model)) dof = std::max(dof, consensus->dof());
+    const size_t first = size_t(out.selection.chosen);
+    size_t most = first;
+    for (size_t c = 0; c < out.selection.candidates.size() && offCount(keepRange) > 0; ++c) {
+        const CandidateFit& other = out.selection.candidates[c];
+        if (c == first || !other.accepted || other.model->dof() > dof) continue;
+        std::vector<char> keep = rangesExplained(*other.model, out, sel);
+        if (offCount(keep) < offCount(keepRange)) most = c, keepRange = std::move(keep);
+    }
+    if (most != first) {
+        chooseCandidate(out.selection, most, out.used.poses, sel);
+        if (!out.best()->accepted) {  // scored on every pose now, it falls short: the first choice stays
+            chooseCandidate(out.selection, first, out.used.poses, sel);
+            keepRange = rangesExplained(*out.best()->model, out, sel);
+        }
+    }
+    const NullspaceModel& model = *out.best()->model;
+    const size_t dropped = offCount(keepRange);
     if (dropped == 0 || out.segments.size() - dropped < 3) return;
     std::vector<FrameRange> segments;
     std::vector<double> confidence;

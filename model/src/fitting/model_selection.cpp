@@ -191,18 +191,25 @@ Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& 
         return a.cost < b.cost;
     });
     for (size_t i = 0; i < sel.candidates.size(); ++i)
-        if (sel.candidates[i].accepted) { sel.chosen = int(i); break; }
-    if (sel.chosen >= 0) {
-        CandidateFit& c = sel.candidates[size_t(sel.chosen)];
-        std::vector<PoseResidual> res(n);
-        for (size_t i = 0; i < n; ++i) res[i] = c.model->residual(samples[i], false);
-        score(c, res, o, sel.distinctPoses, &sel.inliers);
-        std::vector<Pose> in;
-        for (size_t i = 0; i < n; ++i)
-            if (sel.inliers[i]) in.push_back(samples[i]);
-        c.model->setBoundsFrom(in, o.boundsTrim);
-    }
+        if (sel.candidates[i].accepted) {
+            chooseCandidate(sel, i, samples, o);
+            break;
+        }
     return sel;
+}
+
+void chooseCandidate(Selection& sel, size_t index, const std::vector<Pose>& samples, const SelectionOptions& o)
+{
+    sel.chosen = int(index);
+    CandidateFit& c = sel.candidates[index];
+    const size_t n = samples.size();
+    std::vector<PoseResidual> res(n);
+    for (size_t i = 0; i < n; ++i) res[i] = c.model->residual(samples[i], false);
+    score(c, res, o, sel.distinctPoses, &sel.inliers);
+    std::vector<Pose> in;
+    for (size_t i = 0; i < n; ++i)
+        if (sel.inliers[i]) in.push_back(samples[i]);
+    c.model->setBoundsFrom(in, o.boundsTrim);
 }
 
 size_t distinctPoseCount(const std::vector<Pose>& samples, double translation, double rotation)

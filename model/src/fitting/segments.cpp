@@ -175,6 +175,7 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
     }
     if (discrete) {
         out.mode = "dwell";
+        out.model = roles.model;
         std::vector<const Hold*> hs = roles.demonstrations;
         std::sort(hs.begin(), hs.end(), [](const Hold* a, const Hold* b) { return a->first < b->first; });
         for (const Hold* h : hs) {

@@ -16,6 +16,9 @@ Json projectToJson(const ProjectData& p)
     Json takes = Json::array(), segments = Json::array();
     for (const auto& t : p.takes) takes.push_back({{"path", t}});
     for (const auto& s : p.segments) segments.push_back({{"take", s.take}, {"first", s.first}, {"last", s.last}});
+    Json leftOut = Json::array();
+    for (const auto& h : p.leftOut)
+        leftOut.push_back({{"take", h.range.take}, {"first", h.range.first}, {"last", h.range.last}, {"why", h.why}});
     return {{"format", kProjectFormat},
             {"version", kProjectVersion},
             {"takes", takes},
@@ -23,6 +26,7 @@ Json projectToJson(const ProjectData& p)
             {"fixed", p.fixed},
             {"constrained", p.constrained},
             {"segments", segments},
+            {"left_out", leftOut},
             {"thresholds", {{"translation_mm", p.translationMm}, {"rotation_deg", p.rotationDeg}, {"min_inliers", p.minInliers}, {"min_hold_s", p.minHoldS}}},
             {"skill", p.skill},
             {"view", {{"row", p.row}, {"camera", p.camera}, {"robot", p.robot}}}};
@@ -48,6 +52,13 @@ ProjectData projectFromJson(const Json& j, const std::string& file)
             if (r.take < 0 || r.take >= int(p.takes.size()) || r.first > r.last)
                 throw bad("segment " + s.dump() + " names no frames of the project's takes");
             p.segments.push_back(r);
+        }
+        for (const auto& s : j.value("left_out", Json::array())) {  // projects before it have none
+            LeftOutHold h{{s.at("take").get<int>(), s.at("first").get<int64_t>(), s.at("last").get<int64_t>()},
+                          s.at("why").get<std::string>()};
+            if (h.range.take < 0 || h.range.take >= int(p.takes.size()) || h.range.first > h.range.last)
+                throw bad("left_out " + s.dump() + " names no frames of the project's takes");
+            p.leftOut.push_back(std::move(h));
         }
         if (j.contains("thresholds")) {
             const Json& t = j["thresholds"];

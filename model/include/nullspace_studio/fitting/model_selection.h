@@ -57,6 +57,9 @@ struct Selection
 // model's bounds are the extent of its inliers.
 Selection selectModel(const std::vector<Pose>& samples, const SelectionOptions& options = {});
 
+// Makes candidate `index` the chosen one: scored on all the samples, its inliers and bounds set from them.
+void chooseCandidate(Selection& selection, size_t index, const std::vector<Pose>& samples, const SelectionOptions& options);
+
 Json candidateToJson(const CandidateFit& c);
 // How many distinct poses (demonstrations, for a discrete skill) a model needs to be supported.
 size_t distinctPosesNeeded(const NullspaceModel& model);

@@ -54,7 +54,8 @@ struct Segmentation
     std::string mode;                 // "dwell" (discrete skill) or "continuous"
     std::vector<FrameRange> ranges;   // inclusive Frame ranges, per take
     std::vector<double> confidence;   // per range, 0-1: how clearly it is a demonstration
-    std::string model;                // continuous: the low-DoF model whose stretch was found
+    std::string model;                // continuous: the low-DoF model whose stretch was found; dwell: the
+                                      // model whose consensus chose the holds ("" where no consensus did)
     TrackingNoise noise;
     std::string seen;                 // one line: what the detector saw (holds, rests, the best stretch)
     std::vector<LeftOutHold> leftOut; // dwell: the holds not taken as demonstrations

@@ -3,6 +3,7 @@
 // headless commands can write projects (`fit --project`) that the editor opens, and the editor's
 // reader and writer share one definition of the format.
 #include "nullspace_studio/fitting/relative_poses.h"
+#include "nullspace_studio/fitting/segments.h"
 #include "nullspace_studio/io/json_util.h"
 
 #include <string>
@@ -19,6 +20,7 @@ struct ProjectData
     std::string objects;             // "" = none
     std::string fixed, constrained;  // BODY[/GEOMETRY]
     std::vector<FrameRange> segments;
+    std::vector<LeftOutHold> leftOut;  // the holds the last detection did not take, with why
     double translationMm = 8, rotationDeg = 5, minInliers = 0.8;
     double minHoldS = 0.25;  // segment detection's shortest hold
     Json skill;                      // a SKILL.json document, or null
