@@ -32,6 +32,8 @@ struct Habits
     double holdMinS = 0.4, holdMaxS = 1.2;        // discrete skills: how long each demonstration is held
     double noiseM = 0.0003, noiseRad = 0.15 * M_PI / 180;  // tracking noise per body and frame
     double tremorM = 0.0002;                      // a 9 Hz tremor of the hand
+    double carryS = 0;                            // > 0: each demonstration's hold is the pair carried together
+                                                  // this long (lifted, moved 0.3-0.6 m, set down there; not a table)
 };
 
 struct Take
@@ -113,7 +115,7 @@ private:
         return {R, Vec3(at.x(), 0.74 + uniform(0.02, 0.07), at.z())};
     }
 
-    void push(const Pose& p) { mPath.push_back(p); }
+    void push(const Pose& p) { mPath.push_back(p), mFixedPath.push_back(mFixed); }
     // Still for `seconds`, but for the drift and the tremor.
     void stay(const Pose& p, double seconds)
     {
@@ -139,6 +141,27 @@ private:
             }
         }
         mHand = to;
+    }
+
+    // The hand holds the object and carries it: still a moment, lifted and moved along the table for
+    // carryS, set down, still again; the relative pose stays (but for tremor and noise).
+    void carry(const Pose& grip)
+    {
+        const Pose rel = mFixed.inverse() * grip;
+        const Pose from = mFixed;
+        const double angle = uniform(-M_PI, M_PI);
+        Pose to = from;
+        to.t += Vec3(std::cos(angle), 0, std::sin(angle)) * uniform(0.3, 0.6);
+        to.R = rotAxis(Vec3::UnitY(), uniform(-0.6, 0.6)) * from.R;
+        stay(grip, 0.3);
+        for (int i = 1, n = frames(mH.carryS); i <= n; ++i) {
+            const double u = double(i) / n;
+            mFixed = between(from, to, minimumJerk(u));
+            mFixed.t.y() += 0.12 * std::sin(M_PI * u);  // lifted on the way
+            push(mFixed * rel);
+        }
+        mFixed = to;
+        stay(mFixed * rel, 0.3);
     }
 
     void demonstrate()
@@ -185,7 +208,9 @@ private:
         reach(approach, uniform(0.5, 0.9));
         reach(start, uniform(0.4, 0.7));
         const int64_t first = mH.firstFrame + int64_t(mPath.size());
-        if (path.empty()) {
+        if (path.empty() && mH.carryS > 0 && mTake.fixedBody != "Table") {  // nobody carries the table
+            carry(start);
+        } else if (path.empty()) {
             stay(start, uniform(mH.holdMinS, mH.holdMaxS));
         } else {
             for (const Pose& p : path) push(p);
@@ -216,7 +241,7 @@ private:
             rec.frames.push_back(mH.firstFrame + int64_t(i));
             rec.times.push_back(double(rec.frames.back()) / mH.frameRate);
             rec.lines.push_back(long(i) + 8);
-            write(fixed, mFixed);
+            write(fixed, mFixedPath[i]);
             if (lost[i]) {
                 hand.data.insert(hand.data.end(), 7, std::nan(""));
                 continue;
@@ -234,7 +259,8 @@ private:
     std::unique_ptr<NullspaceModel> mTruth;
     Take mTake;
     Pose mFixed, mHand;
-    std::vector<Pose> mPath;  // the constrained body in the world, per frame
+    std::vector<Pose> mPath;       // the constrained body in the world, per frame
+    std::vector<Pose> mFixedPath;  // the fixed body in the world, per frame (it moves when carried)
 };
 
 } // namespace detail

@@ -8,7 +8,8 @@
 // The second study has takes of another generator (human_takes.h: a person at a table, in world
 // coordinates) that does what ours never does: rests at a different place and turn each time, 0.15-0.6 m
 // from the object, 0.2-1 s, half or more of all holds; a hand that creeps 1-3 mm/s while it holds; reaches
-// that pause halfway; demonstrations of differing lengths; two takes with different habits pooled. The
+// that pause halfway; demonstrations of differing lengths; holds while the pair is carried 1-3 s; two
+// takes with different habits pooled. The
 // same bar: the right model for all six skills in >= 95% of the variations, precision and recall >= 0.95.
 #include "nullspace_studio/error.h"
 #include "nullspace_studio/fitting/fit_job.h"
@@ -157,6 +158,7 @@ human::Habits habits(int i, int take)
     h.holdMinS = uniform(0.3, 0.6), h.holdMaxS = h.holdMinS + uniform(0.2, 0.9);
     h.noiseM = uniform(0.0001, 0.0008), h.noiseRad = uniform(0.05, 0.4) * M_PI / 180;
     h.firstFrame = int64_t(uniform(1, 3000));
+    h.carryS = i % 6 == 5 ? uniform(1, 3) : 0;  // the pair carried together during each hold
     return h;
 }
 
@@ -179,9 +181,9 @@ HumanRun runHuman(const std::string& skill, int i)
     HumanRun r;
     char b[200];
     const human::Habits h = habits(i, 0);
-    std::snprintf(b, sizeof b, "%3.0f Hz hold %.2f-%.2f s rest %.2f-%.2f s p %.2f pause %.2f drift %.1f mm/s %s", h.frameRate,
-                  h.holdMinS, h.holdMaxS, h.restMinS, h.restMaxS, h.restProbability, h.pauseProbability, h.driftMps * 1000,
-                  takes > 1 ? "2 takes" : "1 take ");
+    std::snprintf(b, sizeof b, "%3.0f Hz hold %.2f-%.2f s rest %.2f-%.2f s p %.2f pause %.2f drift %.1f mm/s carry %.1f s %s",
+                  h.frameRate, h.holdMinS, h.holdMaxS, h.restMinS, h.restMaxS, h.restProbability, h.pauseProbability,
+                  h.driftMps * 1000, h.carryS, takes > 1 ? "2 takes" : "1 take ");
     r.text = b;
     std::vector<const Recording*> recs;
     for (const auto& m : made) recs.push_back(&m.recording);

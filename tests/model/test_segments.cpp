@@ -149,6 +149,30 @@ TEST(Segments, RestsAtADifferentPlaceEachTimeAreLeftOutByConsensus)
     }
 }
 
+TEST(Segments, AHoldWhileCarryingIsOneDemonstration)
+{
+    // Each grasp of the cup is followed by carrying it 3 s to another place on the table (both bodies
+    // moving, the relative pose still) and a rest of the hand elsewhere: one demonstration per carry,
+    // not a continuous stretch.
+    for (uint64_t seed : {4, 5}) {
+        human::Habits h;
+        h.seed = seed;
+        h.carryS = 3;
+        h.demonstrations = 8;
+        const human::Take take = human::perform("grasp", h);
+        Recording rec = take.recording;
+        FitRequest req;
+        req.fixed.body = take.fixedBody;
+        req.constrained.body = take.constrainedBody;
+        const FitOutcome fit = runFit({&rec}, req);
+        EXPECT_EQ(fit.segmentMode, "dwell") << fit.detection.seen;
+        ASSERT_NE(fit.best(), nullptr) << fit.detection.seen;
+        EXPECT_EQ(fit.best()->model->name(), "cylindrical") << fit.detection.seen;
+        EXPECT_EQ(fit.segments.size(), 8u) << fit.detection.seen;
+        for (const auto& s : take.segments) EXPECT_GE(covered(s, fit.segments), 0.9) << fit.detection.seen;
+    }
+}
+
 TEST(Segments, NothingFoundSaysWhatWasSeenAndWhatToChange)
 {
     SynthOptions o;
