@@ -99,12 +99,12 @@ DemonstrationsPanel::DemonstrationsPanel(ProjectDocument& doc, QWidget* parent) 
         mLeftOut->selectRow(row);
         takeInSelected();
     });
-    auto* takeIn = new QPushButton(tr("Take In"));
-    takeIn->setToolTip(tr("Make the selected holds demonstrations"));
-    connect(takeIn, &QPushButton::clicked, this, &DemonstrationsPanel::takeInSelected);
+    mTakeIn = new QPushButton(tr("Take In"));
+    mTakeIn->setToolTip(tr("Make the selected holds demonstrations"));
+    connect(mTakeIn, &QPushButton::clicked, this, &DemonstrationsPanel::takeInSelected);
     auto* leftOutButtons = new QHBoxLayout;
     leftOutButtons->addWidget(mLeftOutTitle, 1);
-    leftOutButtons->addWidget(takeIn);
+    leftOutButtons->addWidget(mTakeIn);
 
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(mTable, 2);
@@ -182,6 +182,9 @@ void DemonstrationsPanel::refreshLeftOut()
         mLeftOut->setItem(row, 3, why);
     }
     mLeftOutTitle->setText(mShownLeftOut.empty() ? tr("Left out: none") : tr("Left out: %n hold(s)", nullptr, int(mShownLeftOut.size())));
+    // Nothing left out: the title says so, and the list takes no room.
+    mLeftOut->setVisible(!mShownLeftOut.empty());
+    mTakeIn->setVisible(!mShownLeftOut.empty());
 }
 
 void DemonstrationsPanel::takeInSelected()

@@ -12,6 +12,7 @@
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QTableWidget;
 
 namespace nss::gui {
@@ -46,6 +47,7 @@ private:
     QTableWidget* mTable;
     QTableWidget* mLeftOut;
     QLabel* mLeftOutTitle;
+    QPushButton* mTakeIn;
     std::vector<LeftOutHold> mShownLeftOut;  // mLeftOut's rows
     QLineEdit* mRanges;
     QDoubleSpinBox* mMinHold;
