@@ -10,7 +10,7 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export NSS_REQUIRE_GL=1 LIBGL_ALWAYS_SOFTWARE=1
-# The variation study's 24 variations take 35 s in Release, ten times that here: four check the memory.
+# The variation studies (48 and 24 variations) take 75 s and 50 s in Release, ten times that here: four each check the memory.
 export NSS_VARIATIONS=4
 xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build-asan --output-on-failure -j2 \
     -E "package_installs_and_runs|headless_build_links_no_gui|test_gui_"
