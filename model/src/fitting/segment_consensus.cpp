@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <numeric>
 #include <random>
 
@@ -13,6 +14,7 @@ namespace {
 
 struct Explained
 {
+    std::unique_ptr<NullspaceModel> model;  // fitted as it explained them
     std::vector<size_t> members;
     double residual = 0;  // summed squares of the members' residuals, in thresholds
     double distance = 0;  // the members' mean distance from the fixed frame's origin
@@ -69,7 +71,10 @@ Explained consensusOf(NullspaceModel& m, const std::vector<Pose>& holds, const S
         for (size_t k = 0; k < sample; ++k) picked[k] = holds[idx[k]];
         if (!tryFit(picked, false)) return;
         Explained e = explainedBy(m, holds, sel);
-        if (better(e, best)) best = std::move(e);
+        if (better(e, best)) {
+            e.model = m.clone();
+            best = std::move(e);
+        }
     };
     // Every minimal sample when there are at most kTries of them, else kTries drawn at random.
     constexpr double kTries = 300;
@@ -101,6 +106,7 @@ Explained consensusOf(NullspaceModel& m, const std::vector<Pose>& holds, const S
         if (!tryFit(members, true)) break;
         Explained e = explainedBy(m, holds, sel);
         if (!better(e, best)) break;
+        e.model = m.clone();
         best = std::move(e);
     }
     return best;
@@ -151,9 +157,9 @@ HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptio
         if (holds.size() < needed) continue;
         Rng rng(std::hash<std::string>{}(name) ^ 0x5eedULL);
         const Explained e = consensusOf(*m, holds, sel, sample, rng);
-        if (e.members.size() < needed || !differ(holds, e.members, sel)) continue;
+        if (!e.model || e.members.size() < needed || !differ(holds, e.members, sel)) continue;
         // Of the models that explain enough, the one that describes all the holds in the fewest bits.
-        const double cost = descriptionLength(*m, holds, e.members, sel);
+        const double cost = descriptionLength(*e.model, holds, e.members, sel);
         if (cost < cheapest) {
             cheapest = cost;
             out.model = name;
