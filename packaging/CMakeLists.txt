@@ -110,6 +110,14 @@ endforeach()
 # Descriptions: a synopsis, then lines of at most 79 characters and empty lines between paragraphs
 # (CPack indents each by one space and makes empty ones " .", as the control file wants).
 set(CPACK_DEBIAN_APP_PACKAGE_DEPENDS "${_libs}")
+if(NSS_BUILD_EDITOR)
+  set(_holds "This package holds the editor (Qt 5, OpenSceneGraph) and the headless
+commands: info, fit, sample, distance, mesh-fit, solve, sequence, export
+and render.")
+else()
+  set(_holds "This package holds the headless commands (a build without the editor):
+info, fit, sample, distance, mesh-fit, solve, sequence and export.")
+endif()
 set(CPACK_DEBIAN_APP_DESCRIPTION "Learn robot skills from human demonstrations as geometric nullspaces
 Nullspace Studio reads motion-capture takes (OptiTrack Motive CSV, C3D) and
 the CAD or mesh objects the demonstrator handled, fits the relative poses of
@@ -118,9 +126,7 @@ rotation manifolds, coupled subgroups, with model selection), infers the
 geometric constraints the operator inspects and edits, and solves sampled
 poses for a 6-DoF arm or the iCub with collisions and task priorities.
 
-This package holds the editor (Qt 5, OpenSceneGraph) and the headless
-commands: info, fit, sample, distance, mesh-fit, solve, sequence, export
-and render.")
+${_holds}")
 # Qt's own translations (standard buttons and dialogs in German and Chinese) and a CJK font for Chinese.
 if(NSS_BUILD_EDITOR)
   set(CPACK_DEBIAN_APP_PACKAGE_RECOMMENDS "qttranslations5-l10n, fonts-noto-cjk")
