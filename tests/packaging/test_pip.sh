@@ -4,7 +4,8 @@
 # (--system-site-packages), then a wheel built from it (`pip wheel`, reusing the first build) installed into
 # a fresh venv; the whole pytest suite runs against the installed module, from outside the source tree. In a
 # plain venv without NumPy the wheel installs (--no-deps) and imports, and asking for an array says NumPy is
-# missing. Nothing is downloaded (PIP_NO_INDEX).
+# missing; with NumPy in it, pip check passes and a fit, samples and a solve work. Nothing is downloaded
+# (PIP_NO_INDEX).
 # Usage: test_pip.sh SOURCE_DIR BUILD_DIR (the build's executable is what the suite compares with)
 set -eu
 SRC=$1
@@ -61,5 +62,20 @@ try:
     sys.exit(1)
 except ImportError as e:
     assert "numpy" in str(e).lower(), e
+PY
+# NumPy present in the plain venv (Debian's, copied in as a user's own install would be): pip sees it
+# as the requirement met, and the module works with arrays.
+site=$("$T/plain/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+cp -r /usr/lib/python3/dist-packages/numpy /usr/lib/python3/dist-packages/numpy-*info "$site/"
+"$T/plain/bin/pip" check >"$T/check.log" 2>&1 || { cat "$T/check.log"; fail "pip check in the plain venv with NumPy"; }
+(cd "$T" && "$T/plain/bin/python" - "$SRC/resources/demos/grasp.csv" "$SRC/robots/ur5/ur5.urdf" <<'PY') || fail "the module in a plain venv with NumPy"
+import sys
+import nullspace_studio as n
+skill = n.fit(sys.argv[1], fixed="Cup", constrained="Hand")
+assert skill.model == "cylindrical", skill.model
+poses = skill.sample(50, seed=3)
+assert poses.shape == (50, 7) and abs(skill.distance(poses)).max() < 1e-6
+solved = n.solve(skill, sys.argv[2], "base_link", "tool0", [0.3, 0, 0.15, 0.7071068, 0, 0, 0.7071068], count=3, seed=1)
+assert len(solved) >= 1, solved
 PY
 echo "pip OK: $(basename "$wheel")"
