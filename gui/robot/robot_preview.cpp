@@ -215,6 +215,11 @@ void RobotPreview::solve(std::shared_ptr<const NullspaceModel> skill, const Pose
             else previous = s.q;
             out.push_back(r);
             done->store(i + 1);
+            if (s.hopeless) {  // no pose of the skill can be solved here: so is every other, for the same reason
+                out.resize(size_t(count), r);
+                done->store(count);
+                break;
+            }
         }
         (void)model;  // keeps the robot alive while the job runs
         return out;

@@ -1030,6 +1030,24 @@ void TestDocument::theRobotPreviewSolvesTheSkillWhereTheCupIs()
         panel->slider()->setValue(1);
         QCOMPARE(preview.current(), 1);
     }
+    // A box over the cup: no grasp can be solved, and the preview says why for every pose at once.
+    {
+        SceneObject box;
+        box.name = "box";
+        box.pose = *at;
+        box.shape.kind = LinkShape::Box;
+        box.shape.size = Vec3(0.3, 0.3, 0.3);
+        preview.addObstacle(box);
+        QSignalSpy solved(&preview, &RobotPreview::solved);
+        preview.solve(w.document().skill()->nullspace, *at, 10);
+        QVERIFY(solved.wait(60000));
+        QCOMPARE(int(preview.solutions().size()), 10);
+        for (const auto& s : preview.solutions()) {
+            QVERIFY(!s.solved);
+            QVERIFY2(s.reason.startsWith(QStringLiteral("blocked: ")) && s.reason.contains(QStringLiteral("- box)")), qPrintable(s.reason));
+        }
+        preview.clearObstacles();
+    }
     // An edit moves the pose shown into the edited nullspace at once: the grasp band narrowed to 1 cm
     // just above where the hand is now (so the old pose is outside it).
     const auto before = w.document().skill();
