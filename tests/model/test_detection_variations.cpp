@@ -223,13 +223,33 @@ HumanRun runHuman(const std::string& skill, int i)
     return r;
 }
 
+// What a study adds up over its variations, and the bar both studies are held to: segments precision and
+// recall >= 0.95, the right model for all six skills in >= 95% of the variations.
+struct StudyTotals
+{
+    size_t truth = 0, detected = 0, matched = 0;
+    int modelsRight = 0, passed = 0;
+
+    void add(const Score& s) { truth += s.truth, detected += s.detected, matched += s.matched; }
+    void checkTheBar(const char* study, int count) const
+    {
+        const double precision = double(matched) / double(std::max<size_t>(1, detected));
+        const double recall = double(matched) / double(std::max<size_t>(1, truth));
+        std::printf("%sthe right model for all six skills in %d of %d variations; every skill's segments too in %d; "
+                    "segments: precision %.3f, recall %.3f (%zu true, %zu found)\n",
+                    study, modelsRight, count, passed, precision, recall, truth, detected);
+        EXPECT_GE(precision, 0.95);
+        EXPECT_GE(recall, 0.95);
+        EXPECT_GE(double(modelsRight), 0.95 * count);
+    }
+};
+
 } // namespace
 
 TEST(DetectionVariations, PeopleWhoRestAnywhereAndPauseAreReadRightToo)
 {
     const int count = std::getenv("NSS_VARIATIONS") ? std::max(1, std::atoi(std::getenv("NSS_VARIATIONS"))) : 24;
-    int modelsRight = 0, passed = 0;
-    size_t truth = 0, detected = 0, matched = 0;
+    StudyTotals totals;
     const char* only = std::getenv("NSS_VARIATION_ONLY");
     for (int i = only ? std::atoi(only) : 0; i < (only ? std::atoi(only) + 1 : count); ++i) {
         int right = 0;
@@ -240,7 +260,7 @@ TEST(DetectionVariations, PeopleWhoRestAnywhereAndPauseAreReadRightToo)
             const HumanRun r = runHuman(skill, i);
             const Score& s = r.score;
             text = r.text;
-            truth += s.truth, detected += s.detected, matched += s.matched;
+            totals.add(s);
             vt += s.truth, vd += s.detected, vm += s.matched;
             right += s.rightModel;
             all &= s.pass();
@@ -249,19 +269,12 @@ TEST(DetectionVariations, PeopleWhoRestAnywhereAndPauseAreReadRightToo)
                             s.model.c_str(), s.error.empty() ? "" : ": ", s.error.c_str());
             if (!s.pass() && std::getenv("NSS_VARIATIONS_VERBOSE")) std::printf("     %s\n", s.seen.c_str());
         }
-        modelsRight += right == 6;
-        passed += all;
+        totals.modelsRight += right == 6;
+        totals.passed += all;
         std::printf("%2d %s | models %d/6 | precision %.3f recall %.3f\n", i, text.c_str(), right, vd ? double(vm) / double(vd) : 0.0,
                     vt ? double(vm) / double(vt) : 0.0);
     }
-    const double precision = double(matched) / double(std::max<size_t>(1, detected));
-    const double recall = double(matched) / double(std::max<size_t>(1, truth));
-    std::printf("people unlike our generator: the right model for all six skills in %d of %d variations; every skill's segments "
-                "too in %d; segments: precision %.3f, recall %.3f (%zu true, %zu found)\n",
-                modelsRight, count, passed, precision, recall, truth, detected);
-    EXPECT_GE(precision, 0.95);
-    EXPECT_GE(recall, 0.95);
-    EXPECT_GE(double(modelsRight), 0.95 * count);
+    totals.checkTheBar("people unlike our generator: ", count);
 }
 
 TEST(DetectionVariations, SegmentsAndModelsCarryOverToTakesUnlikeOurDefaults)
@@ -269,8 +282,7 @@ TEST(DetectionVariations, SegmentsAndModelsCarryOverToTakesUnlikeOurDefaults)
     const int count = std::getenv("NSS_VARIATIONS") ? std::max(1, std::atoi(std::getenv("NSS_VARIATIONS"))) : 48;
     const auto dir = std::filesystem::temp_directory_path() / ("nss-variations-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
-    int passed = 0, modelsRight = 0;
-    size_t truth = 0, detected = 0, matched = 0;
+    StudyTotals totals;
     std::printf("variation                                                                 skill  P     R     model\n");
     const char* only = std::getenv("NSS_VARIATION_ONLY");  // diagnosing one variation
     for (int i = only ? std::atoi(only) : 0; i < (only ? std::atoi(only) + 1 : count); ++i) {
@@ -280,7 +292,7 @@ TEST(DetectionVariations, SegmentsAndModelsCarryOverToTakesUnlikeOurDefaults)
         size_t vt = 0, vd = 0, vm = 0;
         for (const auto& skill : synthSkillNames()) {
             const Score s = run(skill, v, dir.string());
-            truth += s.truth, detected += s.detected, matched += s.matched;
+            totals.add(s);
             vt += s.truth, vd += s.detected, vm += s.matched;
             right += s.rightModel;
             all &= s.pass();
@@ -289,18 +301,11 @@ TEST(DetectionVariations, SegmentsAndModelsCarryOverToTakesUnlikeOurDefaults)
                             s.model.c_str(), s.error.empty() ? "" : ": ", s.error.c_str());
             if (!s.pass() && std::getenv("NSS_VARIATIONS_VERBOSE")) std::printf("     %s\n", s.seen.c_str());
         }
-        passed += all;
-        modelsRight += right == 6;
+        totals.passed += all;
+        totals.modelsRight += right == 6;
         std::printf("%2d %s | models %d/6 | precision %.3f recall %.3f\n", i, v.text().c_str(), right,
                     vd ? double(vm) / double(vd) : 0.0, vt ? double(vm) / double(vt) : 0.0);
     }
     std::filesystem::remove_all(dir);
-    const double precision = double(matched) / double(std::max<size_t>(1, detected));
-    const double recall = double(matched) / double(std::max<size_t>(1, truth));
-    std::printf("the right model for all six skills in %d of %d variations; every skill's segments too in %d; "
-                "segments: precision %.3f, recall %.3f (%zu true, %zu found)\n",
-                modelsRight, count, passed, precision, recall, truth, detected);
-    EXPECT_GE(precision, 0.95);
-    EXPECT_GE(recall, 0.95);
-    EXPECT_GE(double(modelsRight), 0.95 * count);
+    totals.checkTheBar("", count);
 }

@@ -36,6 +36,17 @@ struct Ur5 : ::testing::Test
     Rng rng{5};
     RobotModel fourAxisModel;  // what fourAxisArm's chain is made of
 
+    // A box of 40 x 40 x 30 cm over the cup: every grasp puts the hand in it.
+    SceneObject cageOverTheCup() const
+    {
+        SceneObject cage;
+        cage.name = "cage";
+        cage.pose = Pose{Mat3::Identity(), Vec3(-0.45, -0.1, 0.1)};
+        cage.shape.kind = LinkShape::Box;
+        cage.shape.size = Vec3(0.4, 0.4, 0.3);
+        return cage;
+    }
+
     // The UR5 with its last two wrist joints fixed where a solution of the whole arm to the skill has
     // them: it reaches a 4-dimensional set of hand poses, so it meets a grasp's nullspace in isolated poses.
     std::optional<KinematicChain> fourAxisArm(const NullspaceModel& skill)
@@ -170,12 +181,7 @@ TEST_F(Ur5, UnderMoveTheCupStaysUprightWhileItFollowsThePush)
 TEST_F(Ur5, ABlockedOrDistantSkillSaysWhy)
 {
     auto grasp = fitted("grasp.csv", "Cup", "Hand");
-    SceneObject cage;
-    cage.name = "cage";
-    cage.pose = Pose{Mat3::Identity(), Vec3(-0.45, -0.1, 0.1)};
-    cage.shape.kind = LinkShape::Box;
-    cage.shape.size = Vec3(0.4, 0.4, 0.3);
-    const CollisionWorld caged(chain, {cage});
+    const CollisionWorld caged(chain, {cageOverTheCup()});
     const PrioritySolution blocked = solvePrioritised(chain, caged, *grasp, cup, chain.midpoint(), rng);
     EXPECT_FALSE(blocked.solved);
     EXPECT_NE(blocked.reason.find("cage"), std::string::npos) << blocked.reason;
@@ -190,12 +196,7 @@ TEST_F(Ur5, ABlockedOrDistantSkillSaysWhy)
 TEST_F(Ur5, ACallThatCannotSucceedSaysWhyWithoutSearching)
 {
     auto grasp = fitted("grasp.csv", "Cup", "Hand");
-    SceneObject cage;
-    cage.name = "cage";
-    cage.pose = Pose{Mat3::Identity(), Vec3(-0.45, -0.1, 0.1)};
-    cage.shape.kind = LinkShape::Box;
-    cage.shape.size = Vec3(0.4, 0.4, 0.3);
-    const CollisionWorld caged(chain, {cage});
+    const CollisionWorld caged(chain, {cageOverTheCup()});
     // Every grasp puts the hand into the cage: told at once, by name, and no IK or search is tried (the
     // only reason counted is the verdict, once per pose drawn).
     const SkillSolution blocked = solveSkillPose(chain, caged, *grasp, cup, chain.midpoint(), rng);

@@ -42,7 +42,7 @@ std::string hopelessReason(const KinematicChain& chain, const CollisionWorld& wo
     const ReachBall ball = reachBall(chain);
     int beyond = 0;
     double nearest = HUGE_VAL;
-    std::map<std::string, int> blockers;  // "link - object" met, counted
+    std::map<std::string, long> blockers;  // "link - object" met, counted
     for (int k = 0; k < draws; ++k) {
         const Pose tcp = fixedPose * skill.sample(rng);
         const double away = (tcp.t - ball.centre).norm();
@@ -62,13 +62,7 @@ std::string hopelessReason(const KinematicChain& chain, const CollisionWorld& wo
                       nearest, centre.c_str(), ball.radius);
         return text;
     }
-    std::string met;
-    int most = 0;
-    for (const auto& [pair, n] : blockers)
-        if (n > most) {
-            most = n;
-            met = pair;
-        }
+    const std::string met = mostFrequentReason(blockers);
     if (beyond == 0) return "blocked: at every pose of the skill the hand meets the scene (" + met + ")";
     std::snprintf(text, sizeof text, "no pose of the skill is free: %d of %d drawn beyond the chain's reach, the others meeting the scene (",
                   beyond, draws);
