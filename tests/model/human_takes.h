@@ -10,6 +10,7 @@
 #include "nullspace_studio/synth/synth.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -44,6 +45,13 @@ struct Take
     std::string model;                                  // the true model's name
     std::vector<std::pair<int64_t, int64_t>> segments;  // Frame ranges of the demonstrations
     int rests = 0, pauses = 0;
+};
+
+// Two hands on one box: the same demonstrations for each hand (fit Box with LeftHand, Box with RightHand).
+struct BoxTake
+{
+    Recording recording;
+    std::vector<std::pair<int64_t, int64_t>> segments;  // Frame ranges of the carries, both hands
 };
 
 namespace detail {
@@ -263,9 +271,119 @@ private:
     std::vector<Pose> mFixedPath;  // the fixed body in the world, per frame (it moves when carried)
 };
 
+// Two hands carry a box: each time both grip its side handles (anywhere along them, the palm facing
+// in), lift it, carry it carryS across the table, set it down, let go and rest somewhere on the table.
+// Per hand the true set is prismatic (along its handle); both hands hold during the same frames.
+class BoxCarrier
+{
+public:
+    explicit BoxCarrier(const Habits& h) : mH(h), mRng(h.seed * 40503ULL + 3) {}
+
+    BoxTake perform()
+    {
+        mBox = {rotAxis(Vec3::UnitY(), uniform(-0.5, 0.5)), Vec3(0.3, 0.84, -0.1)};
+        mHands = {rest(-1), rest(1)};
+        stay(uniform(mH.restMinS, mH.restMaxS));
+        for (int k = 0; k < mH.demonstrations; ++k) {
+            // The grips, in the box: on the handle at x = -+0.2, anywhere along z, the palm facing in.
+            std::array<Pose, 2> grip;
+            for (int side = 0; side < 2; ++side)
+                grip[size_t(side)] = {gripTurn(side), Vec3(side ? 0.2 : -0.2, 0.05, uniform(-0.12, 0.12))};
+            std::array<Pose, 2> above = {mBox * grip[0], mBox * grip[1]};
+            for (auto& p : above) p.t.y() += uniform(0.1, 0.18);
+            reach(above, uniform(0.5, 0.9));
+            reach({mBox * grip[0], mBox * grip[1]}, uniform(0.4, 0.7));
+            const int64_t first = mH.firstFrame + int64_t(mPath.size());
+            stay(0.3);
+            const Pose from = mBox;
+            Pose to = from;
+            const double angle = uniform(-M_PI, M_PI);
+            to.t += Vec3(std::cos(angle), 0, std::sin(angle)) * uniform(0.3, 0.6);
+            to.R = rotAxis(Vec3::UnitY(), uniform(-0.6, 0.6)) * from.R;
+            for (int i = 1, n = frames(mH.carryS); i <= n; ++i) {
+                const double u = double(i) / n;
+                mBox = between(from, to, minimumJerk(u));
+                mBox.t.y() += 0.15 * std::sin(M_PI * u);
+                mHands = {mBox * grip[0], mBox * grip[1]};
+                push();
+            }
+            mBox = to;
+            stay(0.3);
+            mTake.segments.push_back({first, mH.firstFrame + int64_t(mPath.size()) - 1});
+            std::array<Pose, 2> off = mHands;
+            for (auto& p : off) p.t.y() += uniform(0.1, 0.2);
+            reach(off, uniform(0.4, 0.7));
+            reach({rest(-1), rest(1)}, uniform(0.6, 1.0));
+            stay(uniform(mH.restMinS, mH.restMaxS));
+        }
+        record();
+        return std::move(mTake);
+    }
+
+private:
+    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(mRng); }
+    double gauss(double s) { return std::normal_distribution<double>(0, s)(mRng); }
+    Vec3 gaussVec(double s) { return Vec3(gauss(s), gauss(s), gauss(s)); }
+    int frames(double s) const { return std::max(2, int(std::lround(s * mH.frameRate))); }
+    // The palm faces the box: the hand's x axis points in (towards +x for the left hand).
+    static Mat3 gripTurn(int side) { return side ? rotAxis(Vec3::UnitY(), M_PI) * rotAxis(Vec3::UnitX(), 0.3) : rotAxis(Vec3::UnitX(), -0.3); }
+    // A hand put down on its own side of the table, anywhere, turned any way.
+    Pose rest(int side)
+    {
+        const Vec3 at = mBox.t + Vec3(side * uniform(0.25, 0.6), 0, uniform(-0.4, 0.4));
+        const Mat3 R = rotAxis(Vec3::UnitZ(), uniform(-0.8, 0.8)) * rotAxis(Vec3::UnitY(), uniform(-M_PI, M_PI));
+        return {R, Vec3(at.x(), 0.74 + uniform(0.02, 0.06), at.z())};
+    }
+    void push() { mPath.push_back(mHands), mBoxPath.push_back(mBox); }
+    void stay(double seconds)
+    {
+        for (int i = 0, n = frames(seconds); i < n; ++i) push();
+    }
+    void reach(const std::array<Pose, 2>& to, double seconds)
+    {
+        const std::array<Pose, 2> from = mHands;
+        for (int i = 1, n = frames(seconds); i <= n; ++i) {
+            const double u = minimumJerk(double(i) / n);
+            mHands = {between(from[0], to[0], u), between(from[1], to[1], u)};
+            push();
+        }
+    }
+    void record()
+    {
+        Recording& rec = mTake.recording;
+        rec.frameRate = mH.frameRate;
+        BodyTrack box{"Box", "1", "Rigid Body", {}}, left{"LeftHand", "2", "Rigid Body", {}}, right{"RightHand", "3", "Rigid Body", {}};
+        auto write = [&](BodyTrack& b, const Pose& p) {
+            const Quat q(Mat3(expSO3(gaussVec(mH.noiseRad / std::sqrt(3.0))) * p.R));
+            const Vec3 t = p.t + gaussVec(mH.noiseM / std::sqrt(3.0));
+            b.data.insert(b.data.end(), {q.x(), q.y(), q.z(), q.w(), t.x(), t.y(), t.z()});
+        };
+        for (size_t i = 0; i < mPath.size(); ++i) {
+            rec.frames.push_back(mH.firstFrame + int64_t(i));
+            rec.times.push_back(double(rec.frames.back()) / mH.frameRate);
+            rec.lines.push_back(long(i) + 8);
+            write(box, mBoxPath[i]);
+            write(left, mPath[i][0]);
+            write(right, mPath[i][1]);
+        }
+        rec.bodies = {std::move(box), std::move(left), std::move(right)};
+    }
+
+    Habits mH;
+    Rng mRng;
+    BoxTake mTake;
+    Pose mBox;
+    std::array<Pose, 2> mHands;
+    std::vector<std::array<Pose, 2>> mPath;  // both hands in the world, per frame
+    std::vector<Pose> mBoxPath;
+};
+
 } // namespace detail
 
 // One take of `skill` (grasp, place, move, pull, mix, pour) as this person does it.
 inline Take perform(const std::string& skill, const Habits& habits) { return detail::Person(skill, habits).perform(); }
+
+// A box carried with both hands (bodies Box, LeftHand, RightHand), habits.demonstrations times.
+inline BoxTake carryBox(const Habits& habits) { return detail::BoxCarrier(habits).perform(); }
 
 } // namespace nss::human

@@ -148,7 +148,7 @@ human::Habits habits(int i, int take)
     human::Habits h;
     h.seed = uint64_t(5000 + 17 * i + take);
     const double rates[4] = {100, 120, 180, 240};
-    h.frameRate = rates[i % 4];  // pooled takes at one rate (a lab records at one)
+    h.frameRate = rates[(i + take) % 4];  // pooled takes recorded at different rates (240 Hz with 100 Hz)
     h.demonstrations = int(std::lround(uniform(6, 12)));
     h.restProbability = i % 3 == 2 ? uniform(0.5, 0.9) : 1.0;
     h.restNearM = 0.15, h.restFarM = 0.6;
@@ -179,11 +179,11 @@ HumanRun runHuman(const std::string& skill, int i)
         made.push_back(human::perform(skill, h));
     }
     HumanRun r;
-    char b[200];
+    char b[240];
     const human::Habits h = habits(i, 0);
     std::snprintf(b, sizeof b, "%3.0f Hz hold %.2f-%.2f s rest %.2f-%.2f s p %.2f pause %.2f drift %.1f mm/s carry %.1f s %s",
                   h.frameRate, h.holdMinS, h.holdMaxS, h.restMinS, h.restMaxS, h.restProbability, h.pauseProbability,
-                  h.driftMps * 1000, h.carryS, takes > 1 ? "2 takes" : "1 take ");
+                  h.driftMps * 1000, h.carryS, takes > 1 ? ("2 takes, the second at " + std::to_string(int(habits(i, 1).frameRate)) + " Hz").c_str() : "1 take");
     r.text = b;
     std::vector<const Recording*> recs;
     for (const auto& m : made) recs.push_back(&m.recording);

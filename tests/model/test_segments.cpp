@@ -173,6 +173,65 @@ TEST(Segments, AHoldWhileCarryingIsOneDemonstration)
     }
 }
 
+TEST(Segments, TwoHandsCarryingABoxHoldOnceEachPerCarry)
+{
+    // Both hands grip a box's handles, carry it 3 s across the table (box and hands moving, each hand
+    // still relative to the box), let go and rest anywhere: each hand gives one demonstration per
+    // carry, prismatic along its handle, not a continuous stretch.
+    for (uint64_t seed : {6, 7}) {
+        human::Habits h;
+        h.seed = seed;
+        h.carryS = 3;
+        h.demonstrations = 7;
+        const human::BoxTake take = human::carryBox(h);
+        for (const char* hand : {"LeftHand", "RightHand"}) {
+            FitRequest req;
+            req.fixed.body = "Box";
+            req.constrained.body = hand;
+            const FitOutcome fit = runFit({&take.recording}, req);
+            EXPECT_EQ(fit.segmentMode, "dwell") << hand << ": " << fit.detection.seen;
+            ASSERT_NE(fit.best(), nullptr) << hand << ": " << fit.detection.seen;
+            EXPECT_EQ(fit.best()->model->name(), "line×fixed") << hand << ": " << fit.detection.seen;
+            EXPECT_EQ(fit.detection.model, "line×fixed") << hand << ": " << fit.detection.seen;
+            EXPECT_EQ(fit.segments.size(), 7u) << hand << ": " << fit.detection.seen;
+            for (const auto& s : take.segments) EXPECT_GE(covered(s, fit.segments), 0.9) << hand << ": " << fit.detection.seen;
+        }
+    }
+}
+
+TEST(Segments, PooledTakesAtDifferentRatesEachKeepTheirHolds)
+{
+    // Two sessions of grasps, one recorded at 60 Hz and one at 240 Hz, fitted together: every take's
+    // windows, gaps and shortest hold are its own seconds at its own rate (at the faster rate's frames
+    // the slower take's holds would be four times too short to count).
+    std::vector<human::Take> takes;
+    for (double rate : {60.0, 240.0}) {
+        human::Habits h;
+        h.seed = uint64_t(rate);
+        h.frameRate = rate;
+        h.demonstrations = 6;
+        h.holdMinS = 0.35, h.holdMaxS = 0.7;
+        takes.push_back(human::perform("grasp", h));
+    }
+    FitRequest req;
+    req.fixed.body = takes[0].fixedBody;
+    req.constrained.body = takes[0].constrainedBody;
+    const FitOutcome fit = runFit({&takes[0].recording, &takes[1].recording}, req);
+    ASSERT_NE(fit.best(), nullptr) << fit.detection.seen;
+    EXPECT_EQ(fit.best()->model->name(), "cylindrical") << fit.detection.seen;
+    EXPECT_EQ(fit.segments.size(), 12u) << fit.detection.seen;
+    for (int t = 0; t < 2; ++t) {
+        std::vector<FrameRange> mine;
+        for (const auto& r : fit.segments)
+            if (r.take == t) mine.push_back(r);
+        EXPECT_GE(recallOf(takes[size_t(t)].segments, mine), 0.95) << "take " << t + 1 << ": " << fit.detection.seen;
+    }
+    // The relative poses carry each take's rate, through pooling and subsets alike.
+    EXPECT_DOUBLE_EQ(fit.all.rate(0, 0), 60);
+    EXPECT_DOUBLE_EQ(fit.all.rate(1, 0), 240);
+    EXPECT_DOUBLE_EQ(fit.used.rate(1, 0), 240);
+}
+
 TEST(Segments, NothingFoundSaysWhatWasSeenAndWhatToChange)
 {
     SynthOptions o;

@@ -12,11 +12,20 @@ void RelativePoses::append(const RelativePoses& o)
     poses.insert(poses.end(), o.poses.begin(), o.poses.end());
     take.insert(take.end(), o.take.begin(), o.take.end());
     frame.insert(frame.end(), o.frame.begin(), o.frame.end());
+    if (rates.size() < o.rates.size()) rates.resize(o.rates.size(), 0);
+    for (size_t t = 0; t < o.rates.size(); ++t)
+        if (o.rates[t] > 0) rates[t] = o.rates[t];
+}
+
+double RelativePoses::rate(int t, double fallback) const
+{
+    return t >= 0 && size_t(t) < rates.size() && rates[size_t(t)] > 0 ? rates[size_t(t)] : fallback;
 }
 
 RelativePoses RelativePoses::subset(const std::vector<char>& keep) const
 {
     RelativePoses r;
+    r.rates = rates;
     for (size_t i = 0; i < size(); ++i)
         if (keep[i]) {
             r.poses.push_back(poses[i]);
@@ -58,6 +67,7 @@ RelativePoses relativePoses(const Recording& rec, int takeIndex, const std::stri
     }
     if (!any) use.assign(rec.frameCount(), 1);
     RelativePoses out;
+    if (takeIndex >= 0 && rec.frameRate > 0) out.rates.assign(size_t(takeIndex) + 1, 0), out.rates.back() = rec.frameRate;
     const Pose fixedInverse = fixedOffset.inverse();
     for (size_t i = 0; i < rec.frameCount(); ++i) {
         if (!use[i] || !f->valid(i) || !c->valid(i)) continue;

@@ -129,15 +129,49 @@ double descriptionLength(NullspaceModel& m, const std::vector<Pose>& holds, cons
     std::vector<Pose> in;
     for (size_t i : members) in.push_back(holds[i]);
     m.setBoundsFrom(in);
+    // Each coordinate at the resolution of the thresholds where the members are: the step that moves the
+    // pose by one threshold (an angle round a circle of radius r resolves maxTranslation / r, not the
+    // rotation threshold; a slide resolves maxTranslation, a turn maxRotation).
+    const size_t dof = m.coordinates().size();
+    std::vector<double> xi(dof), moved(dof);
+    m.toCoordinates(in.front(), xi.data());
+    const Pose at = m.fromCoordinates(xi.data());
     double each = 0;
-    for (const Coordinate& c : m.coordinates())
-        each += bits(c.fullCircle() ? 2 * M_PI : c.hi - c.lo, c.angle || c.radians ? sel.maxRotation : sel.maxTranslation);
+    for (size_t j = 0; j < dof; ++j) {
+        const Coordinate& c = m.coordinates()[j];
+        constexpr double h = 1e-4;
+        moved = xi, moved[j] += h;
+        const Pose step = m.fromCoordinates(moved.data());
+        const double perUnit = std::max((step.t - at.t).norm() / sel.maxTranslation, rotationAngle(step.R, at.R) / sel.maxRotation) / h;
+        each += bits(c.fullCircle() ? 2 * M_PI : c.hi - c.lo, 1 / std::max(perUnit, 1e-9));
+    }
     Vec3 lo = holds[0].t, hi = holds[0].t;
     for (const Pose& p : holds) lo = lo.cwiseMin(p.t), hi = hi.cwiseMax(p.t);
     double whole = 3 * bits(M_PI, sel.maxRotation);
     for (int a = 0; a < 3; ++a) whole += bits(hi[a] - lo[a], sel.maxTranslation);
     return double(members.size()) * each + double(holds.size() - members.size()) * whole +
            m.parameterCount() * std::log2(double(holds.size()) + 1);
+}
+
+// The set chosen, its model is the simplest that explains every member: the lowest DoF, then the fewest
+// parameters (a nearly straight row of grips is a line, though a wide circle or a thin box of r3 may cost
+// as few bits), so that what the report names is what the fit will find.
+void nameTheSimplest(HoldConsensus& c, const std::vector<Pose>& holds, const SelectionOptions& sel)
+{
+    std::vector<Pose> members;
+    for (size_t i : c.members) members.push_back(holds[i]);
+    int bestParameters = makeModel(c.model, sel.metric)->parameterCount();
+    for (const std::string& name : candidateModelNames()) {
+        std::unique_ptr<NullspaceModel> m = makeModel(name, sel.metric);
+        if (!m || m->dof() < 1 || m->dof() > c.dof || (m->dof() == c.dof && m->parameterCount() >= bestParameters)) continue;
+        try {
+            m->fit(members, true);
+        } catch (const std::exception&) {
+            continue;
+        }
+        if (explainedBy(*m, members, sel).members.size() != members.size()) continue;
+        c.model = name, c.dof = m->dof(), bestParameters = m->parameterCount();
+    }
 }
 
 } // namespace
@@ -168,6 +202,7 @@ HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptio
             out.bits = cost;
         }
     }
+    if (!out.model.empty()) nameTheSimplest(out, holds, sel);
     return out;
 }
 

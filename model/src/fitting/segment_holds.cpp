@@ -49,32 +49,35 @@ TrackingNoise estimateTrackingNoise(const RelativePoses& rel, double rate)
     out.translation = 1.4826 * scale * median(rt);
     out.rotation = 1.4826 * scale * median(rr);
     // Locally: the median residual norm (chi with 3 degrees: median 1.538 sigma) over blocks of a quarter
-    // second and their neighbours.
-    const size_t B = std::max<size_t>(9, size_t(std::lround(0.25 * rate)));
-    const size_t blocks = (n + B - 1) / B;
-    std::vector<float> bt(blocks, 0), br(blocks, 0);
-    for (size_t blk = 0; blk < blocks; ++blk) {
-        std::vector<double> vt, vr;
-        for (size_t i = (blk == 0 ? 0 : (blk - 1) * B); i < std::min(n, (blk + 2) * B); ++i)
-            if (et[i] >= 0) vt.push_back(et[i]), vr.push_back(er[i]);
-        if (vt.size() < 9) continue;
-        bt[blk] = float(scale * median(vt) / 1.538), br[blk] = float(scale * median(vr) / 1.538);
+    // second and their neighbours, within each take at its own rate.
+    out.localTranslation.assign(n, 0), out.localRotation.assign(n, 0);
+    for (size_t s = 0, e = 0; s < n; s = e) {
+        while (e < n && rel.take[e] == rel.take[s]) ++e;
+        const size_t B = std::max<size_t>(9, size_t(std::lround(0.25 * rel.rate(rel.take[s], rate))));
+        const size_t blocks = (e - s + B - 1) / B;
+        for (size_t blk = 0; blk < blocks; ++blk) {
+            std::vector<double> vt, vr;
+            for (size_t i = s + (blk == 0 ? 0 : (blk - 1) * B); i < std::min(e, s + (blk + 2) * B); ++i)
+                if (et[i] >= 0) vt.push_back(et[i]), vr.push_back(er[i]);
+            if (vt.size() < 9) continue;
+            const float t = float(scale * median(vt) / 1.538), r = float(scale * median(vr) / 1.538);
+            for (size_t i = s + blk * B; i < std::min(e, s + (blk + 1) * B); ++i) out.localTranslation[i] = t, out.localRotation[i] = r;
+        }
     }
-    out.localTranslation.resize(n), out.localRotation.resize(n);
-    for (size_t i = 0; i < n; ++i) out.localTranslation[i] = bt[i / B], out.localRotation[i] = br[i / B];
     return out;
 }
 
 namespace detail {
 
 std::vector<std::pair<size_t, size_t>> markedRuns(const RelativePoses& rel, const std::vector<char>& mark,
-                                                  int64_t maxGap, int64_t maxGapAny)
+                                                  double maxGapS, double frameRate, int64_t maxGapAny)
 {
     std::vector<std::pair<size_t, size_t>> out;
     size_t i = 0;
     while (i < rel.size()) {
         if (!mark[i]) { ++i; continue; }
         size_t j = i;
+        const int64_t maxGap = std::llround(maxGapS * rel.rate(rel.take[i], frameRate));
         for (size_t k = i + 1; k < rel.size(); ++k) {
             if (rel.take[k] != rel.take[j]) break;
             const int64_t gap = rel.frame[k] - rel.frame[j] - 1;
@@ -92,7 +95,9 @@ std::vector<std::pair<size_t, size_t>> markedRuns(const RelativePoses& rel, cons
 std::vector<Hold> findHolds(const RelativePoses& rel, double rate, const TrackingNoise& noise, const SegmentOptions& o)
 {
     const size_t n = rel.size();
-    const int64_t W = std::max<int64_t>(5, std::llround(o.stillWindowS * rate));
+    // Windows and gaps in frames of the take at hand (pooled takes may have different rates).
+    auto windowAt = [&](size_t i) { return std::max<int64_t>(5, std::llround(o.stillWindowS * rel.rate(rel.take[i], rate))); };
+    auto maxGapAt = [&](size_t i) { return std::llround(o.maxGapS * rel.rate(rel.take[i], rate)); };
     // A window is still while the mean square spread of its poses stays within stillness^2 times the
     // noise's (three axes each), the noise where it is or, if less, the take's; the sums over windows come
     // from prefix sums, so every window is O(1).
@@ -117,10 +122,10 @@ std::vector<Hold> findHolds(const RelativePoses& rel, double rate, const Trackin
     };
     // A window: W tracked frames, across occlusion gaps up to maxGapS (a hold of 0.3 s with a gap in
     // it is still one), or at a take's end at least 60% of W over W frames.
-    const int64_t maxGap = std::llround(o.maxGapS * rate);
     std::vector<char> covered(n, 0);
     size_t b = 0;
     for (size_t a = 0; a < n; ++a) {
+        const int64_t W = windowAt(a), maxGap = maxGapAt(a);
         b = std::max(b, a);
         while (b + 1 < n && rel.take[b + 1] == rel.take[a] && b + 1 - a < size_t(W) && rel.frame[b + 1] - rel.frame[a] < W + maxGap) ++b;
         while (b > a && (rel.take[b] != rel.take[a] || rel.frame[b] - rel.frame[a] >= W + maxGap)) --b;
@@ -131,7 +136,7 @@ std::vector<Hold> findHolds(const RelativePoses& rel, double rate, const Trackin
         if (st <= c2 * sT * sT && sr <= c2 * sR * sR) std::fill(covered.begin() + long(a), covered.begin() + long(b) + 1, 1);
     }
     std::vector<Hold> holds;
-    for (auto [a, z] : detail::markedRuns(rel, covered, std::llround(o.maxGapS * rate))) {
+    for (auto [a, z] : detail::markedRuns(rel, covered, o.maxGapS, rate)) {
         // A window may reach a few frames into the approach or the retreat; frames at the ends that
         // lie beyond the noise of the hold's mean pose are not the hold.
         const size_t mid = (a + z) / 2;
@@ -147,10 +152,10 @@ std::vector<Hold> findHolds(const RelativePoses& rel, double rate, const Trackin
             while (z > a && beyond(a)) ++a;
             while (z > a && beyond(z)) --z;
         }
-        if (rel.frame[z] - rel.frame[a] + 1 < W / 2) continue;  // what is left is not still for a window's while
+        if (rel.frame[z] - rel.frame[a] + 1 < windowAt(a) / 2) continue;  // what is left is not still for a window's while
         Hold h;
         h.first = a, h.last = z;
-        h.seconds = double(rel.frame[z] - rel.frame[a] + 1) / rate;
+        h.seconds = double(rel.frame[z] - rel.frame[a] + 1) / rel.rate(rel.take[a], rate);
         const double m = double(z - a + 1);
         std::vector<Mat3> Rs;
         for (size_t k = a; k <= z; ++k) Rs.push_back(rel.poses[k].R);

@@ -46,10 +46,11 @@ Segmentation detectStretches(const RelativePoses& rel, double rate, const Select
     };
 
     // Windows of hypothesisWindowS (at most ~48, spread over the takes).
-    const int64_t win = std::max<int64_t>(8, int64_t(o.hypothesisWindowS * rate));
+    auto windowAt = [&](size_t i) { return std::max<int64_t>(8, int64_t(o.hypothesisWindowS * rel.rate(rel.take[i], rate))); };
     std::vector<std::vector<Pose>> windows;
-    const size_t stride = std::max<size_t>(size_t(win / 2), rel.size() / 48);
+    const size_t stride = std::max<size_t>(size_t(windowAt(0) / 2), rel.size() / 48);
     for (size_t start = 0; start < rel.size(); start += stride) {
+        const int64_t win = windowAt(start);
         std::vector<Pose> w;
         for (size_t k = start; k < rel.size() && rel.take[k] == rel.take[start] && rel.frame[k] - rel.frame[start] < win; ++k)
             w.push_back(rel.poses[k]);
@@ -113,16 +114,16 @@ Segmentation detectStretches(const RelativePoses& rel, double rate, const Select
     }
     std::vector<char> mark(rel.size());
     for (size_t i = 0; i < rel.size(); ++i) mark[i] = explains(*best.model, rel.poses[i], sel);
-    for (auto [a, b] : markedRuns(rel, mark, std::llround(o.maxGapS * rate), 5)) {
-        const double span = double(rel.frame[b] - rel.frame[a] + 1);
-        if (span < o.minStretchS * rate) continue;
+    for (auto [a, b] : markedRuns(rel, mark, o.maxGapS, rate, 5)) {
+        const double span = double(rel.frame[b] - rel.frame[a] + 1), takeRate = rel.rate(rel.take[a], rate);
+        if (span < o.minStretchS * takeRate) continue;
         size_t in = 0;
         std::vector<Pose> run;
         for (size_t k = a; k <= b; ++k) in += mark[k], run.push_back(rel.poses[k]);
         if (!moving(run)) continue;  // a rest that happens to lie on the set is not a demonstration
         out.ranges.push_back({rel.take[a], rel.frame[a], rel.frame[b]});
         // Frames explained over frames spanned (gaps lower it), and short stretches less sure.
-        out.confidence.push_back(std::min(1.0, double(in) / span * 1.05) * std::min(1.0, span / (2 * o.minStretchS * rate)));
+        out.confidence.push_back(std::min(1.0, double(in) / span * 1.05) * std::min(1.0, span / (2 * o.minStretchS * takeRate)));
     }
     char b[160];
     std::snprintf(b, sizeof b, "%zu stretch%s that a %s model explains", out.ranges.size(), out.ranges.size() == 1 ? "" : "es",

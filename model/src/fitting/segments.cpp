@@ -39,7 +39,7 @@ struct HoldRoles
 // or a rest is reached and left again (approach and retreat on the same side).
 bool passesThrough(const RelativePoses& rel, const Hold& h, double rate)
 {
-    const int64_t span = std::max<int64_t>(2, std::llround(0.2 * rate));
+    const int64_t span = std::max<int64_t>(2, std::llround(0.2 * rel.rate(rel.take[h.first], rate)));
     auto at = [&](size_t from, int step) -> const Pose* {
         for (long i = long(from); i >= 0 && i < long(rel.size()) && rel.take[size_t(i)] == rel.take[from]; i += step)
             if (std::abs(rel.frame[size_t(i)] - rel.frame[from]) >= span) return &rel.poses[size_t(i)];
@@ -80,6 +80,18 @@ HoldRoles classify(const RelativePoses& rel, double rate, const std::vector<Hold
         std::vector<char> in(rest.size(), 0);
         for (size_t i : consensus.members) in[i] = 1;
         for (size_t i = 0; i < rest.size(); ++i) (in[i] ? out.demonstrations : out.unexplained).push_back(rest[i]);
+        // A pose held again and again is a rest only as a tie-breaker: grips that happen to fall on one
+        // spot of the set the others span are demonstrations too.
+        std::vector<Pose> members;
+        for (const Hold* h : out.demonstrations) members.push_back(h->mean);
+        std::unique_ptr<NullspaceModel> m = makeModel(consensus.model, sel.metric);
+        m->fit(members, true);
+        std::vector<const Hold*> repeated;
+        for (const Hold* h : out.repeated) {
+            const PoseResidual r = m->residual(h->mean, false);
+            (r.translation <= sel.maxTranslation && r.rotation <= sel.maxRotation ? out.demonstrations : repeated).push_back(h);
+        }
+        out.repeated = repeated;
         return out;
     }
     std::vector<double> xs[3], d;
@@ -157,17 +169,19 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
     if (discrete && !stretches.mode.empty()) {
         // Both readings fit. Holds are the skill unless the stretches move along the set for longer
         // than the holds last (a stroke's ends can be still for a moment too).
-        const int64_t margin = std::llround(0.15 * rate);
-        int64_t holdFrames = 0, movingFrames = 0;
-        for (const Hold* h : roles.demonstrations) holdFrames += rel.frame[h->last] - rel.frame[h->first] + 1;
-        for (const auto& r : stretches.ranges)
+        double holdSeconds = 0, movingSeconds = 0;
+        for (const Hold* h : roles.demonstrations) holdSeconds += h->seconds;
+        for (const auto& r : stretches.ranges) {
+            const double takeRate = rel.rate(r.take, rate);
+            const int64_t margin = std::llround(0.15 * takeRate);
             for (int64_t f = r.first; f <= r.last; ++f) {
                 bool nearHold = false;
                 for (const auto& h : holds)
                     nearHold |= rel.take[h.first] == r.take && f >= rel.frame[h.first] - margin && f <= rel.frame[h.last] + margin;
-                movingFrames += !nearHold;
+                if (!nearHold) movingSeconds += 1 / takeRate;
             }
-        if (movingFrames > holdFrames) {
+        }
+        if (movingSeconds > holdSeconds) {
             stretches.noise = out.noise;
             stretches.seen = seen + "; " + stretches.seen;
             return stretches;
@@ -189,7 +203,11 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
         leave(roles.repeated, "rest: a pose held again and again");
         leave(roles.outside, "rest: away from where the others are");
         leave(roles.unexplained, "not explained by the " + roles.model + " model with the others");
-        leave(roles.shorter, "too short");
+        // Stills of under half a hold's length are the hand slowing down, not holds anyone would take in.
+        std::vector<const Hold*> nearlyLongEnough;
+        for (const Hold* h : roles.shorter)
+            if (h->seconds >= 0.5 * o.minHoldS) nearlyLongEnough.push_back(h);
+        leave(nearlyLongEnough, "too short");
         leave(roles.passing, "a pause on the way");
         std::sort(out.leftOut.begin(), out.leftOut.end(), [](const LeftOutHold& a, const LeftOutHold& b) {
             return std::tie(a.range.take, a.range.first) < std::tie(b.range.take, b.range.first);

@@ -20,7 +20,10 @@ struct RelativePoses
     std::vector<Pose> poses;
     std::vector<int> take;         // which take each pose came from
     std::vector<int64_t> frame;    // its Frame number
+    std::vector<double> rates;     // frames per second of each take (by take index; 0 or absent: unknown)
     size_t size() const { return poses.size(); }
+    // Take `t`'s frame rate, or `fallback` where the poses do not know it (pooled takes may differ).
+    double rate(int t, double fallback) const;
     void append(const RelativePoses& o);
     RelativePoses subset(const std::vector<char>& keep) const;
 };

@@ -1,5 +1,7 @@
 #pragma once
-// Finding where in a take the skill is performed, when the operator gives no frame ranges.
+// Finding where in a take the skill is performed, when the operator gives no frame ranges. Durations are
+// in seconds and become frames at each take's own rate (RelativePoses::rates; pooled takes may differ);
+// the `frameRate` arguments stand in for takes whose rate the poses do not carry.
 #include "nullspace_studio/error.h"
 #include "nullspace_studio/fitting/model_selection.h"
 #include "nullspace_studio/fitting/relative_poses.h"
@@ -107,10 +109,11 @@ HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptio
 // Frames marked in `ignore` (rests) do not count for or against a hypothesis.
 Segmentation detectStretches(const RelativePoses& rel, double frameRate, const SelectionOptions& selection,
                              const SegmentOptions& options, const std::vector<char>& ignore = {});
-// Runs of marked poses, consecutive in one take; only untracked gaps up to maxGap frames are bridged
-// (maxGapAny: any gap, tracked or not, up to that many frames).
+// Runs of marked poses, consecutive in one take; only untracked gaps up to maxGapS seconds (at the take's
+// rate, frameRate where the poses do not know it) are bridged (maxGapAny: any gap, tracked or not, up to
+// that many frames).
 std::vector<std::pair<size_t, size_t>> markedRuns(const RelativePoses& rel, const std::vector<char>& mark,
-                                                  int64_t maxGap, int64_t maxGapAny = 0);
+                                                  double maxGapS, double frameRate, int64_t maxGapAny = 0);
 } // namespace detail
 
 } // namespace nss
