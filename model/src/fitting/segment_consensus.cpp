@@ -43,15 +43,6 @@ bool better(const Explained& a, const Explained& b)
     return a.residual < b.residual;
 }
 
-bool differ(const std::vector<Pose>& holds, const std::vector<size_t>& members, const SelectionOptions& sel)
-{
-    for (size_t a : members)
-        for (size_t b : members)
-            if ((holds[a].t - holds[b].t).norm() > sel.maxTranslation || rotationAngle(holds[a].R, holds[b].R) > sel.maxRotation)
-                return true;
-    return false;
-}
-
 // The largest set of holds `m` explains: from minimal samples (every one when there are few, else drawn),
 // each fitted in closed form and scored on all holds; the best set refitted until it stops growing.
 Explained consensusOf(NullspaceModel& m, const std::vector<Pose>& holds, const SelectionOptions& sel, size_t sample, Rng& rng)
@@ -176,6 +167,15 @@ void nameTheSimplest(HoldConsensus& c, const std::vector<Pose>& holds, const Sel
 
 } // namespace
 
+bool posesDiffer(const std::vector<Pose>& poses, const SelectionOptions& sel)
+{
+    for (size_t a = 0; a < poses.size(); ++a)
+        for (size_t b = a + 1; b < poses.size(); ++b)
+            if ((poses[a].t - poses[b].t).norm() > sel.maxTranslation || rotationAngle(poses[a].R, poses[b].R) > sel.maxRotation)
+                return true;
+    return false;
+}
+
 HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptions& sel)
 {
     HoldConsensus out;
@@ -191,7 +191,10 @@ HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptio
         if (holds.size() < needed) continue;
         Rng rng(std::hash<std::string>{}(name) ^ 0x5eedULL);
         const Explained e = consensusOf(*m, holds, sel, sample, rng);
-        if (!e.model || e.members.size() < needed || !differ(holds, e.members, sel)) continue;
+        if (!e.model || e.members.size() < needed) continue;
+        std::vector<Pose> members;
+        for (size_t i : e.members) members.push_back(holds[i]);
+        if (!posesDiffer(members, sel)) continue;
         // Of the models that explain enough, the one that describes all the holds in the fewest bits.
         const double cost = descriptionLength(*e.model, holds, e.members, sel);
         if (cost < cheapest) {

@@ -110,20 +110,6 @@ HoldRoles classify(const RelativePoses& rel, double rate, const std::vector<Hold
     return out;
 }
 
-// Do the demonstration holds differ from one another (more than the thresholds of one pose)?
-bool differ(const std::vector<const Hold*>& hs, const SelectionOptions& sel)
-{
-    Vec3 c = Vec3::Zero();
-    std::vector<Mat3> Rs;
-    for (const Hold* h : hs) c += h->mean.t, Rs.push_back(h->mean.R);
-    c /= double(hs.size());
-    const Mat3 Rm = meanRotation(Rs.data(), Rs.size());
-    double spreadT = 0, spreadR = 0;
-    for (const Hold* h : hs)
-        spreadT = std::max(spreadT, (h->mean.t - c).norm()), spreadR = std::max(spreadR, rotationAngle(h->mean.R, Rm));
-    return spreadT > sel.maxTranslation || spreadR > sel.maxRotation;
-}
-
 // A hold's confidence: long enough by a margin, and still well within the noise.
 double holdConfidence(const Hold& h, const SegmentOptions& o)
 {
@@ -158,7 +144,9 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
         add(holdsText(roles.shorter, "still") + ", shorter than the " + seconds(o.minHoldS, o.minHoldS) + " a hold needs");
     if (holds.empty()) add("no holds");
 
-    const bool discrete = roles.demonstrations.size() >= 3 && differ(roles.demonstrations, sel);
+    std::vector<Pose> demonstrated;
+    for (const Hold* h : roles.demonstrations) demonstrated.push_back(h->mean);
+    const bool discrete = demonstrated.size() >= 3 && detail::posesDiffer(demonstrated, sel);
     // Poses held again and again (rests, or the top of every pour) count neither for nor against a
     // continuous hypothesis: it is judged by how it moves.
     std::vector<char> rests(rel.size(), 0);

@@ -104,6 +104,9 @@ struct HoldConsensus
     double bits = 0;              // its description length
 };
 HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptions& selection);
+// Do some two of the poses differ by more than the thresholds of one pose (demonstrations of a discrete
+// skill must; the same pose again and again is no set)?
+bool posesDiffer(const std::vector<Pose>& poses, const SelectionOptions& selection);
 // The continuous hypothesis and its stretches; mode stays empty when none explains enough frames, and
 // `seen` then says how close the best came.
 // Frames marked in `ignore` (rests) do not count for or against a hypothesis.
