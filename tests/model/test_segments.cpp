@@ -232,6 +232,27 @@ TEST(Segments, PooledTakesAtDifferentRatesEachKeepTheirHolds)
     EXPECT_DOUBLE_EQ(fit.used.rate(1, 0), 240);
 }
 
+TEST(Segments, OneOrTwoDemonstrationsAloneAreTheDemonstrations)
+{
+    // A take of a single grasp, or of two, with nothing else held: its holds are the demonstrations
+    // (too few to tell a low-DoF set: the fit says what they support), not a stretch of the approach.
+    for (int n : {1, 2}) {
+        human::Habits h;
+        h.seed = uint64_t(20 + n);
+        h.demonstrations = n;
+        h.restProbability = 0;
+        const human::Take take = human::perform("grasp", h);
+        FitRequest req;
+        req.fixed.body = take.fixedBody;
+        req.constrained.body = take.constrainedBody;
+        const FitOutcome fit = runFit({&take.recording}, req);
+        EXPECT_EQ(fit.segmentMode, "dwell") << n << ": " << fit.detection.seen;
+        ASSERT_EQ(fit.segments.size(), size_t(n)) << fit.detection.seen;
+        for (const auto& s : take.segments) EXPECT_GE(covered(s, fit.segments), 0.9) << n << ": " << fit.detection.seen;
+        EXPECT_NE(fit.best(), nullptr) << fit.detection.seen;
+    }
+}
+
 TEST(Segments, NothingFoundSaysWhatWasSeenAndWhatToChange)
 {
     SynthOptions o;

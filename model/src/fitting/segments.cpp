@@ -146,7 +146,10 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
 
     std::vector<Pose> demonstrated;
     for (const Hold* h : roles.demonstrations) demonstrated.push_back(h->mean);
-    const bool discrete = demonstrated.size() >= 3 && detail::posesDiffer(demonstrated, sel);
+    // One or two holds with nothing else held in the take are demonstrations too (a take of a single
+    // grasp), unless a continuous reading moves for longer than they last (below).
+    const bool onlyThese = roles.repeated.empty() && roles.unexplained.empty() && roles.outside.empty();
+    const bool discrete = demonstrated.size() >= 3 ? detail::posesDiffer(demonstrated, sel) : !demonstrated.empty() && onlyThese;
     // Poses held again and again (rests, or the top of every pour) count neither for nor against a
     // continuous hypothesis: it is judged by how it moves.
     std::vector<char> rests(rel.size(), 0);
