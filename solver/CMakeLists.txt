@@ -17,6 +17,7 @@ add_library(nss_solver
   src/skills/task_sequence.cpp
   src/export/skill_export.cpp
   src/export/skill_export_regions.cpp
+  src/export/task_space_region.cpp
 )
 target_include_directories(nss_solver
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -383,14 +383,33 @@ std::vector<double> yamlNumbers(const std::string& text, const std::string& key,
     return v;
 }
 
-nss::Pose poseOf(const nss::Json& rowMajor)
+// A 4x4 transform as the tsr library writes it: nested rows.
+nss::Pose poseOf(const nss::Json& rows)
 {
     nss::Pose p;
-    for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) p.R(r, c) = rowMajor[size_t(4 * r + c)].get<double>();
-        p.t[r] = rowMajor[size_t(4 * r + 3)].get<double>();
+    for (size_t r = 0; r < 3; ++r) {
+        for (size_t c = 0; c < 3; ++c) p.R(long(r), long(c)) = rows.at(r).at(c).get<double>();
+        p.t[long(r)] = rows.at(r).at(3).get<double>();
     }
     return p;
+}
+
+// One region of a TSR file (a single region, or one of a chain's "tsrs").
+struct TsrRegion
+{
+    nss::Pose T0w, Twe;
+    double B[6][2];
+};
+
+std::vector<TsrRegion> tsrRegions(const nss::Json& file)
+{
+    std::vector<TsrRegion> out;
+    for (const nss::Json& j : file.contains("tsrs") ? file["tsrs"] : nss::Json::array({file})) {
+        TsrRegion g{poseOf(j["T0_w"]), poseOf(j["Tw_e"]), {}};
+        for (size_t k = 0; k < 6; ++k) g.B[k][0] = j["Bw"][k][0].get<double>(), g.B[k][1] = j["Bw"][k][1].get<double>();
+        out.push_back(g);
+    }
+    return out;
 }
 
 } // namespace
@@ -404,8 +423,8 @@ TEST_F(Cli, ExportedRegionsHoldTheSkillWithinTheirStatedError)
         const char *skill, *fixed, *constrained;
         bool exactTsr;
     };
-    const Demo demos[] = {{"grasp", "Cup", "Hand", true},     {"pour", "Cup", "Bottle", true},   {"place", "Table", "Bottle", false},
-                          {"move", "Table", "Cup", false},    {"mix", "Cup", "Spoon/tip", false}, {"pull", "Table", "Hand", false}};
+    const Demo demos[] = {{"grasp", "Cup", "Hand", true},    {"pour", "Cup", "Bottle", true},    {"place", "Table", "Bottle", true},
+                          {"move", "Table", "Cup", true},    {"mix", "Cup", "Spoon/tip", false}, {"pull", "Table", "Hand", true}};
     const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
     nss::Rng rng(17);
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
@@ -414,40 +433,45 @@ TEST_F(Cli, ExportedRegionsHoldTheSkillWithinTheirStatedError)
         ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/" + d.skill + ".csv --fixed " + d.fixed + " --constrained " +
                       d.constrained + " --objects " + lib + " -o " + path("s.json")).status, 0);
         const nss::Skill skill = nss::readSkillFile(path("s.json"));
-        // TSR: T0_w * [R(rpy), xyz] * Tw_e over the box Bw.
+        // TSR: T0_w * [R(rpy), xyz] * Tw_e over the box Bw, or a chain of them (each from where the last ends).
         Outcome e = run("export " + path("s.json") + " --format tsr -o " + path("s.tsr.json"));
         ASSERT_EQ(e.status, 0) << e.err;
         const nss::Json tsr = nss::readJsonFile(path("s.tsr.json"));
         EXPECT_EQ(tsr["approximation"] == "exact", d.exactTsr) << e.err;
         EXPECT_NE(e.err.find(d.exactTsr ? ": exact" : "outer approximation, largest error"), std::string::npos) << e.err;
-        const nss::Pose T0w = poseOf(tsr["T0_w"]), Twe = poseOf(tsr["Tw_e"]);
-        double B[6][2];
-        for (int k = 0; k < 6; ++k) B[k][0] = tsr["Bw"][size_t(k)][0].get<double>(), B[k][1] = tsr["Bw"][size_t(k)][1].get<double>();
+        const std::vector<TsrRegion> regions = tsrRegions(tsr);
         const double errM = tsr["max_error_m"].get<double>(), errRad = tsr["max_error_rad"].get<double>();
         if (d.exactTsr) {
-            EXPECT_TRUE(errM < 1e-9 && errRad < 1e-9);
+            EXPECT_TRUE(errM == 0 && errRad == 0);
         }
         for (int i = 0; i < 2000; ++i) {
-            double b[6];
-            for (int k = 0; k < 6; ++k) b[k] = uniform(B[k][0], B[k][1]);
-            const nss::Mat3 R = nss::rotAxis(nss::Vec3::UnitZ(), b[5]) * nss::rotAxis(nss::Vec3::UnitY(), b[4]) * nss::rotAxis(nss::Vec3::UnitX(), b[3]);
-            const nss::PoseResidual r = skill.nullspace->residual(T0w * nss::Pose{R, nss::Vec3(b[0], b[1], b[2])} * Twe);
-            ASSERT_LE(r.translation, 1.05 * errM + 1e-9);
-            ASSERT_LE(r.rotation, 1.05 * errRad + 1e-9);
-        }
-        int inside = 0;
-        for (int i = 0; i < 2000; ++i) {
-            const nss::Pose w = T0w.inverse() * skill.nullspace->sample(rng) * Twe.inverse();
-            const nss::Vec3 rpy = nss::urdfRpy(w.R);
-            bool in = true;
-            for (int k = 0; k < 6; ++k) {
-                double v = k < 3 ? w.t[k] : rpy[k - 3];
-                if (k >= 3) v -= 2 * M_PI * std::round((v - 0.5 * (B[k][0] + B[k][1])) / (2 * M_PI));
-                in = in && v >= B[k][0] - 1e-9 && v <= B[k][1] + 1e-9;
+            nss::Pose x = regions.front().T0w;
+            for (const TsrRegion& g : regions) {
+                double b[6];
+                for (int k = 0; k < 6; ++k) b[k] = uniform(g.B[k][0], g.B[k][1]);
+                const nss::Mat3 R = nss::rotAxis(nss::Vec3::UnitZ(), b[5]) * nss::rotAxis(nss::Vec3::UnitY(), b[4]) * nss::rotAxis(nss::Vec3::UnitX(), b[3]);
+                x = x * nss::Pose{R, nss::Vec3(b[0], b[1], b[2])} * g.Twe;
             }
-            inside += in;
+            const nss::PoseResidual r = skill.nullspace->residual(x);
+            ASSERT_LE(r.translation, errM + 1e-9);  // a bound, for outer regions: no pose beyond it
+            ASSERT_LE(r.rotation, errRad + 1e-9);
         }
-        EXPECT_GE(inside, 1998);
+        if (regions.size() == 1) {  // a chain holds a pose where its coordinates reach it (tests/python)
+            const TsrRegion& g = regions.front();
+            int inside = 0;
+            for (int i = 0; i < 2000; ++i) {
+                const nss::Pose w = g.T0w.inverse() * skill.nullspace->sample(rng) * g.Twe.inverse();
+                const nss::Vec3 rpy = nss::urdfRpy(w.R);
+                bool in = true;
+                for (int k = 0; k < 6; ++k) {
+                    double v = k < 3 ? w.t[k] : rpy[k - 3];
+                    if (k >= 3) v -= 2 * M_PI * std::round((v - 0.5 * (g.B[k][0] + g.B[k][1])) / (2 * M_PI));
+                    in = in && v >= g.B[k][0] - 1e-9 && v <= g.B[k][1] + 1e-9;
+                }
+                inside += in;
+            }
+            EXPECT_EQ(inside, 2000);
+        }
         // MoveIt: the link's origin in the oriented box, its rotation vector from the target within the tolerances.
         Outcome m = run("export " + path("s.json") + " --format moveit -o " + path("s.yaml"));
         ASSERT_EQ(m.status, 0) << m.err;

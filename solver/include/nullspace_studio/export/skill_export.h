@@ -21,7 +21,7 @@ struct ExportSummary
     int joints = 0;      // URDF: movable joints of their own (the skill's DoF)
     int mimics = 0;      // URDF: joints that follow another (a circle's turn taken back, a helix's lead)
     // TSR and MoveIt: exact, or an outer approximation (it holds every pose of the skill) whose poses lie
-    // within these of the skill (measured by sampling the region).
+    // within these of the skill (TSR: a computed upper bound).
     bool exact = true;
     double errorM = 0, errorRad = 0;
     double coverage = 1;  // the share of fresh skill samples inside the region (1 for an outer one)
@@ -31,9 +31,10 @@ struct ExportSummary
 // skill, and every pose is reached. Throws JobError naming the model (and why) when no chain holds it.
 ExportSummary skillUrdf(const NullspaceModel& nullspace, const ExportLinks& options);
 
-// Berenson's Task Space Region (T0_w, Tw_e as 4x4 row-major, Bw 6x2: x, y, z, roll, pitch, yaw) as JSON:
-// exact where the model is a box of translations then rotations about the axes of one frame (a revolute
-// or cylindrical coset, a plane or box with a spin about its normal...), else the tightest outer box found.
+// Berenson's Task Space Region as the tsr library (personalrobotics) reads it: one region (T0_w, Tw_e as
+// nested 4x4 lists, Bw 6x2: x, y, z, roll, pitch, yaw) exact where the model is a box of translations then
+// rotations about the axes of one frame; a chain of regions ({"tsrs": [...]}) exact for any joint chain
+// without couplings; else an outer region holding every pose, its largest error a computed bound.
 ExportSummary skillTsr(const NullspaceModel& nullspace, const ExportLinks& options, unsigned long long seed = 1);
 
 // A moveit_msgs/Constraints message as YAML: the constrained link's origin in an oriented box, its
