@@ -18,6 +18,7 @@ add_library(nss_solver
   src/export/skill_export.cpp
   src/export/skill_export_regions.cpp
   src/export/task_space_region.cpp
+  src/export/orientation_box.cpp
 )
 target_include_directories(nss_solver
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

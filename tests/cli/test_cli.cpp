@@ -453,8 +453,8 @@ TEST_F(Cli, ExportedRegionsHoldTheSkillWithinTheirStatedError)
                 x = x * nss::Pose{R, nss::Vec3(b[0], b[1], b[2])} * g.Twe;
             }
             const nss::PoseResidual r = skill.nullspace->residual(x);
-            ASSERT_LE(r.translation, errM + 1e-9);  // a bound, for outer regions: no pose beyond it
-            ASSERT_LE(r.rotation, errRad + 1e-9);
+            const double L = nss::PoseMetric().lengthScale;  // a bound, for outer regions: none beyond it (see MoveIt below)
+            ASSERT_LE(std::hypot(r.translation, L * r.rotation), std::hypot(errM, L * errRad) + 1e-9);
         }
         if (regions.size() == 1) {  // a chain holds a pose where its coordinates reach it (tests/python)
             const TsrRegion& g = regions.front();
@@ -477,34 +477,53 @@ TEST_F(Cli, ExportedRegionsHoldTheSkillWithinTheirStatedError)
         ASSERT_EQ(m.status, 0) << m.err;
         EXPECT_NE(m.err.find("outer approximation, largest error"), std::string::npos) << m.err;
         const std::string yaml = slurp(path("s.yaml"));
-        size_t at = 0;
-        const std::vector<double> dims = yamlNumbers(yaml, "dimensions", at), pos = yamlNumbers(yaml, "position", at),
-                                  boxQ = yamlNumbers(yaml, "orientation", at), targetQ = yamlNumbers(yaml, "orientation", at),
-                                  tx = yamlNumbers(yaml, "absolute_x_axis_tolerance", at),
-                                  ty = yamlNumbers(yaml, "absolute_y_axis_tolerance", at),
-                                  tz = yamlNumbers(yaml, "absolute_z_axis_tolerance", at);
-        ASSERT_TRUE(dims.size() == 3 && pos.size() == 3 && boxQ.size() == 4 && targetQ.size() == 4 && tx.size() == 1 && ty.size() == 1 &&
-                    tz.size() == 1) << yaml;
+        // One constraint, or alternatives under goal_constraints (MoveIt takes any one): each a box and tolerances.
+        struct Alternative
+        {
+            nss::Mat3 boxR, target;
+            nss::Vec3 centre, dims, tol;
+        };
+        std::vector<Alternative> alternatives;
+        for (size_t at = 0;;) {
+            const std::vector<double> dims = yamlNumbers(yaml, "dimensions", at);
+            if (dims.empty()) break;
+            const std::vector<double> pos = yamlNumbers(yaml, "position", at), boxQ = yamlNumbers(yaml, "orientation", at),
+                                      targetQ = yamlNumbers(yaml, "orientation", at), tx = yamlNumbers(yaml, "absolute_x_axis_tolerance", at),
+                                      ty = yamlNumbers(yaml, "absolute_y_axis_tolerance", at), tz = yamlNumbers(yaml, "absolute_z_axis_tolerance", at);
+            ASSERT_TRUE(dims.size() == 3 && pos.size() == 3 && boxQ.size() == 4 && targetQ.size() == 4 && tx.size() == 1 && ty.size() == 1 &&
+                        tz.size() == 1) << yaml;
+            alternatives.push_back({nss::Quat(boxQ[3], boxQ[0], boxQ[1], boxQ[2]).toRotationMatrix(),
+                                    nss::Quat(targetQ[3], targetQ[0], targetQ[1], targetQ[2]).toRotationMatrix(), nss::Vec3(pos[0], pos[1], pos[2]),
+                                    nss::Vec3(dims[0], dims[1], dims[2]), nss::Vec3(tx[0], ty[0], tz[0])});
+        }
+        ASSERT_FALSE(alternatives.empty()) << yaml;
+        EXPECT_EQ(alternatives.size() > 1, yaml.find("goal_constraints:") != std::string::npos);
         double statedM = -1, statedRad = -1;
         ASSERT_EQ(std::sscanf(yaml.c_str() + yaml.find("lie within ") + 11, "%lf m and %lf rad", &statedM, &statedRad), 2) << yaml;
-        const nss::Mat3 boxR = nss::Quat(boxQ[3], boxQ[0], boxQ[1], boxQ[2]).toRotationMatrix();
-        const nss::Mat3 target = nss::Quat(targetQ[3], targetQ[0], targetQ[1], targetQ[2]).toRotationMatrix();
-        const nss::Vec3 centre(pos[0], pos[1], pos[2]), tol(tx[0], ty[0], tz[0]);
+        EXPECT_LE(statedM, 0.005) << yaml.substr(0, 400);  // together within 5 mm and 3 degrees
+        EXPECT_LE(statedRad, 3 * M_PI / 180) << yaml.substr(0, 400);
         int held = 0;
         for (int i = 0; i < 2000; ++i) {
             const nss::Pose x = skill.nullspace->sample(rng);
-            const nss::Vec3 u = boxR.transpose() * (x.t - centre), w = nss::logSO3(target.transpose() * x.R);
-            held += std::abs(u.x()) <= dims[0] / 2 + 1e-9 && std::abs(u.y()) <= dims[1] / 2 + 1e-9 && std::abs(u.z()) <= dims[2] / 2 + 1e-9 &&
-                    std::abs(w.x()) <= tol.x() + 1e-9 && std::abs(w.y()) <= tol.y() + 1e-9 && std::abs(w.z()) <= tol.z() + 1e-9;
+            held += std::any_of(alternatives.begin(), alternatives.end(), [&](const Alternative& a) {
+                const nss::Vec3 u = a.boxR.transpose() * (x.t - a.centre), w = nss::logSO3(a.target.transpose() * x.R);
+                return (u.cwiseAbs().array() <= 0.5 * a.dims.array() + 1e-9).all() && (w.cwiseAbs().array() <= a.tol.array() + 1e-9).all();
+            });
         }
-        EXPECT_GE(held, 1998);
+        EXPECT_EQ(held, 2000);
+        // The bound says a pose of the skill lies within both; the residual's nearest pose weighs the two
+        // (the length scale), so it is held to their weighed sum.
+        auto combined = [](double m, double rad) { return std::hypot(m, nss::PoseMetric().lengthScale * rad); };
+        int within = 0;
         for (int i = 0; i < 2000; ++i) {
+            const Alternative& a = alternatives[size_t(i) % alternatives.size()];
             nss::Vec3 u, w;
-            for (int k = 0; k < 3; ++k) u[k] = uniform(-0.5, 0.5) * dims[size_t(k)], w[k] = uniform(-1, 1) * tol[k];
-            const nss::PoseResidual r = skill.nullspace->residual({target * nss::expSO3(w), centre + boxR * u});
-            ASSERT_LE(r.translation, 1.05 * statedM + 1e-9);
-            ASSERT_LE(r.rotation, 1.05 * statedRad + 1e-9);
+            for (int k = 0; k < 3; ++k) u[k] = uniform(-0.5, 0.5) * a.dims[k], w[k] = uniform(-1, 1) * a.tol[k];
+            const nss::PoseResidual r = skill.nullspace->residual({a.target * nss::expSO3(w), a.centre + a.boxR * u});
+            ASSERT_LE(combined(r.translation, r.rotation), combined(statedM, statedRad) + 1e-9);  // a bound: none beyond it
+            within += r.translation <= 0.005 && r.rotation <= 3 * M_PI / 180;
         }
+        EXPECT_GE(within, 0.95 * 2000);  // as MoveIt samples the goals: within 5 mm and 3 degrees of the skill
     }
 }
 

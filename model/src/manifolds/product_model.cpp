@@ -11,6 +11,16 @@ ProductModel::ProductModel(std::unique_ptr<TranslationManifold> t, std::unique_p
     for (auto& c : mR->coordinateSpecs()) mCoords.push_back(c);
 }
 
+bool positionAndRotationIndependent(const NullspaceModel& m) { return dynamic_cast<const ProductModel*>(&m) != nullptr; }
+
+bool positionSetConvex(const NullspaceModel& m)
+{
+    const auto* p = dynamic_cast<const ProductModel*>(&m);
+    if (!p) return false;
+    const std::string t = p->translation().name();
+    return t == "point" || t == "line" || t == "plane" || t == "r3";
+}
+
 ProductModel::ProductModel(const ProductModel& o) : NullspaceModel(o), mT(o.mT->clone()), mR(o.mR->clone()) {}
 
 std::string ProductModel::subgroup() const

@@ -9,6 +9,7 @@
 #include "nullspace_studio/error.h"
 
 #include "export/export_number.h"
+#include "export/orientation_box.h"
 #include "export/task_space_region.h"
 
 #include <algorithm>
@@ -189,74 +190,79 @@ ExportSummary skillTsr(const NullspaceModel& nullspace, const ExportLinks& o, un
 
 ExportSummary skillMoveItConstraints(const NullspaceModel& nullspace, const ExportLinks& o, unsigned long long seed)
 {
+    // MoveIt samples a goal's position uniformly in its box and its orientation within the rotation-vector
+    // tolerances: one alternative where one holds the skill within 5 mm and 3 degrees, else as many as
+    // that takes (goal_constraints is an OR).
+    constexpr double kGoalM = 0.005, kGoalRad = 3 * kPi / 180;
+    constexpr size_t kMostAlternatives = 400;
+    const std::vector<detail::OrientedBox> boxes = detail::coverWithBoxes(nullspace, kGoalM, kGoalRad, kMostAlternatives);
     Rng rng(seed);
-    const std::vector<Pose> samples = skillSamples(nullspace, rng, kSkillSamples), fresh = skillSamples(nullspace, rng, 5000);
-    const PrincipalFrame f = principalFrame(samples);
-    const Vec3& c = f.centre;
-    const Mat3& axes = f.axes;
-    const Mat3& Rm = f.meanRotation;
-    Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo, tol = Vec3::Zero();
-    for (const auto& p : samples) {
-        const Vec3 u = axes.transpose() * (p.t - c), w = logSO3(Rm.transpose() * p.R);
-        lo = lo.cwiseMin(u);
-        hi = hi.cwiseMax(u);
-        tol = tol.cwiseMax(w.cwiseAbs());
-    }
-    // MoveIt needs a box of some size and tolerances above zero: at least 1 mm and 1 mrad.
-    const Vec3 centre = c + axes * (0.5 * (lo + hi));
-    const Vec3 dims = ((hi - lo) * 1.02).cwiseMax(1e-3), tolerance = (tol * 1.02).cwiseMax(1e-3).cwiseMin(kPi);
+    const std::vector<Pose> fresh = skillSamples(nullspace, rng, 5000);
     ExportSummary s;
     s.errorM = s.errorRad = 0;
-    for (int i = 0; i < kRegionSamples; ++i) {
-        Vec3 u, w;
-        for (int k = 0; k < 3; ++k) {
-            u[k] = std::uniform_real_distribution<double>(-0.5, 0.5)(rng) * dims[k];
-            w[k] = std::uniform_real_distribution<double>(-1, 1)(rng) * tolerance[k];
-        }
-        const PoseResidual r = nullspace.residual({Rm * expSO3(w), centre + axes * u});
-        s.errorM = std::max(s.errorM, r.translation);
-        s.errorRad = std::max(s.errorRad, r.rotation);
-    }
+    for (const auto& b : boxes) s.errorM = std::max(s.errorM, b.errorM), s.errorRad = std::max(s.errorRad, b.errorRad);
     long inside = 0;
-    for (const auto& p : fresh) {
-        const Vec3 u = axes.transpose() * (p.t - centre), w = logSO3(Rm.transpose() * p.R);
-        inside += (u.cwiseAbs().array() <= 0.5 * dims.array() + 1e-9).all() && (w.cwiseAbs().array() <= tolerance.array() + 1e-9).all();
-    }
+    for (const auto& p : fresh)
+        inside += std::any_of(boxes.begin(), boxes.end(), [&](const detail::OrientedBox& b) {
+            const Vec3 u = b.axes.transpose() * (p.t - b.centre), w = logSO3(b.target.transpose() * p.R);
+            return (u.cwiseAbs().array() <= 0.5 * b.dims.array() + 1e-9).all() && (w.cwiseAbs().array() <= b.tolerance.array() + 1e-9).all();
+        });
     s.coverage = double(inside) / double(fresh.size());
-    s.exact = s.errorM < 1e-9 && s.errorRad < 1e-9 && s.coverage == 1;
-    const Quat qb(axes), qo(Rm);
-    auto quat = [](const Quat& q) {
+    s.exact = false;
+    auto quat = [](const Mat3& R) {
+        const Quat q(R);
         return "{x: " + exportNumber(q.x()) + ", y: " + exportNumber(q.y()) + ", z: " + exportNumber(q.z()) + ", w: " + exportNumber(q.w()) + "}";
     };
+    // One moveit_msgs/Constraints message, its keys at `at`.
+    auto constraints = [&](const detail::OrientedBox& b, const std::string& name, const std::string& at) {
+        std::string t;
+        t += at + "name: " + quoted(name) + "\n";
+        t += at + "joint_constraints: []\n";
+        t += at + "position_constraints:\n";
+        t += at + "  - header: {frame_id: " + quoted(o.fixedLink) + "}\n";
+        t += at + "    link_name: " + quoted(o.constrainedLink) + "\n";
+        t += at + "    target_point_offset: {x: 0, y: 0, z: 0}\n";
+        t += at + "    constraint_region:\n";
+        t += at + "      primitives:\n";
+        t += at + "        - type: 1  # BOX\n";
+        t += at + "          dimensions: [" + exportNumber(b.dims.x()) + ", " + exportNumber(b.dims.y()) + ", " + exportNumber(b.dims.z()) + "]\n";
+        t += at + "      primitive_poses:\n";
+        t += at + "        - position: {x: " + exportNumber(b.centre.x()) + ", y: " + exportNumber(b.centre.y()) + ", z: " + exportNumber(b.centre.z()) + "}\n";
+        t += at + "          orientation: " + quat(b.axes) + "\n";
+        t += at + "      meshes: []\n" + at + "      mesh_poses: []\n";
+        t += at + "    weight: 1.0\n";
+        t += at + "orientation_constraints:\n";
+        t += at + "  - header: {frame_id: " + quoted(o.fixedLink) + "}\n";
+        t += at + "    orientation: " + quat(b.target) + "\n";
+        t += at + "    link_name: " + quoted(o.constrainedLink) + "\n";
+        t += at + "    absolute_x_axis_tolerance: " + exportNumber(b.tolerance.x()) + "\n";
+        t += at + "    absolute_y_axis_tolerance: " + exportNumber(b.tolerance.y()) + "\n";
+        t += at + "    absolute_z_axis_tolerance: " + exportNumber(b.tolerance.z()) + "\n";
+        t += at + "    parameterization: 1  # ROTATION_VECTOR\n";
+        t += at + "    weight: 1.0\n";
+        t += at + "visibility_constraints: []\n";
+        return t;
+    };
+    const std::string name = o.fixedLink + "_" + o.constrainedLink + "_skill";
     std::string t;
     t += "# moveit_msgs/Constraints for the " + nullspace.name() + " skill of " + o.constrainedLink + " in " + o.fixedLink + ".\n";
-    t += "# " + describe(s, false) + "; it holds " + exportNumber(100 * s.coverage) + "% of fresh samples of the skill.\n";
-    t += "# Position: the link's origin in an oriented box; orientation: rotation-vector tolerances about the skill's mean.\n";
-    t += "name: " + quoted(o.fixedLink + "_" + o.constrainedLink + "_skill") + "\n";
-    t += "joint_constraints: []\n";
-    t += "position_constraints:\n";
-    t += "  - header: {frame_id: " + quoted(o.fixedLink) + "}\n";
-    t += "    link_name: " + quoted(o.constrainedLink) + "\n";
-    t += "    target_point_offset: {x: 0, y: 0, z: 0}\n";
-    t += "    constraint_region:\n";
-    t += "      primitives:\n";
-    t += "        - type: 1  # BOX\n";
-    t += "          dimensions: [" + exportNumber(dims.x()) + ", " + exportNumber(dims.y()) + ", " + exportNumber(dims.z()) + "]\n";
-    t += "      primitive_poses:\n";
-    t += "        - position: {x: " + exportNumber(centre.x()) + ", y: " + exportNumber(centre.y()) + ", z: " + exportNumber(centre.z()) + "}\n";
-    t += "          orientation: " + quat(qb) + "\n";
-    t += "      meshes: []\n      mesh_poses: []\n";
-    t += "    weight: 1.0\n";
-    t += "orientation_constraints:\n";
-    t += "  - header: {frame_id: " + quoted(o.fixedLink) + "}\n";
-    t += "    orientation: " + quat(qo) + "\n";
-    t += "    link_name: " + quoted(o.constrainedLink) + "\n";
-    t += "    absolute_x_axis_tolerance: " + exportNumber(tolerance.x()) + "\n";
-    t += "    absolute_y_axis_tolerance: " + exportNumber(tolerance.y()) + "\n";
-    t += "    absolute_z_axis_tolerance: " + exportNumber(tolerance.z()) + "\n";
-    t += "    parameterization: 1  # ROTATION_VECTOR\n";
-    t += "    weight: 1.0\n";
-    t += "visibility_constraints: []\n";
+    if (boxes.size() > 1)
+        t += "# " + std::to_string(boxes.size()) + " alternatives under goal_constraints (MoveIt takes any one of them): no single box\n"
+             "# and orientation tolerance holds the skill within 5 mm and 3 degrees, these together do.\n";
+    t += "# " + describe(s, true) + "; it holds " + exportNumber(100 * s.coverage) + "% of fresh samples of the skill.\n";
+    t += "# Position: the link's origin in an oriented box; orientation: rotation-vector tolerances about the target.\n";
+    if (boxes.size() == 1) {
+        t += constraints(boxes.front(), name, "");
+    } else {
+        t += "goal_constraints:\n";
+        for (size_t i = 0; i < boxes.size(); ++i) {
+            t += "  # alternative " + std::to_string(i + 1) + ": within " + exportNumber(boxes[i].errorM) + " m and " +
+                 exportNumber(boxes[i].errorRad) + " rad of the skill\n";
+            std::string c = constraints(boxes[i], name + "_" + std::to_string(i + 1), "    ");
+            c.replace(0, 4, "  - ");
+            t += c;
+        }
+    }
     s.text = t;
     return s;
 }

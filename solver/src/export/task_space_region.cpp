@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace nss::detail {
 namespace {
@@ -272,68 +273,67 @@ void holdTheSkill(Region& g, const NullspaceModel& skill)
     g.B[4][1] = std::min(g.B[4][1], kPi / 2);
 }
 
-ErrorBound errorBound(const Region& g, const NullspaceModel& skill)
+ErrorBound boundOverBox(const double* lo, const double* hi, const std::function<Pose(const double*)>& poseAt,
+                        const std::function<std::pair<double, double>(const double*)>& moveWithin, const NullspaceModel& skill,
+                        long budget, double goalM, double goalRad)
 {
     struct Cell
     {
         double lo[6], hi[6];
         double boundM, boundRad;
     };
-    const double lever = g.Twe.t.norm();
     ErrorBound out;
     auto evaluate = [&](Cell& c) {
-        double mid[6], moveM = 0, turn = 0;
-        for (int k = 0; k < 6; ++k) {
-            mid[k] = 0.5 * (c.lo[k] + c.hi[k]);
-            (k < 3 ? moveM : turn) += 0.5 * (c.hi[k] - c.lo[k]);
-        }
-        const PoseResidual r = skill.residual(regionPose(g, mid));
+        double mid[6], half[6];
+        for (int k = 0; k < 6; ++k) mid[k] = 0.5 * (c.lo[k] + c.hi[k]), half[k] = 0.5 * (c.hi[k] - c.lo[k]);
+        const PoseResidual r = skill.residual(poseAt(mid));
+        const auto [moveM, turn] = moveWithin(half);
         ++out.evaluations;
         out.seenM = std::max(out.seenM, r.translation), out.seenRad = std::max(out.seenRad, r.rotation);
-        c.boundM = r.translation + moveM + lever * turn;
+        c.boundM = r.translation + moveM;
         c.boundRad = r.rotation + turn;
     };
-    // A first grid over the free rows (at most 4096 cells); then, for the translation bound and then for
-    // the rotation bound, the worst cell split in halves along its widest row (for the translation, a
-    // rotation row weighs by the lever) until the bound is within 2% of what the cells' centres have shown
-    // or the budget is spent.
+    // A first grid over the free rows (at most 512 cells); then, for the translation bound and then for the
+    // rotation bound, the worst cell split in halves along the row that moves it most, until the bound is
+    // within 2% of what the cells' centres have shown (or below the goal), or the budget is spent.
     std::vector<int> free;
     for (int k = 0; k < 6; ++k)
-        if (g.B[k][1] > g.B[k][0]) free.push_back(k);
-    const int parts = free.empty() ? 1 : std::max(1, int(std::floor(std::pow(4096.0, 1.0 / double(free.size())))));
+        if (hi[k] > lo[k]) free.push_back(k);
+    const int parts = free.empty() ? 1 : std::max(1, int(std::floor(std::pow(512.0, 1.0 / double(free.size())))));
     std::vector<Cell> cells;
     long total = 1;
     for (size_t f = 0; f < free.size(); ++f) total *= parts;
     for (long i = 0; i < total; ++i) {
         Cell c;
-        for (int k = 0; k < 6; ++k) c.lo[k] = g.B[k][0], c.hi[k] = g.B[k][1];
+        for (int k = 0; k < 6; ++k) c.lo[k] = lo[k], c.hi[k] = hi[k];
         long rest = i;
         for (int k : free) {
-            const double w = (g.B[k][1] - g.B[k][0]) / parts;
+            const double w = (hi[k] - lo[k]) / parts;
             const long part = rest % parts;
             rest /= parts;
-            c.lo[k] = g.B[k][0] + w * double(part), c.hi[k] = part == parts - 1 ? g.B[k][1] : c.lo[k] + w;
+            c.lo[k] = lo[k] + w * double(part), c.hi[k] = part == parts - 1 ? hi[k] : c.lo[k] + w;
         }
         evaluate(c);
         cells.push_back(c);
     }
-    constexpr long kBudget = 80000;  // evaluations per bound
     for (const bool translation : {true, false}) {
         auto bound = [&](const Cell& c) { return translation ? c.boundM : c.boundRad; };
         auto less = [&](const Cell& a, const Cell& b) { return bound(a) < bound(b); };
         std::make_heap(cells.begin(), cells.end(), less);
-        const long stop = out.evaluations + kBudget;
+        const long stop = out.evaluations + budget;
         while (out.evaluations + 2 <= stop) {
-            const double seen = translation ? out.seenM : out.seenRad;
-            if (bound(cells.front()) <= 1.02 * seen + 1e-9) break;
+            const double seen = translation ? out.seenM : out.seenRad, goal = translation ? goalM : goalRad;
+            if (bound(cells.front()) <= std::max(1.02 * seen + 1e-9, goal)) break;
             std::pop_heap(cells.begin(), cells.end(), less);
             const Cell worst = cells.back();
             cells.pop_back();
             int split = free.empty() ? 0 : free.front();
             double widest = -1;
             for (int k : free) {
-                const double w = (worst.hi[k] - worst.lo[k]) * (k < 3 ? (translation ? 1 : 0) : (translation ? lever : 1));
-                if (w > widest) widest = w, split = k;
+                double half[6] = {};
+                half[k] = 0.5 * (worst.hi[k] - worst.lo[k]);
+                const auto [m, rad] = moveWithin(half);
+                if (const double w = translation ? m : rad; w > widest) widest = w, split = k;
             }
             Cell a = worst, b = worst;
             a.hi[split] = b.lo[split] = 0.5 * (worst.lo[split] + worst.hi[split]);
@@ -346,6 +346,22 @@ ErrorBound errorBound(const Region& g, const NullspaceModel& skill)
     }
     for (const Cell& c : cells) out.m = std::max(out.m, c.boundM), out.rad = std::max(out.rad, c.boundRad);
     return out;
+}
+
+ErrorBound errorBound(const Region& g, const NullspaceModel& skill)
+{
+    // Within a cell a pose moves at most 1 m per metre of x, y, z; per radian of roll, pitch or yaw it
+    // turns at most 1 rad (each is a turn about a unit axis) and its origin moves the lever of Tw_e.
+    const double lever = g.Twe.t.norm();
+    double lo[6], hi[6];
+    for (int k = 0; k < 6; ++k) lo[k] = g.B[k][0], hi[k] = g.B[k][1];
+    return boundOverBox(
+        lo, hi, [&](const double* b) { return regionPose(g, b); },
+        [&](const double* half) {
+            const double turn = half[3] + half[4] + half[5];
+            return std::pair<double, double>{half[0] + half[1] + half[2] + lever * turn, turn};
+        },
+        skill, 80000, 0, 0);
 }
 
 } // namespace nss::detail

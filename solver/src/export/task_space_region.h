@@ -6,6 +6,7 @@
 #include "nullspace_studio/manifolds/nullspace.h"
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -62,5 +63,11 @@ struct ErrorBound
     long evaluations = 0;
 };
 ErrorBound errorBound(const Region& g, const NullspaceModel& skill);
+// The same over any box of six coordinates: poseAt maps coordinates to a pose, moveWithin bounds how far
+// (metres, radians) a pose moves within a cell of the given half-widths. Each bound is refined with up to
+// `budget` residuals, and no further once it is below its goal.
+ErrorBound boundOverBox(const double* lo, const double* hi, const std::function<Pose(const double*)>& poseAt,
+                        const std::function<std::pair<double, double>(const double*)>& moveWithin, const NullspaceModel& skill,
+                        long budget, double goalM, double goalRad);
 
 } // namespace nss::detail

@@ -73,6 +73,13 @@ protected:
 
 // Every model name the selection knows: products "T×R" and subgroup cosets.
 std::vector<std::string> candidateModelNames();
+
+// A product T×R: the position and the rotation are free of each other, so a pose's translation residual
+// depends on its position alone and its rotation residual on its rotation alone (not so for the cosets).
+bool positionAndRotationIndependent(const NullspaceModel& m);
+// Such a product whose bounded set of positions is convex (a point, a segment, a rectangle of a plane, a
+// box of r3): the distance of a position from it is convex, so over a box it is largest at a corner.
+bool positionSetConvex(const NullspaceModel& m);
 // Creates an unfitted model by name ("×" or "x" between the factors); nullptr if the name is unknown.
 std::unique_ptr<NullspaceModel> makeModel(const std::string& name, const PoseMetric& metric = {});
 // Reads a model written by toJson(); throws JsonFieldError naming the field.
