@@ -22,6 +22,12 @@ nss_test(test_priority solver/test_priority.cpp)
 target_link_libraries(test_priority PRIVATE nss_solver)
 nss_test(test_skill_export solver/test_skill_export.cpp)
 target_link_libraries(test_skill_export PRIVATE nss_solver)
+# The URDF attached to a robot, as a serial IK uses it: Orocos KDL's IK on a chain urdfdom reads (KDL is a
+# test dependency, Debian's liborocos-kdl-dev, like GTest).
+find_package(orocos_kdl REQUIRED)
+nss_test(test_urdf_attach solver/test_urdf_attach.cpp)
+target_include_directories(test_urdf_attach PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(test_urdf_attach PRIVATE nss_solver urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
 nss_test(test_motive_csv model/test_motive_csv.cpp)
 nss_test(test_c3d model/test_c3d.cpp)
 nss_test(test_marker_bodies model/test_marker_bodies.cpp)

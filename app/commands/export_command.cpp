@@ -6,6 +6,7 @@
 #include "nullspace_studio/error.h"
 #include "nullspace_studio/export/skill_export.h"
 #include "nullspace_studio/io/skill_file.h"
+#include "nullspace_studio/kinematics/robot_model.h"
 
 #include <iostream>
 #include <memory>
@@ -15,7 +16,8 @@ namespace {
 
 struct ExportArgs
 {
-    std::string skill, format, fixedFrame, constrainedFrame, output;
+    std::string skill, format, fixedFrame, constrainedFrame, output, attach, tip, tcp;
+    std::vector<std::string> packagePaths;
     bool fromConstraints = false;
 };
 
@@ -27,6 +29,20 @@ int runExport(const ExportArgs& a)
     ExportLinks o;
     o.fixedLink = a.fixedFrame.empty() ? s.fixed : a.fixedFrame;
     o.constrainedLink = a.constrainedFrame.empty() ? s.constrained : a.constrainedFrame;
+    if (!a.attach.empty() && a.format != "urdf") throw std::invalid_argument("--attach goes with --format urdf");
+    if (!a.attach.empty() != !a.tip.empty()) throw std::invalid_argument("--attach and --tip go together");
+    if (!a.tcp.empty() && a.attach.empty()) throw std::invalid_argument("--tcp goes with --attach");
+    if (!a.attach.empty()) {
+        UrdfOptions uo;
+        uo.packagePaths = a.packagePaths;
+        const ExportSummary e = skillUrdfAttached(nullspace, o, a.attach, a.tip, a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp"), uo);
+        emit(a.output, e.text);
+        std::cerr << "attached the " << nullspace.name() << " nullspace to " << a.attach << " after link '" << a.tip << "': " << e.joints
+                  << " joint" << (e.joints == 1 ? "" : "s")
+                  << (e.mimics ? " and " + std::to_string(e.mimics) + " mimic joint" + (e.mimics == 1 ? "" : "s") : std::string())
+                  << " reversed, one chain from the robot's root to link '" << o.fixedLink << "' (exact)\n";
+        return Done;
+    }
     if (a.format == "urdf") {
         const ExportSummary e = skillUrdf(nullspace, o);
         emit(a.output, e.text);
@@ -64,6 +80,13 @@ Action addExportCommand(CLI::App& app)
                   "Name of the constrained frame's link (default: the skill's constrained frame)");
     c->add_flag("--from-constraints", a->fromConstraints,
                 "Export the nullspace the skill's (edited) constraints allow instead of the fitted one");
+    c->add_option("--attach", a->attach,
+                  "urdf: ROBOT.urdf, written whole with the skill's chain appended reversed after --tip: one chain from its "
+                  "root to a link named after the fixed frame, for a serial IK given the object's pose")
+        ->check(CLI::ExistingFile);
+    c->add_option("--tip", a->tip, "With --attach: the robot's link the skill's constrained frame rides on");
+    c->add_option("--tcp", a->tcp, "With --attach: x,y,z,qx,qy,qz,qw, the constrained frame in the tip link (default identity)");
+    c->add_option("--package-path", a->packagePaths, "With --attach: where package://NAME/... URIs resolve (DIR/NAME/...)");
     c->add_option("-o,--output", a->output, "Write the file here (default: stdout)");
     return [a] { return runExport(*a); };
 }

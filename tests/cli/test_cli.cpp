@@ -414,6 +414,38 @@ std::vector<TsrRegion> tsrRegions(const nss::Json& file)
 
 } // namespace
 
+TEST_F(Cli, ExportAttachesTheGraspToTheUr5AsOneChain)
+{
+    // The demo grasp on the bundled UR5's tool0 (through a TCP): one chain from the robot's root to 'Cup' whose
+    // joint values put the hand on the skill; wrong requests exit with a message, writing nothing.
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand --objects " + lib + " -o " + path("g.json")).status, 0);
+    const std::string ur5 = std::string(NSS_ROBOTS) + "/ur5/ur5.urdf";
+    Outcome e = run("export " + path("g.json") + " --format urdf --attach " + ur5 + " --tip tool0 --tcp 0,0,0.1,0,0,0,1 -o " + path("a.urdf"));
+    ASSERT_EQ(e.status, 0) << e.err;
+    EXPECT_NE(e.err.find("2 joints reversed, one chain from the robot's root to link 'Cup'"), std::string::npos) << e.err;
+    const nss::Skill skill = nss::readSkillFile(path("g.json"));
+    const nss::RobotModel robot = nss::loadUrdf(path("a.urdf"));
+    const nss::KinematicChain toCup = nss::makeChain(robot, "base_link", "Cup"), toHand = nss::makeChain(robot, "base_link", "Hand");
+    ASSERT_EQ(toCup.dof(), 8);
+    nss::Rng rng(8);
+    const Eigen::VectorXd lo = toCup.lower(), hi = toCup.upper();
+    for (int k = 0; k < 50; ++k) {
+        Eigen::VectorXd q(toCup.dof());
+        for (int i = 0; i < toCup.dof(); ++i) q[i] = std::uniform_real_distribution<double>(std::max(lo[i], -M_PI), std::min(hi[i], M_PI))(rng);
+        const nss::PoseResidual r = skill.nullspace->residual(nss::forwardKinematics(toCup, q).inverse() * nss::forwardKinematics(toHand, q.head(6)));
+        ASSERT_LT(r.translation, 1e-9);
+        ASSERT_LT(r.rotation, 1e-9);
+    }
+    for (const std::string& bad : {" --format urdf --attach " + ur5 + " --tip no_such_link", " --format tsr --attach " + ur5 + " --tip tool0",
+                                   " --format urdf --attach " + ur5, std::string(" --format urdf --tcp 0,0,0,0,0,0,1")}) {
+        Outcome b = run("export " + path("g.json") + bad + " -o " + path("bad.urdf"));
+        EXPECT_NE(b.status, 0) << bad;
+        EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+        EXPECT_FALSE(fs::exists(path("bad.urdf"))) << bad;
+    }
+}
+
 TEST_F(Cli, ExportedRegionsHoldTheSkillWithinTheirStatedError)
 {
     // TSR and MoveIt constraints for the six skills, read back as a planner would: poses drawn over the

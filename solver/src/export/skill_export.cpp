@@ -4,6 +4,7 @@
 #include "nullspace_studio/export/skill_export.h"
 
 #include "nullspace_studio/error.h"
+#include "nullspace_studio/kinematics/robot_model.h"
 
 #include "export/export_number.h"
 
@@ -37,6 +38,57 @@ void writeLink(tinyxml2::XMLPrinter& x, const std::string& name)
     x.CloseElement();
 }
 
+// The moving joints, each with the placements before it folded into its origin, and a slide that no
+// joint follows centred on its range (a fitted line's reference point may lie far off: limits of
+// -106.9..-106.6 m read better as -0.15..0.15); `post` is the placement after the last.
+struct Written
+{
+    ChainJoint joint;
+    Pose origin;
+    std::string name;
+};
+struct WrittenChain
+{
+    std::vector<Written> moving;
+    std::vector<int> writtenIndex;  // per chain joint: its index among the moving ones, or -1
+    Pose post;
+};
+
+WrittenChain writtenJoints(const JointChain& chain, const std::string& prefix)
+{
+    WrittenChain w;
+    w.writtenIndex.assign(chain.joints.size(), -1);
+    Pose pending;
+    for (size_t i = 0; i < chain.joints.size(); ++i) {
+        const ChainJoint& j = chain.joints[i];
+        pending = pending * j.origin;
+        if (j.type == ChainJoint::Type::Fixed) continue;
+        w.writtenIndex[i] = int(w.moving.size());
+        Written m{j, pending, prefix + j.name};
+        const bool followed = std::any_of(chain.joints.begin(), chain.joints.end(), [&](const ChainJoint& o) { return o.mimic == int(i); });
+        if (j.type == ChainJoint::Type::Prismatic && j.mimic < 0 && !followed) {
+            const double mid = 0.5 * (j.lo + j.hi);
+            m.origin = m.origin * Pose{Mat3::Identity(), j.axis * mid};
+            m.joint.lo -= mid;
+            m.joint.hi -= mid;
+        }
+        w.moving.push_back(m);
+        pending = Pose();
+    }
+    w.post = pending;
+    return w;
+}
+
+JointChain exportableChain(const NullspaceModel& nullspace)
+{
+    std::string why;
+    std::optional<JointChain> chain = nullspace.jointChain(&why);
+    if (!chain)
+        throw JobError("the " + nullspace.name() + " nullspace cannot be exported as URDF joints: " + why +
+                       "; export --format tsr or moveit approximates it");
+    return *chain;
+}
+
 } // namespace
 
 Vec3 urdfRpy(const Mat3& R)
@@ -49,39 +101,15 @@ Vec3 urdfRpy(const Mat3& R)
 
 ExportSummary skillUrdf(const NullspaceModel& nullspace, const ExportLinks& o)
 {
-    std::string why;
-    const std::optional<JointChain> chain = nullspace.jointChain(&why);
-    if (!chain)
-        throw JobError("the " + nullspace.name() + " nullspace cannot be exported as URDF joints: " + why +
-                       "; export --format tsr or moveit approximates it");
+    const JointChain chain = exportableChain(nullspace);
     const std::string fixed = o.fixedLink.empty() ? "fixed" : o.fixedLink;
     const std::string constrained = o.constrainedLink.empty() ? "constrained" : o.constrainedLink;
     if (fixed == constrained) throw std::invalid_argument("the fixed and constrained links need different names");
     const std::string prefix = fixed + "_to_" + constrained + "_";
-
-    // The moving joints, each with the placements before it folded into its origin, and a slide that no
-    // joint follows centred on its range (a fitted line's reference point may lie far off: limits of
-    // -106.9..-106.6 m read better as -0.15..0.15).
-    struct Written { ChainJoint joint; Pose origin; std::string name; };
-    std::vector<Written> moving;
-    std::vector<int> writtenIndex(chain->joints.size(), -1);
-    Pose pending;
-    for (size_t i = 0; i < chain->joints.size(); ++i) {
-        const ChainJoint& j = chain->joints[i];
-        pending = pending * j.origin;
-        if (j.type == ChainJoint::Type::Fixed) continue;
-        writtenIndex[i] = int(moving.size());
-        Written w{j, pending, prefix + j.name};
-        const bool followed = std::any_of(chain->joints.begin(), chain->joints.end(), [&](const ChainJoint& m) { return m.mimic == int(i); });
-        if (j.type == ChainJoint::Type::Prismatic && j.mimic < 0 && !followed) {
-            const double mid = 0.5 * (j.lo + j.hi);
-            w.origin = w.origin * Pose{Mat3::Identity(), j.axis * mid};
-            w.joint.lo -= mid;
-            w.joint.hi -= mid;
-        }
-        moving.push_back(w);
-        pending = Pose();
-    }
+    const WrittenChain written = writtenJoints(chain, prefix);
+    const std::vector<Written>& moving = written.moving;
+    const std::vector<int>& writtenIndex = written.writtenIndex;
+    const Pose pending = written.post;
     const bool tail = moving.empty() || !isIdentity(pending);
 
     ExportSummary s;
@@ -150,6 +178,100 @@ ExportSummary skillUrdf(const NullspaceModel& nullspace, const ExportLinks& o)
     }
     x.CloseElement();
     s.text = std::string(x.CStr()) + "\n";
+    return s;
+}
+
+ExportSummary skillUrdfAttached(const NullspaceModel& nullspace, const ExportLinks& o, const std::string& robotFile,
+                                const std::string& tip, const Pose& tcp, const UrdfOptions& options)
+{
+    const JointChain chain = exportableChain(nullspace);
+    const std::string fixed = o.fixedLink.empty() ? "fixed" : o.fixedLink;
+    const std::string constrained = o.constrainedLink.empty() ? "constrained" : o.constrainedLink;
+    if (fixed == constrained) throw std::invalid_argument("the fixed and constrained links need different names");
+    // The robot as the solvers will read it (its errors name the file), then its text, kept as it is.
+    const RobotModel robot = loadUrdf(robotFile, options);
+    if (robot.linkIndex(tip) < 0) {
+        std::string some;
+        for (size_t i = 0; i < robot.links.size() && i < 8; ++i) some += (i ? ", " : "") + robot.links[i].name;
+        throw InputError(robotFile, 0, "no link '" + tip + "' to attach the skill to (links: " + some + (robot.links.size() > 8 ? ", ..." : "") + ")");
+    }
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(robotFile.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(robotFile, doc.ErrorLineNum(), doc.ErrorStr());
+    tinyxml2::XMLElement* root = doc.FirstChildElement("robot");
+    if (!root) throw InputError(robotFile, 0, "no <robot> element");
+    const std::string prefix = "skill_" + fixed + "_";
+    const WrittenChain written = writtenJoints(chain, prefix);
+    const size_t n = written.moving.size();
+    // Links: the constrained frame on the tool, one per reversed joint, the fixed frame last.
+    std::vector<std::string> links = {constrained};
+    for (size_t k = 1; k <= n; ++k) links.push_back(prefix + "link_" + std::to_string(k));
+    links.push_back(fixed);
+    std::vector<std::string> joints = {prefix + "tcp"};
+    for (size_t k = 0; k < n; ++k) joints.push_back(written.moving[n - 1 - k].name);
+    joints.push_back(prefix + "placement");
+    for (const std::string& l : links)
+        if (robot.linkIndex(l) >= 0)
+            throw InputError(robotFile, 0, "the robot already has a link named '" + l + "'" +
+                                               (l == fixed ? ": name the skill's fixed frame otherwise (--fixed-frame)"
+                                                           : l == constrained ? ": name the skill's constrained frame otherwise (--constrained-frame)" : ""));
+    for (const std::string& j : joints)
+        if (robot.jointIndex(j) >= 0) throw InputError(robotFile, 0, "the robot already has a joint named '" + j + "'");
+
+    auto element = [&](tinyxml2::XMLElement* parent, const char* name) {
+        tinyxml2::XMLElement* e = doc.NewElement(name);
+        parent->InsertEndChild(e);
+        return e;
+    };
+    auto origin = [&](tinyxml2::XMLElement* joint, const Pose& p) {
+        tinyxml2::XMLElement* e = element(joint, "origin");
+        e->SetAttribute("xyz", triple(p.t).c_str());
+        e->SetAttribute("rpy", triple(urdfRpy(p.R)).c_str());
+    };
+    auto joint = [&](const std::string& name, const char* type, const std::string& parent, const std::string& child, const Pose& at) {
+        tinyxml2::XMLElement* j = element(root, "joint");
+        j->SetAttribute("name", name.c_str());
+        j->SetAttribute("type", type);
+        element(j, "parent")->SetAttribute("link", parent.c_str());
+        element(j, "child")->SetAttribute("link", child.c_str());
+        origin(j, at);
+        return j;
+    };
+    root->InsertEndChild(doc.NewComment((" Nullspace Studio skill: the " + nullspace.name() + " nullspace of " + constrained + " in " + fixed +
+                                         ", appended reversed after " + tip + ": the chain from the robot's root to '" + fixed +
+                                         "' solved for the object's pose puts the tool in the skill. The skill's joints are virtual"
+                                         " (nominal effort and velocity); their values are the skill's coordinates negated. ").c_str()));
+    for (const std::string& l : links) element(root, "link")->SetAttribute("name", l.c_str());
+    joint(joints.front(), "fixed", tip, links[0], tcp);
+    // Forward the skill is O1 M1(q1) O2 M2(q2) ... On Mn(qn) P; its inverse P^-1 Mn(-qn) On^-1 ... M1(-q1) O1^-1:
+    // joint k of the reversal moves about the same axis by minus the coordinate, its origin the inverse of
+    // the placement after that joint, and a mimic follows its leader's reversal with the same multiplier.
+    for (size_t k = 0; k < n; ++k) {
+        const Written& w = written.moving[n - 1 - k];
+        const ChainJoint& cj = w.joint;
+        const Pose at = k == 0 ? written.post.inverse() : written.moving[n - k].origin.inverse();
+        tinyxml2::XMLElement* j = joint(w.name, cj.type == ChainJoint::Type::Prismatic ? "prismatic" : cj.continuous ? "continuous" : "revolute",
+                                        links[k], links[k + 1], at);
+        element(j, "axis")->SetAttribute("xyz", triple(cj.axis).c_str());
+        tinyxml2::XMLElement* limit = element(j, "limit");
+        if (!cj.continuous) {
+            limit->SetAttribute("lower", exportNumber(-cj.hi).c_str());
+            limit->SetAttribute("upper", exportNumber(-cj.lo).c_str());
+        }
+        limit->SetAttribute("effort", "1000");
+        limit->SetAttribute("velocity", "10");
+        if (cj.mimic >= 0) {
+            tinyxml2::XMLElement* m = element(j, "mimic");
+            m->SetAttribute("joint", written.moving[size_t(written.writtenIndex[size_t(cj.mimic)])].name.c_str());
+            m->SetAttribute("multiplier", exportNumber(cj.multiplier).c_str());
+            m->SetAttribute("offset", "0");
+        }
+    }
+    joint(joints.back(), "fixed", links[n], fixed, n == 0 ? written.post.inverse() : written.moving[0].origin.inverse());
+    ExportSummary s;
+    for (const Written& w : written.moving) (w.joint.mimic >= 0 ? s.mimics : s.joints)++;
+    tinyxml2::XMLPrinter x;
+    doc.Print(&x);
+    s.text = x.CStr();
     return s;
 }
 

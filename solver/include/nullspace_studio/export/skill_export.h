@@ -1,6 +1,7 @@
 #pragma once
 // A skill as robot software reads it (`export`, INTERFACES.md): the nullspace as a URDF chain of virtual
 // joints from the fixed frame's link to the constrained frame's link.
+#include "nullspace_studio/kinematics/robot_model.h"
 #include "nullspace_studio/manifolds/nullspace.h"
 
 #include <string>
@@ -30,6 +31,15 @@ struct ExportSummary
 // The URDF of a skill's bounded nullspace: every joint configuration within the limits gives a pose of the
 // skill, and every pose is reached. Throws JobError naming the model (and why) when no chain holds it.
 ExportSummary skillUrdf(const NullspaceModel& nullspace, const ExportLinks& options);
+
+// The robot's URDF (robotFile, as loadUrdf reads it) with the skill's chain appended reversed after the
+// link `tip`, through `tcp` (the constrained frame's pose in the tip link): one serial chain from the
+// robot's root to a link named after the fixed frame. A serial IK (KDL, TRAC-IK, MoveIt's plugins) given
+// the fixed object's pose as that link's target solves the skill; couplings are <mimic> joints. Throws
+// InputError naming the robot file (no such tip, a link or joint of that name already there) and JobError
+// where no chain holds the model.
+ExportSummary skillUrdfAttached(const NullspaceModel& nullspace, const ExportLinks& options, const std::string& robotFile,
+                                const std::string& tip, const Pose& tcp = {}, const UrdfOptions& urdf = {});
 
 // Berenson's Task Space Region as the tsr library (personalrobotics) reads it: one region (T0_w, Tw_e as
 // nested 4x4 lists, Bw 6x2: x, y, z, roll, pitch, yaw) exact where the model is a box of translations then
