@@ -56,6 +56,15 @@ Json pythonToJson(const py::handle& o)
     return Json::parse(text);
 }
 
+void requireFile(const std::filesystem::path& path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec)) return;
+    const std::string name = path.string();
+    PyErr_SetObject(PyExc_FileNotFoundError, py::make_tuple(2, std::filesystem::exists(path, ec) ? "not a file" : "No such file or directory", name).ptr());
+    throw py::error_already_set();
+}
+
 void registerExceptions(py::module_& m)
 {
     static py::exception<InputError> input(m, "InputError", PyExc_ValueError);

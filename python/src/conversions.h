@@ -5,6 +5,8 @@
 #include "nullspace_studio/pose.h"
 
 #include <pybind11/numpy.h>
+
+#include <filesystem>
 #include <pybind11/pybind11.h>
 
 #include <vector>
@@ -22,6 +24,9 @@ Array posesToArray(const std::vector<Pose>& poses);
 
 py::object jsonToPython(const Json& j);
 Json pythonToJson(const py::handle& o);
+
+// FileNotFoundError (an OSError, as Python users expect) naming the path when there is no such file.
+void requireFile(const std::filesystem::path& path);
 
 // InputError (a file's FILE:LINE message) and JobError (the job cannot be done) as Python exceptions.
 void registerExceptions(py::module_& m);

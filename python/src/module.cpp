@@ -19,6 +19,7 @@
 #include <filesystem>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 namespace nss::python {
@@ -51,6 +52,54 @@ Array markerPositions(const Recording& r, const std::string& name)
     throw py::key_error("no marker '" + name + "' in " + r.file);
 }
 
+template <class T>
+py::bytes rawBytes(const std::vector<T>& v)
+{
+    return py::bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+template <class T>
+std::vector<T> fromBytes(const py::handle& b)
+{
+    const std::string raw = b.cast<std::string>();
+    if (raw.size() % sizeof(T)) throw py::value_error("not a pickled nullspace_studio.Take");
+    std::vector<T> v(raw.size() / sizeof(T));
+    std::memcpy(v.data(), raw.data(), raw.size());
+    return v;
+}
+
+py::tuple takeState(const Recording& r)
+{
+    py::list bodies, markers;
+    for (const auto& b : r.bodies) bodies.append(py::make_tuple(b.name, b.id, b.type, rawBytes(b.data)));
+    for (const auto& k : r.markers) markers.append(py::make_tuple(k.name, k.id, k.type, rawBytes(k.xyz)));
+    return py::make_tuple(1, r.file, r.format, r.header, r.frameRate, rawBytes(r.frames), rawBytes(r.times), rawBytes(r.lines), bodies,
+                          markers, r.warnings);
+}
+
+TakePtr takeFromState(const py::tuple& t)
+{
+    if (t.size() != 11 || t[0].cast<int>() != 1) throw py::value_error("not a pickled nullspace_studio.Take");
+    auto r = std::make_shared<Recording>();
+    r->file = t[1].cast<std::string>();
+    r->format = t[2].cast<std::string>();
+    r->header = t[3].cast<std::map<std::string, std::string>>();
+    r->frameRate = t[4].cast<double>();
+    r->frames = fromBytes<int64_t>(t[5]);
+    r->times = fromBytes<double>(t[6]);
+    r->lines = fromBytes<long>(t[7]);
+    for (const auto& b : t[8].cast<py::list>()) {
+        const auto v = b.cast<py::tuple>();
+        r->bodies.push_back({v[0].cast<std::string>(), v[1].cast<std::string>(), v[2].cast<std::string>(), fromBytes<double>(v[3])});
+    }
+    for (const auto& k : t[9].cast<py::list>()) {
+        const auto v = k.cast<py::tuple>();
+        r->markers.push_back({v[0].cast<std::string>(), v[1].cast<std::string>(), v[2].cast<std::string>(), fromBytes<double>(v[3])});
+    }
+    r->warnings = t[10].cast<std::vector<std::string>>();
+    return r;
+}
+
 void bindTake(py::module_& m)
 {
     py::class_<Recording, TakePtr>(m, "Take", "A motion-capture take (Motive CSV or C3D): rigid bodies and markers over frames.")
@@ -68,6 +117,10 @@ void bindTake(py::module_& m)
         .def("body", &bodyPoses, py::arg("name"),
              "The body's poses, an array (frames, 7) of x, y, z, qx, qy, qz, qw in metres; rows of NaN where it is not tracked.")
         .def("marker", &markerPositions, py::arg("name"), "The marker's positions, an array (frames, 3) in metres; NaN where missing.")
+        // Pickled and copied whole (the tracks as raw bytes), so a Take crosses to multiprocessing's workers.
+        .def(py::pickle(&takeState, &takeFromState))
+        .def("__copy__", [](const Recording& r) { return std::make_shared<Recording>(r); })
+        .def("__deepcopy__", [](const Recording& r, const py::dict&) { return std::make_shared<Recording>(r); }, py::arg("memo"))
         .def("__repr__", [](const Recording& r) {
             return "<nullspace_studio.Take " + r.file + ": " + std::to_string(r.frameCount()) + " frames, " +
                    std::to_string(r.bodies.size()) + " bodies, " + std::to_string(r.markers.size()) + " markers>";
@@ -75,6 +128,7 @@ void bindTake(py::module_& m)
     m.def(
         "read_take",
         [](const std::filesystem::path& path, bool zUp) {
+            requireFile(path);
             TakeReadOptions o;
             o.zUpToYUp = zUp;
             py::gil_scoped_release free;
@@ -109,10 +163,14 @@ SkillPtr fit(const py::object& takesArg, const std::string& fixed, const std::st
     else
         for (const auto& p : takesArg.cast<std::vector<std::filesystem::path>>()) paths.push_back(p.string());
     if (paths.empty()) throw py::value_error("takes: give at least one take");
+    for (const auto& p : paths) requireFile(p);
+    // The command line's ranges: a hold of 0.02-60 s.
+    if (!(minHold >= 0.02 && minHold <= 60)) throw py::value_error("min_hold must lie in [0.02, 60] seconds");
     FitRequest req;
     if (!maxError.is_none()) {
         const auto v = maxError.cast<std::vector<double>>();
-        if (v.size() != 2 || !(v[0] > 0) || !(v[1] > 0)) throw py::value_error("max_error: (millimetres, degrees), both positive");
+        if (v.size() != 2 || !(v[0] > 0 && std::isfinite(v[0])) || !(v[1] > 0 && v[1] <= 180))
+            throw py::value_error("max_error: (millimetres, degrees), both positive and finite, degrees at most 180");
         req.selection.maxTranslation = v[0] / 1000;
         req.selection.maxRotation = v[1] * M_PI / 180;
     }
@@ -123,7 +181,7 @@ SkillPtr fit(const py::object& takesArg, const std::string& fixed, const std::st
     req.selection.models = models;
     const std::string objects = objectsPath.string();
     std::unique_ptr<ObjectLibrary> lib;
-    if (!objects.empty()) lib = std::make_unique<ObjectLibrary>(readObjectLibrary(objects));
+    if (!objects.empty()) requireFile(objects), lib = std::make_unique<ObjectLibrary>(readObjectLibrary(objects));
     if (symmetric && !lib) throw py::value_error("symmetric needs objects: the symmetry is the fixed object's");
     req.objects = lib.get();
     req.symmetric = symmetric;
@@ -168,6 +226,11 @@ Solutions solve(const Skill& skill, const std::filesystem::path& robot, const st
                 int search, bool useConstraints)
 {
     if (count <= 0) throw py::value_error("count must be positive");
+    if (attempts <= 0) throw py::value_error("attempts must be positive");
+    if (search < 0) throw py::value_error("search must not be negative");
+    requireFile(robot);
+    if (!srdf.empty()) requireFile(srdf);
+    if (!scene.empty()) requireFile(scene);
     RobotSetupOptions o;
     o.urdf = robot.string();
     o.srdf = srdf;
@@ -218,12 +281,26 @@ PYBIND11_MODULE(_core, m)
           "InputError for a bad file, JobError when no demonstration is found or no model explains them.");
     py::class_<Solutions>(m, "Solutions", "What solve found.")
         .def_readonly("joint_names", &Solutions::jointNames)
-        .def_readonly("joints", &Solutions::joints, "An array (solutions, joints) of joint values (radians, metres).")
+        .def_property_readonly(
+            "joints",
+            [](const Solutions& s) {
+                Array out({py::ssize_t(s.joints.rows()), py::ssize_t(s.joints.cols())});
+                Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.mutable_data(), s.joints.rows(),
+                                                                                                   s.joints.cols()) = s.joints;
+                return out;
+            },
+            "An array (solutions, joints) of joint values (radians, metres): a C-ordered copy of your own.")
         .def_property_readonly("reached", [](const Solutions& s) { return posesToArray(s.reached); },
                                "The constrained frame in the fixed frame at each solution, an array (solutions, 7).")
         .def_readonly("rejected", &Solutions::rejected, "Why sampled poses failed, counted.")
         .def_readonly("by_search", &Solutions::bySearch, "Solutions found by the nullspace search.")
-        .def("__len__", [](const Solutions& s) { return s.reached.size(); });
+        .def("__len__", [](const Solutions& s) { return s.reached.size(); })
+        .def("__repr__", [](const Solutions& s) {
+            long failed = 0;
+            for (const auto& [why, n] : s.rejected) failed += n;
+            return "<nullspace_studio.Solutions " + std::to_string(s.reached.size()) + " solutions of " + std::to_string(s.jointNames.size()) +
+                   " joints, " + std::to_string(failed) + " poses rejected>";
+        });
     m.def("solve", &solve, py::arg("skill"), py::arg("robot"), py::arg("base"), py::arg("tip"), py::arg("fixed_pose"),
           py::arg("count") = 10, py::arg("seed") = 1, py::arg("tcp") = py::none(),
           py::arg("package_paths") = std::vector<std::string>{}, py::arg("srdf") = "", py::arg("scene") = "",

@@ -29,6 +29,7 @@ Json currentDocument(const Skill& s)
 Array sample(const Skill& s, long n, unsigned long long seed)
 {
     if (n < 0) throw py::value_error("n must not be negative");
+    if (n > 100000000) throw py::value_error("n: at most 100000000 poses at once");
     std::vector<Pose> poses(static_cast<size_t>(n));
     {
         py::gil_scoped_release free;
@@ -124,8 +125,16 @@ void bindSkill(py::module_& m)
 {
     py::class_<Skill, SkillPtr>(m, "Skill", "A skill: the nullspace of relative poses (the constrained frame in the fixed frame), "
                                             "its bounds and its geometric constraints, as SKILL.json holds them.")
-        .def_static("load", [](const std::filesystem::path& path) { return std::make_shared<Skill>(readSkillFile(path.string())); }, py::arg("path"),
-                    "Reads SKILL.json. Raises InputError('FILE:LINE: what') for a malformed file.")
+        .def_static(
+            "load",
+            [](const std::filesystem::path& path) {
+                requireFile(path);
+                return std::make_shared<Skill>(readSkillFile(path.string()));
+            },
+            py::arg("path"), "Reads SKILL.json. Raises FileNotFoundError, or InputError('FILE:LINE: what') for a malformed file.")
+        .def_static(
+            "from_dict", [](const py::dict& d) { return skillFromDocument(pythonToJson(d), "(dict)"); }, py::arg("document"),
+            "A Skill from SKILL.json's document as a dict (what to_dict gives). Raises InputError naming what is wrong.")
         .def("save", [](const Skill& s, const std::filesystem::path& path) { writeFileAtomically(path.string(), jsonText(currentDocument(s))); },
              py::arg("path"), "Writes SKILL.json atomically (its constraints as they now are).")
         .def_property_readonly("model", [](const Skill& s) { return s.nullspace->name(); }, "The nullspace model, e.g. 'cylindrical'.")
@@ -148,7 +157,16 @@ void bindSkill(py::module_& m)
         .def("from_constraints", &fromConstraints,
              "A new Skill whose nullspace is the one the (edited) constraints allow. Raises JobError when they do not "
              "rebuild one.")
-        .def("to_json", [](const Skill& s) { return jsonToPython(currentDocument(s)); }, "The SKILL.json document as a dict.")
+        .def("to_dict", [](const Skill& s) { return jsonToPython(currentDocument(s)); }, "The SKILL.json document as a dict.")
+        .def("to_json", [](const Skill& s) { return jsonToPython(currentDocument(s)); }, "The SKILL.json document as a dict (as to_dict).")
+        // Pickled and copied as its document, so a Skill crosses to multiprocessing's workers as it is.
+        .def(py::pickle([](const Skill& s) { return py::make_tuple(1, currentDocument(s).dump()); },
+                        [](const py::tuple& t) {
+                            if (t.size() != 2 || t[0].cast<int>() != 1) throw py::value_error("not a pickled nullspace_studio.Skill");
+                            return skillFromDocument(Json::parse(t[1].cast<std::string>()), "(pickle)");
+                        }))
+        .def("__copy__", [](const Skill& s) { return skillFromDocument(currentDocument(s), "(copy)"); })
+        .def("__deepcopy__", [](const Skill& s, const py::dict&) { return skillFromDocument(currentDocument(s), "(copy)"); }, py::arg("memo"))
         .def(
             "export_urdf",
             [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
@@ -176,7 +194,8 @@ void bindSkill(py::module_& m)
             py::arg("fixed_frame") = "", py::arg("constrained_frame") = "",
             "moveit_msgs/Constraints YAML (as `export --format moveit`): an outer approximation stating its error.")
         .def("__repr__", [](const Skill& s) {
-            return "<nullspace_studio.Skill " + s.nullspace->name() + " of " + s.constrained + " in " + s.fixed + ">";
+            return "<nullspace_studio.Skill " + s.nullspace->name() + " of " + s.constrained + " in " + s.fixed + ", " +
+                   std::to_string(s.nullspace->dof()) + " DoF, " + std::to_string(s.constraints.size()) + " constraints>";
         });
 }
 

@@ -1,0 +1,94 @@
+"""The module as labs use Python: skills and takes pickled (multiprocessing) and copied, skills to and from
+dicts, arrays of one's own (writeable, C-ordered), reprs that say what a thing is, OSErrors for missing
+files and every parameter checked as the command line checks it."""
+import copy
+import multiprocessing
+import os
+import pickle
+
+import numpy as np
+import pytest
+
+import nullspace_studio as nss
+
+DEMOS = os.environ["NSS_DEMOS"]
+ROBOTS = os.environ["NSS_ROBOTS"]
+OBJECTS = os.path.join(DEMOS, "..", "objects", "objects.json")
+GRASP = os.path.join(DEMOS, "grasp.csv")
+
+
+@pytest.fixture(scope="module")
+def skill():
+    return nss.fit(GRASP, fixed="Cup", constrained="Hand", objects=OBJECTS)
+
+
+def samples_of(s):
+    return s.sample(20, seed=4)
+
+
+def test_a_skill_pickles_copies_and_crosses_to_worker_processes(skill):
+    again = pickle.loads(pickle.dumps(skill))
+    assert again.model == skill.model and again.constraints == skill.constraints
+    # As saving and loading SKILL.json: a fitted skill's poses to the last bit or two (its document holds
+    # every digit of its parameters; the fit's own state rounds once more), a loaded one's exactly.
+    assert np.allclose(again.sample(50, seed=2), skill.sample(50, seed=2), rtol=0, atol=1e-14)
+    assert np.array_equal(pickle.loads(pickle.dumps(again)).sample(50, seed=2), again.sample(50, seed=2))
+    for c in (copy.copy(skill), copy.deepcopy(skill)):
+        assert c is not skill and np.allclose(c.sample(10, seed=3), skill.sample(10, seed=3), rtol=0, atol=1e-14)
+    edited = copy.deepcopy(skill)
+    edited.constraints = edited.constraints[:1]
+    assert len(skill.constraints) > 1  # a copy's edits stay its own
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        results = pool.map(samples_of, [skill, skill])
+    assert all(np.allclose(r, samples_of(skill), rtol=0, atol=1e-14) for r in results)
+
+
+def test_a_skill_goes_to_a_dict_and_back(skill):
+    d = skill.to_dict()
+    back = nss.Skill.from_dict(d)
+    assert back.to_dict() == d
+    assert np.allclose(back.sample(5, seed=1), skill.sample(5, seed=1), rtol=0, atol=1e-14)
+    broken = dict(d)
+    del broken["nullspace"]
+    with pytest.raises(ValueError):
+        nss.Skill.from_dict(broken)
+
+
+def test_a_take_pickles_and_copies_with_its_gaps():
+    take = nss.read_take(GRASP)
+    for again in (pickle.loads(pickle.dumps(take)), copy.deepcopy(take)):
+        assert again.frame_count == take.frame_count and again.bodies == take.bodies
+        assert np.array_equal(again.body("Hand"), take.body("Hand"), equal_nan=True)
+        assert np.array_equal(again.frames, take.frames) and again.frame_rate == take.frame_rate
+
+
+def test_arrays_are_the_callers_own_and_reprs_say_what_things_are(skill, tmp_path):
+    take = nss.read_take(GRASP)
+    for a in (take.frames, take.times, take.body("Cup"), skill.sample(3)):
+        assert a.flags.writeable and a.flags.c_contiguous
+        a[...] = 0  # ours to change
+    assert "cylindrical of Hand in Cup, 2 DoF" in repr(skill)
+    found = nss.solve(skill, os.path.join(ROBOTS, "ur5", "ur5.urdf"), "base_link", "tool0",
+                      [-0.45, -0.1, 0.07, 0.7071068, 0, 0, 0.7071068], count=2, seed=1)
+    assert found.joints.flags.c_contiguous and found.joints.flags.writeable and found.joints.shape == (len(found), 6)
+    found.joints[0, 0] = 1.0
+    assert "solutions of 6 joints" in repr(found)
+
+
+def test_missing_files_are_os_errors_and_bad_parameters_value_errors(skill, tmp_path):
+    missing = str(tmp_path / "nowhere.csv")
+    for call in (lambda: nss.read_take(missing), lambda: nss.Skill.load(missing), lambda: nss.fit(missing, fixed="Cup", constrained="Hand"),
+                 lambda: nss.solve(skill, missing, "base", "tool0", [0, 0, 0, 0, 0, 0, 1])):
+        with pytest.raises(FileNotFoundError, match="nowhere.csv"):
+            call()
+    for kwargs, what in (({"min_hold": float("nan")}, "min_hold"), ({"min_hold": -1}, "min_hold"), ({"min_hold": 100}, "min_hold"),
+                         ({"max_error": (float("nan"), 5)}, "max_error"), ({"max_error": (8, 500)}, "max_error"),
+                         ({"min_inliers": 0}, "min_inliers")):
+        with pytest.raises(ValueError, match=what):
+            nss.fit(GRASP, fixed="Cup", constrained="Hand", **kwargs)
+    with pytest.raises(ValueError, match="n must not be negative"):
+        skill.sample(-1)
+    ur5 = os.path.join(ROBOTS, "ur5", "ur5.urdf")
+    for kwargs, what in (({"count": 0}, "count"), ({"attempts": 0}, "attempts"), ({"search": -1}, "search")):
+        with pytest.raises(ValueError, match=what):
+            nss.solve(skill, ur5, "base_link", "tool0", [0.4, 0, 0.1, 0, 0, 0, 1], **kwargs)
