@@ -46,6 +46,7 @@ void FitRunner::start(std::vector<std::shared_ptr<const Recording>> takes, FitRe
         percent->store(int(100 * done));
         return !cancelFlag->load();
     };
+    request.selection.keepGoing = [cancelFlag] { return !cancelFlag->load(); };  // Cancel while detecting, too
     mRequest = request;
     mWatcher.setFuture(QtConcurrent::run([takes, request, objects]() {
         Result r;
@@ -89,6 +90,7 @@ void FitRunner::onFinished()
     Result r = mWatcher.result();
     FitRequest req = mRequest;
     req.selection.progress = nullptr;
+    req.selection.keepGoing = nullptr;
     if (r.cancelled || (mCancel && mCancel->load())) emit cancelled();
     else if (!r.error.isEmpty()) emit failed(r.error);
     else emit finished(r.outcome, req);

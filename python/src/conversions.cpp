@@ -2,7 +2,9 @@
 
 #include "nullspace_studio/error.h"
 
+#include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 
 namespace nss::python {
@@ -39,13 +41,16 @@ Array posesToArray(const std::vector<Pose>& poses)
 {
     Array out({py::ssize_t(poses.size()), py::ssize_t(7)});
     double* d = out.mutable_data();
-    for (size_t i = 0; i < poses.size(); ++i) {
-        Quat q = poses[i].quat();
-        if (q.w() < 0) q.coeffs() = -q.coeffs();  // the same rotation, written with qw >= 0 as the commands do
-        const double row[7] = {poses[i].t.x(), poses[i].t.y(), poses[i].t.z(), q.x(), q.y(), q.z(), q.w()};
-        std::copy(row, row + 7, d + 7 * i);
-    }
+    for (size_t i = 0; i < poses.size(); ++i) writePose(poses[i], d + 7 * i);
     return out;
+}
+
+void writePose(const Pose& p, double* row)
+{
+    Quat q = p.quat();
+    if (q.w() < 0) q.coeffs() = -q.coeffs();  // the same rotation, written with qw >= 0 as the commands do
+    const double r[7] = {p.t.x(), p.t.y(), p.t.z(), q.x(), q.y(), q.z(), q.w()};
+    std::copy(r, r + 7, row);
 }
 
 py::object jsonToPython(const Json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
@@ -54,6 +59,25 @@ Json pythonToJson(const py::handle& o)
 {
     const std::string text = py::module_::import("json").attr("dumps")(o).cast<std::string>();
     return Json::parse(text);
+}
+
+std::function<bool()> untilInterrupted()
+{
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    return [last] {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - *last < std::chrono::milliseconds(10)) return true;
+        *last = now;
+        py::gil_scoped_acquire with;
+        return PyErr_CheckSignals() == 0;
+    };
+}
+
+void raisePending()
+{
+    if (PyErr_Occurred()) throw py::error_already_set();
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
 }
 
 void requireFile(const std::filesystem::path& path)

@@ -7,6 +7,7 @@
 #include <pybind11/numpy.h>
 
 #include <filesystem>
+#include <functional>
 #include <pybind11/pybind11.h>
 
 #include <vector>
@@ -21,9 +22,17 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 std::vector<Pose> posesFromArray(const Array& rows);
 Pose poseFromSequence(const py::object& row, const char* what);
 Array posesToArray(const std::vector<Pose>& poses);
+// One pose as a row x, y, z, qx, qy, qz, qw (qw >= 0, as the commands write it).
+void writePose(const Pose& p, double* row);
 
 py::object jsonToPython(const Json& j);
 Json pythonToJson(const py::handle& o);
+
+// For a long call with the GIL released: true while it should go on. At most every 10 ms it takes the GIL
+// and lets Python handle its signals; after Ctrl+C (a KeyboardInterrupt pending) it says stop, the call
+// throws Cancelled, and raisePending() turns that into the KeyboardInterrupt once the GIL is back.
+std::function<bool()> untilInterrupted();
+[[noreturn]] void raisePending();
 
 // FileNotFoundError (an OSError, as Python users expect) naming the path when there is no such file.
 void requireFile(const std::filesystem::path& path);

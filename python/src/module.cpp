@@ -194,7 +194,10 @@ SkillPtr fit(const py::object& takesArg, const std::string& fixed, const std::st
     req.detection.minHoldS = minHold;
     FitOutcome out;
     std::vector<std::string> warnings;
-    {
+    const std::function<bool()> goOn = untilInterrupted();
+    req.selection.progress = [&](double) { return goOn(); };  // Ctrl+C stops the fit between candidates,
+    req.selection.keepGoing = goOn;                             // and while it finds the demonstrations
+    try {
         py::gil_scoped_release free;
         const std::vector<Recording> recordings = readTakesForFit(paths, req, zUp);
         std::vector<const Recording*> takes;
@@ -204,6 +207,8 @@ SkillPtr fit(const py::object& takesArg, const std::string& fixed, const std::st
         } catch (const NoDemonstrationsError& e) {
             throw JobError(std::string(e.what()) + " (in Python: frames=[(first, last), ...], min_hold=SECONDS)");
         }
+    } catch (const Cancelled&) {
+        raisePending();
     }
     for (const auto& w : out.warnings) PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1);
     if (!out.best()) throw JobError(noModelMessage(out, req.selection));
@@ -241,15 +246,22 @@ Solutions solve(const Skill& skill, const std::filesystem::path& robot, const st
     const Pose fixed = poseFromSequence(fixedPose, "fixed_pose");
     if (!scene.empty()) o.scene = readScene(scene);
     Solutions r;
-    py::gil_scoped_release free;
-    const std::unique_ptr<NullspaceModel> rebuilt = useConstraints ? skill.nullspaceFromConstraints() : nullptr;
-    const RobotSetup setup(o);
-    SkillSolveOptions so;
-    so.attempts = attempts;
-    so.searches = search;
-    const SkillSolveRun run = solveSkillPoses(setup.chain(), setup.world(), rebuilt ? *rebuilt : *skill.nullspace, fixed, count, seed, so);
-    r.jointNames = setup.chain().variableNames();
-    r.joints.resize(Eigen::Index(run.solutions.size()), setup.chain().dof());
+    std::unique_ptr<RobotSetup> setup;
+    SkillSolveRun run;
+    try {
+        py::gil_scoped_release free;
+        const std::unique_ptr<NullspaceModel> rebuilt = useConstraints ? skill.nullspaceFromConstraints() : nullptr;
+        setup = std::make_unique<RobotSetup>(o);
+        SkillSolveOptions so;
+        so.attempts = attempts;
+        so.searches = search;
+        so.keepGoing = untilInterrupted();  // Ctrl+C stops it within a few milliseconds
+        run = solveSkillPoses(setup->chain(), setup->world(), rebuilt ? *rebuilt : *skill.nullspace, fixed, count, seed, so);
+    } catch (const Cancelled&) {
+        raisePending();
+    }
+    r.jointNames = setup->chain().variableNames();
+    r.joints.resize(Eigen::Index(run.solutions.size()), setup->chain().dof());
     for (size_t i = 0; i < run.solutions.size(); ++i) {
         r.joints.row(Eigen::Index(i)) = run.solutions[i].q.transpose();
         r.reached.push_back(run.solutions[i].reached);

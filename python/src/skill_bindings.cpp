@@ -30,13 +30,20 @@ Array sample(const Skill& s, long n, unsigned long long seed)
 {
     if (n < 0) throw py::value_error("n must not be negative");
     if (n > 100000000) throw py::value_error("n: at most 100000000 poses at once");
-    std::vector<Pose> poses(static_cast<size_t>(n));
+    Array out({py::ssize_t(n), py::ssize_t(7)});
+    double* d = out.mutable_data();
+    bool interrupted = false;
     {
         py::gil_scoped_release free;
+        const std::function<bool()> goOn = untilInterrupted();
         Rng rng(seed);  // as `sample --seed`: the same seed gives the same poses
-        for (auto& p : poses) p = s.nullspace->sample(rng);
+        for (long i = 0; i < n && !interrupted; ++i) {
+            writePose(s.nullspace->sample(rng), d + 7 * i);
+            if (i % 4096 == 4095) interrupted = !goOn();
+        }
     }
-    return posesToArray(poses);
+    if (interrupted) raisePending();
+    return out;
 }
 
 Array distance(const Skill& s, const Array& rows)

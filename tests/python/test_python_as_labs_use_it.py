@@ -92,3 +92,78 @@ def test_missing_files_are_os_errors_and_bad_parameters_value_errors(skill, tmp_
     for kwargs, what in (({"count": 0}, "count"), ({"attempts": 0}, "attempts"), ({"search": -1}, "search")):
         with pytest.raises(ValueError, match=what):
             nss.solve(skill, ur5, "base_link", "tool0", [0.4, 0, 0.1, 0, 0, 0, 1], **kwargs)
+
+
+def interrupted_after(call, delay=0.3):
+    """Runs call() with SIGINT sent to the process from another thread after `delay` seconds, as Ctrl+C
+    would: the seconds from the signal to the KeyboardInterrupt (None when the call ended first)."""
+    import signal
+    import threading
+    import time
+    sent = []
+
+    def send():
+        sent.append(time.monotonic())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(delay, send)
+    timer.start()
+    try:
+        call()
+    except KeyboardInterrupt:
+        return time.monotonic() - sent[0]
+    finally:
+        timer.cancel()
+    return None
+
+
+def test_ctrl_c_stops_long_calls_within_a_fifth_of_a_second(skill):
+    ur5 = os.path.join(ROBOTS, "ur5", "ur5.urdf")
+    calls = {
+        "solve": lambda: nss.solve(skill, ur5, "base_link", "tool0", [0.45, -0.1, 0.07, 0.7071068, 0, 0, 0.7071068], count=200000, seed=1),
+        "sample": lambda: skill.sample(20_000_000, seed=1),
+        "fit": lambda: [nss.fit(GRASP, fixed="Cup", constrained="Hand", objects=OBJECTS) for _ in range(100)],
+    }
+    for name, call in calls.items():
+        after = interrupted_after(call)
+        assert after is not None, f"{name} ended before the interrupt"
+        assert after < 0.2, f"{name}: KeyboardInterrupt {after:.3f} s after Ctrl+C"
+
+
+def test_the_type_stubs_are_the_module():
+    """_core.pyi beside the module (with py.typed) names every public name of it, with each function's
+    parameters in order, as the module's own signatures give them."""
+    import ast
+    import inspect
+    import re
+    from nullspace_studio import _core
+    folder = os.path.dirname(_core.__file__)
+    assert os.path.exists(os.path.join(folder, "py.typed"))
+    tree = ast.parse(open(os.path.join(folder, "_core.pyi")).read())
+    stub = {}
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef):
+            stub[node.name] = [a.arg for a in node.args.args]
+        elif isinstance(node, ast.ClassDef):
+            stub[node.name] = {n.name: [a.arg for a in n.args.args] for n in node.body if isinstance(n, ast.FunctionDef)}
+        elif isinstance(node, ast.AnnAssign):
+            stub[node.target.id] = None
+
+    def parameters(f):  # from pybind11's signature line: name(a: T, b: T = x) -> R
+        line = (f.__doc__ or "").splitlines()[0]
+        inside = line[line.index("(") + 1:line.rindex(") ->")]
+        return [p.split(":")[0].strip() for p in re.split(r",\s*(?=\w+:)", inside) if p.strip()]
+
+    public = [n for n in dir(_core) if not n.startswith("_")] + ["__version__"]
+    for name in public:
+        assert name in stub, f"{name} is not in _core.pyi"
+        obj = getattr(_core, name)
+        if inspect.isclass(obj) and not issubclass(obj, BaseException):
+            for member, value in vars(obj).items():
+                if member.startswith("_") and member not in ("__len__", "__copy__", "__deepcopy__", "__getstate__", "__setstate__"):
+                    continue
+                assert member in stub[name], f"{name}.{member} is not in _core.pyi"
+                if callable(value) and not isinstance(value, property) and stub[name][member] and "self" in stub[name][member]:
+                    assert parameters(getattr(obj, member)) == stub[name][member], f"{name}.{member}"
+        elif callable(obj) and not inspect.isclass(obj):
+            assert parameters(obj) == stub[name], name

@@ -2,6 +2,8 @@
 // holds (RANSAC with a hold as the unit), not by where the holds lie.
 #include "nullspace_studio/fitting/segments.h"
 
+#include "nullspace_studio/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -59,6 +61,7 @@ Explained consensusOf(NullspaceModel& m, const std::vector<Pose>& holds, const S
         return true;
     };
     auto tryIndices = [&](const std::vector<size_t>& idx) {
+        stopIfAsked(sel);
         for (size_t k = 0; k < sample; ++k) picked[k] = holds[idx[k]];
         if (!tryFit(picked, false)) return;
         Explained e = explainedBy(m, holds, sel);
@@ -185,6 +188,7 @@ HoldConsensus holdConsensus(const std::vector<Pose>& holds, const SelectionOptio
         // A discrete skill's demonstrations differ (no 0-DoF model); a model that constrains only one of the
         // six coordinates (5 DoF) explains a share of any holds by chance, rests and pauses included.
         if (!m || m->dof() < 1 || m->dof() > 4) continue;
+        stopIfAsked(sel);
         const size_t sample = std::max<size_t>(1, posesToDetermine(*m));
         // Enough: as many as the model needs to be supported, and two beyond the sample that defines it.
         const size_t needed = std::max({distinctPosesNeeded(*m), sample + 2, size_t(4)});

@@ -2,6 +2,8 @@
 // grown across demonstrations that differ in a coordinate constant within each), and its stretches.
 #include "nullspace_studio/fitting/segments.h"
 
+#include "nullspace_studio/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +66,7 @@ Segmentation detectStretches(const RelativePoses& rel, double rate, const Select
     };
     Hypothesis best;
     for (const auto& w : windows) {
+        stopIfAsked(sel);
         if (!moving(w)) continue;  // a continuous skill moves: still windows (rests, holds) seed nothing
         for (const auto& name : lowDof) {
             auto m = makeModel(name, sel.metric);
@@ -83,6 +86,7 @@ Segmentation detectStretches(const RelativePoses& rel, double rate, const Select
         for (size_t i = 0; i < 200; ++i) base.push_back(inliers[i * inliers.size() / 200]);
         Hypothesis grown;
         for (const auto& w : windows) {
+            stopIfAsked(sel);
             size_t in = 0;
             for (const auto& p : w) in += explains(*best.model, p, sel);
             if (2 * in > w.size() || !moving(w)) continue;

@@ -130,6 +130,7 @@ Segmentation detectSegments(const RelativePoses& rel, double rate, const Selecti
     noise.translation = std::max(noise.translation, 0.01 * sel.maxTranslation);
     noise.rotation = std::max(noise.rotation, 0.01 * sel.maxRotation);
 
+    stopIfAsked(sel);
     const std::vector<Hold> holds = findHolds(rel, rate, noise, o);
     const HoldRoles roles = classify(rel, rate, holds, sel, o);
     std::string seen;

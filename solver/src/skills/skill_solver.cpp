@@ -1,5 +1,7 @@
 #include "nullspace_studio/skills/skill_solver.h"
 
+#include "nullspace_studio/error.h"
+
 #include "nullspace_studio/kinematics/ik.h"
 #include "nullspace_studio/skills/priority_solver.h"
 
@@ -149,6 +151,13 @@ bool pushClearOnSet(const KinematicChain& chain, const CollisionWorld& world, co
 
 namespace {
 
+// Stops the call with Cancelled when the caller says so.
+void askToGoOn(const SkillSolveOptions& o)
+{
+    if (o.keepGoing && !o.keepGoing()) throw Cancelled();
+}
+
+
 // Why joint values on the set are not a solution ("" when they are): where their links collide and
 // `pushes` (a call's count, nullptr: none) is under options.pushes, after pushing them clear (q is then
 // where the push got to, when it succeeded).
@@ -190,6 +199,7 @@ void searchNullspace(const KinematicChain& chain, const CollisionWorld& world, c
     std::vector<double> here(size_t(skill.dof()));
     if (seedSolves) skill.toCoordinates(fixedPose.inverse() * forwardKinematics(chain, seed), here.data());
     for (int k = 0; k < searches && !out.solved; ++k) {
+        askToGoOn(o);
         const Pose sample = skill.sample(rng);
         skill.toCoordinates(sample, towards.data());
         // When the seed is itself a solution (the previous one), every other try is a step of a walk over
@@ -228,6 +238,7 @@ void solveSampled(const KinematicChain& chain, const CollisionWorld& world, cons
 {
     int pushes = 0;
     for (int attempt = 0; attempt < attempts && found < o.candidates; ++attempt) {
+        askToGoOn(o);
         const Pose x = skill.sample(rng);
         IkOptions ik;
         ik.seed = rng();
@@ -271,6 +282,7 @@ bool walkByIk(const KinematicChain& chain, const CollisionWorld& world, const Nu
     double reach = 0.1;
     int pushes = 0;
     for (int k = 0; k < o.walkSteps; ++k, reach = std::max(0.01, 0.85 * reach)) {
+        askToGoOn(o);
         stepAway(skill, here, reach, rng, towards);
         IkOptions ik;
         ik.seed = rng();
@@ -341,6 +353,7 @@ SkillSolveRun solveSkillPoses(const KinematicChain& chain, const CollisionWorld&
     Eigen::VectorXd from = chain.midpoint();
     SkillSolveRun run;
     for (long i = 0; i < count; ++i) {
+        askToGoOn(options);
         SkillSolution s = solveSkillPose(chain, world, skill, fixedPose, from, rng, options);
         for (const auto& [why, n] : s.rejected) run.rejected[why] += n;
         if (s.hopeless) break;  // so is every other call: the verdict does not depend on the seed

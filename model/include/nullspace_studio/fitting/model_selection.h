@@ -1,5 +1,6 @@
 #pragma once
 // Fitting every candidate nullspace model to relative poses and choosing one (DESIGN.md 2c).
+#include "nullspace_studio/error.h"
 #include "nullspace_studio/manifolds/nullspace.h"
 
 #include <functional>
@@ -21,7 +22,15 @@ struct SelectionOptions
     // Called after each candidate with the share done; returning false cancels (selectModel throws
     // Cancelled). Lets the editor show progress and stop a fit of 10^6 poses.
     std::function<bool(double)> progress;
+    // Asked now and then before the candidates (while the demonstrations are found); false cancels too.
+    std::function<bool()> keepGoing;
 };
+
+// Throws Cancelled when the options' keepGoing says stop.
+inline void stopIfAsked(const SelectionOptions& o)
+{
+    if (o.keepGoing && !o.keepGoing()) throw Cancelled();
+}
 
 // One candidate's fit, scored on all poses. Statistics are over the poses it explains (inliers).
 struct CandidateFit

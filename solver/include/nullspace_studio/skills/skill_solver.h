@@ -6,6 +6,7 @@
 #include "nullspace_studio/kinematics/ik.h"
 #include "nullspace_studio/manifolds/nullspace.h"
 
+#include <functional>
 #include <map>
 #include <vector>
 #include <string>
@@ -37,6 +38,9 @@ struct SkillSolveOptions
     // Poses drawn (with a seed of their own) to decide that a call cannot succeed before any IK
     // (hopelessReason); 0: never decided, every call searches.
     int hopelessDraws = 512;
+    // Asked between sampled poses, steps and searches (every millisecond or so); false stops the call with
+    // Cancelled (an interrupt from the user: the editor's Cancel, Ctrl+C in Python).
+    std::function<bool()> keepGoing;
 };
 
 struct SkillSolution
