@@ -63,10 +63,32 @@ inline Pose between(const Pose& a, const Pose& b, double s)
     return {a.R * expSO3(s * logSO3(a.R.transpose() * b.R)), a.t + s * (b.t - a.t)};
 }
 
-class Person
+// What both performers draw from: their habits and their own random numbers, and a body's pose written
+// with tracking noise.
+class Performer
+{
+protected:
+    Performer(const Habits& h, uint64_t seed) : mH(h), mRng(seed) {}
+    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(mRng); }
+    double gauss(double s) { return std::normal_distribution<double>(0, s)(mRng); }
+    Vec3 gaussVec(double s) { return Vec3(gauss(s), gauss(s), gauss(s)); }
+    Vec3 unitVec() { return gaussVec(1).normalized(); }
+    int frames(double s) const { return std::max(2, int(std::lround(s * mH.frameRate))); }
+    void writeNoisy(BodyTrack& b, const Pose& p)
+    {
+        const Quat q(Mat3(expSO3(gaussVec(mH.noiseRad / std::sqrt(3.0))) * p.R));
+        const Vec3 t = p.t + gaussVec(mH.noiseM / std::sqrt(3.0));
+        b.data.insert(b.data.end(), {q.x(), q.y(), q.z(), q.w(), t.x(), t.y(), t.z()});
+    }
+
+    Habits mH;
+    Rng mRng;
+};
+
+class Person : public Performer
 {
 public:
-    Person(const std::string& skill, const Habits& h) : mH(h), mRng(h.seed * 2654435761ULL + 17)
+    Person(const std::string& skill, const Habits& h) : Performer(h, h.seed * 2654435761ULL + 17)
     {
         // What the skill is (bodies, the constrained point, the true set) from synth/'s definitions;
         // where things stand is this generator's own.
@@ -103,11 +125,6 @@ public:
     }
 
 private:
-    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(mRng); }
-    double gauss(double s) { return std::normal_distribution<double>(0, s)(mRng); }
-    Vec3 gaussVec(double s) { return Vec3(gauss(s), gauss(s), gauss(s)); }
-    Vec3 unitVec() { return gaussVec(1).normalized(); }
-    int frames(double s) const { return std::max(2, int(std::lround(s * mH.frameRate))); }
 
     // The constrained body's world pose for a pose of the constrained frame relative to the fixed body.
     Pose bodyInWorld(const Pose& rel) const { return mFixed * (mTake.point ? rel * Pose{Mat3::Identity(), -*mTake.point} : rel); }
@@ -235,11 +252,7 @@ private:
         Recording& rec = mTake.recording;
         rec.frameRate = mH.frameRate;
         BodyTrack fixed{mTake.fixedBody, "1", "Rigid Body", {}}, hand{mTake.constrainedBody, "2", "Rigid Body", {}};
-        auto write = [&](BodyTrack& b, const Pose& p) {
-            const Quat q(Mat3(expSO3(gaussVec(mH.noiseRad / std::sqrt(3.0))) * p.R));
-            const Vec3 t = p.t + gaussVec(mH.noiseM / std::sqrt(3.0));
-            b.data.insert(b.data.end(), {q.x(), q.y(), q.z(), q.w(), t.x(), t.y(), t.z()});
-        };
+        auto write = [&](BodyTrack& b, const Pose& p) { writeNoisy(b, p); };
         // The hand drops out now and then (a marker hidden by the other hand): 1-2% of frames.
         std::vector<char> lost(mPath.size(), 0);
         for (size_t i = 0; i < mPath.size(); i += size_t(uniform(80, 400)))
@@ -261,8 +274,6 @@ private:
         rec.bodies = {std::move(fixed), std::move(hand)};
     }
 
-    Habits mH;
-    Rng mRng;
     std::string mSkill;
     std::unique_ptr<NullspaceModel> mTruth;
     Take mTake;
@@ -274,10 +285,10 @@ private:
 // Two hands carry a box: each time both grip its side handles (anywhere along them, the palm facing
 // in), lift it, carry it carryS across the table, set it down, let go and rest somewhere on the table.
 // Per hand the true set is prismatic (along its handle); both hands hold during the same frames.
-class BoxCarrier
+class BoxCarrier : public Performer
 {
 public:
-    explicit BoxCarrier(const Habits& h) : mH(h), mRng(h.seed * 40503ULL + 3) {}
+    explicit BoxCarrier(const Habits& h) : Performer(h, h.seed * 40503ULL + 3) {}
 
     BoxTake perform()
     {
@@ -321,10 +332,6 @@ public:
     }
 
 private:
-    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(mRng); }
-    double gauss(double s) { return std::normal_distribution<double>(0, s)(mRng); }
-    Vec3 gaussVec(double s) { return Vec3(gauss(s), gauss(s), gauss(s)); }
-    int frames(double s) const { return std::max(2, int(std::lround(s * mH.frameRate))); }
     // The palm faces the box: the hand's x axis points in (towards +x for the left hand).
     static Mat3 gripTurn(int side) { return side ? rotAxis(Vec3::UnitY(), M_PI) * rotAxis(Vec3::UnitX(), 0.3) : rotAxis(Vec3::UnitX(), -0.3); }
     // A hand put down on its own side of the table, anywhere, turned any way.
@@ -353,11 +360,7 @@ private:
         Recording& rec = mTake.recording;
         rec.frameRate = mH.frameRate;
         BodyTrack box{"Box", "1", "Rigid Body", {}}, left{"LeftHand", "2", "Rigid Body", {}}, right{"RightHand", "3", "Rigid Body", {}};
-        auto write = [&](BodyTrack& b, const Pose& p) {
-            const Quat q(Mat3(expSO3(gaussVec(mH.noiseRad / std::sqrt(3.0))) * p.R));
-            const Vec3 t = p.t + gaussVec(mH.noiseM / std::sqrt(3.0));
-            b.data.insert(b.data.end(), {q.x(), q.y(), q.z(), q.w(), t.x(), t.y(), t.z()});
-        };
+        auto write = [&](BodyTrack& b, const Pose& p) { writeNoisy(b, p); };
         for (size_t i = 0; i < mPath.size(); ++i) {
             rec.frames.push_back(mH.firstFrame + int64_t(i));
             rec.times.push_back(double(rec.frames.back()) / mH.frameRate);
@@ -369,8 +372,6 @@ private:
         rec.bodies = {std::move(box), std::move(left), std::move(right)};
     }
 
-    Habits mH;
-    Rng mRng;
     BoxTake mTake;
     Pose mBox;
     std::array<Pose, 2> mHands;
