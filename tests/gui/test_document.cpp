@@ -248,6 +248,15 @@ void TestDocument::aContradictoryEditIsRefusedWithAReason()
     QVERIFY(w.constraintPanel()->message().contains(QStringLiteral("minimum")));
     QCOMPARE(w.document().undoStack()->count(), steps);
     QVERIFY(w.document().skill() == before);
+    // A stand-off that puts the palm 5 m into the cup, or 5 m from it: refused, naming the constraint.
+    QVERIFY(w.document().skill()->constraints[size_t(row)].fixed.name == "wall");
+    for (const double mm : {-5000.0, 5000.0}) {
+        QVERIFY(!w.constraintPanel()->model()->setRange(row, mm, mm, false));
+        QVERIFY2(w.constraintPanel()->message().contains(QStringLiteral("contradictory constraints: Distance(Hand/palm, Cup/wall)")),
+                 qPrintable(w.constraintPanel()->message()));
+        QCOMPARE(w.document().undoStack()->count(), steps);
+        QVERIFY(w.document().skill() == before);
+    }
 }
 
 void TestDocument::dragsMergeIntoOneUndoStep()

@@ -6,6 +6,8 @@
 #include "nullspace_studio/error.h"
 
 #include <gtest/gtest.h>
+
+#include <tuple>
 #include <set>
 
 using namespace nss;
@@ -294,6 +296,33 @@ TEST(Constraints, TheGraspStandsOffTheCupWallSoAWiderCupMovesTheHandOut)
         const Pose p = wide->sample(rng);
         EXPECT_NEAR(palmToAxis(p, wider), 0.075, 1e-9);
         for (const auto& c : retargeted) EXPECT_LT(violation(c, p, wctx), 1e-9) << describe(c);
+    }
+}
+
+TEST(Constraints, AStandOffIntoTheCupOrMetresAwayIsRefusedNamingIt)
+{
+    // A stand-off of -5 m would put the palm on the far side of the axis and build a cylinder of 4.96 m; one
+    // of 5 m a grasp from across the room. Both are refused, naming the constraint; a few millimetres into the
+    // wall (tracking noise) and the fitted 25 mm are not.
+    const InferenceContext ctx{"Cup", "Hand", {}, {}, &objects()};
+    const auto got = inferConstraints(*skillTruth("grasp"), ctx);
+    size_t standOff = got.constraints.size();
+    for (size_t i = 0; i < got.constraints.size(); ++i)
+        if (got.constraints[i].type == ConstraintType::Distance && got.constraints[i].fixed.name == "wall") standOff = i;
+    ASSERT_LT(standOff, got.constraints.size());
+    for (const auto& [value, accepted, says] : std::vector<std::tuple<double, bool, std::string>>{
+             {-5.0, false, "inside Cup/wall"}, {-0.02, false, "inside Cup/wall"}, {5.0, false, "a metre or more away from Cup/wall"},
+             {-0.003, true, ""}, {0.025, true, ""}, {0.3, true, ""}}) {
+        auto edited = got.constraints;
+        edited[standOff].min = edited[standOff].max = value;
+        try {
+            nullspaceFromConstraints(edited, ctx);
+            EXPECT_TRUE(accepted) << value << " m was accepted";
+        } catch (const JobError& e) {
+            EXPECT_FALSE(accepted) << value << " m: " << e.what();
+            EXPECT_NE(std::string(e.what()).find("contradictory constraints: Distance(Hand/palm, Cup/wall)"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
     }
 }
 

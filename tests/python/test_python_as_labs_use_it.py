@@ -167,3 +167,23 @@ def test_the_type_stubs_are_the_module():
                     assert parameters(getattr(obj, member)) == stub[name][member], f"{name}.{member}"
         elif callable(obj) and not inspect.isclass(obj):
             assert parameters(obj) == stub[name], name
+
+
+def test_a_stand_off_into_the_cup_or_metres_away_is_refused(skill, tmp_path):
+    """A stand-off of -5 m would build a grasp around a cylinder of 4.96 m: from_constraints and the
+    command's sample --from-constraints refuse it, naming the constraint."""
+    import subprocess
+    constraints = skill.constraints
+    row = next(i for i, c in enumerate(constraints) if c["type"] == "Distance" and c["fixed"]["geometry"] == "wall")
+    for metres in (-5.0, 5.0):
+        edited = copy.deepcopy(skill)
+        cs = edited.constraints
+        cs[row]["value"] = metres
+        cs[row].pop("range", None)
+        edited.constraints = cs
+        with pytest.raises(nss.JobError, match=r"contradictory constraints: Distance\(Hand/palm, Cup/wall\)"):
+            edited.from_constraints()
+        edited.save(tmp_path / "edited.skill.json")
+        r = subprocess.run([os.environ["NSS_EXE"], "sample", str(tmp_path / "edited.skill.json"), "--from-constraints", "--count", "5"],
+                           capture_output=True, text=True)
+        assert r.returncode != 0 and "contradictory constraints: Distance(Hand/palm, Cup/wall)" in r.stderr, r.stderr

@@ -559,10 +559,36 @@ Constraint constraintFromJson(const Json& j)
     return c;
 }
 
+namespace {
+
+// A stand-off of a plane from a cylinder's wall (the palm from the cup) that no grasp can have: into the
+// object further than tracking noise, or a metre or more away from it. Taken as it stands, the first
+// would flip the grasp to the far side of the axis (a stand-off of -5 m builds a cylinder of 4.96 m), the
+// second would build a skill no hand performs.
+void refuseImpossibleStandOffs(const std::vector<Constraint>& constraints)
+{
+    constexpr double kInto = -0.005, kAway = 1.0;  // metres
+    for (const Constraint& d : constraints) {
+        if (d.type != ConstraintType::Distance || !d.hasValue || d.constrained.geometry.type != "plane" || d.fixed.geometry.type != "cylinder")
+            continue;
+        char range[96];
+        std::snprintf(range, sizeof range, "a stand-off of %.4g..%.4g m", d.min, d.max);
+        if (d.min < kInto)
+            throw JobError("contradictory constraints: " + describe(d) + " is " + range + ", which puts " + d.constrained.body + "/" +
+                           d.constrained.name + " inside " + d.fixed.body + "/" + d.fixed.name + " (at most 5 mm into it)");
+        if (d.max >= kAway)
+            throw JobError("contradictory constraints: " + describe(d) + " is " + range + ", which puts " + d.constrained.body + "/" +
+                           d.constrained.name + " a metre or more away from " + d.fixed.body + "/" + d.fixed.name);
+    }
+}
+
+} // namespace
+
 std::unique_ptr<NullspaceModel> nullspaceFromConstraints(const std::vector<Constraint>& constraints, const InferenceContext& context,
                                                          std::vector<std::string>* redundant)
 {
     if (constraints.empty()) throw JobError("there are no constraints to rebuild a nullspace from");
+    refuseImpossibleStandOffs(constraints);
     // Stand-offs decide where the constrained axis of a Concentric lies (one computation, shared with
     // edits and re-binding); the rebuild then reads the axis as it is.
     std::vector<Constraint> placed = constraints;
