@@ -6,6 +6,7 @@
 #include "nullspace_studio/error.h"
 #include "nullspace_studio/export/skill_export.h"
 #include "nullspace_studio/io/atomic_file.h"
+#include "nullspace_studio/kinematics/robot_model.h"
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -176,12 +177,26 @@ void bindSkill(py::module_& m)
         .def("__deepcopy__", [](const Skill& s, const py::dict&) { return skillFromDocument(currentDocument(s), "(copy)"); }, py::arg("memo"))
         .def(
             "export_urdf",
-            [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {
-                return skillUrdf(*s.nullspace, linkNames(s, fixedLink, constrainedLink)).text;
+            [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink, const py::object& attachArg,
+               const std::string& tip, const py::object& tcp, const std::vector<std::string>& packagePaths) {
+                const ExportLinks o = linkNames(s, fixedLink, constrainedLink);
+                const std::filesystem::path attach = attachArg.is_none() ? std::filesystem::path() : attachArg.cast<std::filesystem::path>();
+                if (attach.empty()) {
+                    if (!tip.empty() || !tcp.is_none()) throw py::value_error("tip and tcp go with attach");
+                    return skillUrdf(*s.nullspace, o).text;
+                }
+                if (tip.empty()) throw py::value_error("attach needs tip: the robot's link the constrained frame rides on");
+                requireFile(attach);
+                UrdfOptions uo;
+                uo.packagePaths = packagePaths;
+                const Pose at = tcp.is_none() ? Pose{} : poseFromSequence(tcp, "tcp");
+                return skillUrdfAttached(*s.nullspace, o, attach.string(), tip, at, uo).text;
             },
-            py::arg("fixed_frame") = "", py::arg("constrained_frame") = "",
-            "The URDF of the nullspace as virtual joints (as `export --format urdf`). Raises JobError for a model "
-            "no joint chain holds.")
+            py::arg("fixed_frame") = "", py::arg("constrained_frame") = "", py::arg("attach") = py::none(),
+            py::arg("tip") = "", py::arg("tcp") = py::none(), py::arg("package_paths") = std::vector<std::string>{},
+            "The URDF of the nullspace as virtual joints (as `export --format urdf`); with attach (a robot's URDF) and tip, "
+            "that robot whole with the skill's chain appended reversed after tip (through tcp), one serial chain to a link "
+            "named after the fixed frame (as `export --attach`). Raises JobError for a model no joint chain holds.")
         .def(
             "export_tsr",
             [](const Skill& s, const std::string& fixedLink, const std::string& constrainedLink) {

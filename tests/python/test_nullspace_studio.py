@@ -122,6 +122,14 @@ def test_the_exports_are_the_commands(grasp, tmp_path):
     for fmt, mine in (("urdf", skill.export_urdf()), ("tsr", skill.export_tsr()), ("moveit", skill.export_moveit())):
         cli("export", grasp, "--format", fmt, "-o", tmp_path / fmt)
         assert mine == (tmp_path / fmt).read_text(), fmt
+    ur5 = os.path.join(ROBOTS, "ur5", "ur5.urdf")
+    attached = skill.export_urdf(attach=ur5, tip="tool0", tcp=[0, 0, 0.1, 0, 0, 0, 1])
+    cli("export", grasp, "--format", "urdf", "--attach", ur5, "--tip", "tool0", "--tcp", "0,0,0.1,0,0,0,1", "-o", tmp_path / "a.urdf")
+    assert attached == (tmp_path / "a.urdf").read_text()
+    with pytest.raises(ValueError, match="attach needs tip"):
+        skill.export_urdf(attach=ur5)
+    with pytest.raises(FileNotFoundError):
+        skill.export_urdf(attach=tmp_path / "none.urdf", tip="tool0")
 
 
 def test_bad_input_raises_with_the_file_and_line(grasp, tmp_path):
