@@ -31,7 +31,21 @@ using detail::Region;
 using detail::regionCoordinates;
 using detail::regionPose;
 
-// How far the region's poses reach beyond the skill, and the share of fresh skill samples it holds.
+// The share of fresh skill samples inside the region.
+double coverage(const Region& g, const std::vector<Pose>& fresh)
+{
+    long inside = 0;
+    for (const auto& p : fresh) {
+        double b[6];
+        regionCoordinates(g, p, b);
+        bool in = true;
+        for (int k = 0; k < 6; ++k) in = in && b[k] >= g.B[k][0] - 1e-9 && b[k] <= g.B[k][1] + 1e-9;
+        inside += in;
+    }
+    return fresh.empty() ? 1 : double(inside) / double(fresh.size());
+}
+
+// How far the region's poses reach beyond the skill (the largest of samples drawn over it), and its coverage.
 void measure(const Region& g, const NullspaceModel& skill, const std::vector<Pose>& fresh, Rng& rng, ExportSummary& s)
 {
     s.errorM = s.errorRad = 0;
@@ -42,15 +56,7 @@ void measure(const Region& g, const NullspaceModel& skill, const std::vector<Pos
         s.errorM = std::max(s.errorM, r.translation);
         s.errorRad = std::max(s.errorRad, r.rotation);
     }
-    long inside = 0;
-    for (const auto& p : fresh) {
-        double b[6];
-        regionCoordinates(g, p, b);
-        bool in = true;
-        for (int k = 0; k < 6; ++k) in = in && b[k] >= g.B[k][0] - 1e-9 && b[k] <= g.B[k][1] + 1e-9;
-        inside += in;
-    }
-    s.coverage = fresh.empty() ? 1 : double(inside) / double(fresh.size());
+    s.coverage = coverage(g, fresh);
     s.exact = s.errorM < 1e-9 && s.errorRad < 1e-9 && s.coverage == 1;
 }
 
@@ -151,10 +157,8 @@ ExportSummary skillTsr(const NullspaceModel& nullspace, const ExportLinks& o, un
             if (e.m + metric.lengthScale * e.rad >= best) continue;
             best = e.m + metric.lengthScale * e.rad;
             regions = {g};
-            ExportSummary m;
-            measure(g, nullspace, fresh, rng, m);
-            s = m;
-            s.exact = false;
+            s = ExportSummary();  // its errors are the bound's, not the largest of samples
+            s.coverage = coverage(g, fresh);
             s.errorM = e.m, s.errorRad = e.rad;
         }
     }
