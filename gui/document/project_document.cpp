@@ -33,6 +33,7 @@ void ProjectDocument::addTake(const QString& path, std::shared_ptr<const Recordi
 {
     auto built = withMarkerBodies(recording, mObjects.get());
     mTakes.push_back({path, std::move(built), std::move(recording)});
+    ++mRevision;
     if (mTakes.size() == 1) mRow = 0;
     emit takesChanged();
 }
@@ -51,6 +52,7 @@ void ProjectDocument::setObjects(const QString& path, std::shared_ptr<const Obje
     for (size_t i = 0; i < mTakes.size(); ++i) mTakes[i].recording = built[i];
     mObjects = std::move(library);
     mObjectsPath = path;
+    ++mRevision;
     if (!mTakes.empty()) emit takesChanged();
     emit objectsChanged();
 }
@@ -67,6 +69,7 @@ void ProjectDocument::clear()
     mThresholds = {};
     mSkill.reset();
     mRow = 0;
+    ++mRevision;
     mUndo.clear();
     setFilePath({});
     emit takesChanged();
@@ -91,17 +94,17 @@ QStringList ProjectDocument::frameChoices() const
     return out;
 }
 
-FitRequest ProjectDocument::fitRequest() const
+FitRequest ProjectDocument::fitRequest(const Thresholds& thresholds) const
 {
     FitRequest r;
     r.objects = mObjects.get();
     r.fixed = resolveFrame(mFixed.toStdString(), r.objects, "fixed frame");
     r.constrained = resolveFrame(mConstrained.toStdString(), r.objects, "constrained frame");
     r.ranges = mSegments;
-    r.selection.maxTranslation = mThresholds.translationMm / 1000.0;
-    r.selection.maxRotation = mThresholds.rotationDeg * M_PI / 180.0;
-    r.selection.minInlierFraction = mThresholds.minInliers;
-    r.detection.minHoldS = mThresholds.minHoldS;
+    r.selection.maxTranslation = thresholds.translationMm / 1000.0;
+    r.selection.maxRotation = thresholds.rotationDeg * M_PI / 180.0;
+    r.selection.minInlierFraction = thresholds.minInliers;
+    r.detection.minHoldS = thresholds.minHoldS;
     return r;
 }
 
@@ -133,30 +136,43 @@ void ProjectDocument::setFrames(const QString& fixed, const QString& constrained
 {
     mFixed = fixed;
     mConstrained = constrained;
+    ++mRevision;
     emit framesChanged();
 }
 
 void ProjectDocument::setLeftOut(std::vector<LeftOutHold> leftOut)
 {
     mLeftOut = std::move(leftOut);
+    ++mRevision;
     emit segmentsChanged();
 }
 
 void ProjectDocument::setSegments(const std::vector<FrameRange>& segments)
 {
     mSegments = segments;
+    ++mRevision;
+    emit segmentsChanged();
+}
+
+void ProjectDocument::setDemonstrations(const std::vector<FrameRange>& segments, const std::vector<LeftOutHold>& leftOut)
+{
+    mSegments = segments;
+    mLeftOut = leftOut;
+    ++mRevision;
     emit segmentsChanged();
 }
 
 void ProjectDocument::setThresholds(const Thresholds& t)
 {
     mThresholds = t;
+    ++mRevision;
     emit thresholdsChanged();
 }
 
 void ProjectDocument::setSkill(std::shared_ptr<const SkillState> skill)
 {
     mSkill = std::move(skill);
+    ++mRevision;
     emit skillChanged();
 }
 

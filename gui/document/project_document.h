@@ -60,15 +60,20 @@ public:
     QString fixedFrame() const { return mFixed; }
     QString constrainedFrame() const { return mConstrained; }
     const std::vector<FrameRange>& segments() const { return mSegments; }
-    // The holds the last detection did not take as demonstrations, with why (saved with the project; the
-    // detector's verdict, not an edit: taking one in is a change of the demonstrations).
+    // The holds the last detection did not take as demonstrations, with why (saved with the project; it
+    // changes with the demonstrations, in the same undo step).
     const std::vector<LeftOutHold>& leftOut() const { return mLeftOut; }
     void setLeftOut(std::vector<LeftOutHold> leftOut);
     Thresholds thresholds() const { return mThresholds; }
     std::shared_ptr<const SkillState> skill() const { return mSkill; }
 
-    // The fit the current state asks for; throws std::invalid_argument / InputError for bad frames.
-    FitRequest fitRequest() const;
+    // The fit the current state asks for (with other thresholds, when given); throws
+    // std::invalid_argument / InputError for bad frames.
+    FitRequest fitRequest() const { return fitRequest(mThresholds); }
+    FitRequest fitRequest(const Thresholds& thresholds) const;
+    // Counts every change of the document (edits, undo, loads): a result computed for an older
+    // revision is stale.
+    quint64 revision() const { return mRevision; }
 
     // A new demonstration: a second of the first take centred on `row` (clipped to the take).
     FrameRange secondAround(size_t row) const;
@@ -85,6 +90,7 @@ public:
     // Used by undo commands.
     void setFrames(const QString& fixed, const QString& constrained);
     void setSegments(const std::vector<FrameRange>& segments);
+    void setDemonstrations(const std::vector<FrameRange>& segments, const std::vector<LeftOutHold>& leftOut);
     void setThresholds(const Thresholds& t);
     void setSkill(std::shared_ptr<const SkillState> skill);
 
@@ -107,6 +113,7 @@ private:
     Thresholds mThresholds;
     std::shared_ptr<const SkillState> mSkill;
     size_t mRow = 0;
+    quint64 mRevision = 0;
     QUndoStack mUndo;
 };
 

@@ -33,6 +33,7 @@ std::shared_ptr<const SkillState> skillFromFit(std::shared_ptr<const FitOutcome>
     const CandidateFit* best = fit->best();
     if (!best) return s;
     s->constraints = fit->inferred.constraints;
+    s->edited.assign(s->constraints.size(), false);
     s->fitReport = fitReportJson(*fit, request);
     try {
         s->nullspace = rebuild(*s, &s->redundant);
@@ -50,6 +51,8 @@ std::shared_ptr<const SkillState> withConstraint(const SkillState& state, size_t
     auto s = std::make_shared<SkillState>(state);
     const double leadBefore = state.constraints[index].lead;
     s->constraints[index] = edited;
+    s->edited.resize(s->constraints.size(), false);
+    s->edited[index] = true;
     if (leadBefore != 0 && edited.lead != leadBefore) {  // a new thread: the height range follows the lead
         s->constraints[index].lead = leadBefore;
         setScrewLead(s->constraints, index, edited.lead);
@@ -58,6 +61,49 @@ std::shared_ptr<const SkillState> withConstraint(const SkillState& state, size_t
     s->redundant.clear();
     s->nullspace = rebuild(*s, &s->redundant);
     return s;
+}
+
+namespace {
+
+bool sameGeometry(const GeometryRef& a, const GeometryRef& b) { return a.body == b.body && a.name == b.name; }
+
+// The constraint of `fresh` that says what `edited` says, between the same geometries; -1 when none.
+int sameConstraint(const SkillState& fresh, const Constraint& edited)
+{
+    for (size_t j = 0; j < fresh.constraints.size(); ++j) {
+        const Constraint& c = fresh.constraints[j];
+        if (c.type == edited.type && c.about == edited.about && c.hasValue == edited.hasValue &&
+            sameGeometry(c.constrained, edited.constrained) && sameGeometry(c.fixed, edited.fixed) &&
+            (c.lead != 0) == (edited.lead != 0))
+            return int(j);
+    }
+    return -1;
+}
+
+} // namespace
+
+CarriedEdits carryEdits(const SkillState& old, std::shared_ptr<const SkillState> fresh)
+{
+    CarriedEdits out{std::move(fresh), {}};
+    for (size_t i = 0; i < old.constraints.size(); ++i) {
+        if (!old.isEdited(i)) continue;
+        const Constraint& e = old.constraints[i];
+        const int j = out.skill && out.skill->nullspace ? sameConstraint(*out.skill, e) : -1;
+        if (j < 0) {
+            out.lost.push_back(describe(e));
+            continue;
+        }
+        Constraint c = out.skill->constraints[size_t(j)];
+        c.min = e.min;
+        c.max = e.max;
+        c.lead = e.lead;
+        try {
+            out.skill = withConstraint(*out.skill, size_t(j), c);
+        } catch (const std::exception& why) {
+            out.lost.push_back(describe(e) + " (" + why.what() + ")");
+        }
+    }
+    return out;
 }
 
 std::shared_ptr<const SkillState> skillFromDocument(const Json& document, const std::string& file)
@@ -72,6 +118,9 @@ std::shared_ptr<const SkillState> skillFromDocument(const Json& document, const 
         throw InputError(file, 0, std::string("skill provenance: ") + e.what());
     }
     s->constraints = skill.constraints;
+    s->edited.assign(s->constraints.size(), false);
+    for (const Json& i : prov.value("edited_constraints", Json::array()))
+        if (i.is_number_unsigned() && i.get<size_t>() < s->edited.size()) s->edited[i.get<size_t>()] = true;
     s->fitReport = document.value("fit", Json::object());
     try {
         s->nullspace = rebuild(*s, &s->redundant);
@@ -85,6 +134,9 @@ Json skillDocument(const SkillState& s)
 {
     Json constraints = Json::array();
     for (const auto& c : s.constraints) constraints.push_back(toJson(c));
+    Json edited = Json::array();
+    for (size_t i = 0; i < s.constraints.size(); ++i)
+        if (s.isEdited(i)) edited.push_back(i);
     Json doc = {{"format", kSkillFormat},
                 {"version", kSkillVersion},
                 {"fixed", s.fixed.body},
@@ -93,7 +145,7 @@ Json skillDocument(const SkillState& s)
                 {"constraints", constraints},
                 {"fit", s.fitReport.is_null() ? Json::object() : s.fitReport},
                 {"provenance", {{"fixed_frame", frameSpecJson(s.fixed)}, {"constrained_frame", frameSpecJson(s.constrained)},
-                                {"tool", std::string("nullspace-studio ") + NSS_VERSION}}}};
+                                {"edited_constraints", edited}, {"tool", std::string("nullspace-studio ") + NSS_VERSION}}}};
     return doc;
 }
 

@@ -69,13 +69,14 @@ DemonstrationsPanel::DemonstrationsPanel(ProjectDocument& doc, QWidget* parent) 
     mMinHold->setDecimals(2);
     mMinHold->setSingleStep(0.05);
     mMinHold->setSuffix(tr(" s"));
+    mMinHold->setKeyboardTracking(false);
     mMinHold->setToolTip(tr("Detection: the shortest hold that counts as a demonstration"));
     mMinHold->setValue(mDoc.thresholds().minHoldS);
     connect(mMinHold, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
         if (mRefreshing) return;
         Thresholds t = mDoc.thresholds();
         t.minHoldS = v;
-        mDoc.undoStack()->push(setThresholdsCommand(mDoc, t));
+        if (t != mDoc.thresholds()) emit thresholdsRequested(t);
     });
     auto* form = new QFormLayout;
     form->addRow(tr("Frames:"), mRanges);
@@ -206,7 +207,7 @@ void DemonstrationsPanel::setDetection(const Segmentation& detection)
     refresh();
 }
 
-bool DemonstrationsPanel::push(std::vector<FrameRange> segments, const QString& text)
+bool DemonstrationsPanel::push(std::vector<FrameRange> segments, const QString& text, const std::vector<LeftOutHold>* leftOut)
 {
     for (const auto& r : segments) {
         if (r.take < 0 || r.take >= int(mDoc.takes().size())) {
@@ -230,7 +231,8 @@ bool DemonstrationsPanel::push(std::vector<FrameRange> segments, const QString& 
         return a.take != b.take ? a.take < b.take : a.first < b.first;
     });
     mMessage->clear();
-    mDoc.undoStack()->push(setSegmentsCommand(mDoc, std::move(segments), text));
+    mDoc.undoStack()->push(leftOut ? setDemonstrationsCommand(mDoc, std::move(segments), *leftOut, text)
+                                   : setSegmentsCommand(mDoc, std::move(segments), text));
     return true;
 }
 
@@ -275,10 +277,8 @@ void DemonstrationsPanel::removeSelected()
                  }))
             out.push_back({mDoc.segments()[i], tr("taken out by hand").toStdString()});
     }
-    // Listed as left out, so that one click takes it back in (the list is the detector's and yours, not
-    // an edit: undoing the removal makes it a demonstration again, and it drops off the list).
-    mDoc.setLeftOut(std::move(out));
-    push(std::move(segs), tr("Remove Demonstration"));
+    // Listed as left out, so that one click takes it back in; undoing the removal undoes both.
+    push(std::move(segs), tr("Remove Demonstration"), &out);
 }
 
 void DemonstrationsPanel::cellEdited(int row, int column)

@@ -18,6 +18,7 @@ class QTableWidget;
 namespace nss::gui {
 
 class ProjectDocument;
+struct Thresholds;
 
 class DemonstrationsPanel : public QWidget
 {
@@ -41,6 +42,8 @@ public:
 
 signals:
     void detectRequested();
+    // The operator changed the shortest hold (MainWindow::changeThresholds lands it).
+    void thresholdsRequested(const nss::gui::Thresholds& thresholds);
 
 private:
     ProjectDocument& mDoc;
@@ -58,7 +61,8 @@ private:
     void refreshLeftOut();
     void cellEdited(int row, int column);
     // Checks every range against its take; pushes them as one undo step or says why not.
-    bool push(std::vector<FrameRange> segments, const QString& text);
+    // With `leftOut`, the list of holds left out changes in the same step.
+    bool push(std::vector<FrameRange> segments, const QString& text, const std::vector<LeftOutHold>* leftOut = nullptr);
 };
 
 } // namespace nss::gui

@@ -35,6 +35,8 @@ FitPanel::FitPanel(ProjectDocument& doc, QWidget* parent) : QWidget(parent), mDo
     mInliers->setRange(1, 100);
     mInliers->setDecimals(0);
     mInliers->setSuffix(tr(" %"));
+    // Typing "0.5" is one change when it is done (Enter or leaving the box), not three re-fits.
+    for (auto* box : {mTranslation, mRotation, mInliers}) box->setKeyboardTracking(false);
     form->addRow(tr("Fixed frame"), mFixed);
     form->addRow(tr("Constrained frame"), mConstrained);
     form->addRow(tr("Position error"), mTranslation);
@@ -109,10 +111,12 @@ void FitPanel::framesEdited()
 void FitPanel::thresholdsEdited()
 {
     if (mUpdating) return;
-    Thresholds t{mTranslation->value(), mRotation->value(), mInliers->value() / 100};
+    Thresholds t = mDoc.thresholds();
+    t.translationMm = mTranslation->value();
+    t.rotationDeg = mRotation->value();
+    t.minInliers = mInliers->value() / 100;
     if (t == mDoc.thresholds()) return;
-    mDoc.undoStack()->push(setThresholdsCommand(mDoc, t));
-    emit thresholdsEditedByUser();
+    emit thresholdsRequested(t);
 }
 
 namespace {

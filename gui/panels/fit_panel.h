@@ -12,6 +12,7 @@ class QLabel;
 namespace nss::gui {
 
 class ProjectDocument;
+struct Thresholds;
 class CandidatePlot;
 
 class FitPanel : public QWidget
@@ -27,8 +28,9 @@ public:
 
 signals:
     void fitRequested();
-    // The operator changed a threshold (not an undo): the editor re-selects at once.
-    void thresholdsEditedByUser();
+    // The operator changed a threshold (not an undo): the window re-selects at once and makes the change
+    // and the re-selected skill one undo step (MainWindow::changeThresholds).
+    void thresholdsRequested(const nss::gui::Thresholds& thresholds);
 
 private:
     ProjectDocument& mDoc;

@@ -38,12 +38,21 @@ QUndoCommand* setSegmentsCommand(ProjectDocument& doc, std::vector<FrameRange> s
         mergeKey >= 0 ? MergeSegments : -1, mergeKey, parent);
 }
 
+QUndoCommand* setDemonstrationsCommand(ProjectDocument& doc, std::vector<FrameRange> segments,
+                                       std::vector<LeftOutHold> leftOut, const QString& text, QUndoCommand* parent)
+{
+    ProjectDocument* d = &doc;
+    using Both = std::pair<std::vector<FrameRange>, std::vector<LeftOutHold>>;
+    return new ChangeValueCommand<Both>(text, Both{doc.segments(), doc.leftOut()}, Both{std::move(segments), std::move(leftOut)},
+                                        [d](const Both& b) { d->setDemonstrations(b.first, b.second); }, -1, 0, parent);
+}
+
 QUndoCommand* setThresholdsCommand(ProjectDocument& doc, Thresholds t, QUndoCommand* parent)
 {
     ProjectDocument* d = &doc;
     return new ChangeValueCommand<Thresholds>(QCoreApplication::translate("Undo", "Change Thresholds"),
                                               doc.thresholds(), t, [d](const Thresholds& v) { d->setThresholds(v); },
-                                              MergeThresholds, 0, parent);
+                                              parent ? -1 : MergeThresholds, 0, parent);
 }
 
 QUndoCommand* setFramesCommand(ProjectDocument& doc, const QString& fixed, const QString& constrained,

@@ -19,7 +19,11 @@ QString pushConstraintEdit(ProjectDocument& doc, size_t row, const Constraint& e
 // Replaces the demonstrations (add, remove, drag an edge: drags of one segment merge when mergeKey >= 0).
 QUndoCommand* setSegmentsCommand(ProjectDocument& doc, std::vector<FrameRange> segments, const QString& text,
                                  long mergeKey = -1, QUndoCommand* parent = nullptr);
-// Changes the selection thresholds (spin-box steps merge).
+// Replaces the demonstrations and the list of holds left out of them (a detection; Take In; Remove).
+QUndoCommand* setDemonstrationsCommand(ProjectDocument& doc, std::vector<FrameRange> segments,
+                                       std::vector<LeftOutHold> leftOut, const QString& text,
+                                       QUndoCommand* parent = nullptr);
+// Changes the selection thresholds (spin-box steps merge when nothing else changes with them).
 QUndoCommand* setThresholdsCommand(ProjectDocument& doc, Thresholds t, QUndoCommand* parent = nullptr);
 // Chooses the fixed and constrained frames.
 QUndoCommand* setFramesCommand(ProjectDocument& doc, const QString& fixed, const QString& constrained,

@@ -63,9 +63,19 @@ public:
     enum class ExportFormat { Skill, Urdf, Tsr, MoveIt };
     bool exportSkillAs(ExportFormat format, const QString& path, bool quiet = false);
     void startFit();
-    // Skill > Detect Demonstrations: the found ranges become the demonstrations (one undo step) and
-    // are fitted; when none are found nothing changes and the status bar and panel say why.
+    // Skill > Detect Demonstrations: the found ranges are fitted, and they, the holds left out and the
+    // fitted skill land as one undo step when the fit is done; when none are found nothing changes and
+    // the status bar and panel say why.
     bool detectDemonstrations();
+    // A threshold change from a panel: with a skill to re-select, it is fitted at once and the change and
+    // the new skill land as one undo step; else the change alone. A fit that fails or is cancelled
+    // changes nothing (the panels show the document's thresholds again).
+    void changeThresholds(const Thresholds& thresholds);
+    // What a re-fit does when it would drop constraint edits that the new fit has no place for (edits
+    // of constraints it has again are carried over without asking): ask (the default), replace them,
+    // or keep the skill as it is (the re-fit then changes nothing).
+    enum class LostEdits { Ask, Replace, Keep };
+    void setLostEditsChoice(LostEdits choice) { mLostEdits = choice; }
     // A rigid body NAME built from markers of the first take, added to the object library (its file,
     // or objects.json beside the take when there is none) and built at once. Returns false, with the
     // reason in the status bar, and changes nothing when it cannot be built.
@@ -109,6 +119,21 @@ private:
     TimelineWidget* mTimeline;
     TakesPanel* mTakesPanel;
     SecondTake mSecondTake = SecondTake::Ask;
+    LostEdits mLostEdits = LostEdits::Ask;
+    // What the running fit is for: its result lands as this action's one undo step.
+    struct FitPurpose
+    {
+        enum Kind { Fit, Detect, Thresholds } kind = Fit;
+        std::vector<FrameRange> segments;  // Detect: the demonstrations found
+        std::vector<LeftOutHold> leftOut;  // Detect: the holds left out
+        nss::gui::Thresholds thresholds;   // Thresholds: the new limits
+        quint64 revision = 0;              // the document's revision it was started on
+    };
+    FitPurpose mPurpose;
+    void startFitFor(FitPurpose purpose);
+    void fitDidNotLand();  // a failed or cancelled fit: the panels show the document again
+    bool mayDropEdits(const std::vector<std::string>& lost);  // asks, as mLostEdits says
+    Thresholds mPendingThresholds;  // the last threshold change, fitted when mRefit fires
     QByteArray mDefaultLayout;
     ResidualLegend* mLegend;
     bool eventFilter(QObject* watched, QEvent* event) override;  // keeps the legend in the view's corner

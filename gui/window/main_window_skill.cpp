@@ -18,6 +18,7 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTimer>
@@ -33,38 +34,60 @@ void MainWindow::connectFitting()
             [this] {
                 if (mMakeMarkerBody) mMakeMarkerBody->setEnabled(mTakesPanel->selectedMarkers().size() >= 3);
             });
+    // Spin-box steps in quick succession are one re-fit, for the last of them.
     mRefit = new QTimer(this);
     mRefit->setSingleShot(true);
     mRefit->setInterval(250);
-    connect(mRefit, &QTimer::timeout, this, &MainWindow::startFit);
-    connect(mFitPanel, &FitPanel::thresholdsEditedByUser, this, [this] {
-        if (mDoc.skill() && mDoc.skill()->fit) mRefit->start();  // immediate re-selection
+    connect(mRefit, &QTimer::timeout, this, [this] {
+        FitPurpose p;
+        p.kind = FitPurpose::Thresholds;
+        p.thresholds = mPendingThresholds;
+        startFitFor(std::move(p));
     });
+    connect(mFitPanel, &FitPanel::thresholdsRequested, this, &MainWindow::changeThresholds);
+    connect(mDemosPanel, &DemonstrationsPanel::thresholdsRequested, this, &MainWindow::changeThresholds);
     connect(mRunner, &FitRunner::progress, mProgress, &QProgressBar::setValue);
     connect(mRunner, &FitRunner::finished, this, &MainWindow::fitFinished);
     connect(mRunner, &FitRunner::failed, this, [this](const QString& m) {
-        mProgress->hide();
-        mCancel->hide();
+        fitDidNotLand();
         showError(tr("The fit failed: %1").arg(m), false);
     });
     connect(mRunner, &FitRunner::cancelled, this, [this] {
-        mProgress->hide();
-        mCancel->hide();
+        fitDidNotLand();
         mStatus->setText(tr("Fit cancelled"));
     });
 }
 
-void MainWindow::startFit()
+void MainWindow::startFit() { startFitFor(FitPurpose{}); }
+
+void MainWindow::changeThresholds(const Thresholds& t)
+{
+    if (t == mDoc.thresholds()) return;
+    // Only the shortest hold changed and the demonstrations are set: the fit would not change.
+    Thresholds others = t;
+    others.minHoldS = mDoc.thresholds().minHoldS;
+    const bool refit = mDoc.skill() && !mDoc.takes().empty() && !mDoc.fixedFrame().isEmpty() &&
+                       !mDoc.constrainedFrame().isEmpty() && !(others == mDoc.thresholds() && !mDoc.segments().empty());
+    if (!refit) {
+        mDoc.undoStack()->push(setThresholdsCommand(mDoc, t));
+        return;
+    }
+    mPendingThresholds = t;
+    mRefit->start();
+}
+
+void MainWindow::startFitFor(FitPurpose purpose)
 {
     if (mDoc.takes().empty()) return showError(tr("Open a take first."), true);
     FitRequest req;
     try {
-        req = mDoc.fitRequest();
+        req = mDoc.fitRequest(purpose.kind == FitPurpose::Thresholds ? purpose.thresholds : mDoc.thresholds());
     } catch (const InputError& e) {
         return showError(QString::fromStdString(e.message()), false);
     } catch (const std::exception& e) {
         return showError(tr("Choose the fixed and constrained frames first (%1).").arg(QString::fromStdString(e.what())), true);
     }
+    if (purpose.kind == FitPurpose::Detect) req.ranges = purpose.segments;
     std::vector<std::shared_ptr<const Recording>> takes;
     for (const auto& t : mDoc.takes()) takes.push_back(t.recording);
     std::shared_ptr<const ObjectLibrary> objects;
@@ -73,30 +96,80 @@ void MainWindow::startFit()
     mProgress->show();
     mCancel->show();
     mStatus->setText(tr("Fitting…"));
+    purpose.revision = mDoc.revision();
+    mPurpose = std::move(purpose);
     mRunner->start(std::move(takes), std::move(req), std::move(objects));
+}
+
+void MainWindow::fitDidNotLand()
+{
+    mProgress->hide();
+    mCancel->hide();
+    if (mPurpose.kind == FitPurpose::Thresholds) mDoc.setThresholds(mDoc.thresholds());  // the panels show it again
+    mPurpose = FitPurpose{};
+}
+
+bool MainWindow::mayDropEdits(const std::vector<std::string>& lost)
+{
+    if (lost.empty() || mLostEdits == LostEdits::Replace) return true;
+    if (mLostEdits == LostEdits::Keep) return false;
+    QStringList names;
+    for (const auto& l : lost) names << QStringLiteral("• ") + QString::fromStdString(l);
+    QMessageBox box(QMessageBox::Question, tr("Re-fit"),
+                    tr("The new fit has no place for your edits of:\n%1\n\nReplace them with the fit's constraints, "
+                       "or keep the skill as you edited it?")
+                        .arg(names.join(QLatin1Char('\n'))),
+                    QMessageBox::NoButton, this);
+    QPushButton* replace = box.addButton(tr("Replace"), QMessageBox::DestructiveRole);
+    QPushButton* keep = box.addButton(tr("Keep My Edits"), QMessageBox::RejectRole);
+    box.setDefaultButton(keep);
+    box.exec();
+    return box.clickedButton() == replace;
 }
 
 void MainWindow::fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request)
 {
     mProgress->hide();
     mCancel->hide();
-    for (const auto& w : outcome->warnings) mStatus->setText(QString::fromStdString(w));
-    request.objects = mDoc.objects();
-    auto skill = skillFromFit(outcome, request);
-    auto* macro = new QUndoCommand(tr("Fit Skill"));
-    if (mDoc.segments().empty()) {
-        setSegmentsCommand(mDoc, outcome->segments, QString(), -1, macro);
-        mDoc.setLeftOut(outcome->detection.leftOut);  // what the fit's own detection left out
+    const FitPurpose purpose = std::move(mPurpose);
+    mPurpose = FitPurpose{};
+    if (purpose.revision != mDoc.revision()) {  // the document changed while it ran: the fit is for another state
+        if (purpose.kind == FitPurpose::Thresholds) mDoc.setThresholds(mDoc.thresholds());
+        mStatus->setText(tr("The fit was for an earlier state of the project and was dropped: fit again."));
+        return;
     }
-    setSkillCommand(mDoc, skill, QString(), -1, macro);
+    request.objects = mDoc.objects();
+    const CarriedEdits carried =
+        mDoc.skill() ? carryEdits(*mDoc.skill(), skillFromFit(outcome, request)) : CarriedEdits{skillFromFit(outcome, request), {}};
+    if (!mayDropEdits(carried.lost)) {
+        if (purpose.kind == FitPurpose::Thresholds) mDoc.setThresholds(mDoc.thresholds());
+        mStatus->setText(tr("Kept the skill as edited: the new fit has no place for %n edit(s).", "", int(carried.lost.size())));
+        return;
+    }
+    const QString text = purpose.kind == FitPurpose::Detect       ? tr("Detect Demonstrations")
+                         : purpose.kind == FitPurpose::Thresholds ? tr("Change Thresholds")
+                                                                  : tr("Fit Skill");
+    auto* macro = new QUndoCommand(text);
+    if (purpose.kind == FitPurpose::Detect)
+        setDemonstrationsCommand(mDoc, purpose.segments, purpose.leftOut, QString(), macro);
+    else if (mDoc.segments().empty())  // the fit's own detection: its demonstrations become the document's
+        setDemonstrationsCommand(mDoc, outcome->segments, outcome->detection.leftOut, QString(), macro);
+    if (purpose.kind == FitPurpose::Thresholds) setThresholdsCommand(mDoc, purpose.thresholds, macro);
+    setSkillCommand(mDoc, carried.skill, QString(), -1, macro);
     mDoc.undoStack()->push(macro);
+    for (const auto& w : outcome->warnings) mStatus->setText(QString::fromStdString(w));
+    QString said;
     if (const CandidateFit* best = outcome->best())
-        mStatus->setText(tr("Fitted %1 (%2 DoF) to %3 poses")
-                             .arg(QString::fromStdString(best->model->name()))
-                             .arg(best->model->dof())
-                             .arg(outcome->used.size()));
+        said = tr("Fitted %1 (%2 DoF) to %3 poses")
+                   .arg(QString::fromStdString(best->model->name()))
+                   .arg(best->model->dof())
+                   .arg(outcome->used.size());
     else
-        mStatus->setText(QString::fromStdString(noModelMessage(*outcome, request.selection)));
+        said = QString::fromStdString(noModelMessage(*outcome, request.selection));
+    const int kept = int(std::count(carried.skill->edited.begin(), carried.skill->edited.end(), true));
+    if (kept) said += tr("; %n edited constraint(s) kept", "", kept);
+    if (!carried.lost.empty()) said += tr("; %n edit(s) replaced by the fit", "", int(carried.lost.size()));
+    mStatus->setText(said);
 }
 
 bool MainWindow::detectDemonstrations()
@@ -111,9 +184,11 @@ bool MainWindow::detectDemonstrations()
     try {
         const Segmentation found = nss::detectDemonstrations(takes, mDoc.fitRequest());
         mDemosPanel->setDetection(found);
-        mDoc.setLeftOut(found.leftOut);
-        mDoc.undoStack()->push(setSegmentsCommand(mDoc, found.ranges, tr("Detect Demonstrations")));
-        startFit();
+        FitPurpose p;
+        p.kind = FitPurpose::Detect;
+        p.segments = found.ranges;
+        p.leftOut = found.leftOut;
+        startFitFor(std::move(p));
         return true;
     } catch (const NoDemonstrationsError& e) {
         why = noDemonstrationsMessage(e);

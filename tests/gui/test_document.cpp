@@ -67,6 +67,14 @@ bool waitForFit(MainWindow& w)
     return (done.count() || done.wait(60000)) && failed.isEmpty();
 }
 
+// Detect Demonstrations, waiting until its fit has landed (or failed).
+bool detectAndWait(MainWindow& w)
+{
+    QSignalSpy done(&w.fitRunner(), &FitRunner::finished);
+    if (!w.detectDemonstrations()) return false;
+    return done.count() || done.wait(60000);
+}
+
 // Equal JSON, numbers within 1e-12 (a rotation goes through a matrix and back on reading).
 bool sameJson(const Json& a, const Json& b)
 {
@@ -105,6 +113,9 @@ private slots:
     void aContradictoryEditIsRefusedWithAReason();
     void dragsMergeIntoOneUndoStep();
     void thresholdEditReselectsAtOnce();
+    void detectKeepsTheOperatorsEdits();
+    void aRefitThatWouldDropAnEditAsksFirst();
+    void thresholdsReselectRightAfterOpeningAProject();
     void timelineAddsAndRemovesDemonstrations();
     void typedFrameRangesRoundTripThroughAProject();
     void detectionThatFindsNothingChangesNothing();
@@ -282,16 +293,112 @@ void TestDocument::thresholdEditReselectsAtOnce()
     // longer explains enough poses and a looser model is chosen, without a click.
     QCOMPARE(QString::fromStdString(w.document().skill()->fit->best()->model->name()), QStringLiteral("cylindrical"));
     QSignalSpy done(&w.fitRunner(), &FitRunner::finished);
+    const int steps = w.document().undoStack()->count();
     w.fitPanel()->translationBox()->setValue(0.1);
     QVERIFY(done.wait(60000));
     QCOMPARE(w.document().thresholds().translationMm, 0.1);
     const CandidateFit* best = w.document().skill()->fit->best();
     QVERIFY(!best || best->model->dof() > 2);
-    // Undo brings back the old limit and the old choice.
-    w.document().undoStack()->undo();
+    // One change, one undo step: it brings back the old limit and the old choice together.
+    QCOMPARE(w.document().undoStack()->count(), steps + 1);
+    QCOMPARE(w.document().undoStack()->undoText(), QStringLiteral("Change Thresholds"));
     w.document().undoStack()->undo();
     QCOMPARE(w.document().thresholds().translationMm, 8.0);
     QCOMPARE(QString::fromStdString(w.document().skill()->fit->best()->model->name()), QStringLiteral("cylindrical"));
+}
+
+void TestDocument::detectKeepsTheOperatorsEdits()
+{
+    MainWindow w;
+    openGrasp(w);
+    const int row = rowOf(*w.document().skill(), ConstraintType::Distance);
+    const Constraint old = w.document().skill()->constraints[size_t(row)];
+    QVERIFY(w.constraintPanel()->model()->setRange(row, old.min * 1000 - 10, old.max * 1000 + 10, false));
+    const auto edited = w.document().skill();
+    QVERIFY(edited->isEdited(size_t(row)));
+    const auto segments = w.document().segments();
+    const int steps = w.document().undoStack()->count();
+    // Detect re-fits: the new fit has the same Distance, so the edit is carried over, not dropped.
+    QVERIFY(detectAndWait(w));
+    QCOMPARE(w.document().undoStack()->count(), steps + 1);
+    QCOMPARE(w.document().undoStack()->undoText(), QStringLiteral("Detect Demonstrations"));
+    const auto after = w.document().skill();
+    QVERIFY(after != edited && after->fit);
+    const int again = rowOf(*after, ConstraintType::Distance);
+    QVERIFY(again >= 0);
+    QCOMPARE(after->constraints[size_t(again)].min, edited->constraints[size_t(row)].min);
+    QCOMPARE(after->constraints[size_t(again)].max, edited->constraints[size_t(row)].max);
+    QVERIFY(after->isEdited(size_t(again)));
+    QVERIFY2(w.statusMessage().contains(QStringLiteral("; 1 edited constraint")), qPrintable(w.statusMessage()));
+    // One undo step brings back the demonstrations and the skill as they were before Detect.
+    w.document().undoStack()->undo();
+    QCOMPARE(w.document().skill(), edited);
+    QCOMPARE(w.document().segments().size(), segments.size());
+}
+
+void TestDocument::aRefitThatWouldDropAnEditAsksFirst()
+{
+    MainWindow w;
+    openGrasp(w);
+    const int row = rowOf(*w.document().skill(), ConstraintType::Distance);
+    const Constraint old = w.document().skill()->constraints[size_t(row)];
+    QVERIFY(w.constraintPanel()->model()->setRange(row, old.min * 1000 - 10, old.max * 1000 + 10, false));
+    const auto edited = w.document().skill();
+    const int steps = w.document().undoStack()->count();
+    // A 0.1 mm limit: the cylindrical model goes, and with it the edited Distance. Kept when asked:
+    // nothing changes, the panel shows the old limit again.
+    w.setLostEditsChoice(MainWindow::LostEdits::Keep);
+    {
+        QSignalSpy done(&w.fitRunner(), &FitRunner::finished);
+        w.fitPanel()->translationBox()->setValue(0.1);
+        QVERIFY(done.wait(60000));
+    }
+    QCOMPARE(w.document().skill(), edited);
+    QCOMPARE(w.document().undoStack()->count(), steps);
+    QCOMPARE(w.document().thresholds().translationMm, 8.0);
+    QCOMPARE(w.fitPanel()->translationBox()->value(), 8.0);
+    QVERIFY2(w.statusMessage().contains(QStringLiteral("Kept the skill as edited")), qPrintable(w.statusMessage()));
+    // Replaced when the operator says so: one step, undone as one.
+    w.setLostEditsChoice(MainWindow::LostEdits::Replace);
+    {
+        QSignalSpy done(&w.fitRunner(), &FitRunner::finished);
+        w.fitPanel()->translationBox()->setValue(0.1);
+        QVERIFY(done.wait(60000));
+    }
+    QCOMPARE(w.document().undoStack()->count(), steps + 1);
+    QVERIFY(w.document().skill() != edited);
+    QCOMPARE(w.document().thresholds().translationMm, 0.1);
+    w.document().undoStack()->undo();
+    QCOMPARE(w.document().skill(), edited);
+    QCOMPARE(w.fitPanel()->translationBox()->value(), 8.0);
+}
+
+void TestDocument::thresholdsReselectRightAfterOpeningAProject()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("grasp.nssproj"));
+    {
+        MainWindow w;
+        openGrasp(w);
+        QVERIFY(w.saveProjectAs(path));
+    }
+    MainWindow w;
+    QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+    const auto fromFile = w.document().skill();
+    QVERIFY(fromFile && !fromFile->fit);
+    // The skill came from the file, without a live fit: a tighter limit still re-selects at once, so
+    // the panel's share and the view's colours come from the same limits.
+    QSignalSpy done(&w.fitRunner(), &FitRunner::finished);
+    w.fitPanel()->translationBox()->setValue(0.1);
+    QVERIFY(done.wait(60000));
+    QVERIFY(w.document().skill()->fit);
+    const CandidateFit* best = w.document().skill()->fit->best();
+    QVERIFY(!best || best->model->dof() > 2);
+    QCOMPARE(w.document().undoStack()->count(), 1);
+    w.document().undoStack()->undo();
+    QCOMPARE(w.document().skill(), fromFile);
+    QCOMPARE(w.document().thresholds().translationMm, 8.0);
+    QVERIFY(!w.document().isModified());
 }
 
 void TestDocument::timelineAddsAndRemovesDemonstrations()
@@ -539,7 +646,7 @@ void TestDocument::detectionThatFindsNothingChangesNothing()
     // A shorter hold accepted in the panel finds them, as one undo step, with their confidences.
     w.demonstrationsPanel()->minHold()->setValue(0.1);
     const int before = w.document().undoStack()->count();
-    QVERIFY(w.detectDemonstrations());
+    QVERIFY(detectAndWait(w));
     QCOMPARE(w.document().undoStack()->count(), before + 1);
     QVERIFY(w.document().segments().size() >= take.segments.size());
     QVERIFY(w.demonstrationsPanel()->table()->item(0, 4)->text() != QStringLiteral("–"));
@@ -563,8 +670,7 @@ void TestDocument::theHoldsLeftOutAreListedAndTakenInOrOut()
         MainWindow w;
         QVERIFY2(w.openFile(csv, true), qPrintable(w.lastError()));
         w.document().setFrames(QStringLiteral("Cup"), QStringLiteral("Hand"));
-        QVERIFY(w.detectDemonstrations());
-        w.fitRunner().wait();
+        QVERIFY(detectAndWait(w));
         DemonstrationsPanel* p = w.demonstrationsPanel();
         QCOMPARE(w.document().segments().size(), size_t(10));
         QTableWidget* out = p->leftOutTable();
@@ -630,6 +736,10 @@ void TestDocument::projectRoundTripsThroughSaveAndOpen()
     QVERIFY2(sameJson(reopened, saved), "the reopened project differs from the saved one");
     const auto& c = w.document().skill()->constraints;
     QCOMPARE(c.size(), constraints.size());
+    // Which constraints the operator edited comes back too (a re-fit carries them over).
+    const int edited = rowOf(*w.document().skill(), ConstraintType::Distance);
+    QVERIFY(w.document().skill()->isEdited(size_t(edited)));
+    QVERIFY(!w.document().skill()->isEdited(size_t(rowOf(*w.document().skill(), ConstraintType::Concentric))));
     for (size_t i = 0; i < c.size(); ++i) {
         QCOMPARE(c[i].min, constraints[i].min);
         QCOMPARE(c[i].max, constraints[i].max);
