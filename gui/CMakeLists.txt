@@ -56,6 +56,7 @@ add_library(nss_gui STATIC
   window/main_window_menus.cpp
   window/main_window_skill.cpp
   window/view_drag.cpp
+  window/wheel_guard.cpp
   window/editor_app.cpp
   window/preferences_dialog.cpp
   ${PROJECT_SOURCE_DIR}/resources/editor.qrc

@@ -45,6 +45,7 @@ Json projectJson(const ProjectDocument& doc, const ViewState& view, const QStrin
     p.row = view.row;
     p.camera = view.camera;
     p.robot = view.robot;
+    p.autosaveOf = view.autosaveOf.toStdString();
     return projectToJson(p);
 }
 
@@ -98,7 +99,7 @@ ViewState openProject(ProjectDocument& doc, const QString& path)
     doc.undoStack()->clear();
     doc.setFilePath(path);
     doc.setCurrentRow(p.row);
-    return ViewState{p.row, p.camera, p.robot};
+    return ViewState{p.row, p.camera, p.robot, QString::fromStdString(p.autosaveOf)};
 }
 
 } // namespace nss::gui

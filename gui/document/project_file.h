@@ -16,6 +16,7 @@ struct ViewState
     size_t row = 0;
     Json camera;  // eye/centre/up, as the 3D view writes it; null = default view
     Json robot;   // the robot panel's state (RobotPanel::stateJson); null = no robot
+    QString autosaveOf;  // an autosave: the project (absolute path) whose unsaved work it holds; "" = none
 };
 
 // Writes through QSaveFile: an interrupted or failed save leaves the previous file as it was.

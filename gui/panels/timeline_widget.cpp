@@ -3,6 +3,7 @@
 #include "document/project_document.h"
 #include "undo/document_commands.h"
 
+#include <QApplication>
 #include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMenu>
@@ -31,6 +32,7 @@ TimelineWidget::TimelineWidget(ProjectDocument& doc, QWidget* parent) : QWidget(
     setToolTip(tr("Click or drag to scrub (arrows, Page Up/Down, Home/End step); drag a demonstration's edge to adjust it; "
                   "right-click to add or remove one"));
     setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);  // the cursor shows where an edge can be grabbed
 }
 
 size_t TimelineWidget::rows() const
@@ -138,35 +140,59 @@ QString TimelineWidget::readout() const
     const Recording& rec = *mDoc.takes().front().recording;
     if (mDrag && size_t(mDrag->segment) < mDoc.segments().size()) {
         const FrameRange& s = mDoc.segments()[size_t(mDrag->segment)];
-        return tr("demonstration %1: frames %2-%3 (%4 s)")
-            .arg(mDrag->segment + 1)
-            .arg(s.first)
-            .arg(s.last)
-            .arg(double(s.last - s.first + 1) / std::max(1.0, rec.frameRate), 0, 'f', 2);
+        const QString span = tr("demonstration %1: frames %2-%3 (%4 s)")
+                                 .arg(mDrag->segment + 1)
+                                 .arg(s.first)
+                                 .arg(s.last)
+                                 .arg(locale().toString(double(s.last - s.first + 1) / std::max(1.0, rec.frameRate), 'f', 2));
+        return mClamped ? tr("%1, as short as a hold may be (%2 s)")
+                              .arg(span, locale().toString(mDoc.thresholds().minHoldS, 'f', 2))
+                        : span;
     }
     const size_t row = std::min(mDoc.currentRow(), n - 1);
     return tr("frame %1 · %2 s · %n demonstration(s)", "", int(mDoc.segments().size()))
         .arg(rec.frames[row])
-        .arg(rec.times[row], 0, 'f', 2);
+        .arg(locale().toString(rec.times[row], 'f', 2));
+}
+
+std::optional<TimelineWidget::Drag> TimelineWidget::edgeAt(double x) const
+{
+    if (rows() == 0) return std::nullopt;
+    // The nearest edge within its grab zone: 6 px, or a third of a band narrower than 18 px, so that
+    // inside a narrow demonstration there is room to scrub.
+    const auto& segs = mDoc.segments();
+    const Recording& rec = *mDoc.takes().front().recording;
+    std::optional<Drag> best;
+    double nearest = 1e9;
+    for (size_t i = 0; i < segs.size(); ++i) {
+        if (segs[i].take != 0) continue;
+        auto a = rec.indexOfFrame(segs[i].first), b = rec.indexOfFrame(segs[i].last);
+        if (!a || !b) continue;
+        const double xa = xOfRow(*a), xb = xOfRow(*b);
+        const double zone = std::clamp((xb - xa) / 3, 1.5, 6.0);
+        for (bool first : {true, false}) {
+            const double edge = first ? xa : xb;
+            // Outside the band the zone is full width; inside, it is the third.
+            const bool inside = first ? x > edge : x < edge;
+            const double d = std::abs(x - edge);
+            if (d <= (inside ? zone : 6.0) && d < nearest) {
+                nearest = d;
+                best = Drag{int(i), first};
+            }
+        }
+    }
+    return best;
 }
 
 void TimelineWidget::mousePressEvent(QMouseEvent* e)
 {
     if (rows() == 0 || e->button() != Qt::LeftButton) return;
-    // Near a demonstration's edge (6 px): drag the edge; elsewhere: scrub.
-    const auto& segs = mDoc.segments();
-    const Recording& rec = *mDoc.takes().front().recording;
-    for (size_t i = 0; i < segs.size(); ++i) {
-        if (segs[i].take != 0) continue;
-        for (bool first : {true, false}) {
-            auto r = rec.indexOfFrame(first ? segs[i].first : segs[i].last);
-            if (r && std::abs(xOfRow(*r) - e->localPos().x()) < 6) {
-                mDrag = Drag{int(i), first};
-                ++mDragKey;
-                update();
-                return;
-            }
-        }
+    if ((mDrag = edgeAt(e->localPos().x()))) {
+        ++mDragKey;
+        mPressedAt = e->pos();
+        mDragMoved = mClamped = false;
+        update();
+        return;
     }
     mDoc.setCurrentRow(rowAt(e->localPos().x()));
 }
@@ -177,13 +203,29 @@ void TimelineWidget::mouseMoveEvent(QMouseEvent* e)
     const size_t row = rowAt(e->localPos().x());
     if (!mDrag) {
         if (e->buttons() & Qt::LeftButton) mDoc.setCurrentRow(row);
+        else setCursor(edgeAt(e->localPos().x()) ? Qt::SizeHorCursor : Qt::ArrowCursor);
         return;
     }
+    // A press on an edge that has not travelled the drag distance yet is a click, not a drag.
+    if (!mDragMoved && std::abs(e->pos().x() - mPressedAt.x()) < QApplication::startDragDistance()) return;
+    mDragMoved = true;
     std::vector<FrameRange> segs = mDoc.segments();
+    if (size_t(mDrag->segment) >= segs.size()) return;
     FrameRange& s = segs[size_t(mDrag->segment)];
-    const int64_t frame = mDoc.takes().front().recording->frames[row];
-    if (mDrag->firstEdge) s.first = std::min(frame, s.last);
-    else s.last = std::max(frame, s.first);
+    const Recording& rec = *mDoc.takes().front().recording;
+    // Never shorter than the shortest hold (a demonstration collapsed to a frame is no demonstration).
+    const int64_t span = std::max<int64_t>(0, int64_t(std::ceil(mDoc.thresholds().minHoldS * rec.frameRate)) - 1);
+    const int64_t frame = rec.frames[row];
+    if (mDrag->firstEdge) {
+        const int64_t lowest = std::max(rec.frames.front(), s.last - span);
+        s.first = std::min(frame, lowest);
+        mClamped = frame > lowest;
+    } else {
+        const int64_t highest = std::min(rec.frames.back(), s.first + span);
+        s.last = std::max(frame, highest);
+        mClamped = frame < highest;
+    }
+    update();
     if (s.first == mDoc.segments()[size_t(mDrag->segment)].first && s.last == mDoc.segments()[size_t(mDrag->segment)].last)
         return;
     mDoc.undoStack()->push(setSegmentsCommand(mDoc, segs, tr("Adjust Demonstration"), mDragKey));
@@ -212,6 +254,7 @@ void TimelineWidget::keyPressEvent(QKeyEvent* e)
 void TimelineWidget::mouseReleaseEvent(QMouseEvent*)
 {
     mDrag.reset();
+    mClamped = false;
     update();
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The timeline of the first take: scrub and play; the demonstrations drawn as bands whose edges drag
-// (one undo step per drag, the frame shown at the edge), added and removed from the context menu;
-// frames where the chosen bodies are not both tracked are shaded.
+// (one undo step per drag, the frame shown at the edge, never shorter than the shortest hold), added
+// and removed from the context menu; frames where the chosen bodies are not both tracked are shaded.
+// An edge is grabbed only within its grab zone (at most a third of a narrow band, so a click inside
+// one scrubs) and moves only once the mouse has travelled the drag distance; the cursor shows it.
 #include <QWidget>
 
 #include <optional>
@@ -53,6 +55,9 @@ private:
         bool firstEdge;
     };
     std::optional<Drag> mDrag;
+    QPoint mPressedAt;
+    bool mDragMoved = false, mClamped = false;  // the edge has moved; it stopped at the shortest hold
+    std::optional<Drag> edgeAt(double x) const;
     long mDragKey = 0;
     std::vector<char> mMissing;  // per row: the fixed or constrained body is not tracked
     void refreshMissing();

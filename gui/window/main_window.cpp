@@ -11,6 +11,7 @@
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
 #include "window/view_drag.h"
+#include "window/wheel_guard.h"
 
 #include <QAction>
 #include <QLabel>
@@ -23,6 +24,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     setObjectName(QStringLiteral("MainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/nullspace-studio.svg")));
     setAcceptDrops(true);
+    guardTheWheel();  // before the panels exist, so that every spin box is polished under it
     mRunner = new FitRunner(this);
     buildCentralView();
     buildDocks();

@@ -76,11 +76,13 @@ public:
     // or keep the skill as it is (the re-fit then changes nothing).
     enum class LostEdits { Ask, Replace, Keep };
     void setLostEditsChoice(LostEdits choice) { mLostEdits = choice; }
-    // A rigid body NAME built from markers of the first take, added to the object library (its file,
-    // or objects.json beside the take when there is none) and built at once. Returns false, with the
-    // reason in the status bar, and changes nothing when it cannot be built.
-    bool makeMarkerBody(const QString& name, const QStringList& markers);
-    // Asks for the name of a rigid body made of these markers (three or more), then makes it.
+    // A rigid body NAME built from markers of the first take, added to the object library and built at
+    // once: the project's library file, or when there is none the new file `newLibrary` (the operator
+    // chose it: nothing is written beside the take unasked). Returns false, with the reason in the
+    // status bar, and changes nothing when it cannot be built.
+    bool makeMarkerBody(const QString& name, const QStringList& markers, const QString& newLibrary = QString());
+    // Asks for the name of a rigid body made of these markers (three or more), and where to save a new
+    // object library when the project has none, then makes it.
     void askMarkerBody(const QStringList& markers);
     TakesPanel* takesPanel() const { return mTakesPanel; }
     ResidualLegend* residualLegend() const { return mLegend; }

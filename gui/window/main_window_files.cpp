@@ -94,9 +94,10 @@ void MainWindow::refreshRecent()
 
 void MainWindow::addRecent(const QString& path)
 {
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    if (abs == QFileInfo(autosavePath()).absoluteFilePath()) return;  // recovered work is not a file of the operator's
     QSettings s;
     QStringList files = s.value(QStringLiteral("recentFiles")).toStringList();
-    const QString abs = QFileInfo(path).absoluteFilePath();
     files.removeAll(abs);
     files.prepend(abs);
     while (files.size() > kMaxRecent) files.removeLast();
@@ -349,7 +350,9 @@ void MainWindow::autosave()
     if (!mDoc.isModified() || mDoc.takes().empty()) return;
     QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
     try {
-        saveProject(mDoc, viewState(autosavePath()), autosavePath());
+        ViewState v = viewState(autosavePath());
+        v.autosaveOf = mDoc.filePath().isEmpty() ? QString() : QFileInfo(mDoc.filePath()).absoluteFilePath();
+        saveProject(mDoc, v, autosavePath());
     } catch (const InputError& e) {
         mStatus->setText(tr("Autosave failed: %1").arg(QString::fromStdString(e.message())));
     }
@@ -358,13 +361,25 @@ void MainWindow::autosave()
 void MainWindow::offerRecovery()
 {
     if (!QFileInfo::exists(autosavePath())) return;
-    const auto answer = QMessageBox::question(this, tr("Recover work"),
-                                              tr("Nullspace Studio did not close properly last time. Recover the "
-                                                 "autosaved project?"),
-                                              QMessageBox::Yes | QMessageBox::No);
+    // The project the work belongs to, when it had been saved: recovered under its own name and path.
+    QString of;
+    try {
+        of = QString::fromStdString(projectFromJson(readJsonFile(autosavePath().toStdString()), autosavePath().toStdString()).autosaveOf);
+    } catch (const InputError&) {
+        // Unreadable: opening it below says why.
+    }
+    const QString question = of.isEmpty() ? tr("Nullspace Studio did not close properly last time. Recover the "
+                                               "autosaved project?")
+                                          : tr("Nullspace Studio did not close properly last time. Recover the "
+                                               "unsaved changes to %1?")
+                                                .arg(QFileInfo(of).fileName());
+    const auto answer = QMessageBox::question(this, tr("Recover work"), question, QMessageBox::Yes | QMessageBox::No);
     if (answer == QMessageBox::Yes && openFile(autosavePath())) {
-        mDoc.setFilePath({});  // recovered work is saved under a name the operator chooses
-        mDoc.undoStack()->resetClean();
+        mDoc.setFilePath(of);  // its own project (Save writes there), or none: saved under a name then chosen
+        mDoc.undoStack()->resetClean();  // the recovered changes are not in that file yet
+        refreshTitle();
+        mStatus->setText(of.isEmpty() ? tr("Recovered the unsaved project")
+                                      : tr("Recovered the unsaved changes to %1").arg(QFileInfo(of).fileName()));
     }
     QFile::remove(autosavePath());
 }

@@ -14,6 +14,7 @@
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
@@ -214,18 +215,31 @@ void MainWindow::askMarkerBody(const QStringList& markers)
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("Rigid Body from Markers"), tr("Name of the rigid body:"),
                                                QLineEdit::Normal, suggested, &ok);
-    if (ok && !name.trimmed().isEmpty()) makeMarkerBody(name.trimmed(), markers);
+    if (!ok || name.trimmed().isEmpty()) return;
+    QString library;
+    if (mDoc.objectsPath().isEmpty()) {
+        // A new object library: where it goes is the operator's choice (the project's folder first).
+        const QString near = !mDoc.filePath().isEmpty() ? QFileInfo(mDoc.filePath()).absolutePath()
+                                                        : QFileInfo(mDoc.takes().front().path).absolutePath();
+        library = QFileDialog::getSaveFileName(this, tr("Save the Object Library"), QDir(near).filePath(QStringLiteral("objects.json")),
+                                               tr("Object libraries (*.json)"));
+        if (library.isEmpty()) return;
+        if (QFileInfo(library).suffix().isEmpty()) library += QStringLiteral(".json");
+    }
+    makeMarkerBody(name.trimmed(), markers, library);
 }
 
-bool MainWindow::makeMarkerBody(const QString& name, const QStringList& markers)
+bool MainWindow::makeMarkerBody(const QString& name, const QStringList& markers, const QString& newLibrary)
 {
     if (mDoc.takes().empty()) {
         showError(tr("Open a take first."), true);
         return false;
     }
-    const QString library = !mDoc.objectsPath().isEmpty()
-                                ? mDoc.objectsPath()
-                                : QFileInfo(mDoc.takes().front().path).absoluteDir().filePath(QStringLiteral("objects.json"));
+    const QString library = !mDoc.objectsPath().isEmpty() ? mDoc.objectsPath() : newLibrary;
+    if (library.isEmpty()) {
+        showError(tr("Choose where to save the object library for %1 first.").arg(name), true);
+        return false;
+    }
     std::vector<std::string> names;
     for (const QString& m : markers) names.push_back(m.toStdString());
     try {

@@ -20,12 +20,14 @@ int main(int argc, char** argv)
     try {
         ProjectDocument doc;
         const ViewState view = openProject(doc, QString::fromLocal8Bit(argv[1]));
+        ViewState autosave = view;  // the autosave says whose unsaved work it is
+        autosave.autosaveOf = QString::fromLocal8Bit(argv[2]);
         for (long i = 0;; ++i) {
             Thresholds t = doc.thresholds();
             t.translationMm = 5 + double(i % 50) / 10;  // every version differs
             doc.setThresholds(t);
             saveProject(doc, view, QString::fromLocal8Bit(argv[2]));
-            saveProject(doc, view, QString::fromLocal8Bit(argv[3]));
+            saveProject(doc, autosave, QString::fromLocal8Bit(argv[3]));
             if (i == 0) {
                 std::printf("saving\n");
                 std::fflush(stdout);

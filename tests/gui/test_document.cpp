@@ -16,6 +16,7 @@
 #include "robot/robot_panel.h"
 #include "robot/robot_presets.h"
 #include "robot/robot_preview.h"
+#include "undo/document_commands.h"
 #include "viewport/manifold_mesh.h"
 #include "viewport/scene_builder.h"
 #include "window/editor_app.h"
@@ -117,6 +118,8 @@ private slots:
     void aRefitThatWouldDropAnEditAsksFirst();
     void thresholdsReselectRightAfterOpeningAProject();
     void timelineAddsAndRemovesDemonstrations();
+    void aNarrowDemonstrationScrubsAndNeverCollapses();
+    void theWheelChangesASpinBoxOnlyWithFocus();
     void typedFrameRangesRoundTripThroughAProject();
     void detectionThatFindsNothingChangesNothing();
     void theHoldsLeftOutAreListedAndTakenInOrOut();
@@ -425,13 +428,13 @@ void TestDocument::timelineAddsAndRemovesDemonstrations()
     QVERIFY(first);
     const QPoint at(int(std::lround(t->xOfRow(*first))), 20);
     QTest::mousePress(t, Qt::LeftButton, {}, at);
-    for (int dx = 2; dx <= 10; dx += 2) {
+    for (int dx = 4; dx <= 24; dx += 4) {
         QMouseEvent move(QEvent::MouseMove, at + QPoint(dx, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(t, &move);
     }
     // While dragging, the timeline reads out the demonstration's frames.
     QVERIFY2(t->readout().contains(QStringLiteral("demonstration 1: frames %1-").arg(segs.front().first)), qPrintable(t->readout()));
-    QTest::mouseRelease(t, Qt::LeftButton, {}, at + QPoint(10, 0));
+    QTest::mouseRelease(t, Qt::LeftButton, {}, at + QPoint(24, 0));
     QCOMPARE(w.document().undoStack()->index(), steps + 1);
     // The keyboard steps the playhead: a frame, ten, a second, the ends.
     w.document().setCurrentRow(100);
@@ -447,6 +450,78 @@ void TestDocument::timelineAddsAndRemovesDemonstrations()
     QCOMPARE(w.document().currentRow(), size_t(0));
     QVERIFY(w.document().segments().front().last > segs.front().last);
     QVERIFY2(t->readout().startsWith(QStringLiteral("frame ")), qPrintable(t->readout()));
+}
+
+void TestDocument::aNarrowDemonstrationScrubsAndNeverCollapses()
+{
+    MainWindow w;
+    openGrasp(w);
+    TimelineWidget* t = w.timeline();
+    t->resize(1024, 60);
+    const Recording& rec = *w.document().takes().front().recording;
+    // A demonstration about 10 px wide, as a short hold is on a long take at 1024 px.
+    const double perRow = (t->xOfRow(rec.frameCount() - 1) - t->xOfRow(0)) / double(rec.frameCount() - 1);
+    const size_t r0 = rec.frameCount() / 2, k = size_t(std::ceil(10 / perRow));
+    w.document().undoStack()->push(setSegmentsCommand(w.document(), {FrameRange{0, rec.frames[r0], rec.frames[r0 + k]}}, "narrow"));
+    const std::vector<FrameRange> narrow = w.document().segments();
+    const double xa = t->xOfRow(r0), xb = t->xOfRow(r0 + k);
+    QVERIFY2(xb - xa < 12, qPrintable(QString::number(xb - xa)));
+    // A click in its middle scrubs; a little travel does not grab an edge.
+    const QPoint mid(int(std::lround((xa + xb) / 2)), 20);
+    QTest::mousePress(t, Qt::LeftButton, {}, mid);
+    QMouseEvent nudge(QEvent::MouseMove, mid + QPoint(3, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(t, &nudge);
+    QTest::mouseRelease(t, Qt::LeftButton, {}, mid + QPoint(3, 0));
+    QCOMPARE(w.document().segments().front().first, narrow.front().first);
+    QCOMPARE(w.document().segments().front().last, narrow.front().last);
+    QVERIFY(std::abs(long(w.document().currentRow()) - long(r0 + k / 2)) <= long(k));
+    // Its last edge dragged far past its first stops at the shortest hold, and the readout says so.
+    const int steps = w.document().undoStack()->count();
+    const QPoint edge(int(std::lround(xb)) + 1, 20);
+    QTest::mousePress(t, Qt::LeftButton, {}, edge);
+    for (int dx = 10; dx <= 120; dx += 10) {
+        QMouseEvent move(QEvent::MouseMove, edge - QPoint(dx, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(t, &move);
+    }
+    QVERIFY2(t->readout().contains(QStringLiteral("as short as a hold may be")), qPrintable(t->readout()));
+    QTest::mouseRelease(t, Qt::LeftButton, {}, edge - QPoint(120, 0));
+    const FrameRange after = w.document().segments().front();
+    QCOMPARE(after.first, narrow.front().first);
+    const double seconds = double(after.last - after.first + 1) / rec.frameRate;
+    QVERIFY2(seconds >= w.document().thresholds().minHoldS - 1e-9 && seconds < w.document().thresholds().minHoldS + 2 / rec.frameRate,
+             qPrintable(QString::number(seconds)));
+    QCOMPARE(w.document().undoStack()->count(), steps + 1);
+}
+
+void TestDocument::theWheelChangesASpinBoxOnlyWithFocus()
+{
+    MainWindow w;
+    openGrasp(w);
+    w.resize(1024, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QDoubleSpinBox* box = w.fitPanel()->translationBox();
+    QVERIFY(box->isVisible());
+    QCOMPARE(box->focusPolicy(), Qt::StrongFocus);
+    auto wheel = [&](QWidget* on) {
+        const QPoint at = on->rect().center();
+        QWheelEvent e(at, on->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(on, &e);
+    };
+    // Scrolling the dock over the box leaves the limit alone (and gives the box no focus).
+    w.fitPanel()->candidateTable()->setFocus();
+    const int steps = w.document().undoStack()->count();
+    wheel(box);
+    QCOMPARE(box->value(), 8.0);
+    QVERIFY(!box->hasFocus());
+    QTest::qWait(400);
+    QCOMPARE(w.document().undoStack()->count(), steps);
+    // Clicked into, it takes the wheel as a spin box does.
+    box->setFocus(Qt::MouseFocusReason);
+    QVERIFY(box->hasFocus());
+    wheel(box);
+    QVERIFY(box->value() > 8.0);
+    w.fitRunner().wait();
 }
 
 void TestDocument::typedFrameRangesRoundTripThroughAProject()
@@ -536,12 +611,18 @@ void TestDocument::aC3dTakeOpensAndItsMarkersMakeARigidBody()
         if (!(*it)->data(0, Qt::UserRole + 1).toString().isEmpty()) listed << (*it)->data(0, Qt::UserRole + 1).toString();
     QCOMPARE(listed, QStringList({"Cup:1", "Cup:2", "Cup:3", "Cup:4"}));
     // Too few markers, or one the take lacks: refused, nothing written.
-    QVERIFY(!w.makeMarkerBody(QStringLiteral("Cup"), {"Cup:1", "Cup:2"}));
-    QVERIFY(!w.makeMarkerBody(QStringLiteral("Cup"), {"Cup:1", "Cup:2", "Cup:9"}));
+    const QString library = dir.filePath(QStringLiteral("objects.json"));
+    QVERIFY(!w.makeMarkerBody(QStringLiteral("Cup"), {"Cup:1", "Cup:2"}, library));
+    QVERIFY(!w.makeMarkerBody(QStringLiteral("Cup"), {"Cup:1", "Cup:2", "Cup:9"}, library));
     QVERIFY(w.statusMessage().contains(QStringLiteral("marker 'Cup:9' is not in")));
     QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("objects.json"))));
-    // Four markers: the body exists in the take, and in the library file beside it.
-    QVERIFY2(w.makeMarkerBody(QStringLiteral("Cup"), listed), qPrintable(w.statusMessage()));
+    // Nothing is written beside the take unless the operator chose where the new library goes.
+    QVERIFY(!w.makeMarkerBody(QStringLiteral("Cup"), listed));
+    QVERIFY(w.statusMessage().contains(QStringLiteral("Choose where to save the object library")));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("objects.json"))));
+    // Four markers: the body exists in the take, and in the library file chosen for it.
+    QVERIFY2(w.makeMarkerBody(QStringLiteral("Cup"), listed, library),
+             qPrintable(w.statusMessage()));
     const BodyTrack* cup = w.document().takes().front().recording->body("Cup");
     QVERIFY(cup);
     size_t posed = 0;
@@ -892,10 +973,15 @@ void TestDocument::aSaveKilledMidWayLeavesAWholeFileAndRecoveryOffersIt()
         }
     });
     w.offerRecovery();
-    QVERIFY2(offered.contains(QStringLiteral("Recover")), qPrintable(offered));
+    QVERIFY2(offered.contains(QStringLiteral("Recover the unsaved changes to p.nssproj")), qPrintable(offered));
     QCOMPARE(w.document().takes().size(), size_t(1));
     QVERIFY(w.document().skill());
     QVERIFY(!QFileInfo::exists(autosave));
+    // Recovered as the project it was, under its own name and path, with its changes still unsaved.
+    QCOMPARE(w.document().filePath(), project);
+    QVERIFY(w.document().isModified());
+    QVERIFY2(w.windowTitle().contains(QStringLiteral("p.nssproj")), qPrintable(w.windowTitle()));
+    QVERIFY(!w.windowTitle().contains(QStringLiteral("Untitled")));
 }
 
 void TestDocument::aTakeCutShortOpensAndSaysWhatItMisses()

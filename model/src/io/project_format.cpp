@@ -19,7 +19,7 @@ Json projectToJson(const ProjectData& p)
     Json leftOut = Json::array();
     for (const auto& h : p.leftOut)
         leftOut.push_back({{"take", h.range.take}, {"first", h.range.first}, {"last", h.range.last}, {"why", h.why}});
-    return {{"format", kProjectFormat},
+    Json j = {{"format", kProjectFormat},
             {"version", kProjectVersion},
             {"takes", takes},
             {"objects", p.objects},
@@ -30,6 +30,8 @@ Json projectToJson(const ProjectData& p)
             {"thresholds", {{"translation_mm", p.translationMm}, {"rotation_deg", p.rotationDeg}, {"min_inliers", p.minInliers}, {"min_hold_s", p.minHoldS}}},
             {"skill", p.skill},
             {"view", {{"row", p.row}, {"camera", p.camera}, {"robot", p.robot}}}};
+    if (!p.autosaveOf.empty()) j["autosave_of"] = p.autosaveOf;
+    return j;
 }
 
 ProjectData projectFromJson(const Json& j, const std::string& file)
@@ -71,6 +73,7 @@ ProjectData projectFromJson(const Json& j, const std::string& file)
                 !std::isfinite(p.translationMm) || !std::isfinite(p.rotationDeg))
                 throw bad("thresholds must be positive and min_inliers in (0, 1]");
         }
+        p.autosaveOf = j.value("autosave_of", std::string());
         p.skill = j.value("skill", Json());
         if (!p.skill.is_null() && !p.skill.is_object()) throw bad("'skill' must be a skill document or null");
         if (j.contains("view") && j["view"].is_object()) {

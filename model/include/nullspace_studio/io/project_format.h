@@ -27,6 +27,7 @@ struct ProjectData
     size_t row = 0;                  // view: playback position
     Json camera;                     // view: eye/centre/up, or null
     Json robot;                      // view: the robot preview (robot, placement, obstacles), or null
+    std::string autosaveOf;          // an autosave: the project file it holds the unsaved work of ("" = none)
 };
 
 Json projectToJson(const ProjectData& p);
