@@ -7,6 +7,8 @@
 #include "nullspace_studio/error.h"
 
 #include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -62,7 +64,10 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
 {
     mRobot = new QComboBox;
     mRobot->addItem(tr("No robot"));
-    for (const auto& p : robotPresets()) mRobot->addItem(p.label, p.id);
+    for (const auto& p : robotPresets()) {
+        mRobot->addItem(p.label, p.id);
+        mRobot->setItemData(mRobot->count() - 1, QDir::toNativeSeparators(p.urdf), Qt::ToolTipRole);
+    }
     mRobot->addItem(tr("Load URDF…"));
     mPlace = new QPushButton(tr("Place Beside Object"));
     mPlace->setToolTip(tr("Put the robot where the skill's fixed object stands in its workspace"));
@@ -85,6 +90,34 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mSlider->setStyle(clickStyle);
     mSlider->setPageStep(1);
     mSlider->setFocusPolicy(Qt::StrongFocus);
+    // The tool: where the demonstrator's hand sits on the robot (the tip link, then offset and turn in it).
+    mTip = new QComboBox;
+    mTip->setToolTip(tr("The link the tool is on (the hand): names like a tool or a hand come first"));
+    mTip->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    mTip->setMinimumContentsLength(12);
+    auto* offset = new QHBoxLayout;
+    auto* turn = new QHBoxLayout;
+    const QString axes[] = {tr("x"), tr("y"), tr("z")}, turns[] = {tr("roll"), tr("pitch"), tr("yaw")};
+    for (int k = 0; k < 3; ++k) {
+        mOffset[k] = new QDoubleSpinBox;
+        mOffset[k]->setRange(-1000, 1000);
+        mOffset[k]->setDecimals(1);
+        mOffset[k]->setToolTip(tr("Tool offset along the tip link's %1 axis, in mm").arg(axes[k]));
+        mTurn[k] = new QDoubleSpinBox;
+        mTurn[k]->setRange(-180, 180);
+        mTurn[k]->setDecimals(1);
+        mTurn[k]->setSingleStep(5);
+        mTurn[k]->setToolTip(tr("Tool turn: %1 in degrees (about the tip link's %2 axis, applied in URDF's roll-pitch-yaw order)")
+                                 .arg(turns[k], axes[k]));
+        for (auto* box : {mOffset[k], mTurn[k]}) {
+            box->setKeyboardTracking(false);
+            connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &RobotPanel::toolEdited);
+        }
+        for (auto* box : {mOffset[k], mTurn[k]}) box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QStringLiteral("-1000.0")) + 24);
+        offset->addWidget(mOffset[k], 1);
+        turn->addWidget(mTurn[k], 1);
+    }
+    connect(mTip, qOverload<int>(&QComboBox::activated), this, &RobotPanel::toolEdited);
     mStatus = new QLabel;
     mStatus->setWordWrap(true);
     mWarnings = new QLabel;
@@ -94,6 +127,9 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mWarnings->hide();
     auto* form = new QFormLayout;
     form->addRow(tr("Robot"), mRobot);
+    form->addRow(tr("Tool link"), mTip);
+    form->addRow(tr("Offset (mm)"), offset);
+    form->addRow(tr("Turn (°)"), turn);
     form->addRow(tr("Poses"), mCount);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(mPlace);
@@ -101,14 +137,15 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(buttons);
+    // The result right under the buttons that make it, so that it is in view without scrolling.
+    layout->addWidget(mSlider);
+    layout->addWidget(mStatus);
+    layout->addWidget(mWarnings);
     auto* obstacles = new QHBoxLayout;
     obstacles->addWidget(mAddObstacle);
     obstacles->addWidget(mClearObstacles);
     layout->addLayout(obstacles);
     layout->addWidget(mTask);
-    layout->addWidget(mSlider);
-    layout->addWidget(mStatus);
-    layout->addWidget(mWarnings);
     layout->addStretch(1);
 
     connect(mRobot, QOverload<int>::of(&QComboBox::activated), this, [this](int i) { chooseRobot(i); });
@@ -126,32 +163,80 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     connect(&mPreview, &RobotPreview::currentChanged, this, &RobotPanel::refresh);
     connect(&mDoc, &ProjectDocument::skillChanged, this, &RobotPanel::refresh);
     connect(&mPreview, &RobotPreview::robotChanged, this, &RobotPanel::showDrawnRobot);
+    connect(&mPreview, &RobotPreview::robotChanged, this, &RobotPanel::refreshTool);
+    refreshTool();
     refresh();
+}
+
+void RobotPanel::refreshTool()
+{
+    mToolUpdating = true;
+    mTip->clear();
+    const bool editable = mPreview.hasRobot() && !mPreview.task();
+    if (mPreview.hasRobot()) {
+        const RobotPreset& p = mPreview.preset();
+        std::vector<std::string> tips = tipCandidates(*mPreview.model());
+        if (std::find(tips.begin(), tips.end(), p.tip) == tips.end()) tips.insert(tips.begin(), p.tip);
+        for (const auto& t : tips) mTip->addItem(QString::fromStdString(t));
+        mTip->setCurrentText(QString::fromStdString(p.tip));
+        const Vec3 ypr = p.tcp.R.eulerAngles(2, 1, 0);  // R = Rz(yaw) Ry(pitch) Rx(roll), as URDF's rpy
+        for (int k = 0; k < 3; ++k) {
+            mOffset[k]->setValue(p.tcp.t[k] * 1000);
+            mTurn[k]->setValue(ypr[2 - k] * 180 / M_PI);
+        }
+    }
+    mTip->setEnabled(editable);
+    for (int k = 0; k < 3; ++k) {
+        mOffset[k]->setEnabled(editable);
+        mTurn[k]->setEnabled(editable);
+    }
+    mToolUpdating = false;
+}
+
+void RobotPanel::toolEdited()
+{
+    if (mToolUpdating || !mPreview.hasRobot()) return;
+    const double d = M_PI / 180;
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(mTurn[2]->value() * d, Vec3::UnitZ()) *
+                               Eigen::AngleAxisd(mTurn[1]->value() * d, Vec3::UnitY()) *
+                               Eigen::AngleAxisd(mTurn[0]->value() * d, Vec3::UnitX()))
+                                  .toRotationMatrix();
+    const Pose tcp{R, Vec3(mOffset[0]->value(), mOffset[1]->value(), mOffset[2]->value()) / 1000};
+    setTool(mTip->currentText().toStdString(), tcp);
+}
+
+bool RobotPanel::setTool(const std::string& tip, const Pose& tcp)
+{
+    if (!mPreview.hasRobot()) return false;
+    if (!tryOrSay(mStatus, [&] { mPreview.setTool(tip, tcp); })) {
+        refreshTool();  // back to the tool the robot has
+        return false;
+    }
+    // A loaded URDF remembers its tool when chosen again, and its entry names the link.
+    for (auto& p : mLoaded)
+        if (p.id == mPreview.preset().id) {
+            p.tip = tip;
+            p.tcp = tcp;
+            const int index = mRobot->findData(p.id);
+            if (index > 0) mRobot->setItemText(index, p.label + QStringLiteral(" (") + QString::fromStdString(tip) + QStringLiteral(")"));
+        }
+    mStatus->setText(tr("Tool on %1: solve again to see the skill with it.").arg(QString::fromStdString(tip)));
+    return true;
 }
 
 int RobotPanel::loadItem() const { return mRobot->count() - 1; }
 
 bool RobotPanel::chooseRobot(int index)
 {
-    if (index == loadItem()) {  // the last item asks for a file
+    if (index == loadItem()) {  // the last item asks for a file; cancelled, the box names the robot drawn again
         const QString path = QFileDialog::getOpenFileName(this, tr("Load URDF"), QString(), tr("Robot descriptions (*.urdf)"));
-        if (path.isEmpty()) return false;
-        RobotModel model;
-        if (!tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString()); })) return false;
-        const std::vector<std::string> packagePaths = askForPackageFolder(model);
-        if (!packagePaths.empty() && !tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString(), {packagePaths}); }))
+        if (path.isEmpty()) {
+            showDrawnRobot();
             return false;
-        const std::vector<std::string> tips = tipCandidates(model);
-        std::string tip;
-        if (tips.size() > 1) {
-            QStringList items;
-            for (const auto& t : tips) items << QString::fromStdString(t);
-            bool ok = false;
-            const QString chosen = QInputDialog::getItem(this, tr("Load URDF"), tr("Tip link (the hand)"), items, 0, false, &ok);
-            if (!ok) return false;
-            tip = chosen.toStdString();
         }
-        return addUrdf(path, model, tip, packagePaths);
+        const bool loaded = loadUrdfAsking(path);
+        if (!loaded) showDrawnRobot();
+        return loaded;
     }
     if (index <= 0 || index >= loadItem()) return false;
     if (mRobot->itemData(index, Qt::UserRole + 1).toString() == QLatin1String("task")) return true;  // shown already
@@ -169,6 +254,28 @@ bool RobotPanel::chooseRobot(int index)
     if (!tryOrSay(mStatus, [&] { mPreview.setRobot(preset); })) return false;
     placeBeside();
     return true;
+}
+
+bool RobotPanel::loadUrdfAsking(const QString& path)
+{
+    RobotModel model;
+    if (!tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString()); })) return false;
+    const std::vector<std::string> packagePaths = askForPackageFolder(model);
+    if (!packagePaths.empty() && !tryOrSay(mStatus, [&] { model = nss::loadUrdf(path.toStdString(), {packagePaths}); }))
+        return false;
+    const std::vector<std::string> tips = tipCandidates(model);
+    std::string tip;
+    if (tips.size() > 1) {
+        QStringList items;
+        for (const auto& t : tips) items << QString::fromStdString(t);
+        bool ok = false;
+        const QString chosen = QInputDialog::getItem(this, tr("Load URDF"), tr("Tip link (the hand; its offset and turn are set "
+                                                                              "in the panel):"),
+                                                     items, 0, false, &ok);
+        if (!ok) return false;
+        tip = chosen.toStdString();
+    }
+    return addUrdf(path, model, tip, packagePaths);
 }
 
 bool RobotPanel::loadUrdf(const QString& path, const std::string& tip, const std::vector<std::string>& packagePaths)
@@ -215,9 +322,19 @@ bool RobotPanel::addUrdf(const QString& path, const RobotModel& model, const std
     RobotPreset preset;
     if (!tryOrSay(mStatus, [&] { preset = presetFromUrdf(path, model, tip); })) return false;
     preset.packagePaths = packagePaths;
-    mLoaded.push_back(preset);
-    mRobot->insertItem(loadItem(), preset.label + QStringLiteral(" (") + QString::fromStdString(preset.tip) + QStringLiteral(")"), preset.id);
-    return chooseRobot(loadItem() - 1);
+    const QString text = preset.label + QStringLiteral(" (") + QString::fromStdString(preset.tip) + QStringLiteral(")");
+    // The same file loaded again replaces its entry: one entry per URDF, its path in the tooltip.
+    int index = mRobot->findData(preset.id);
+    auto known = std::find_if(mLoaded.begin(), mLoaded.end(), [&](const RobotPreset& p) { return p.id == preset.id; });
+    if (known != mLoaded.end()) *known = preset;
+    else mLoaded.push_back(preset);
+    if (index <= 0) {
+        index = loadItem();
+        mRobot->insertItem(index, text, preset.id);
+    }
+    mRobot->setItemText(index, text);
+    mRobot->setItemData(index, QDir::toNativeSeparators(QFileInfo(path).absoluteFilePath()), Qt::ToolTipRole);
+    return chooseRobot(index);
 }
 
 QString RobotPanel::robotShown() const { return mRobot->currentText(); }

@@ -1,6 +1,8 @@
 #pragma once
-// The robot panel: choose a robot, place it beside the skill's fixed object, sample and solve poses
-// of the skill, and step through them (each with its status: solved, or why not).
+// The robot panel: choose a robot and its tool (the tip link, and where the demonstrator's hand sits
+// on it: offset and turn, as the command line's --tip and --tcp), place it beside the skill's fixed
+// object, sample and solve poses of the skill, and step through them (each with its status: solved,
+// or why not).
 #include "robot/robot_presets.h"
 
 #include "nullspace_studio/io/json_util.h"
@@ -10,6 +12,7 @@
 #include <vector>
 
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QSlider;
@@ -28,6 +31,10 @@ public:
     RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder& scene, QWidget* parent = nullptr);
     QComboBox* robotBox() const { return mRobot; }
     QSlider* slider() const { return mSlider; }
+    QComboBox* tipBox() const { return mTip; }
+    // The tool of the robot shown (saved with the project); false, with why in the status, when the
+    // link is not on the robot below its base.
+    bool setTool(const std::string& tip, const Pose& tcp);
     QString status() const;
     // The actions behind the buttons.
     bool chooseRobot(int index);
@@ -64,10 +71,16 @@ private:
     QComboBox* mRobot;
     QPushButton *mPlace, *mSolve, *mTask, *mAddObstacle, *mClearObstacles;
     QSpinBox* mCount;
+    QComboBox* mTip;
+    QDoubleSpinBox *mOffset[3], *mTurn[3];  // the TCP: x, y, z in mm; roll, pitch, yaw in degrees
+    bool mToolUpdating = false;
+    void refreshTool();  // the tool widgets show the robot's tool
+    void toolEdited();
     QSlider* mSlider;
     QLabel *mStatus, *mWarnings;
     std::vector<RobotPreset> mLoaded;  // URDFs loaded by the operator, after the presets in the list
     int loadItem() const;
+    bool loadUrdfAsking(const QString& path);  // Load URDF…: the package folder and the tip asked for
     bool addUrdf(const QString& path, const RobotModel& model, const std::string& tip, const std::vector<std::string>& packagePaths);
     // Where a loaded URDF's package:// meshes were not found, asks for the folder holding the package.
     std::vector<std::string> askForPackageFolder(const RobotModel& model);

@@ -9,6 +9,8 @@
 #include <QDir>
 #include <QLabel>
 
+#include <optional>
+
 namespace nss::gui {
 namespace {
 
@@ -38,7 +40,9 @@ Json RobotPanel::stateJson(const QString& dir) const
         }
     } else {
         j["robot"] = p.id.toStdString();
+        j["tip"] = p.tip;
     }
+    j["tcp"] = poseArray(p.tcp);  // the tool the operator set
     j["base"] = poseArray(mPreview.basePose());
     Json obstacles = Json::array();
     for (const SceneObject& o : mPreview.obstacles())
@@ -60,6 +64,7 @@ QString RobotPanel::restoreState(const Json& state, const QString& dir)
         }
         // Read everything first: a bad entry restores nothing rather than half.
         const Pose base = poseValue(state.value("base", Json()), "base");
+        const std::optional<Pose> tcp = state.contains("tcp") ? std::optional<Pose>(poseValue(state["tcp"], "tcp")) : std::nullopt;
         std::vector<SceneObject> obstacles;
         for (const Json& o : state.value("obstacles", Json::array())) {
             SceneObject box;
@@ -85,6 +90,9 @@ QString RobotPanel::restoreState(const Json& state, const QString& dir)
             if (index <= 0) throw JsonFieldError("there is no robot '" + id.toStdString() + "'", "robot");
             if (!chooseRobot(index)) return status();
         }
+        // The tool as it was set (projects from before it have the preset's).
+        const std::string tip = state.value("tip", mPreview.preset().tip);
+        if ((tip != mPreview.preset().tip || tcp) && !setTool(tip, tcp.value_or(mPreview.preset().tcp))) return status();
         mPreview.setBasePose(base);
         mPreview.clearObstacles();
         for (const SceneObject& o : obstacles) mPreview.addObstacle(o);

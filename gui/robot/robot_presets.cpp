@@ -1,5 +1,7 @@
 #include "robot/robot_presets.h"
 
+#include <cctype>
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -42,6 +44,32 @@ std::vector<RobotPreset> robotPresets()
     };
 }
 
+int toolLikeness(const std::string& link)
+{
+    std::vector<std::string> words;
+    std::string word;
+    for (char c : link + "_") {
+        if (std::isalpha(static_cast<unsigned char>(c))) {
+            word += char(std::tolower(static_cast<unsigned char>(c)));
+        } else if (!word.empty()) {
+            words.push_back(word);
+            word.clear();
+        }
+    }
+    auto any = [&](std::initializer_list<const char*> names) {
+        for (const auto& w : words)
+            for (const char* n : names)
+                if (w == n) return true;
+        return false;
+    };
+    if (any({"skin", "imu", "sensor", "ft", "camera", "eye", "eyes", "foot", "sole", "leg", "laser", "lidar", "taxel",
+             "gaze", "head", "neck", "chest", "torso", "base", "knee", "ankle", "hip"}))
+        return 2;
+    if (any({"thumb", "index", "middle", "ring", "little", "pinky", "finger", "knuckle", "phalanx"})) return 1;
+    if (any({"tool", "tcp", "ee", "eef", "effector", "flange", "gripper", "hand", "palm", "grasp", "wrist"})) return 0;
+    return 1;
+}
+
 std::vector<std::string> tipCandidates(const RobotModel& model)
 {
     // Movable joints from the root down to each link.
@@ -55,7 +83,10 @@ std::vector<std::string> tipCandidates(const RobotModel& model)
             movable += model.joints[size_t(j)].type != JointType::Fixed && !model.joints[size_t(j)].mimic;
         if (movable > 0) leaves.push_back({movable, model.links[l].name});
     }
-    std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
+        const int ta = toolLikeness(a.second), tb = toolLikeness(b.second);
+        return ta != tb ? ta < tb : a.first > b.first;
+    });
     std::vector<std::string> out;
     for (const auto& [n, name] : leaves) out.push_back(name);
     return out;

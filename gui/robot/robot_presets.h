@@ -31,7 +31,12 @@ std::vector<RobotPreset> robotPresets();
 // the fixed object placed where the tip reaches at mid range. Throws std::invalid_argument for a tip
 // that is not a link or a robot without movable joints.
 RobotPreset presetFromUrdf(const QString& path, const RobotModel& model, const std::string& tip = {});
-// The links that end a chain of movable joints (candidates for the tip), the longest chain first.
+// The links that end a chain of movable joints (candidates for the tip): those named like a tool or a
+// hand first (tool0, ee_link, flange, r_hand_dh_frame), then fingers and the rest, sensor, skin, eye,
+// foot and leg frames last; the longest chain first within each.
 std::vector<std::string> tipCandidates(const RobotModel& model);
+// How much a link's name sounds like where a tool goes: 0 a tool or hand, 1 a finger or anything else,
+// 2 a sensor, skin, camera, eye, foot or leg frame.
+int toolLikeness(const std::string& link);
 
 } // namespace nss::gui

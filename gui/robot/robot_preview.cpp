@@ -73,6 +73,22 @@ void RobotPreview::load(const RobotPreset& preset, const UrdfOptions& options)
     mCurrent = -1;
 }
 
+void RobotPreview::setTool(const std::string& tip, const Pose& tcp)
+{
+    if (!mModel) return;
+    cancel();
+    wait();
+    auto chain = std::make_shared<const KinematicChain>(makeChain(*mModel, mPreset.base, tip, tcp));
+    mPreset.tip = tip;
+    mPreset.tcp = tcp;
+    mChain = chain;
+    rebuildWorld();
+    mSolutions.clear();
+    mCurrent = -1;
+    emit robotChanged();
+    emit currentChanged(-1);
+}
+
 void RobotPreview::clear()
 {
     cancel();

@@ -38,6 +38,10 @@ public:
 
     // Loads a preset's robot; throws nss::InputError for a bad URDF, std::invalid_argument for a chain.
     void setRobot(const RobotPreset& preset);
+    // The tool: the tip link the chain ends in and the constrained frame (the demonstrator's hand) in it,
+    // as the command line's --tip and --tcp. Keeps the robot and its placement; the solutions go (they
+    // were for the old tool). Throws std::invalid_argument for a link that is not below the base.
+    void setTool(const std::string& tip, const Pose& tcp);
     // No robot, no task, no obstacles, no solutions (a project opened without a robot preview).
     void clear();
     bool hasRobot() const { return bool(mModel); }

@@ -154,6 +154,18 @@ osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int
     return g;
 }
 
+osg::ref_ptr<osg::Geometry> gripperOutline(const osg::Vec4& colour, float width)
+{
+    const double half = 0.045, reach = 0.09, stem = 0.04;
+    return lines({{0, 0, -stem}, {0, 0, 0},                      // the wrist
+                  {-half, 0, 0}, {half, 0, 0},                    // the palm
+                  {-half, 0, 0}, {-half, 0, reach},               // one finger
+                  {half, 0, 0}, {half, 0, reach},                 // the other
+                  {-half, 0, reach}, {-half + 0.012, 0, reach},   // finger pads, turned in
+                  {half, 0, reach}, {half - 0.012, 0, reach}},
+                 colour, width, GL_LINES);
+}
+
 osg::ref_ptr<osg::Drawable> label(const std::string& text, const osg::Vec4& colour)
 {
     osg::ref_ptr<osgText::Text> t = new osgText::Text;

@@ -167,11 +167,14 @@ void SceneBuilder::rebuildRobot()
         x->addChild(shapeGeode(o.shape, inCollision(o.name) ? hit : osg::Vec4(0.95f, 0.62f, 0.2f, 0.8f)));
         mRobot->addChild(x);
     }
-    // The hand frame the skill places, drawn at the tip.
+    // The tool frame (the hand frame the skill places) and a gripper outline, drawn at the tool so a pose
+    // can be judged whatever the robot's own meshes show.
     const Pose hand = mPreview->basePose() * forwardKinematics(chain, mPreview->currentJoints());
     osg::ref_ptr<osg::MatrixTransform> tcp = new osg::MatrixTransform(shapes::toOsg(hand));
+    tcp->setName("tool");
     osg::ref_ptr<osg::Geode> axes = new osg::Geode;
     axes->addDrawable(shapes::axes(0.08, 3.f));
+    axes->addDrawable(shapes::gripperOutline(failed ? red : osg::Vec4(0.45f, 0.95f, 1.f, 1.f)));
     tcp->addChild(axes);
     mRobot->addChild(tcp);
     if (const TaskSequence* task = mPreview->task()) addTask(*task, cur, hand);

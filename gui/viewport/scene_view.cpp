@@ -9,13 +9,34 @@
 #include <QWheelEvent>
 
 #include <osg/Camera>
-#include <osgGA/TrackballManipulator>
+#include <osgGA/OrbitManipulator>
 #include <osgUtil/LineSegmentIntersector>
 #include <osgViewer/Viewer>
 
 #include <cmath>
 
 namespace nss::gui {
+
+namespace {
+
+// Orbits like a turntable: a left-drag turns about the world's vertical (Motive's Y) and tilts up or down
+// without rolling, so the floor stays level however long the operator turns.
+class TurntableManipulator : public osgGA::OrbitManipulator
+{
+public:
+    // OSG's "fixed vertical" assumes Z up and would roll every Y-up camera set here: our turn keeps Y.
+    TurntableManipulator() { setVerticalAxisFixed(false); }
+    void turn(double dx, double dy) { rotateWithFixedVertical(float(dx), float(dy), osg::Vec3f(0, 1, 0)); }
+
+protected:
+    bool performMovementLeftMouseButton(const double, const double dx, const double dy) override
+    {
+        turn(dx, dy);
+        return true;
+    }
+};
+
+} // namespace
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent)
 {
@@ -28,7 +49,7 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent)
     osg::Camera* cam = mViewer->getCamera();
     cam->setClearColor({0.13f, 0.14f, 0.16f, 1});
     cam->setComputeNearFarMode(osg::CullSettings::COMPUTE_NEAR_FAR_USING_BOUNDING_VOLUMES);
-    mManipulator = new osgGA::TrackballManipulator;
+    mManipulator = new TurntableManipulator;
     mManipulator->setAllowThrow(false);
     mViewer->setCameraManipulator(mManipulator, false);
     lookAt({1.2, 1.4, 1.8}, {0, 0.7, 0});
@@ -72,10 +93,30 @@ void SceneView::lookAt(const Vec3& eye, const Vec3& centre)
     update();
 }
 
-void SceneView::homeOn(const Vec3& centre, double radius)
+void SceneView::homeOn(const Vec3& centre, double radius, const Vec3& from)
 {
-    const Vec3 dir = Vec3(0.55, 0.5, 0.9).normalized();
-    lookAt(centre + dir * std::max(radius, 0.2) * 3.0, centre);
+    // Far enough for the sphere to fit the narrower of the view's angles, with a margin.
+    double fovy = 30, aspect = 1, zNear = 0, zFar = 0;
+    mViewer->getCamera()->getProjectionMatrixAsPerspective(fovy, aspect, zNear, zFar);
+    const double half = std::min(fovy, fovy * std::min(1.0, aspect)) * M_PI / 360;
+    const double distance = 1.1 * std::max(radius, 0.1) / std::sin(std::max(half, 0.1));
+    const Vec3 dir = from.norm() > 1e-9 ? Vec3(from.normalized()) : Vec3(0.55, 0.5, 0.9).normalized();
+    lookAt(centre + dir * distance, centre);
+}
+
+void SceneView::orbit(double dx, double dy)
+{
+    static_cast<TurntableManipulator*>(mManipulator.get())->turn(dx, dy);
+    update();
+}
+
+void SceneView::camera(Vec3& eye, Vec3& centre, Vec3& up) const
+{
+    osg::Vec3d e, c, u;
+    mManipulator->getTransformation(e, c, u);
+    eye = Vec3(e.x(), e.y(), e.z());
+    centre = Vec3(c.x(), c.y(), c.z());
+    up = Vec3(u.x(), u.y(), u.z());
 }
 
 Json SceneView::cameraJson() const
@@ -94,7 +135,8 @@ void SceneView::setCameraJson(const Json& j)
             const Json& a = j.at(k);
             return osg::Vec3d(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
         };
-        mManipulator->setTransformation(v("eye"), v("centre"), v("up"));
+        // Level, whatever a saved camera's up said: the turntable keeps the floor level from here.
+        mManipulator->setTransformation(v("eye"), v("centre"), osg::Vec3d(0, 1, 0));
         update();
     } catch (const Json::exception&) {
         // A damaged view entry only loses the camera, never the project.

@@ -22,7 +22,7 @@ class Viewer;
 class GraphicsWindowEmbedded;
 }
 namespace osgGA {
-class TrackballManipulator;
+class OrbitManipulator;
 }
 
 namespace nss::gui {
@@ -35,9 +35,16 @@ public:
     ~SceneView() override;
 
     void setScene(osg::Node* root);
-    // Frames the camera on a point at a distance, looking from the front-top (Motive: Y up).
+    // Frames the camera on a point at a distance, looking from the front-top (Motive: Y up). The
+    // camera orbits as a turntable: about the vertical and up or down, never rolling the floor.
     void lookAt(const Vec3& eye, const Vec3& centre);
-    void homeOn(const Vec3& centre, double radius);
+    // A sphere around `centre` fills the view, seen from `from` (a direction from the centre towards the
+    // eye; default: front-top).
+    void homeOn(const Vec3& centre, double radius, const Vec3& from = Vec3(0.55, 0.5, 0.9));
+    // Turns the camera as a left-drag of (dx, dy) in normalised view units would (tests).
+    void orbit(double dx, double dy);
+    // The camera's eye, centre and up.
+    void camera(Vec3& eye, Vec3& centre, Vec3& up) const;
     Json cameraJson() const;
     void setCameraJson(const Json& j);
 
@@ -75,7 +82,7 @@ protected:
 private:
     osg::ref_ptr<osgViewer::Viewer> mViewer;
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> mWindow;
-    osg::ref_ptr<osgGA::TrackballManipulator> mManipulator;
+    osg::ref_ptr<osgGA::OrbitManipulator> mManipulator;
     QPointF mPressAt;
     bool mDragging = false;
     std::function<QString(const QString&)> mDescribe;

@@ -8,6 +8,8 @@
 #include "panels/constraint_panel.h"
 #include "panels/takes_panel.h"
 #include "robot/robot_preview.h"
+
+#include "nullspace_studio/kinematics/kinematics.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
 #include "window/view_drag.h"
@@ -95,7 +97,12 @@ void MainWindow::connectScene()
     };
     connect(mRobot, &RobotPreview::robotChanged, this, rebuildRobot);
     connect(mRobot, &RobotPreview::robotChanged, this, &MainWindow::reportRobotWarnings);  // after the rebuild drew it
-    connect(mRobot, &RobotPreview::placementChanged, this, &MainWindow::homeCamera);
+    // A robot placed: the camera starts at the hand and the object, from across the robot's approach.
+    connect(mRobot, &RobotPreview::placementChanged, this, [this] { mRobot->task() ? homeCamera() : lookAtHandAndObject(); });
+    // The first poses solved: the camera follows the hand to them, unless the operator has moved it since.
+    connect(mRobot, &RobotPreview::solved, this, [this] {
+        if (!mRobot->task() && mView->cameraJson() == mAutoCamera) lookAtHandAndObject();
+    });
     connect(mRobot, &RobotPreview::placementChanged, this, rebuildRobot);
     connect(mRobot, &RobotPreview::currentChanged, this, rebuildRobot);
     connect(mRobot, &RobotPreview::obstaclesChanged, this, rebuildRobot);
@@ -126,47 +133,135 @@ void MainWindow::connectViewInput()
     });
 }
 
+namespace {
+
+// A point cloud's box, grown point by point.
+struct Bounds
+{
+    Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+    void add(const Vec3& p)
+    {
+        if (!p.allFinite()) return;
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    bool empty() const { return lo.x() > hi.x(); }
+    Vec3 centre() const { return 0.5 * (lo + hi); }
+    double radius() const { return 0.5 * (hi - lo).norm(); }
+};
+
+// Where the camera looks from: across the line along which the hand comes to the object (or the robot
+// stands beside it), from above, turned `turnDeg` towards the approach side (negative: away from it, so
+// that an arm reaching in never stands between the camera and the object). `approach` points from the
+// object to where the hand comes from; world Y is up (Motive).
+Vec3 sideOn(Vec3 approach, double turnDeg, const Vec3& clearSide)
+{
+    approach.y() = 0;
+    if (approach.norm() < 1e-6) return Vec3(0.55, 0.5, 0.9);
+    approach.normalize();
+    Vec3 across = Vec3::UnitY().cross(approach);
+    // The side clear of the arm (its links bulge to one side of the line), else the one nearer the default view.
+    const Vec3 prefer = clearSide.norm() > 1e-3 ? clearSide : Vec3(0.55, 0, 0.9);
+    if (across.dot(prefer) < 0) across = -across;
+    const double turn = turnDeg * M_PI / 180, rise = 30 * M_PI / 180;
+    const Vec3 level = std::cos(turn) * across + std::sin(turn) * approach;
+    return std::cos(rise) * level + std::sin(rise) * Vec3::UnitY();
+}
+
+} // namespace
+
+// The side of the line from the object to the robot's base that its links do not stand on (zero without
+// a robot, or when they stand on it evenly).
+Vec3 MainWindow::clearSide() const
+{
+    auto at = mScene->fixedFrameWorld();
+    if (!at || !mRobot->hasRobot() || mRobot->task()) return Vec3::Zero();
+    Vec3 line = mRobot->basePose().t - at->t;
+    line.y() = 0;
+    if (line.norm() < 1e-6) return Vec3::Zero();
+    line.normalize();
+    Vec3 bulge = Vec3::Zero();
+    for (const Pose& l : linkPoses(*mRobot->chain(), mRobot->currentJoints())) {
+        Vec3 d = (mRobot->rootPose() * l).t - at->t;
+        d.y() = 0;
+        bulge += d - d.dot(line) * line;
+    }
+    return -bulge;
+}
+
+// Away from a robot's arm; square across a demonstrator's reach.
+double MainWindow::cameraTurn() const { return mRobot->hasRobot() && !mRobot->task() ? -20 : 0; }
+
+Vec3 MainWindow::approachDirection() const
+{
+    auto at = mScene->fixedFrameWorld();
+    if (!at) return Vec3::Zero();
+    if (mRobot->hasRobot() && !mRobot->task()) return mRobot->basePose().t - at->t;
+    // The demonstrations: where the constrained body is, on average, seen from the fixed one.
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    if (mDoc.takes().empty()) return sum;
+    const Recording& rec = *mDoc.takes().front().recording;
+    const BodyTrack* fixed = rec.body(mDoc.fixedFrame().section('/', 0, 0).toStdString());
+    const BodyTrack* moving = rec.body(mDoc.constrainedFrame().section('/', 0, 0).toStdString());
+    if (!fixed || !moving) return sum;
+    for (size_t i = 0; i < rec.frameCount(); i += std::max<size_t>(1, rec.frameCount() / 400))
+        if (fixed->valid(i) && moving->valid(i)) {
+            sum += moving->pose(i).t - fixed->pose(i).t;
+            ++n;
+        }
+    return n ? Vec3(sum / n) : sum;
+}
+
 void MainWindow::homeCamera()
 {
-    // A task played on a robot: frame the robot and where its steps' objects stand.
-    if (const TaskSequence* task = mRobot->task()) {
-        const Pose base = mRobot->basePose();
-        Vec3 centre = base.t;
-        for (const auto& s : task->steps) centre += (base * s.fixedPose).t;
-        centre /= double(task->steps.size() + 1);
-        double radius = (base.t - centre).norm();
-        for (const auto& s : task->steps) radius = std::max(radius, ((base * s.fixedPose).t - centre).norm());
-        mView->homeOn(centre, radius + 0.4);
-        mHomed = true;
-        return;
+    // Everything loaded: the takes' bodies and markers, the nullspace, the robot and its obstacles, a
+    // task's steps.
+    Bounds box;
+    for (const auto& take : mDoc.takes()) {
+        const Recording& rec = *take.recording;
+        const size_t step = std::max<size_t>(1, rec.frameCount() / 200);
+        for (size_t i = 0; i < rec.frameCount(); i += step) {
+            for (const auto& b : rec.bodies)
+                if (b.valid(i)) box.add(b.pose(i).t);
+            for (const auto& m : rec.markers)
+                if (m.valid(i)) box.add(m.position(i));
+        }
     }
-    if (mDoc.takes().empty()) return;
-    // With a robot placed beside the fixed object: frame both.
-    if (auto at = mScene->fixedFrameWorld(); at && mRobot->hasRobot()) {
-        const Vec3 base = mRobot->basePose().t;
-        mView->homeOn(0.5 * (at->t + base), 0.5 * (at->t - base).norm() + 0.35);
-        mHomed = true;
-        return;
+    for (const Vec3& p : mScene->manifoldPoints()) box.add(p);
+    if (auto at = mScene->fixedFrameWorld()) box.add(at->t);
+    if (mRobot->hasRobot()) {
+        for (const Pose& l : linkPoses(*mRobot->chain(), mRobot->currentJoints())) box.add((mRobot->rootPose() * l).t);
+        for (const auto& o : mRobot->obstacles()) box.add(o.pose.t);
+        if (const TaskSequence* task = mRobot->task())
+            for (const auto& s : task->steps) box.add((mRobot->basePose() * s.fixedPose).t);
     }
-    // With a skill: frame its fixed object and the nullspace drawn around it.
-    if (auto at = mScene->fixedFrameWorld()) {
-        double radius = 0.15;
-        for (const auto& p : mScene->manifoldPoints()) radius = std::max(radius, (p - at->t).norm());
-        mView->homeOn(at->t, std::min(radius, 1.0) * 0.8);
-        mHomed = true;
-        return;
-    }
-    const Recording& rec = *mDoc.takes().front().recording;
-    Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
-    for (const auto& b : rec.bodies)
-        for (size_t i = 0; i < rec.frameCount(); i += std::max<size_t>(1, rec.frameCount() / 200))
-            if (b.valid(i)) {
-                lo = lo.cwiseMin(b.pose(i).t);
-                hi = hi.cwiseMax(b.pose(i).t);
-            }
-    if (lo.x() > hi.x()) return;
-    mView->homeOn(0.5 * (lo + hi), 0.5 * (hi - lo).norm());
+    if (box.empty()) return;
+    mView->homeOn(box.centre(), box.radius(), sideOn(approachDirection(), cameraTurn(), clearSide()));
     mHomed = true;
+}
+
+void MainWindow::lookAtHandAndObject()
+{
+    // The hand (the robot's tool, else the demonstrator's hand now) and the object, close up, from the side.
+    auto at = mScene->fixedFrameWorld();
+    if (!at) return homeCamera();
+    std::optional<Vec3> hand;
+    if (mRobot->hasRobot()) {
+        hand = mRobot->handWorld().t;
+    } else if (!mDoc.takes().empty()) {
+        const Recording& rec = *mDoc.takes().front().recording;
+        const BodyTrack* moving = rec.body(mDoc.constrainedFrame().section('/', 0, 0).toStdString());
+        const size_t row = std::min(mDoc.currentRow(), rec.frameCount() - 1);
+        if (moving && moving->valid(row)) hand = moving->pose(row).t;
+    }
+    Bounds box;
+    box.add(at->t);
+    if (hand) box.add(*hand);
+    for (const Vec3& p : mScene->manifoldPoints()) box.add(p);
+    mView->homeOn(box.centre(), std::max(0.15, box.radius() * 1.2), sideOn(approachDirection(), cameraTurn(), clearSide()));
+    mHomed = true;
+    mAutoCamera = mView->cameraJson();
 }
 
 } // namespace nss::gui

@@ -162,6 +162,7 @@ private:
     bool mLoadCancelled = false;
     void loadTakeInBackground(const QString& path);
     bool mHomed = false;
+    Json mAutoCamera;  // where lookAtHandAndObject put the camera (the operator has not moved it while equal)
 
     // Construction, in order (each in the file of its part).
     void buildCentralView();   // the 3D view, its legend, the timeline and play button
@@ -186,7 +187,11 @@ private:
     void exportDialog(ExportFormat format);
     void autosave();
     void fitFinished(std::shared_ptr<const FitOutcome> outcome, FitRequest request);
-    void homeCamera();
+    void homeCamera();          // View ▸ Home: everything loaded, seen across the approach
+    void lookAtHandAndObject();  // View ▸ Look at Hand and Object: the two, close up
+    Vec3 approachDirection() const;
+    double cameraTurn() const;
+    Vec3 clearSide() const;          // the side of the robot's reach its arm does not bulge to       // degrees towards the approach side the camera looks from  // from the fixed object to where the hand (or the robot) comes from
     // The robot's meshes that could not be found or read, in the status bar and the robot panel.
     void reportRobotWarnings();
     ViewState viewState(const QString& projectPath) const;  // robot paths relative to the project

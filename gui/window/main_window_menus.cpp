@@ -84,7 +84,8 @@ void MainWindow::buildMenus()
         });
     }
     view->addSeparator();
-    view->addAction(tr("&Reset Camera"), this, &MainWindow::homeCamera, QKeySequence(Qt::Key_Home));
+    view->addAction(tr("&Home: Frame Everything"), this, &MainWindow::homeCamera, QKeySequence(Qt::Key_Home));
+    view->addAction(tr("&Look at Hand and Object"), this, &MainWindow::lookAtHandAndObject, QKeySequence(Qt::Key_F));
     view->addAction(tr("Reset &Layout"), this, &MainWindow::resetLayout);
 
     QMenu* skill = menuBar()->addMenu(tr("&Skill"));

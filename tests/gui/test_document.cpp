@@ -140,6 +140,7 @@ private slots:
     void theTeaTaskPlaysStepByStep_data();
     void theTeaTaskPlaysStepByStep();
     void anyUrdfLoadsAsTheRobot();
+    void theToolIsSetInThePanelAndSavedWithTheProject();
     void largeTakesLoadInTheBackground();
 };
 
@@ -1140,6 +1141,66 @@ void TestDocument::anyUrdfLoadsAsTheRobot()
     QVERIFY(!panel->loadUrdf(bad));
     QVERIFY2(panel->status().contains(QStringLiteral("bad.urdf")), qPrintable(panel->status()));
     QCOMPARE(preview.chain()->dof(), 6);
+}
+
+void TestDocument::theToolIsSetInThePanelAndSavedWithTheProject()
+{
+    // Tip links as the upstream iCub names its chain ends: hands first, fingers next, sensors last.
+    QCOMPARE(toolLikeness("r_hand_dh_frame"), 0);
+    QCOMPARE(toolLikeness("tool0"), 0);
+    QCOMPARE(toolLikeness("ee_link"), 0);
+    QCOMPARE(toolLikeness("r_hand_thumb_tip"), 1);
+    QCOMPARE(toolLikeness("r_hand_skin_12"), 2);
+    QCOMPARE(toolLikeness("head_imu_0"), 2);
+    QCOMPARE(toolLikeness("l_eye"), 2);
+    QCOMPARE(toolLikeness("r_foot_dh_frame"), 2);
+    const auto tips = tipCandidates(loadUrdf((robotsDirectory() + "/icub/icub_upper_body.urdf").toStdString()));
+    QVERIFY(!tips.empty());
+    QVERIFY2(QString::fromStdString(tips.front()).contains(QStringLiteral("hand")), tips.front().c_str());
+    for (size_t i = 1; i < tips.size(); ++i) QVERIFY(toolLikeness(tips[i - 1]) <= toolLikeness(tips[i]));
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("tool.nssproj"));
+    Pose hand0, tcp;
+    {
+        MainWindow w;
+        QVERIFY2(w.openFile(kDemos + "/grasp.nssproj", true), qPrintable(w.lastError()));
+        RobotPanel* panel = w.robotPanel();
+        RobotPreview& preview = w.robotPreview();
+        // The same URDF loaded twice is one entry, its path in the tooltip.
+        const QString urdf = robotsDirectory() + "/ur5/ur5.urdf";
+        const int items = panel->robotBox()->count();
+        QVERIFY2(panel->loadUrdf(urdf), qPrintable(panel->status()));
+        QVERIFY2(panel->loadUrdf(urdf), qPrintable(panel->status()));
+        QCOMPARE(panel->robotBox()->count(), items + 1);
+        QCOMPARE(panel->robotBox()->itemData(panel->robotBox()->currentIndex(), Qt::ToolTipRole).toString(),
+                 QDir::toNativeSeparators(QFileInfo(urdf).absoluteFilePath()));
+        QCOMPARE(panel->tipBox()->currentText(), QString::fromStdString(preview.preset().tip));
+        hand0 = preview.handWorld();
+        // A tool 12 cm along the tip's z, turned 90° about it: typed into the panel.
+        auto* offsetZ = panel->findChildren<QDoubleSpinBox*>().at(2);
+        QVERIFY(offsetZ->toolTip().contains(QStringLiteral("z axis")));
+        offsetZ->setValue(120);
+        auto* yaw = panel->findChildren<QDoubleSpinBox*>().at(5);
+        QVERIFY(yaw->toolTip().contains(QStringLiteral("yaw")));
+        yaw->setValue(90);
+        tcp = preview.preset().tcp;
+        QVERIFY((tcp.t - Vec3(0, 0, 0.12)).norm() < 1e-12);
+        QVERIFY((tcp.R * Vec3::UnitX() - Vec3::UnitY()).norm() < 1e-9);
+        const Pose hand = preview.handWorld();
+        QVERIFY(std::abs((hand.t - hand0.t).norm() - 0.12) < 1e-9);
+        QVERIFY(w.saveProjectAs(path));
+    }
+    MainWindow w;
+    QVERIFY2(w.openFile(path, true), qPrintable(w.lastError()));
+    const RobotPreset& p = w.robotPreview().preset();
+    QVERIFY((p.tcp.t - tcp.t).norm() < 1e-9);
+    QVERIFY((p.tcp.R - tcp.R).norm() < 1e-9);
+    auto* offsetZ = w.robotPanel()->findChildren<QDoubleSpinBox*>().at(2);
+    QCOMPARE(offsetZ->value(), 120.0);
+    // A link the robot does not have is refused with why, and the tool stays.
+    QVERIFY(!w.robotPanel()->setTool("no_such_link", Pose{}));
+    QVERIFY((w.robotPreview().preset().tcp.t - tcp.t).norm() < 1e-9);
 }
 
 void TestDocument::theTeaTaskPlaysStepByStep_data()

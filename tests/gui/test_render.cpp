@@ -54,6 +54,8 @@ private slots:
     void aLegendSaysWhatTheResidualColoursMean();
     void eachLayerHidesFromTheViewMenu();
     void aTaskStepDrawsItsObjects();
+    void aSolvedPoseShowsItsToolSeenFromTheSide();
+    void theCameraOrbitsLikeATurntable();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -617,6 +619,68 @@ void TestRender::aTaskStepDrawsItsObjects()
     QCOMPARE(tea.steps[1].constrainedBody, std::string("Hand"));
     QCOMPARE(w.sceneBuilder().countNamed("step:held-object:"), 0);
     QCOMPARE(w.sceneBuilder().countNamed("step:fixed-object:cup"), 1);
+}
+
+void TestRender::aSolvedPoseShowsItsToolSeenFromTheSide()
+{
+    MainWindow& w = *mWindow;
+    QVERIFY(solveTheGraspOnTheUr5());
+    SceneView* view = w.sceneView();
+    const double ratio = view->devicePixelRatioF();
+    const auto cup = w.sceneBuilder().fixedFrameWorld();
+    QVERIFY(cup);
+    // Placed, the camera looks at the hand and the cup from across the robot's approach: both in the
+    // picture, not behind each other.
+    const Pose hand = w.robotPreview().handWorld();
+    const auto cupAt = view->project(cup->t), handAt = view->project(hand.t);
+    QVERIFY(cupAt && handAt);
+    const QRectF inside = QRectF(view->rect()).adjusted(20, 20, -20, -20);
+    QVERIFY2(inside.contains(*cupAt) && inside.contains(*handAt),
+             qPrintable(QStringLiteral("cup at %1,%2 and hand at %3,%4 in %5x%6").arg(cupAt->x()).arg(cupAt->y())
+                            .arg(handAt->x()).arg(handAt->y()).arg(view->width()).arg(view->height())));
+    Vec3 eye, centre, up;
+    view->camera(eye, centre, up);
+    const Vec3 sight = (centre - eye).normalized(), across = (w.robotPreview().basePose().t - cup->t).normalized();
+    QVERIFY2(std::abs(sight.dot(across)) < 0.7, qPrintable(QString::number(sight.dot(across))));  // not along the arm
+    // The tool: its frame and a gripper outline at the hand, in the tool's colour.
+    const QImage img = grab();
+    if (qEnvironmentVariableIsSet("NSS_SAVE_SHOT")) img.save(qEnvironmentVariable("NSS_SAVE_SHOT"));
+    QCOMPARE(w.sceneBuilder().countNamed("tool"), 1);
+    const auto finger = view->project(hand * Vec3(0.045, 0, 0.06));
+    QVERIFY(finger);
+    double best = 0;
+    for (const Vec3& p : {Vec3(0.045, 0, 0.06), Vec3(-0.045, 0, 0.06), Vec3(0, 0, 0)})
+        if (auto at = view->project(hand * p)) best = std::max(best, colourShare(img, *at, ratio, 3, osg::Vec4(0.45f, 0.95f, 1.f, 1.f)));
+    QVERIFY2(best > 0.05, qPrintable(QStringLiteral("gripper colour in %1 of the pixels at its fingers").arg(best)));
+    // Home frames everything loaded: the robot's base and the cup in view.
+    QAction* home = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->shortcut() == QKeySequence(Qt::Key_Home)) home = a;
+    QVERIFY(home);
+    home->trigger();
+    const auto baseAt = view->project(w.robotPreview().basePose().t), cupNow = view->project(cup->t);
+    QVERIFY(baseAt && cupNow);
+    QVERIFY2(inside.contains(*baseAt) && inside.contains(*cupNow),
+             qPrintable(QStringLiteral("base at %1,%2 and cup at %3,%4").arg(baseAt->x()).arg(baseAt->y()).arg(cupNow->x()).arg(cupNow->y())));
+}
+
+void TestRender::theCameraOrbitsLikeATurntable()
+{
+    SceneView* view = mWindow->sceneView();
+    // However far the operator turns, the horizon stays level: the camera's sideways axis is horizontal
+    // and its up points above the horizon.
+    for (int k = 0; k < 40; ++k) view->orbit(0.05 * (k % 7) - 0.1, 0.03 * (k % 5) - 0.05);
+    Vec3 eye, centre, up;
+    view->camera(eye, centre, up);
+    const Vec3 side = (centre - eye).normalized().cross(up).normalized();
+    QVERIFY2(std::abs(side.y()) < 1e-6, qPrintable(QString::number(side.y())));
+    QVERIFY(up.y() > 0);
+    // A camera saved tilted comes back level.
+    Json tilted = view->cameraJson();
+    tilted["up"] = Json::array({0.3, 0.9, 0.1});
+    view->setCameraJson(tilted);
+    view->camera(eye, centre, up);
+    QVERIFY(std::abs((centre - eye).normalized().cross(up).normalized().y()) < 1e-6);
 }
 
 NSS_GUI_TEST_MAIN(TestRender)
