@@ -20,8 +20,10 @@ ConstraintPanel::ConstraintPanel(ProjectDocument& doc, QWidget* parent) : QWidge
     // middle (the whole name in the tooltip).
     QHeaderView* header = mView->horizontalHeader();
     header->setSectionResizeMode(QHeaderView::ResizeToContents);
-    header->setSectionResizeMode(ConstraintTableModel::Constrained, QHeaderView::Stretch);
-    header->setSectionResizeMode(ConstraintTableModel::Fixed, QHeaderView::Stretch);
+    // Every column as wide as its text (the geometry names tell the rows apart): a narrow dock scrolls
+    // sideways rather than cutting them.
+    header->setStretchLastSection(true);
+    mView->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
     header->setMinimumSectionSize(40);
     mView->setTextElideMode(Qt::ElideMiddle);
     mView->setWordWrap(false);

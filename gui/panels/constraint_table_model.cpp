@@ -6,6 +6,7 @@
 #include "nullspace_studio/error.h"
 
 #include <QColor>
+#include <QFont>
 #include <QLocale>
 
 #include <cmath>
@@ -18,9 +19,20 @@ bool isAngle(const Constraint& c) { return c.type == ConstraintType::Angle; }
 bool isScrew(const Constraint& c) { return c.type == ConstraintType::Concentric && c.lead != 0; }
 double unitScale(const Constraint& c) { return isAngle(c) ? 180 / M_PI : 1000; }
 
+// The whole name, for the tooltip: BODY/NAME, and whether the fit derived it.
 QString geometryText(const GeometryRef& g)
 {
-    return QString::fromStdString(g.body + "/" + g.name) + (g.derived ? QObject::tr(" (derived)") : QString());
+    return QString::fromStdString(g.body + "/" + g.name) +
+           (g.derived ? ConstraintTableModel::tr(" (derived from the fit: no geometry of the object matched it)") : QString());
+}
+
+// What the cell shows: the geometry's own name (the column says whose it is; a derived one is
+// coloured), so that the part that tells rows apart is never the part cut off.
+QString geometryCell(const GeometryRef& g)
+{
+    QString name = QString::fromStdString(g.name);
+    if (name.startsWith(QLatin1String("derived:"))) name = name.mid(8);
+    return name;
 }
 
 } // namespace
@@ -46,11 +58,17 @@ int ConstraintTableModel::columnCount(const QModelIndex& parent) const { return 
 
 QVariant ConstraintTableModel::headerData(int section, Qt::Orientation o, int role) const
 {
-    if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    if (o != Qt::Horizontal || (role != Qt::DisplayRole && role != Qt::ToolTipRole)) return {};
+    const auto skill = mDoc.skill();
+    if (role == Qt::ToolTipRole) {  // whose geometries the columns name
+        if (section == Constrained && skill) return tr("Geometries of %1, the constrained body").arg(QString::fromStdString(skill->constrained.body));
+        if (section == Fixed && skill) return tr("Geometries of %1, the fixed body").arg(QString::fromStdString(skill->fixed.body));
+        return {};
+    }
     switch (section) {
     case Type: return tr("Constraint");
-    case Constrained: return tr("Constrained");
-    case Fixed: return tr("Fixed");
+    case Constrained: return skill && !skill->constrained.body.empty() ? QString::fromStdString(skill->constrained.body) : tr("Constrained");
+    case Fixed: return skill && !skill->fixed.body.empty() ? QString::fromStdString(skill->fixed.body) : tr("Fixed");
     case Minimum: return tr("Min");
     case Maximum: return tr("Max");
     case Unit: return tr("Unit");
@@ -70,8 +88,8 @@ QVariant ConstraintTableModel::data(const QModelIndex& index, int role) const
             if (c.opposite) t += tr(", opposite");
             return t;
         }
-        case Constrained: return geometryText(c.constrained);
-        case Fixed: return geometryText(c.fixed);
+        case Constrained: return geometryCell(c.constrained);
+        case Fixed: return geometryCell(c.fixed);
         case Minimum:
         case Maximum: {
             if (isScrew(c)) return role == Qt::EditRole ? QVariant(1000 * c.lead) : QVariant(QLocale().toString(1000 * c.lead, 'f', 2));
@@ -94,6 +112,11 @@ QVariant ConstraintTableModel::data(const QModelIndex& index, int role) const
                                .arg(QString::fromStdString(c.fixed.body), QString::fromStdString(c.scalesWith))
                                .arg(QLocale().toString(1000 * c.scaleHeight, 'f', 1));
         return tip;
+    }
+    if (role == Qt::FontRole && (index.column() == Constrained || index.column() == Fixed)) {
+        QFont f;
+        f.setItalic((index.column() == Constrained ? c.constrained : c.fixed).derived);
+        return f;
     }
     if (role == Qt::ForegroundRole && (index.column() == Constrained || index.column() == Fixed)) {
         const GeometryRef& g = index.column() == Constrained ? c.constrained : c.fixed;

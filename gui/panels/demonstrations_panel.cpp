@@ -1,4 +1,5 @@
 #include "panels/demonstrations_panel.h"
+#include "panels/locale_text.h"
 
 #include "document/project_document.h"
 #include "undo/document_commands.h"
@@ -150,11 +151,11 @@ void DemonstrationsPanel::refresh()
         mTable->setItem(row, LastColumn, new QTableWidgetItem(QString::number(r.last)));
         const double rate = r.take < int(mDoc.takes().size()) ? mDoc.takes()[size_t(r.take)].recording->frameRate : 0;
         const int64_t n = r.last - r.first + 1;
-        auto* length = readOnly(rate > 0 ? tr("%1 s").arg(double(n) / rate, 0, 'f', 2) : tr("%1 frames").arg(n));
+        auto* length = readOnly(rate > 0 ? tr("%1 s").arg(decimal(double(n) / rate, 2)) : tr("%1 frames").arg(n));
         length->setToolTip(tr("%1 frames").arg(n));
         mTable->setItem(row, LengthColumn, length);
         mTable->setItem(row, ConfidenceColumn,
-                        readOnly(i < confidence.size() ? QString::number(confidence[i], 'f', 2) : QStringLiteral("–")));
+                        readOnly(i < confidence.size() ? decimal(confidence[i], 2) : QStringLiteral("–")));
     }
     mMinHold->setValue(mDoc.thresholds().minHoldS);
     refreshLeftOut();

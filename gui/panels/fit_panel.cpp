@@ -1,4 +1,5 @@
 #include "panels/fit_panel.h"
+#include "panels/locale_text.h"
 
 #include "document/project_document.h"
 #include "panels/candidate_plot.h"
@@ -53,8 +54,14 @@ FitPanel::FitPanel(ProjectDocument& doc, QWidget* parent) : QWidget(parent), mDo
     mTable->verticalHeader()->hide();
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
-    mTable->setMinimumHeight(160);
+    // Six candidates in view, so that the chosen one is seen with its neighbours.
+    mTable->setMinimumHeight(mTable->horizontalHeader()->sizeHint().height() + 6 * mTable->verticalHeader()->defaultSectionSize() + 4);
     mPlot = new CandidatePlot;
+    connect(mPlot, &CandidatePlot::barClicked, this, [this](int bar) {
+        if (bar < 0 || bar >= mTable->rowCount()) return;
+        mTable->selectRow(bar);
+        mTable->scrollToItem(mTable->item(bar, 0));
+    });
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(mFit);
@@ -175,8 +182,8 @@ void FitPanel::refreshCandidates()
     for (size_t i = 0; i < rows.size(); ++i) {
         const CandidateRow& c = rows[i];
         const bool isChosen = int(i) == chosen;
-        const QStringList cells = {c.name, QString::number(c.dof), QString::number(100 * c.inliers, 'f', 1) + "%",
-                                   QString::number(1000 * c.rmsT, 'f', 2), QString::number(c.rmsR * 180 / M_PI, 'f', 2)};
+        const QStringList cells = {c.name, QString::number(c.dof), percent(c.inliers, 1),
+                                   decimal(1000 * c.rmsT, 2), decimal(c.rmsR * 180 / M_PI, 2)};
         for (int k = 0; k < cells.size(); ++k) {
             auto* item = new QTableWidgetItem(cells[k]);
             if (isChosen) {
@@ -193,10 +200,10 @@ void FitPanel::refreshCandidates()
     }
     mPlot->setBars(std::move(bars), mDoc.thresholds().minInliers);
     const size_t poses = skill->fit ? skill->fit->used.size() : skill->fitReport.value("samples", size_t(0));
-    mSummary->setText(chosen >= 0 ? tr("%1 (%2 DoF): %3% of %4 poses within the limits")
+    mSummary->setText(chosen >= 0 ? tr("%1 (%2 DoF): %3 of %4 poses within the limits")
                                         .arg(rows[size_t(chosen)].name)
                                         .arg(rows[size_t(chosen)].dof)
-                                        .arg(100 * rows[size_t(chosen)].inliers, 0, 'f', 1)
+                                        .arg(percent(rows[size_t(chosen)].inliers, 1))
                                         .arg(poses)
                                   : tr("No model explains enough poses: raise the error limits or lower the explained share."));
     if (chosen >= 0) mTable->scrollToItem(mTable->item(chosen, 0));

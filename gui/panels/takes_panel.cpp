@@ -1,4 +1,5 @@
 #include "panels/takes_panel.h"
+#include "panels/locale_text.h"
 
 #include "document/project_document.h"
 #include "undo/document_commands.h"
@@ -45,7 +46,7 @@ void TakesPanel::refresh()
             else if (t.file && b.id == "markers") name += tr("  (built from markers, in place of the file's)");
             if (const ObjectDef* o = mDoc.objects() ? mDoc.objects()->objectForBody(b.name) : nullptr)
                 name += QStringLiteral("  [%1]").arg(QString::fromStdString(o->name));
-            auto* item = new QTreeWidgetItem(take, {name, QString::number(share, 'f', 1) + "%"});
+            auto* item = new QTreeWidgetItem(take, {name, percent(share / 100, 1)});
             item->setData(0, Qt::UserRole, QString::fromStdString(b.name));
         }
         if (!rec.markers.empty()) {
@@ -54,7 +55,7 @@ void TakesPanel::refresh()
                 size_t valid = 0;
                 for (size_t i = 0; i < rec.frameCount(); ++i) valid += m.valid(i);
                 const double share = rec.frameCount() ? 100.0 * double(valid) / double(rec.frameCount()) : 0;
-                auto* item = new QTreeWidgetItem(markers, {QString::fromStdString(m.name), QString::number(share, 'f', 1) + "%"});
+                auto* item = new QTreeWidgetItem(markers, {QString::fromStdString(m.name), percent(share / 100, 1)});
                 item->setData(0, Qt::UserRole + 1, QString::fromStdString(m.name));
             }
         }
@@ -69,6 +70,10 @@ void TakesPanel::refresh()
         }
         objects->setExpanded(true);
     }
+    // Every cell says its whole text when the panel is too narrow for it.
+    for (QTreeWidgetItemIterator it(this); *it; ++it)
+        for (int c = 0; c < columnCount(); ++c)
+            if ((*it)->toolTip(c).isEmpty() && !(*it)->text(c).isEmpty()) (*it)->setToolTip(c, (*it)->text(c));
 }
 
 QStringList TakesPanel::selectedMarkers() const

@@ -108,6 +108,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    bool event(QEvent* e) override;  // the docks' tab bars never cut a title
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
 
@@ -175,6 +176,7 @@ private:
     void startAutosave();
     void buildMenus();
     void restoreLayout();      // the window's size and the docks as they were last time
+    void sizeDocks();          // the docks' default widths and heights, as shares of the window
     void refreshTitle();
     void refreshRecent();
     void addRecent(const QString& path);

@@ -22,7 +22,10 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
+#include <QTabBar>
+#include <QChildEvent>
 #include <QScrollArea>
+#include <QTabBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -80,7 +83,7 @@ void MainWindow::buildDocks()
         addDockWidget(area, d);
         return d;
     };
-    QDockWidget* takesDock = dock(mTakesPanel, tr("Takes and Objects"), QStringLiteral("TakesDock"), Qt::LeftDockWidgetArea);
+    QDockWidget* takesDock = dock(mTakesPanel, tr("Takes"), QStringLiteral("TakesDock"), Qt::LeftDockWidgetArea);
     mDemosDock = dock(mDemosPanel, tr("Demonstrations"), QStringLiteral("DemonstrationsDock"), Qt::LeftDockWidgetArea);
     tabifyDockWidget(takesDock, mDemosDock);
     takesDock->raise();
@@ -90,13 +93,34 @@ void MainWindow::buildDocks()
     QDockWidget* robotDock = dock(mRobotPanel, tr("Robot"), QStringLiteral("RobotDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(constraintsDock, robotDock);
     constraintsDock->raise();
-    resizeDocks({takesDock, fitDock}, {240, 440}, Qt::Horizontal);
-    resizeDocks({fitDock, constraintsDock}, {560, 300}, Qt::Vertical);
+}
+
+void MainWindow::sizeDocks()
+{
+    // A share of the window, so that the 3D view keeps the larger part at 1024 px as at 1600.
+    auto named = [this](const char* name) { return findChild<QDockWidget*>(QLatin1String(name)); };
+    QDockWidget *takes = named("TakesDock"), *fit = named("FitDock"), *constraints = named("ConstraintsDock");
+    if (!takes || !fit || !constraints) return;
+    resizeDocks({takes, fit}, {std::max(230, width() * 21 / 100), std::max(330, width() * 30 / 100)}, Qt::Horizontal);
+    resizeDocks({fit, constraints}, {height() * 55 / 100, height() * 45 / 100}, Qt::Vertical);
+}
+
+bool MainWindow::event(QEvent* e)
+{
+    // The docks' tab bars (made by QMainWindow when docks are tabbed) show whole titles, scrolling when
+    // they do not fit, rather than cutting "Demonstrations" to "Demonstra…".
+    if (e->type() == QEvent::ChildPolished)
+        if (auto* tabs = qobject_cast<QTabBar*>(static_cast<QChildEvent*>(e)->child())) {
+            tabs->setElideMode(Qt::ElideNone);
+            tabs->setUsesScrollButtons(true);
+        }
+    return QMainWindow::event(e);
 }
 
 void MainWindow::restoreLayout()
 {
     if (const QScreen* screen = QGuiApplication::primaryScreen()) resize(screen->availableSize() * 0.9);
+    sizeDocks();
     mDefaultLayout = saveState();  // for View > Reset Layout
     restoreGeometry(QSettings().value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(QSettings().value(QStringLiteral("window/state")).toByteArray());
@@ -106,6 +130,7 @@ void MainWindow::resetLayout()
 {
     restoreState(mDefaultLayout);
     for (QDockWidget* d : findChildren<QDockWidget*>()) d->setFloating(false), d->show();
+    sizeDocks();
     mStatus->setText(tr("The docks are back where they start"));
 }
 

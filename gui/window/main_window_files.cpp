@@ -1,6 +1,7 @@
 // The main window's files: opening (in the background for large takes), saving, exporting, recent
 // files, autosave and recovery, drag and drop.
 #include "window/main_window.h"
+#include "panels/locale_text.h"
 
 #include "document/fit_runner.h"
 #include "robot/robot_panel.h"
@@ -305,8 +306,8 @@ bool MainWindow::exportSkillAs(ExportFormat format, const QString& path, bool qu
             text = e.text;
             how = e.exact ? tr("exact")
                           : tr("an outer approximation: its poses lie within %1 mm and %2° of the skill")
-                                .arg(e.errorM * 1000, 0, 'f', 1)
-                                .arg(e.errorRad * 180 / M_PI, 0, 'f', 1);
+                                .arg(decimal(e.errorM * 1000, 1))
+                                .arg(decimal(e.errorRad * 180 / M_PI, 1));
         }
         saveTextFile(path, text);
     } catch (const InputError& e) {

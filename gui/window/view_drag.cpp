@@ -1,4 +1,5 @@
 #include "window/view_drag.h"
+#include "panels/locale_text.h"
 
 #include "document/project_document.h"
 #include "robot/robot_preview.h"
@@ -41,7 +42,7 @@ namespace {
 QString shownValue(const Constraint& c, double v)
 {
     const bool angle = c.type == ConstraintType::Angle;
-    return QStringLiteral("%1 %2").arg(angle ? v * 180 / M_PI : v * 1000, 0, 'f', 1).arg(angle ? ViewDrag::tr("deg") : ViewDrag::tr("mm"));
+    return QStringLiteral("%1 %2").arg(decimal(angle ? v * 180 / M_PI : v * 1000, 1)).arg(angle ? ViewDrag::tr("deg") : ViewDrag::tr("mm"));
 }
 
 } // namespace

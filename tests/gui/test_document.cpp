@@ -1,6 +1,7 @@
 // The editor's document, undo commands, panels and project files, under QT_QPA_PLATFORM=offscreen:
 // open a take, fit, edit a constraint, undo/redo, save/reopen, bad files.
 #include "gui_test_main.h"
+#include "cut_text.h"
 #include "../model/c3d_writer.h"
 #include "../model/human_takes.h"
 
@@ -135,6 +136,8 @@ private slots:
     void aBadFileOpensAnErrorDialog();
     void cancellingAFitKeepsTheSkill();
     void theEditorSpeaksGermanAndChinese();
+    void noTextIsCutInThreeLanguages_data();
+    void noTextIsCutInThreeLanguages();
     void theDemoProjectShowsItsFitReport();
     void theRobotPreviewSolvesTheSkillWhereTheCupIs();
     void theTeaTaskPlaysStepByStep_data();
@@ -173,6 +176,18 @@ void TestDocument::fitsTheGraspAndListsEveryCandidate()
     int chosen = 0;
     for (const auto& b : w.fitPanel()->plot()->bars()) chosen += b.chosen;
     QCOMPARE(chosen, 1);
+    // Each bar says what it is, and a click on one selects its candidate in the table.
+    CandidatePlot* plot = w.fitPanel()->plot();
+    plot->resize(420, 200);
+    const int last = n - 1;
+    int x = 0;
+    while (x < plot->width() && plot->barAt(QPointF(x, 150)) != last) ++x;
+    QVERIFY(x < plot->width());
+    const auto& bar = plot->bars()[size_t(last)];
+    QVERIFY2(plot->describe(last).startsWith(bar.name + QStringLiteral(", %1 DoF: ").arg(bar.dof)), qPrintable(plot->describe(last)));
+    QTest::mouseClick(plot, Qt::LeftButton, {}, QPoint(x + 1, 150));
+    QCOMPARE(w.fitPanel()->candidateTable()->currentRow(), last);
+    QCOMPARE(plot->barAt(QPointF(2, 150)), -1);  // the axis labels, not a bar
     // Detected demonstrations became the document's (editable) segments, in the same undo step.
     QVERIFY(!w.document().segments().empty());
     QCOMPARE(w.document().undoStack()->count(), 1);
@@ -1088,6 +1103,49 @@ void TestDocument::theEditorSpeaksGermanAndChinese()
         QCOMPARE(QCoreApplication::translate("nss::gui::TakesPanel", "%n marker(s)", "", 3), QStringLiteral("3 markers"));
         for (QTranslator* t : installed) QCoreApplication::removeTranslator(t), delete t;
     }
+}
+
+void TestDocument::noTextIsCutInThreeLanguages_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<QSize>("size");
+    for (const char* language : {"en", "de", "zh_CN"})
+        for (QSize size : {QSize(1024, 700), QSize(1600, 1000)})
+            QTest::newRow(qPrintable(QStringLiteral("%1 %2x%3").arg(QString::fromLatin1(language)).arg(size.width()).arg(size.height())))
+                << QString::fromLatin1(language) << size;
+}
+
+void TestDocument::noTextIsCutInThreeLanguages()
+{
+    QFETCH(QString, language);
+    QFETCH(QSize, size);
+    const auto installed = installTranslations(QLocale(language));
+    const QLocale before;
+    QLocale::setDefault(QLocale(language));
+    QStringList cut;
+    {
+        MainWindow w;
+        w.resetLayout();
+        w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY2(w.openFile(kDemos + "/grasp.nssproj", true), qPrintable(w.lastError()));
+        // The robot panel with a robot and its result, as the operator has it after a solve.
+        QVERIFY(w.robotPanel()->chooseRobot(1));
+        QSignalSpy solved(&w.robotPreview(), &RobotPreview::solved);
+        w.robotPanel()->solve();
+        QVERIFY(solved.wait(60000));
+        // Every dock in front once.
+        for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
+            d->raise();
+            QTest::qWait(50);
+            for (const QString& c : testing::cutTexts(&w))
+                if (!cut.contains(c)) cut << c;
+        }
+    }
+    QLocale::setDefault(before);
+    for (QTranslator* t : installed) QCoreApplication::removeTranslator(t), delete t;
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join(QLatin1Char('\n'))));
 }
 
 void TestDocument::theDemoProjectShowsItsFitReport()
