@@ -287,14 +287,16 @@ bool RobotPanel::loadUrdf(const QString& path, const std::string& tip, const std
 
 std::vector<std::string> RobotPanel::askForPackageFolder(const RobotModel& model)
 {
+    // Only packages that were not found at all: a package found without one of its meshes is a missing
+    // file (the robot panel lists it), not a folder to ask for.
     QStringList packages;
-    for (const auto& link : model.links)
-        for (const auto& uri : link.unresolvedVisuals) {
-            const QString u = QString::fromStdString(uri);
-            if (!u.startsWith(QLatin1String("package://"))) continue;
-            const QString name = u.mid(10).section('/', 0, 0);
-            if (!packages.contains(name)) packages << name;
-        }
+    for (const auto& w : model.warnings) {
+        const QString why = QString::fromStdString(w);
+        const int at = why.indexOf(QLatin1String("not found: no package '"));
+        if (at < 0) continue;
+        const QString name = why.mid(at + 23).section(QLatin1Char('\''), 0, 0);
+        if (!name.isEmpty() && !packages.contains(name)) packages << name;
+    }
     if (packages.isEmpty()) return {};
     const auto answer = QMessageBox::question(
         this, tr("Load URDF"),

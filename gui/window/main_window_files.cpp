@@ -124,6 +124,10 @@ bool MainWindow::openFile(const QString& path, bool quiet)
                 homeCamera();
             }
         } else if (kind == QLatin1String("take")) {
+            // Read first (a take that fits in memory at once), so a file that is no take is refused before
+            // any question is asked about it.
+            std::shared_ptr<const Recording> read;
+            if (QFileInfo(path).size() <= mBackgroundLoad) read = std::make_shared<const Recording>(readTake(path.toStdString()));
             // A second take: added to the project (its demonstrations pooled) or opened alone, as asked.
             if (!mDoc.takes().empty()) {
                 SecondTake choice = mSecondTake;
@@ -148,11 +152,11 @@ bool MainWindow::openFile(const QString& path, bool quiet)
                     mHomed = false;
                 }
             }
-            if (QFileInfo(path).size() > mBackgroundLoad) {
+            if (!read) {
                 loadTakeInBackground(path);
                 return true;
             }
-            mDoc.addTake(path);
+            mDoc.addTake(path, read);
         } else if (kind == QLatin1String("objects")) {
             mDoc.setObjects(path);
         } else if (kind == QLatin1String("skill")) {

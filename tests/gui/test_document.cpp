@@ -1028,11 +1028,18 @@ void TestDocument::badFilesGiveOneLineErrorsAndChangeNothing()
         {"q.nssproj", "{\"format\": \"nullspace-studio.project\", \"version\": 1, \"takes\": [{\"path\": \"nope.csv\"}]}",
          "nope.csv"},
         {"notes.txt", "hello", "not a take"},
+        {"empty.csv", "", "empty file"},
+        {"picture.csv", QString::fromLatin1("\x89PNG\r\n\x1a\n"), "not a take: a binary file (a PNG image)"},
     };
     for (const auto& c : cases) {
         const QString path = dir.filePath(c.name);
         {
             std::ofstream(path.toStdString()) << c.text.toStdString();
+        }
+        if (c.name == QLatin1String("picture.csv")) {  // a PNG renamed: its bytes, NULs included
+            std::ofstream out(path.toStdString(), std::ios::binary);
+            const char png[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\x01\0";
+            out.write(png, sizeof png - 1);
         }
         QVERIFY(!w.openFile(path, true));
         QVERIFY2(w.lastError().contains(c.expect), qPrintable(w.lastError()));
@@ -1041,6 +1048,18 @@ void TestDocument::badFilesGiveOneLineErrorsAndChangeNothing()
             QCOMPARE(QString::fromStdString(projectJson(w.document(), {}, QString()).dump()),
                      QString::fromStdString(before.dump()));
     }
+    // With a take open, an empty file is refused at once: no "add it or open it alone?" first.
+    QStringList asked;
+    std::function<void()> answer = [&] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+            asked << box->text();
+            box->close();
+        }
+        if (asked.isEmpty()) QTimer::singleShot(20, answer);
+    };
+    QTimer::singleShot(20, answer);
+    QVERIFY(!w.openFile(dir.filePath(QStringLiteral("empty.csv"))));
+    QVERIFY2(asked.size() == 1 && asked.front().contains(QStringLiteral("empty file")), qPrintable(asked.join(" | ")));
 }
 
 void TestDocument::aBadFileOpensAnErrorDialog()

@@ -473,9 +473,16 @@ Recording readC3d(const std::string& path, const C3dReadOptions& options) { retu
 
 bool looksLikeC3d(const std::string& path)
 {
+    // Word 1: the parameter section's block and 0x50; that section's header then names a processor
+    // (84 Intel, 85 DEC, 86 MIPS). Both, so that another binary file starting "?P" (a PNG: 89 50) is no C3D.
     std::ifstream in(path, std::ios::binary);
     char b[2] = {0, 0};
-    return in.read(b, 2) && uint8_t(b[1]) == 0x50 && uint8_t(b[0]) >= 2;
+    if (!in.read(b, 2) || uint8_t(b[1]) != 0x50 || uint8_t(b[0]) < 2) return false;
+    char header[4] = {0, 0, 0, 0};
+    in.seekg(std::streamoff(uint8_t(b[0]) - 1) * 512);
+    if (!in.read(header, 4)) return false;
+    const uint8_t processor = uint8_t(header[3]);
+    return processor >= 84 && processor <= 86;
 }
 
 } // namespace nss
