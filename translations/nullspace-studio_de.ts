@@ -9,13 +9,6 @@
     </message>
 </context>
 <context>
-    <name>QObject</name>
-    <message>
-        <source> (derived)</source>
-        <translation> (abgeleitet)</translation>
-    </message>
-</context>
-<context>
     <name>Robot</name>
     <message>
         <source>UR5 arm</source>
@@ -55,16 +48,32 @@
         <source>No fit yet</source>
         <translation>Noch keine Anpassung</translation>
     </message>
+    <message>
+        <source>chosen</source>
+        <translation>gewählt</translation>
+    </message>
+    <message>
+        <source>accepted, not the simplest</source>
+        <translation>akzeptiert, nicht das einfachste</translation>
+    </message>
+    <message>
+        <source>explains too few poses</source>
+        <translation>erklärt zu wenige Posen</translation>
+    </message>
+    <message>
+        <source>%1, %2 DoF: %3 of the poses explained (%4)</source>
+        <translation>%1, %2 FG: %3 der Posen erklärt (%4)</translation>
+    </message>
     <message numerus="yes">
-        <source>%n candidate(s), by DoF</source>
+        <source>DoF of %n candidate(s)</source>
         <translation>
-            <numerusform>%n Kandidat, nach FG</numerusform>
-            <numerusform>%n Kandidaten, nach FG</numerusform>
+            <numerusform>FG von %n Kandidat</numerusform>
+            <numerusform>FG von %n Kandidaten</numerusform>
         </translation>
     </message>
     <message>
-        <source>required: %1%</source>
-        <translation>gefordert: %1%</translation>
+        <source>required: %1</source>
+        <translation>verlangt: %1</translation>
     </message>
 </context>
 <context>
@@ -138,6 +147,18 @@
     <message>
         <source>A screw needs a lead other than 0 mm per turn</source>
         <translation>Eine Schraube braucht eine Steigung ungleich 0 mm pro Umdrehung</translation>
+    </message>
+    <message>
+        <source> (derived from the fit: no geometry of the object matched it)</source>
+        <translation> (aus der Anpassung abgeleitet: keine Geometrie des Objekts passte)</translation>
+    </message>
+    <message>
+        <source>Geometries of %1, the constrained body</source>
+        <translation>Geometrien von %1, dem geführten Körper</translation>
+    </message>
+    <message>
+        <source>Geometries of %1, the fixed body</source>
+        <translation>Geometrien von %1, dem festen Körper</translation>
     </message>
 </context>
 <context>
@@ -270,6 +291,45 @@
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
+    <message>
+        <source>Why left out</source>
+        <translation>Warum ausgelassen</translation>
+    </message>
+    <message>
+        <source>Holds the detection did not take as demonstrations; double-click one to take it in</source>
+        <translation>Haltephasen, die die Erkennung nicht als Demonstration genommen hat; Doppelklick nimmt eine auf</translation>
+    </message>
+    <message>
+        <source>Take In</source>
+        <translation>Aufnehmen</translation>
+    </message>
+    <message>
+        <source>Make the selected holds demonstrations</source>
+        <translation>Die gewählten Haltephasen zu Demonstrationen machen</translation>
+    </message>
+    <message>
+        <source>Left out: none</source>
+        <translation>Ausgelassen: keine</translation>
+    </message>
+    <message numerus="yes">
+        <source>Left out: %n hold(s)</source>
+        <translation>
+            <numerusform>Ausgelassen: %n Haltephase</numerusform>
+            <numerusform>Ausgelassen: %n Haltephasen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Take In Hold</source>
+        <translation>Haltephase aufnehmen</translation>
+    </message>
+    <message>
+        <source>Take In Holds</source>
+        <translation>Haltephasen aufnehmen</translation>
+    </message>
+    <message>
+        <source>taken out by hand</source>
+        <translation>von Hand herausgenommen</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::FitPanel</name>
@@ -338,12 +398,12 @@
         <translation>Fertigkeit aus einer Datei geladen: erneut anpassen, um die Kandidaten zu sehen.</translation>
     </message>
     <message>
-        <source>%1 (%2 DoF): %3% of %4 poses within the limits</source>
-        <translation>%1 (%2 FG): %3% von %4 Posen innerhalb der Grenzen</translation>
-    </message>
-    <message>
         <source>No model explains enough poses: raise the error limits or lower the explained share.</source>
         <translation>Kein Modell erklärt genug Posen: Fehlergrenzen erhöhen oder den erklärten Anteil senken.</translation>
+    </message>
+    <message>
+        <source>%1 (%2 DoF): %3 of %4 poses within the limits</source>
+        <translation>%1 (%2 FG): %3 von %4 Posen innerhalb der Grenzen</translation>
     </message>
 </context>
 <context>
@@ -351,10 +411,6 @@
     <message>
         <source>Play or pause the take (Space)</source>
         <translation>Aufnahme abspielen oder anhalten (Leertaste)</translation>
-    </message>
-    <message>
-        <source>Takes and Objects</source>
-        <translation>Aufnahmen und Objekte</translation>
     </message>
     <message>
         <source>Fit</source>
@@ -431,10 +487,6 @@
     <message>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
-    </message>
-    <message>
-        <source>&amp;Reset Camera</source>
-        <translation>Kamera &amp;zurücksetzen</translation>
     </message>
     <message>
         <source>&amp;Skill</source>
@@ -746,6 +798,93 @@
         <source>Select three or more markers in the 3D view (Shift+click) or the Takes panel</source>
         <translation>Drei oder mehr Marker in der 3D-Ansicht (Umschalt+Klick) oder unter „Aufnahmen und Objekte“ auswählen</translation>
     </message>
+    <message>
+        <source>Takes</source>
+        <translation>Aufnahmen</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio did not close properly last time. Recover the unsaved changes to %1?</source>
+        <translation>Nullspace Studio wurde zuletzt nicht ordnungsgemäß beendet. Die ungespeicherten Änderungen an %1 wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved project</source>
+        <translation>Das ungespeicherte Projekt wurde wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved changes to %1</source>
+        <translation>Die ungespeicherten Änderungen an %1 wurden wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>&amp;Home: Frame Everything</source>
+        <translation>&amp;Start: alles einpassen</translation>
+    </message>
+    <message>
+        <source>&amp;Look at Hand and Object</source>
+        <translation>&amp;Hand und Objekt ansehen</translation>
+    </message>
+    <message>
+        <source>Re-fit</source>
+        <translation>Neu anpassen</translation>
+    </message>
+    <message>
+        <source>The new fit has no place for your edits of:
+%1
+
+Replace them with the fit&apos;s constraints, or keep the skill as you edited it?</source>
+        <translation>Die neue Anpassung hat keinen Platz für Ihre Änderungen an:
+%1
+
+Durch die Bedingungen der Anpassung ersetzen oder die Fertigkeit so behalten, wie Sie sie bearbeitet haben?</translation>
+    </message>
+    <message>
+        <source>Replace</source>
+        <translation>Ersetzen</translation>
+    </message>
+    <message>
+        <source>Keep My Edits</source>
+        <translation>Meine Änderungen behalten</translation>
+    </message>
+    <message>
+        <source>The fit was for an earlier state of the project and was dropped: fit again.</source>
+        <translation>Die Anpassung galt einem früheren Stand des Projekts und wurde verworfen: erneut anpassen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Kept the skill as edited: the new fit has no place for %n edit(s).</source>
+        <translation>
+            <numerusform>Fertigkeit wie bearbeitet behalten: die neue Anpassung hat keinen Platz für %n Änderung.</numerusform>
+            <numerusform>Fertigkeit wie bearbeitet behalten: die neue Anpassung hat keinen Platz für %n Änderungen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Change Thresholds</source>
+        <translation>Schwellwerte ändern</translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n edited constraint(s) kept</source>
+        <translation>
+            <numerusform>; %n bearbeitete Bedingung behalten</numerusform>
+            <numerusform>; %n bearbeitete Bedingungen behalten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n edit(s) replaced by the fit</source>
+        <translation>
+            <numerusform>; %n Änderung durch die Anpassung ersetzt</numerusform>
+            <numerusform>; %n Änderungen durch die Anpassung ersetzt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Save the Object Library</source>
+        <translation>Objektbibliothek speichern</translation>
+    </message>
+    <message>
+        <source>Object libraries (*.json)</source>
+        <translation>Objektbibliotheken (*.json)</translation>
+    </message>
+    <message>
+        <source>Choose where to save the object library for %1 first.</source>
+        <translation>Zuerst wählen, wo die Objektbibliothek für %1 gespeichert wird.</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -876,10 +1015,6 @@
         <translation>Roboterbeschreibungen (*.urdf)</translation>
     </message>
     <message>
-        <source>Tip link (the hand)</source>
-        <translation>Endglied (die Hand)</translation>
-    </message>
-    <message>
         <source>Add Obstacle</source>
         <translation>Hindernis hinzufügen</translation>
     </message>
@@ -926,6 +1061,62 @@
     <message>
         <source>Task %1: %2</source>
         <translation>Aufgabe %1: %2</translation>
+    </message>
+    <message>
+        <source>The link the tool is on (the hand): names like a tool or a hand come first</source>
+        <translation>Das Glied, an dem das Werkzeug sitzt (die Hand): Namen wie Werkzeug oder Hand zuerst</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>Rollen</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>Nicken</translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation>Gieren</translation>
+    </message>
+    <message>
+        <source>Tool offset along the tip link&apos;s %1 axis, in mm</source>
+        <translation>Werkzeugversatz entlang der %1-Achse des Endglieds, in mm</translation>
+    </message>
+    <message>
+        <source>Tool turn: %1 in degrees (about the tip link&apos;s %2 axis, applied in URDF&apos;s roll-pitch-yaw order)</source>
+        <translation>Werkzeugdrehung: %1 in Grad (um die %2-Achse des Endglieds, in der Roll-Nick-Gier-Reihenfolge von URDF)</translation>
+    </message>
+    <message>
+        <source>Tool link</source>
+        <translation>Werkzeugglied</translation>
+    </message>
+    <message>
+        <source>Offset (mm)</source>
+        <translation>Versatz (mm)</translation>
+    </message>
+    <message>
+        <source>Turn (°)</source>
+        <translation>Drehung (°)</translation>
+    </message>
+    <message>
+        <source>Tool on %1: solve again to see the skill with it.</source>
+        <translation>Werkzeug an %1: erneut lösen, um die Fertigkeit damit zu sehen.</translation>
+    </message>
+    <message>
+        <source>Tip link (the hand; its offset and turn are set in the panel):</source>
+        <translation>Endglied (die Hand; Versatz und Drehung werden im Bereich eingestellt):</translation>
     </message>
 </context>
 <context>
@@ -1009,6 +1200,10 @@
     <message>
         <source>Click or drag to scrub (arrows, Page Up/Down, Home/End step); drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
         <translation>Klicken oder ziehen zum Spulen (Pfeile, Bild auf/ab, Pos1/Ende springen); Rand einer Demonstration ziehen zum Anpassen; Rechtsklick zum Hinzufügen oder Entfernen</translation>
+    </message>
+    <message>
+        <source>%1, as short as a hold may be (%2 s)</source>
+        <translation>%1, so kurz wie eine Haltephase sein darf (%2 s)</translation>
     </message>
 </context>
 <context>

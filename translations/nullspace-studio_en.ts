@@ -4,10 +4,10 @@
 <context>
     <name>nss::gui::CandidatePlot</name>
     <message numerus="yes">
-        <source>%n candidate(s), by DoF</source>
+        <source>DoF of %n candidate(s)</source>
         <translation>
-            <numerusform>%n candidate, by DoF</numerusform>
-            <numerusform>%n candidates, by DoF</numerusform>
+            <numerusform>DoF of %n candidate</numerusform>
+            <numerusform>DoF of %n candidates</numerusform>
         </translation>
     </message>
 </context>
@@ -18,6 +18,16 @@
         <translation>
             <numerusform>Nullspace: %1, %n DoF</numerusform>
             <numerusform>Nullspace: %1, %n DoF</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::DemonstrationsPanel</name>
+    <message numerus="yes">
+        <source>Left out: %n hold(s)</source>
+        <translation>
+            <numerusform>Left out: %n hold</numerusform>
+            <numerusform>Left out: %n holds</numerusform>
         </translation>
     </message>
 </context>
@@ -35,6 +45,27 @@
         <translation>
             <numerusform>Marker %1: %n marker selected (Shift+click adds one; three or more make a rigid body: Edit ▸ Make Rigid Body from Markers)</numerusform>
             <numerusform>Marker %1: %n markers selected (Shift+click adds one; three or more make a rigid body: Edit ▸ Make Rigid Body from Markers)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Kept the skill as edited: the new fit has no place for %n edit(s).</source>
+        <translation>
+            <numerusform>Kept the skill as edited: the new fit has no place for %n edit.</numerusform>
+            <numerusform>Kept the skill as edited: the new fit has no place for %n edits.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n edited constraint(s) kept</source>
+        <translation>
+            <numerusform>; %n edited constraint kept</numerusform>
+            <numerusform>; %n edited constraints kept</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n edit(s) replaced by the fit</source>
+        <translation>
+            <numerusform>; %n edit replaced by the fit</numerusform>
+            <numerusform>; %n edits replaced by the fit</numerusform>
         </translation>
     </message>
 </context>

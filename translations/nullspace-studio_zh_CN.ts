@@ -9,13 +9,6 @@
     </message>
 </context>
 <context>
-    <name>QObject</name>
-    <message>
-        <source> (derived)</source>
-        <translation>（派生）</translation>
-    </message>
-</context>
-<context>
     <name>Robot</name>
     <message>
         <source>UR5 arm</source>
@@ -55,15 +48,31 @@
         <source>No fit yet</source>
         <translation>尚未拟合</translation>
     </message>
+    <message>
+        <source>chosen</source>
+        <translation>已选</translation>
+    </message>
+    <message>
+        <source>accepted, not the simplest</source>
+        <translation>可接受，但不是最简单的</translation>
+    </message>
+    <message>
+        <source>explains too few poses</source>
+        <translation>解释的位姿太少</translation>
+    </message>
+    <message>
+        <source>%1, %2 DoF: %3 of the poses explained (%4)</source>
+        <translation>%1，%2 自由度：解释了 %3 的位姿（%4）</translation>
+    </message>
     <message numerus="yes">
-        <source>%n candidate(s), by DoF</source>
+        <source>DoF of %n candidate(s)</source>
         <translation>
-            <numerusform>%n 个候选，按自由度排序</numerusform>
+            <numerusform>%n 个候选的自由度</numerusform>
         </translation>
     </message>
     <message>
-        <source>required: %1%</source>
-        <translation>要求：%1%</translation>
+        <source>required: %1</source>
+        <translation>要求：%1</translation>
     </message>
 </context>
 <context>
@@ -136,6 +145,18 @@
     <message>
         <source>A screw needs a lead other than 0 mm per turn</source>
         <translation>螺旋需要不为每圈 0 毫米的导程</translation>
+    </message>
+    <message>
+        <source> (derived from the fit: no geometry of the object matched it)</source>
+        <translation>（由拟合推导：物体没有与之匹配的几何）</translation>
+    </message>
+    <message>
+        <source>Geometries of %1, the constrained body</source>
+        <translation>%1（受约束刚体）的几何</translation>
+    </message>
+    <message>
+        <source>Geometries of %1, the fixed body</source>
+        <translation>%1（固定刚体）的几何</translation>
     </message>
 </context>
 <context>
@@ -268,6 +289,44 @@
         <source>%1 s</source>
         <translation>%1 秒</translation>
     </message>
+    <message>
+        <source>Why left out</source>
+        <translation>未采用原因</translation>
+    </message>
+    <message>
+        <source>Holds the detection did not take as demonstrations; double-click one to take it in</source>
+        <translation>检测未作为演示采用的停留；双击可将其纳入</translation>
+    </message>
+    <message>
+        <source>Take In</source>
+        <translation>纳入</translation>
+    </message>
+    <message>
+        <source>Make the selected holds demonstrations</source>
+        <translation>将所选停留设为演示</translation>
+    </message>
+    <message>
+        <source>Left out: none</source>
+        <translation>未采用：无</translation>
+    </message>
+    <message numerus="yes">
+        <source>Left out: %n hold(s)</source>
+        <translation>
+            <numerusform>未采用：%n 次停留</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Take In Hold</source>
+        <translation>纳入停留</translation>
+    </message>
+    <message>
+        <source>Take In Holds</source>
+        <translation>纳入多个停留</translation>
+    </message>
+    <message>
+        <source>taken out by hand</source>
+        <translation>手动移除</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::FitPanel</name>
@@ -336,12 +395,12 @@
         <translation>技能从文件加载：重新拟合以查看候选模型。</translation>
     </message>
     <message>
-        <source>%1 (%2 DoF): %3% of %4 poses within the limits</source>
-        <translation>%1（%2 自由度）：%4 个位姿中 %3% 在限值内</translation>
-    </message>
-    <message>
         <source>No model explains enough poses: raise the error limits or lower the explained share.</source>
         <translation>没有模型能解释足够的位姿：请提高误差限值或降低解释比例。</translation>
+    </message>
+    <message>
+        <source>%1 (%2 DoF): %3 of %4 poses within the limits</source>
+        <translation>%1（%2 自由度）：%4 个位姿中 %3 在限值内</translation>
     </message>
 </context>
 <context>
@@ -349,10 +408,6 @@
     <message>
         <source>Play or pause the take (Space)</source>
         <translation>播放或暂停录制（空格）</translation>
-    </message>
-    <message>
-        <source>Takes and Objects</source>
-        <translation>录制与物体</translation>
     </message>
     <message>
         <source>Fit</source>
@@ -429,10 +484,6 @@
     <message>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
-    </message>
-    <message>
-        <source>&amp;Reset Camera</source>
-        <translation>重置相机(&amp;R)</translation>
     </message>
     <message>
         <source>&amp;Skill</source>
@@ -742,6 +793,90 @@
         <source>Select three or more markers in the 3D view (Shift+click) or the Takes panel</source>
         <translation>在三维视图（Shift+单击）或“录制与物体”面板中选择三个或更多标记</translation>
     </message>
+    <message>
+        <source>Takes</source>
+        <translation>录制</translation>
+    </message>
+    <message>
+        <source>Nullspace Studio did not close properly last time. Recover the unsaved changes to %1?</source>
+        <translation>Nullspace Studio 上次未正常关闭。恢复对 %1 的未保存更改吗？</translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved project</source>
+        <translation>已恢复未保存的项目</translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved changes to %1</source>
+        <translation>已恢复对 %1 的未保存更改</translation>
+    </message>
+    <message>
+        <source>&amp;Home: Frame Everything</source>
+        <translation>主视图：显示全部(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;Look at Hand and Object</source>
+        <translation>查看手和物体(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Re-fit</source>
+        <translation>重新拟合</translation>
+    </message>
+    <message>
+        <source>The new fit has no place for your edits of:
+%1
+
+Replace them with the fit&apos;s constraints, or keep the skill as you edited it?</source>
+        <translation>新的拟合无法保留您对以下内容的编辑：
+%1
+
+用拟合的约束替换，还是保留您编辑后的技能？</translation>
+    </message>
+    <message>
+        <source>Replace</source>
+        <translation>替换</translation>
+    </message>
+    <message>
+        <source>Keep My Edits</source>
+        <translation>保留我的编辑</translation>
+    </message>
+    <message>
+        <source>The fit was for an earlier state of the project and was dropped: fit again.</source>
+        <translation>该拟合针对项目的较早状态，已被丢弃：请重新拟合。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Kept the skill as edited: the new fit has no place for %n edit(s).</source>
+        <translation>
+            <numerusform>已保留编辑后的技能：新的拟合无法保留 %n 处编辑。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Change Thresholds</source>
+        <translation>更改阈值</translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n edited constraint(s) kept</source>
+        <translation>
+            <numerusform>；保留了 %n 个编辑过的约束</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n edit(s) replaced by the fit</source>
+        <translation>
+            <numerusform>；%n 处编辑被拟合替换</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Save the Object Library</source>
+        <translation>保存物体库</translation>
+    </message>
+    <message>
+        <source>Object libraries (*.json)</source>
+        <translation>物体库 (*.json)</translation>
+    </message>
+    <message>
+        <source>Choose where to save the object library for %1 first.</source>
+        <translation>请先选择 %1 的物体库保存位置。</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -872,10 +1007,6 @@
         <translation>机器人描述 (*.urdf)</translation>
     </message>
     <message>
-        <source>Tip link (the hand)</source>
-        <translation>末端连杆（手）</translation>
-    </message>
-    <message>
         <source>Add Obstacle</source>
         <translation>添加障碍物</translation>
     </message>
@@ -922,6 +1053,62 @@
     <message>
         <source>Task %1: %2</source>
         <translation>任务 %1：%2</translation>
+    </message>
+    <message>
+        <source>The link the tool is on (the hand): names like a tool or a hand come first</source>
+        <translation>工具所在的连杆（手）：名称像工具或手的排在前面</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>横滚</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>俯仰</translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation>偏航</translation>
+    </message>
+    <message>
+        <source>Tool offset along the tip link&apos;s %1 axis, in mm</source>
+        <translation>沿末端连杆 %1 轴的工具偏移（毫米）</translation>
+    </message>
+    <message>
+        <source>Tool turn: %1 in degrees (about the tip link&apos;s %2 axis, applied in URDF&apos;s roll-pitch-yaw order)</source>
+        <translation>工具旋转：%1（度，绕末端连杆的 %2 轴，按 URDF 的横滚-俯仰-偏航顺序）</translation>
+    </message>
+    <message>
+        <source>Tool link</source>
+        <translation>工具连杆</translation>
+    </message>
+    <message>
+        <source>Offset (mm)</source>
+        <translation>偏移（毫米）</translation>
+    </message>
+    <message>
+        <source>Turn (°)</source>
+        <translation>旋转（°）</translation>
+    </message>
+    <message>
+        <source>Tool on %1: solve again to see the skill with it.</source>
+        <translation>工具位于 %1：重新求解以查看使用它的技能。</translation>
+    </message>
+    <message>
+        <source>Tip link (the hand; its offset and turn are set in the panel):</source>
+        <translation>末端连杆（手；其偏移和旋转在面板中设置）：</translation>
     </message>
 </context>
 <context>
@@ -1002,6 +1189,10 @@
     <message>
         <source>Click or drag to scrub (arrows, Page Up/Down, Home/End step); drag a demonstration&apos;s edge to adjust it; right-click to add or remove one</source>
         <translation>单击或拖动以定位（方向键、Page Up/Down、Home/End 跳转）；拖动演示的边缘以调整；右键添加或删除</translation>
+    </message>
+    <message>
+        <source>%1, as short as a hold may be (%2 s)</source>
+        <translation>%1，已是停留允许的最短时长（%2 秒）</translation>
     </message>
 </context>
 <context>
