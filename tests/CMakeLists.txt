@@ -82,6 +82,22 @@ if(NSS_BUILD_EDITOR)
   add_test(NAME translations_complete
     COMMAND sh -c "! grep -l 'type=\"unfinished\"' ${PROJECT_SOURCE_DIR}/translations/*.ts")
 
+  # The monkey test: seeded random operator actions with the document's invariants checked as it goes.
+  # A bounded run in the suite (and the sanitizer pass); `cmake --build build --target monkey_long`
+  # runs 10^4 actions (build with -DNSS_SANITIZE=ON to run it under ASan+UBSan).
+  add_executable(monkey_editor gui/monkey_editor.cpp)
+  target_link_libraries(monkey_editor PRIVATE nss_gui Qt5::Test)
+  target_compile_definitions(monkey_editor PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos"
+                                                  NSS_OBJECTS="${PROJECT_SOURCE_DIR}/resources/objects")
+  target_include_directories(monkey_editor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+  nss_warnings(monkey_editor)
+  add_test(NAME test_gui_monkey COMMAND monkey_editor --seed 7 --actions 150)
+  set_tests_properties(test_gui_monkey PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 900)
+  add_custom_target(monkey_long
+    COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen $<TARGET_FILE:monkey_editor> --seed 11 --actions 10000
+    DEPENDS monkey_editor USES_TERMINAL
+    COMMENT "10^4 random editor actions, invariants checked")
+
   # Maintainer tool: the README's screenshots (run under xvfb-run; see docs/).
   add_executable(make_screenshots gui/make_screenshots.cpp)
   set_target_properties(make_screenshots PROPERTIES AUTOMOC ON)

@@ -16,7 +16,7 @@ xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build-asan --output-on-
     -E "package_installs_and_runs|headless_build_links_no_gui|test_gui_"
 # The editor's widget and document tests need no GL: without a display, so that Qt's offscreen platform
 # does not load GLX and Mesa, whose JIT allocations LeakSanitizer cannot attribute (see below).
-env -u DISPLAY ctest --test-dir build-asan --output-on-failure -j2 -R "test_gui_document|test_gui_handles"
+env -u DISPLAY ctest --test-dir build-asan --output-on-failure -j2 -R "test_gui_document|test_gui_handles|test_gui_monkey"
 # The rendering tests: every ASan and UBSan check, but no leak report: Mesa's llvmpipe allocates from
 # JIT code that LeakSanitizer cannot unwind through (and so cannot attribute or suppress).
 ASAN_OPTIONS="detect_leaks=0:strict_string_checks=1" \
