@@ -250,6 +250,14 @@ void SceneBuilder::addTaskObject(const TaskSequence& task, const std::string& bo
     mRobot->addChild(x);
 }
 
+// The first take, unless a task plays on the robot: the task stands in a world of its own (its robot at
+// the origin, its table), and the take's bodies and object meshes would stand in it where they do not
+// belong (the take's table over the robot's base).
+const Recording* SceneBuilder::takeShown(const ProjectDocument& doc) const
+{
+    return mPreview && mPreview->task() ? nullptr : firstTake(doc);
+}
+
 void SceneBuilder::rebuildData(const ProjectDocument& doc)
 {
     mData = {};
@@ -275,7 +283,7 @@ void SceneBuilder::rebuildAll(const ProjectDocument& doc)
     rebuildData(doc);
     for (Layer l : {Layer::Floor, Layer::Trails}) group(l)->removeChildren(0, group(l)->getNumChildren());
     group(Layer::Floor)->addChild(shapes::floorGrid(1.5, 0.1));
-    if (const Recording* rec = firstTake(doc)) {
+    if (const Recording* rec = takeShown(doc)) {
         osg::ref_ptr<osg::Geode> trails = new osg::Geode;
         trails->setName("trails");
         for (const auto& b : rec->bodies) {
@@ -306,7 +314,10 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
     const Recording* rec = firstTake(doc);
     if (rec && rec->frameCount()) {
         const size_t row = std::min(doc.currentRow(), rec->frameCount() - 1);
-        for (const auto& b : rec->bodies) {
+        static const std::vector<BodyTrack> noBodies;
+        static const std::vector<MarkerTrack> noMarkers;
+        const bool shown = takeShown(doc) != nullptr;
+        for (const auto& b : shown ? rec->bodies : noBodies) {  // both lvalues: no copy of the tracks
             if (!b.valid(row)) continue;
             osg::ref_ptr<osg::MatrixTransform> x = new osg::MatrixTransform(shapes::toOsg(b.pose(row)));
             x->setName(bodyNodeName(b.name));
@@ -333,7 +344,7 @@ void SceneBuilder::rebuildFrame(const ProjectDocument& doc)
         // Markers: small balls, each named so that hovering over one says which it is.
         osg::ref_ptr<osg::Group> markers = new osg::Group;
         markers->setName("markers");
-        for (const auto& m : rec->markers) {
+        for (const auto& m : shown ? rec->markers : noMarkers) {
             if (!m.valid(row)) continue;
             osg::ref_ptr<osg::Geode> g = new osg::Geode;
             g->setName("marker:" + m.name);

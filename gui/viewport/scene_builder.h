@@ -48,6 +48,8 @@ public:
     // The robot drawn at the preview's current joint values (null: none).
     void setRobot(const RobotPreview* preview) { mPreview = preview; }
     void rebuildRobot();
+    // The take drawn: the first, or none while a task plays (the task's world is its own).
+    const Recording* takeShown(const ProjectDocument& doc) const;
     // How the robot shown is drawn (what could not be loaded, which links stand in).
     const RobotDrawing& robotDrawing() const { return mRobotDrawing; }
     size_t robotShapeCount() const { return mRobot->getNumChildren(); }

@@ -95,6 +95,7 @@ void MainWindow::connectScene()
         mScene->rebuildRobot();
         mView->update();
     };
+    connect(mRobot, &RobotPreview::robotChanged, this, rebuildAll);  // a task hides the take, and back
     connect(mRobot, &RobotPreview::robotChanged, this, rebuildRobot);
     connect(mRobot, &RobotPreview::robotChanged, this, &MainWindow::reportRobotWarnings);  // after the rebuild drew it
     // A robot placed: the camera starts at the hand and the object, from across the robot's approach.

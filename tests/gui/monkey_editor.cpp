@@ -22,6 +22,8 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDialog>
+#include <QDir>
+#include <QFile>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QMenuBar>
@@ -74,9 +76,15 @@ Json undoable(const ProjectDocument& doc)
 class Monkey
 {
 public:
-    Monkey(unsigned seed, QString demos, QString objects, QString dir)
-        : mRng(seed), mSeed(seed), mDemos(std::move(demos)), mObjects(std::move(objects)), mDir(std::move(dir))
+    // Works on copies of the demo project, its takes and the object library (Save writes where a file
+    // came from: never into the source tree).
+    Monkey(unsigned seed, const QString& demos, const QString& objects, QString dir)
+        : mRng(seed), mSeed(seed), mDemos(dir + "/demos"), mObjects(dir + "/objects/objects.json"), mDir(std::move(dir))
     {
+        for (auto [from, to] : {std::pair{demos, mDemos}, std::pair{objects, mDir + "/objects"}}) {
+            QDir().mkpath(to);
+            for (const QString& f : QDir(from).entryList(QDir::Files)) QFile::copy(from + "/" + f, to + "/" + f);
+        }
         // Any dialog an action opens (a file dialog, a question, an error) is answered at once.
         mCloser.setInterval(20);
         QObject::connect(&mCloser, &QTimer::timeout, [] {
@@ -335,6 +343,9 @@ int main(int argc, char** argv)
     QStandardPaths::setTestModeEnabled(true);
     setEditorAttributes();
     QApplication app(argc, argv);
+    // Settings and autosave of its own: what the monkey toggles (View > Show, the layout) and autosaves
+    // must not reach the suites running beside it.
+    QCoreApplication::setApplicationName(QStringLiteral("nullspace-studio-monkey"));
     unsigned seed = 1;
     int actions = 200;
     for (int i = 1; i + 1 < argc; ++i) {
@@ -342,7 +353,7 @@ int main(int argc, char** argv)
         if (std::string(argv[i]) == "--actions") actions = std::stoi(argv[i + 1]);
     }
     QTemporaryDir dir;
-    Monkey monkey(seed, QStringLiteral(NSS_DEMOS), QStringLiteral(NSS_OBJECTS) + "/objects.json", dir.path());
+    Monkey monkey(seed, QStringLiteral(NSS_DEMOS), QStringLiteral(NSS_OBJECTS), dir.path());
     const QString broke = monkey.run(actions);
     if (!broke.isEmpty()) {
         std::fprintf(stderr, "monkey: %s\n", qPrintable(broke));
