@@ -54,11 +54,13 @@ DemonstrationsPanel::DemonstrationsPanel(ProjectDocument& doc, QWidget* parent) 
     auto* detect = new QPushButton(tr("Detect"));
     detect->setToolTip(tr("Find the demonstrations in the takes (holds, or the stretch a low-DoF model explains)"));
     connect(detect, &QPushButton::clicked, this, &DemonstrationsPanel::detectRequested);
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(add);
-    buttons->addWidget(remove);
-    buttons->addStretch(1);
+    // Detect, the panel's main action, on a row of its own: the row of three did not fit a narrow dock.
+    auto* buttons = new QVBoxLayout;
+    auto* editRow = new QHBoxLayout;
+    editRow->addWidget(add);
+    editRow->addWidget(remove);
     buttons->addWidget(detect);
+    buttons->addLayout(editRow);
 
     mRanges = new QLineEdit;
     mRanges->setPlaceholderText(tr("e.g. 120-190, 420-488, 2:35-97"));
@@ -89,6 +91,7 @@ DemonstrationsPanel::DemonstrationsPanel(ProjectDocument& doc, QWidget* parent) 
 
     // The holds the detection did not take, and why; double-click or Take In makes one a demonstration.
     mLeftOutTitle = new QLabel;
+    mLeftOutTitle->setWordWrap(true);
     mLeftOut = new QTableWidget(0, 4);
     mLeftOut->setHorizontalHeaderLabels({tr("Take"), tr("First"), tr("Last"), tr("Why left out")});
     mLeftOut->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);

@@ -63,6 +63,8 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     : QWidget(parent), mDoc(doc), mPreview(preview), mScene(scene)
 {
     mRobot = new QComboBox;
+    mRobot->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    mRobot->setMinimumContentsLength(14);
     mRobot->addItem(tr("No robot"));
     for (const auto& p : robotPresets()) {
         mRobot->addItem(p.label, p.id);
@@ -113,7 +115,6 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
             box->setKeyboardTracking(false);
             connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &RobotPanel::toolEdited);
         }
-        for (auto* box : {mOffset[k], mTurn[k]}) box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QStringLiteral("-1000.0")) + 24);
         offset->addWidget(mOffset[k], 1);
         turn->addWidget(mTurn[k], 1);
     }
@@ -126,24 +127,26 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mWarnings->setStyleSheet(QStringLiteral("color: #c06000"));
     mWarnings->hide();
     auto* form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts a field under its label
     form->addRow(tr("Robot"), mRobot);
     form->addRow(tr("Tool link"), mTip);
     form->addRow(tr("Offset (mm)"), offset);
     form->addRow(tr("Turn (°)"), turn);
-    form->addRow(tr("Poses"), mCount);
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(mPlace);
-    buttons->addWidget(mSolve);
+    auto* solveRow = new QHBoxLayout;
+    solveRow->addWidget(new QLabel(tr("Poses")));
+    solveRow->addWidget(mCount);
+    solveRow->addWidget(mSolve, 1);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
-    layout->addLayout(buttons);
-    // The result right under the buttons that make it, so that it is in view without scrolling.
+    layout->addLayout(solveRow);
+    // The result right under the button that makes it, so that it is in view without scrolling.
     layout->addWidget(mSlider);
     layout->addWidget(mStatus);
     layout->addWidget(mWarnings);
     auto* obstacles = new QHBoxLayout;
     obstacles->addWidget(mAddObstacle);
     obstacles->addWidget(mClearObstacles);
+    layout->addWidget(mPlace);
     layout->addLayout(obstacles);
     layout->addWidget(mTask);
     layout->addStretch(1);

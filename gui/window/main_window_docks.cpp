@@ -25,6 +25,7 @@
 #include <QTabBar>
 #include <QChildEvent>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QTabBar>
 #include <QSettings>
 #include <QStatusBar>
@@ -61,6 +62,34 @@ void MainWindow::buildCentralView()
     setCentralWidget(central);
 }
 
+namespace {
+
+// A dock's scroll area: a long panel scrolls down, but the dock is never narrower than its panel, so
+// nothing in it is cut at the right edge (a button half hidden, a result to scroll sideways to).
+class PanelScrollArea : public QScrollArea
+{
+public:
+    PanelScrollArea()
+    {
+        setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    }
+    QSize minimumSizeHint() const override
+    {
+        QSize s = QScrollArea::minimumSizeHint();
+        if (widget()) s.setWidth(widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() + 2 * frameWidth());
+        return s;
+    }
+
+protected:
+    bool eventFilter(QObject* o, QEvent* e) override
+    {
+        if (o == widget() && e->type() == QEvent::LayoutRequest) updateGeometry();  // the panel's needs changed
+        return QScrollArea::eventFilter(o, e);
+    }
+};
+
+} // namespace
+
 void MainWindow::buildDocks()
 {
     mTakesPanel = new TakesPanel(mDoc);
@@ -75,7 +104,7 @@ void MainWindow::buildDocks()
         d->setObjectName(name);
         // In a scroll area: a dock with less room than its panel wants scrolls, and never lies over
         // its neighbour (1024x700 screens).
-        auto* scroll = new QScrollArea;
+        auto* scroll = new PanelScrollArea;
         scroll->setWidget(w);
         scroll->setWidgetResizable(true);
         scroll->setFrameShape(QFrame::NoFrame);

@@ -32,6 +32,23 @@ inline QStringList cutTexts(QWidget* root)
         if (b->width() < b->sizeHint().width() && b->toolTip().isEmpty()) say(b, b->text(), b->width(), b->sizeHint().width());
         else if (b->width() < b->minimumSizeHint().width()) say(b, b->text(), b->width(), b->minimumSizeHint().width());
     }
+    // Texts a dock's scroll area cuts at its right edge (reading them takes scrolling sideways: a panel
+    // wider than its dock). Scrolling down a long panel is fine; a button cut in half is not.
+    for (QScrollArea* area : root->findChildren<QScrollArea*>()) {
+        if (!shown(area) || !area->widget()) continue;
+        const QRect view = area->viewport()->rect();
+        for (QWidget* w : area->widget()->findChildren<QWidget*>()) {
+            if (!shown(w)) continue;
+            QString text;
+            if (auto* b = qobject_cast<QAbstractButton*>(w)) text = b->text();
+            else if (auto* l = qobject_cast<QLabel*>(w)) text = l->text();
+            else if (auto* c = qobject_cast<QComboBox*>(w)) text = c->currentText();
+            if (text.isEmpty()) continue;
+            const QRect at(w->mapTo(area->viewport(), QPoint(0, 0)), w->size());
+            if (at.intersects(view) && at.right() > view.right() + 1)
+                say(w, text, view.right() - at.left(), at.width());
+        }
+    }
     for (QLabel* l : root->findChildren<QLabel*>()) {
         if (!shown(l) || l->wordWrap() || l->text().isEmpty() || (l->pixmap() && !l->pixmap()->isNull())) continue;
         const int needs = l->fontMetrics().horizontalAdvance(l->text().section(QLatin1Char('\n'), 0, 0)) + 2 * l->margin();
