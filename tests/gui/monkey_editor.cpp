@@ -5,6 +5,7 @@
 // gives it back; a saved project reopens as the same document.
 //   monkey_editor [--seed S] [--actions N]      (ctest runs a bounded seeded run; monkey_long 10^4)
 #include "cut_text.h"
+#include "same_json.h"
 
 #include "document/fit_runner.h"
 #include "document/project_file.h"
@@ -47,23 +48,7 @@ using namespace nss::gui;
 
 namespace {
 
-// Equal JSON, numbers within 1e-9 (a rotation goes through a matrix and back on reading).
-bool sameJson(const Json& a, const Json& b)
-{
-    if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>()) <= 1e-9;
-    if (a.type() != b.type() || a.size() != b.size()) return false;
-    if (a.is_object()) {
-        for (auto it = a.begin(); it != a.end(); ++it)
-            if (!b.contains(it.key()) || !sameJson(it.value(), b[it.key()])) return false;
-        return true;
-    }
-    if (a.is_array()) {
-        for (size_t i = 0; i < a.size(); ++i)
-            if (!sameJson(a[i], b[i])) return false;
-        return true;
-    }
-    return a == b;
-}
+bool sameJson(const Json& a, const Json& b) { return testing::sameJson(a, b, 1e-9); }
 
 // The part of the document the undo history covers (takes and the object library are loads, not edits).
 Json undoable(const ProjectDocument& doc)

@@ -2,6 +2,7 @@
 // open a take, fit, edit a constraint, undo/redo, save/reopen, bad files.
 #include "gui_test_main.h"
 #include "cut_text.h"
+#include "same_json.h"
 #include "../model/c3d_writer.h"
 #include "../model/human_takes.h"
 
@@ -77,23 +78,7 @@ bool detectAndWait(MainWindow& w)
     return done.count() || done.wait(60000);
 }
 
-// Equal JSON, numbers within 1e-12 (a rotation goes through a matrix and back on reading).
-bool sameJson(const Json& a, const Json& b)
-{
-    if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>()) <= 1e-12;
-    if (a.type() != b.type() || a.size() != b.size()) return false;
-    if (a.is_object()) {
-        for (auto it = a.begin(); it != a.end(); ++it)
-            if (!b.contains(it.key()) || !sameJson(it.value(), b[it.key()])) return false;
-        return true;
-    }
-    if (a.is_array()) {
-        for (size_t i = 0; i < a.size(); ++i)
-            if (!sameJson(a[i], b[i])) return false;
-        return true;
-    }
-    return a == b;
-}
+using testing::sameJson;
 
 int rowOf(const SkillState& s, ConstraintType t)
 {
@@ -326,13 +311,19 @@ void TestDocument::thresholdEditReselectsAtOnce()
     QCOMPARE(QString::fromStdString(w.document().skill()->fit->best()->model->name()), QStringLiteral("cylindrical"));
 }
 
+// The grasp's stand-off Distance widened by 10 mm each way in the constraint table: an operator's edit.
+static void widenTheDistance(MainWindow& w, int row)
+{
+    const Constraint old = w.document().skill()->constraints[size_t(row)];
+    QVERIFY(w.constraintPanel()->model()->setRange(row, old.min * 1000 - 10, old.max * 1000 + 10, false));
+}
+
 void TestDocument::detectKeepsTheOperatorsEdits()
 {
     MainWindow w;
     openGrasp(w);
     const int row = rowOf(*w.document().skill(), ConstraintType::Distance);
-    const Constraint old = w.document().skill()->constraints[size_t(row)];
-    QVERIFY(w.constraintPanel()->model()->setRange(row, old.min * 1000 - 10, old.max * 1000 + 10, false));
+    widenTheDistance(w, row);
     const auto edited = w.document().skill();
     QVERIFY(edited->isEdited(size_t(row)));
     const auto segments = w.document().segments();
@@ -360,8 +351,7 @@ void TestDocument::aRefitThatWouldDropAnEditAsksFirst()
     MainWindow w;
     openGrasp(w);
     const int row = rowOf(*w.document().skill(), ConstraintType::Distance);
-    const Constraint old = w.document().skill()->constraints[size_t(row)];
-    QVERIFY(w.constraintPanel()->model()->setRange(row, old.min * 1000 - 10, old.max * 1000 + 10, false));
+    widenTheDistance(w, row);
     const auto edited = w.document().skill();
     const int steps = w.document().undoStack()->count();
     // A 0.1 mm limit: the cylindrical model goes, and with it the edited Distance. Kept when asked:
