@@ -50,7 +50,7 @@ inline QStringList cutTexts(QWidget* root)
         }
     }
     for (QLabel* l : root->findChildren<QLabel*>()) {
-        if (!shown(l) || l->wordWrap() || l->text().isEmpty() || (l->pixmap() && !l->pixmap()->isNull())) continue;
+        if (!shown(l) || l->wordWrap() || l->text().isEmpty() || !l->pixmap(Qt::ReturnByValue).isNull()) continue;
         const int needs = l->fontMetrics().horizontalAdvance(l->text().section(QLatin1Char('\n'), 0, 0)) + 2 * l->margin();
         if (!l->text().contains(QLatin1Char('<')) && l->contentsRect().width() < needs && l->toolTip().isEmpty())
             say(l, l->text(), l->contentsRect().width(), needs);

@@ -811,7 +811,7 @@ void TestDocument::projectRoundTripsThroughSaveAndOpen()
         w.document().setCurrentRow(321);
         QVERIFY(w.saveProjectAs(path));
         QVERIFY(!w.document().isModified());
-        saved = projectJson(w.document(), ViewState{321, Json(), Json()}, path);
+        saved = projectJson(w.document(), ViewState{321, Json(), Json(), QString()}, path);
         constraints = w.document().skill()->constraints;
     }
     MainWindow w;
@@ -819,7 +819,7 @@ void TestDocument::projectRoundTripsThroughSaveAndOpen()
     QCOMPARE(w.document().currentRow(), size_t(321));
     QCOMPARE(w.document().takes().size(), size_t(1));
     QCOMPARE(w.document().fixedFrame(), QStringLiteral("Cup"));
-    Json reopened = projectJson(w.document(), ViewState{321, Json(), Json()}, path);
+    Json reopened = projectJson(w.document(), ViewState{321, Json(), Json(), QString()}, path);
     QVERIFY2(sameJson(reopened, saved), "the reopened project differs from the saved one");
     const auto& c = w.document().skill()->constraints;
     QCOMPARE(c.size(), constraints.size());
