@@ -65,6 +65,11 @@ if(NSS_BUILD_EDITOR)
   endfunction()
   nss_gui_test(test_gui_document gui/test_document.cpp)
   nss_gui_test(test_gui_handles gui/test_handles.cpp)
+  # No GL for the widget and document suites, also under Xvfb: with a display, Qt's offscreen platform
+  # makes GLX contexts that OSG cannot draw in (a crash compiling its text shaders when a test shows the
+  # window). An empty DISPLAY keeps them off X, as the sanitizer pass does with env -u DISPLAY.
+  set(NSS_NO_GL_ENV "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1;DISPLAY=")
+  set_tests_properties(test_gui_document test_gui_handles PROPERTIES ENVIRONMENT "${NSS_NO_GL_ENV}")
   # Saves a project over and over until test_gui_document kills it (atomic saves under SIGKILL).
   add_executable(save_until_killed gui/save_until_killed.cpp)
   target_link_libraries(save_until_killed PRIVATE nss_gui)
@@ -92,7 +97,7 @@ if(NSS_BUILD_EDITOR)
   target_include_directories(monkey_editor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   nss_warnings(monkey_editor)
   add_test(NAME test_gui_monkey COMMAND monkey_editor --seed 7 --actions 150)
-  set_tests_properties(test_gui_monkey PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 900)
+  set_tests_properties(test_gui_monkey PROPERTIES ENVIRONMENT "${NSS_NO_GL_ENV}" TIMEOUT 900)
   add_custom_target(monkey_long
     COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen $<TARGET_FILE:monkey_editor> --seed 11 --actions 10000
     DEPENDS monkey_editor USES_TERMINAL
