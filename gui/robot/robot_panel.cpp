@@ -23,6 +23,9 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace nss::gui {
 namespace {
 
@@ -182,10 +185,13 @@ void RobotPanel::refreshTool()
         if (std::find(tips.begin(), tips.end(), p.tip) == tips.end()) tips.insert(tips.begin(), p.tip);
         for (const auto& t : tips) mTip->addItem(QString::fromStdString(t));
         mTip->setCurrentText(QString::fromStdString(p.tip));
-        const Vec3 ypr = p.tcp.R.eulerAngles(2, 1, 0);  // R = Rz(yaw) Ry(pitch) Rx(roll), as URDF's rpy
+        // R = Rz(yaw) Ry(pitch) Rx(roll), as URDF's rpy, each in (-180°, 180°] (Eigen's eulerAngles would
+        // put the first in [0°, 180°] and show a turn of -90° about z as 90°, 180°, 180°).
+        const Eigen::Matrix3d& R = p.tcp.R;
+        const double rpy[3] = {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
         for (int k = 0; k < 3; ++k) {
             mOffset[k]->setValue(p.tcp.t[k] * 1000);
-            mTurn[k]->setValue(ypr[2 - k] * 180 / M_PI);
+            mTurn[k]->setValue(rpy[k] * 180 / M_PI);
         }
     }
     mTip->setEnabled(editable);

@@ -1265,9 +1265,15 @@ void TestDocument::theToolIsSetInThePanelAndSavedWithTheProject()
     QVERIFY((p.tcp.R - tcp.R).norm() < 1e-9);
     auto* offsetZ = w.robotPanel()->findChildren<QDoubleSpinBox*>().at(2);
     QCOMPARE(offsetZ->value(), 120.0);
+    QCOMPARE(w.robotPanel()->findChildren<QDoubleSpinBox*>().at(5)->value(), 90.0);  // the yaw typed, not an equivalent
+    // A turn of -90° about z reads back as yaw -90°, not as 90°, 180°, 180°.
+    QVERIFY(w.robotPanel()->setTool(p.tip, Pose{rotAxis(Vec3::UnitZ(), -M_PI / 2), tcp.t}));
+    QCOMPARE(w.robotPanel()->findChildren<QDoubleSpinBox*>().at(5)->value(), -90.0);
+    QCOMPARE(w.robotPanel()->findChildren<QDoubleSpinBox*>().at(3)->value(), 0.0);
     // A link the robot does not have is refused with why, and the tool stays.
+    const Pose kept = w.robotPreview().preset().tcp;
     QVERIFY(!w.robotPanel()->setTool("no_such_link", Pose{}));
-    QVERIFY((w.robotPreview().preset().tcp.t - tcp.t).norm() < 1e-9);
+    QVERIFY((w.robotPreview().preset().tcp.t - kept.t).norm() < 1e-9);
 }
 
 void TestDocument::theTeaTaskPlaysStepByStep_data()
