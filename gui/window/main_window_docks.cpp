@@ -116,7 +116,7 @@ void MainWindow::buildDocks()
     mDemosDock = dock(mDemosPanel, tr("Demonstrations"), QStringLiteral("DemonstrationsDock"), Qt::LeftDockWidgetArea);
     tabifyDockWidget(takesDock, mDemosDock);
     takesDock->raise();
-    QDockWidget* fitDock = dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
+    dock(mFitPanel, tr("Fit"), QStringLiteral("FitDock"), Qt::RightDockWidgetArea);
     QDockWidget* constraintsDock =
         dock(mConstraintPanel, tr("Constraints"), QStringLiteral("ConstraintsDock"), Qt::RightDockWidgetArea);
     QDockWidget* robotDock = dock(mRobotPanel, tr("Robot"), QStringLiteral("RobotDock"), Qt::RightDockWidgetArea);
