@@ -60,7 +60,6 @@ inline QStringList cutTexts(QWidget* root)
         for (int i = 0; i < t->count(); ++i) {
             const int needs = t->fontMetrics().horizontalAdvance(QString(t->tabText(i)).remove(QLatin1Char('&'))) +
                               t->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, nullptr, t);
-            if (qEnvironmentVariableIsSet("NSS_CUT_DEBUG")) qInfo("tab '%s' %d of %d", qPrintable(t->tabText(i)), t->tabRect(i).width(), needs);
             // A tab's tooltip is its title (QMainWindow sets it): a cut tab title counts all the same.
             if (t->tabRect(i).width() < needs) say(t, t->tabText(i), t->tabRect(i).width(), needs);
         }
@@ -95,8 +94,7 @@ inline QStringList cutTexts(QWidget* root)
                     if (!rect.isValid() || !area.intersects(rect)) continue;
                     const QString text = i.data(Qt::DisplayRole).toString();
                     if (text.isEmpty() || !i.data(Qt::ToolTipRole).toString().isEmpty()) continue;
-                    const int indent = c == 0 && qobject_cast<QTreeView*>(v) ? 0 : 0;
-                    const int needs = v->fontMetrics().horizontalAdvance(text) + 8 + indent;
+                    const int needs = v->fontMetrics().horizontalAdvance(text) + 8;
                     // A cell is cut where its column ends before its text does (the last column may scroll).
                     const int visible = std::min(rect.right(), area.right()) - rect.left();
                     if (visible < needs - 1 && rect.width() < needs - 1) say(v, text, rect.width(), needs);
@@ -104,8 +102,7 @@ inline QStringList cutTexts(QWidget* root)
                 }
         };
         visit(QModelIndex());
-        if (auto* table = qobject_cast<QAbstractItemView*>(v))
-            if (auto* header = table->findChild<QHeaderView*>(); header && header->isVisible() && header->orientation() == Qt::Horizontal)
+        if (auto* header = v->findChild<QHeaderView*>(); header && header->isVisible() && header->orientation() == Qt::Horizontal)
                 for (int c = 0; c < header->count(); ++c) {
                     const QString text = m->headerData(c, Qt::Horizontal).toString();
                     const int needs = header->fontMetrics().horizontalAdvance(text) + 16;
