@@ -11,6 +11,8 @@ add_library(nss_commands STATIC
   commands/mesh_fit_command.cpp
   commands/retarget_command.cpp
   commands/solve_command.cpp
+  commands/reach_command.cpp
+  commands/robot_args.cpp
   commands/sequence_command.cpp
   commands/info_command.cpp
   commands/export_command.cpp

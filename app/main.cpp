@@ -16,7 +16,7 @@
 
 namespace {
 
-const char* const kCommands[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve", "sequence", "render", "info", "export"};
+const char* const kCommands[] = {"fit", "sample", "distance", "synth", "mesh-fit", "retarget", "solve", "reach", "sequence", "render", "info", "export"};
 
 // The editor opens when no command is named: no arguments, or only existing files (a take, a
 // project...), and only where there is a display; otherwise the arguments are a command line (and a
@@ -56,7 +56,7 @@ int main(int argc, char** argv)
     app.footer(NSS_WITH_EDITOR ? "Without a command (or with files to open), nullspace-studio starts the editor."
                                : "This build has no editor (-DNSS_BUILD_EDITOR=OFF): every command but render.");
     Action actions[] = {addFitCommand(app), addSampleCommand(app), addDistanceCommand(app), addSynthCommand(app),
-                        addMeshFitCommand(app), addRetargetCommand(app), addSolveCommand(app),
+                        addMeshFitCommand(app), addRetargetCommand(app), addSolveCommand(app), addReachCommand(app),
                         addSequenceCommand(app), addRenderCommand(app, argc, argv), addInfoCommand(app),
                         addExportCommand(app)};
     try {

@@ -14,6 +14,7 @@ add_library(nss_solver
   src/skills/priority_solver.cpp
   src/skills/robot_setup.cpp
   src/skills/skill_solver.cpp
+  src/skills/reach_map.cpp
   src/skills/task_sequence.cpp
   src/export/skill_export.cpp
   src/export/skill_export_regions.cpp

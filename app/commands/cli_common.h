@@ -23,6 +23,7 @@ Action addSolveCommand(CLI::App& app);
 Action addSequenceCommand(CLI::App& app);
 Action addInfoCommand(CLI::App& app);
 Action addExportCommand(CLI::App& app);
+Action addReachCommand(CLI::App& app);
 
 // Parses n comma-separated numbers (locale-independent); throws std::invalid_argument naming `what`.
 std::vector<double> parseNumbers(const std::string& text, size_t n, const std::string& what);
@@ -31,6 +32,8 @@ Pose parsePose(const std::string& text, const std::string& what);  // x,y,z,qx,q
 void emit(const std::string& output, const std::string& text);
 // One SOLUTIONS.csv row: joint values, then the reached pose x,y,z,qx,qy,qz,qw.
 std::string formatSolutionRow(const Eigen::VectorXd& q, const Pose& reached);
+// One POSES.csv row x,y,z,qx,qy,qz,qw (qw >= 0), with its line end.
+std::string formatPoseRow(const Pose& p);
 // Shortest round-trip text of a double.
 std::string formatNumber(double v);
 

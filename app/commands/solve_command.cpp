@@ -1,6 +1,7 @@
 // `nullspace-studio solve`: poses from a skill's nullspace, placed in the scene, solved for a robot;
 // only solutions within joint limits, collision-free and in the nullspace are written.
 #include "cli_common.h"
+#include "robot_args.h"
 
 #include "nullspace_studio/collision/collision.h"
 #include "nullspace_studio/error.h"
@@ -29,8 +30,8 @@ namespace {
 
 struct SolveArgs
 {
-    std::string skill, robot, srdf, base, tip, tcp, fixedPose, scene, output;
-    std::vector<std::string> packagePaths;
+    RobotArgs robot;
+    std::string skill, output;
     long count = 10;
     unsigned long long seed = 1;
     int attempts = 30, searches = 1;
@@ -43,25 +44,15 @@ int runSolve(const SolveArgs& a)
     Skill skill = readSkillFile(a.skill);
     const std::unique_ptr<NullspaceModel> rebuilt = a.fromConstraints ? skill.nullspaceFromConstraints() : nullptr;
     const NullspaceModel& nullspace = rebuilt ? *rebuilt : *skill.nullspace;
-    RobotSetupOptions ro;
-    ro.urdf = a.robot;
-    ro.srdf = a.srdf;
-    ro.base = a.base;
-    ro.tip = a.tip;
-    ro.packagePaths = a.packagePaths;
-    ro.tcp = a.tcp.empty() ? Pose{} : parsePose(a.tcp, "--tcp");
-    const Pose fixedPose = parsePose(a.fixedPose, "--fixed-pose");
-    if (!a.scene.empty()) ro.scene = readScene(a.scene);
-    const RobotSetup robot(ro);
-    for (const auto& w : robot.warnings()) std::cerr << w << "\n";
-    if (robot.srdfFound()) std::cerr << a.robot << ": using the SRDF " << *robot.srdfFound() << "\n";
+    const Pose fixedPose = fixedPoseOf(a.robot);
+    const std::unique_ptr<RobotSetup> robot = loadRobot(a.robot);
 
     SkillSolveOptions so;
     so.attempts = a.attempts;
     so.searches = a.searches;
-    const SkillSolveRun run = solveSkillPoses(robot.chain(), robot.world(), nullspace, fixedPose, a.count, a.seed, so);
+    const SkillSolveRun run = solveSkillPoses(robot->chain(), robot->world(), nullspace, fixedPose, a.count, a.seed, so);
     std::string out;
-    for (const auto& n : robot.chain().variableNames()) out += n + ",";
+    for (const auto& n : robot->chain().variableNames()) out += n + ",";
     out += "x,y,z,qx,qy,qz,qw\n";
     for (const auto& s : run.solutions) out += formatSolutionRow(s.q, s.reached);
     const long solved = long(run.solutions.size()), bySearch = run.bySearch;
@@ -81,15 +72,7 @@ Action addSolveCommand(CLI::App& app)
     auto a = std::make_shared<SolveArgs>();
     auto* c = app.add_subcommand("solve", "Solve a skill's poses for a robot (joint limits, collisions, nullspace)");
     c->add_option("skill", a->skill, "SKILL.json")->required()->check(CLI::ExistingFile);
-    c->add_option("--robot", a->robot, "Robot description (URDF)")->required()->check(CLI::ExistingFile);
-    c->add_option("--package-path", a->packagePaths, "Where package://NAME/... mesh URIs resolve (DIR/NAME/...)");
-    c->add_option("--srdf", a->srdf, "MoveIt's SRDF: its disable_collisions pairs are not checked (default: the package's own, if found)")
-        ->check(CLI::ExistingFile);
-    c->add_option("--base", a->base, "Base link of the chain")->required();
-    c->add_option("--tip", a->tip, "Tip link of the chain")->required();
-    c->add_option("--tcp", a->tcp, "x,y,z,qx,qy,qz,qw: the constrained frame in the tip link (default identity)");
-    c->add_option("--fixed-pose", a->fixedPose, "x,y,z,qx,qy,qz,qw: the fixed frame in the base link")->required();
-    c->add_option("--scene", a->scene, "SCENE.json: obstacles in the base link frame")->check(CLI::ExistingFile);
+    addRobotOptions(c, a->robot);
     c->add_option("--count", a->count, "Number of solutions wanted (default 10)");
     c->add_option("--seed", a->seed, "Random seed");
     c->add_option("--attempts", a->attempts, "Sampled poses tried per solution before the search (default 30)");

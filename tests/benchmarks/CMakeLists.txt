@@ -37,3 +37,10 @@ if(TARGET nss_gui)
   target_compile_definitions(bench_edit PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
   nss_warnings(bench_edit)
 endif()
+
+# The reach map (issue 27): poses judged per second on the UR5 and the real iCub (its URDF passed in),
+# beside the solve path one by one, graded by an oracle that is not the solver (reach_oracle.h, NLopt's BOBYQA).
+add_executable(bench_reach bench_reach.cpp)
+target_link_libraries(bench_reach PRIVATE nss_solver NLopt::nlopt)
+target_compile_definitions(bench_reach PRIVATE NSS_ROBOTS="${PROJECT_SOURCE_DIR}/robots" NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
+nss_warnings(bench_reach)

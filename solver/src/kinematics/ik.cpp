@@ -35,7 +35,8 @@ IkResult solveTowards(const KinematicChain& chain, const Target& targetOf, const
     using Clock = std::chrono::steady_clock;
     const auto deadline = Clock::now() + std::chrono::duration<double, std::milli>(detail::budgetMs(o.timeoutMs));
     const int n = chain.dof();
-    const Eigen::VectorXd lo = chain.lower(), hi = chain.upper();
+    const Eigen::VectorXd lo = o.withinLimits ? chain.lower() : Eigen::VectorXd::Constant(n, -HUGE_VAL);
+    const Eigen::VectorXd hi = o.withinLimits ? chain.upper() : Eigen::VectorXd::Constant(n, HUGE_VAL);
     std::mt19937_64 rng(o.seed);
     IkResult r;
     r.q = seed;
@@ -47,7 +48,8 @@ IkResult solveTowards(const KinematicChain& chain, const Target& targetOf, const
     Vec6 e = errorAt(r.q);
     double err = e.cwiseAbs().maxCoeff(), best = err;
     Eigen::VectorXd bestQ = r.q;
-    int sinceStart = 0;
+    int sinceStart = 0, starts = 1;
+    double errBefore = err;  // the error 6 iterations ago, for the stall test
     while (err > o.tolerance) {
         if (++r.iterations % 4 == 0 && Clock::now() > deadline) break;
         auto J = jacobian(chain, r.q);
@@ -84,14 +86,22 @@ IkResult solveTowards(const KinematicChain& chain, const Target& targetOf, const
         err = e.cwiseAbs().maxCoeff();
         if (err < best) { best = err; bestQ = r.q; }
         if (err <= o.tolerance) break;
-        if (!improved || ++sinceStart >= o.iterationsPerStart) {
+        ++sinceStart;
+        bool stalled = false;
+        if (o.stall > 0 && sinceStart % 6 == 0) {
+            stalled = err > (1 - o.stall) * errBefore;
+            errBefore = err;
+        }
+        if (!improved || stalled || sinceStart >= o.iterationsPerStart) {
             // Stalled (a joint limit, a singularity, a local minimum): start again somewhere else.
+            if (o.starts > 0 && starts >= o.starts) break;
+            ++starts;
             for (int i = 0; i < n; ++i) {
                 const double a = std::isfinite(lo[i]) ? lo[i] : -M_PI, b = std::isfinite(hi[i]) ? hi[i] : M_PI;
                 r.q[i] = std::uniform_real_distribution<double>(a, b)(rng);
             }
             e = errorAt(r.q);
-            err = e.cwiseAbs().maxCoeff();
+            err = errBefore = e.cwiseAbs().maxCoeff();
             sinceStart = 0;
             ++r.restarts;
         }

@@ -13,6 +13,13 @@ struct IkOptions
     double timeoutMs = 5;
     int iterationsPerStart = 60;
     uint64_t seed = 1;         // restarts draw random joint values within the limits
+    // The reach map's bounds, off by default: at most `starts` starts (the seed, then random restarts;
+    // 0: as many as the time allows); a start given up as stalled when its error falls by less than
+    // `stall` (a share, e.g. 0.02) over 6 iterations (0: only when no step lowers it); and the joint
+    // limits set aside (withinLimits false: whether the kinematics alone can reach a pose).
+    int starts = 0;
+    double stall = 0;
+    bool withinLimits = true;
 };
 
 struct IkResult
