@@ -1,7 +1,7 @@
 # The Python module nullspace_studio (pybind11, NumPy arrays in and out): a package folder in the build tree,
 # build/python/nullspace_studio (importable with PYTHONPATH=build/python), installed where Debian's python3
 # looks (lib/python3/dist-packages) by the python component (python3-nullspace-studio).
-pybind11_add_module(nss_python MODULE NO_EXTRAS src/module.cpp src/conversions.cpp src/skill_bindings.cpp)
+pybind11_add_module(nss_python MODULE NO_EXTRAS src/module.cpp src/conversions.cpp src/skill_bindings.cpp src/reach_bindings.cpp)
 target_link_libraries(nss_python PRIVATE nss_model nss_solver)
 target_compile_definitions(nss_python PRIVATE NSS_VERSION="${PROJECT_VERSION}")
 nss_warnings(nss_python)

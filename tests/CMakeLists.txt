@@ -20,6 +20,8 @@ nss_test(test_robot_files solver/test_robot_files.cpp)
 target_link_libraries(test_robot_files PRIVATE nss_solver)
 nss_test(test_priority solver/test_priority.cpp)
 target_link_libraries(test_priority PRIVATE nss_solver)
+nss_test(test_reach solver/test_reach.cpp)
+target_link_libraries(test_reach PRIVATE nss_solver)
 nss_test(test_skill_export solver/test_skill_export.cpp)
 target_link_libraries(test_skill_export PRIVATE nss_solver)
 # The URDF attached to a robot, as a serial IK uses it: Orocos KDL's IK on a chain urdfdom reads (KDL is a

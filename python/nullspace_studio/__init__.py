@@ -10,6 +10,6 @@ means (see `nullspace-studio --help`).
     skill.distance(poses)                      # (100, 2): metres, radians
     skill.save("grasp.skill.json")
 """
-from ._core import (InputError, JobError, Skill, Solutions, Take, __version__, fit, read_take, solve)
+from ._core import (InputError, JobError, Reach, Skill, Solutions, Take, __version__, fit, read_take, solve)
 
-__all__ = ["InputError", "JobError", "Skill", "Solutions", "Take", "fit", "read_take", "solve", "__version__"]
+__all__ = ["InputError", "JobError", "Reach", "Skill", "Solutions", "Take", "fit", "read_take", "solve", "__version__"]

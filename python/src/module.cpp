@@ -1,6 +1,7 @@
 // The module nullspace_studio._core: takes, fitting and robot solving (INTERFACES.md, Python), over the same
 // library calls as the commands, so that the same inputs and seed give the same results.
 #include "conversions.h"
+#include "reach_bindings.h"
 #include "skill_bindings.h"
 
 #include "nullspace_studio/collision/collision.h"
@@ -233,18 +234,8 @@ Solutions solve(const Skill& skill, const std::filesystem::path& robot, const st
     if (count <= 0) throw py::value_error("count must be positive");
     if (attempts <= 0) throw py::value_error("attempts must be positive");
     if (search < 0) throw py::value_error("search must not be negative");
-    requireFile(robot);
-    if (!srdf.empty()) requireFile(srdf);
-    if (!scene.empty()) requireFile(scene);
-    RobotSetupOptions o;
-    o.urdf = robot.string();
-    o.srdf = srdf;
-    o.base = base;
-    o.tip = tip;
-    o.packagePaths = packagePaths;
-    if (!tcp.is_none()) o.tcp = poseFromSequence(tcp, "tcp");
+    const RobotSetupOptions o = robotSetupOptions(robot, base, tip, tcp, packagePaths, srdf, scene);
     const Pose fixed = poseFromSequence(fixedPose, "fixed_pose");
-    if (!scene.empty()) o.scene = readScene(scene);
     Solutions r;
     std::unique_ptr<RobotSetup> setup;
     SkillSolveRun run;
@@ -282,6 +273,7 @@ PYBIND11_MODULE(_core, m)
     registerExceptions(m);
     bindTake(m);
     bindSkill(m);
+    bindReach(m);
     m.def("fit", &fit, py::arg("takes"), py::arg("fixed"), py::arg("constrained"), py::arg("objects") = "",
           py::arg("frames") = py::none(), py::arg("min_hold") = nss::SegmentOptions{}.minHoldS, py::arg("max_error") = py::none(),
           py::arg("min_inliers") = 0.8, py::arg("models") = std::vector<std::string>{}, py::arg("z_up") = false,

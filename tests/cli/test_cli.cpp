@@ -815,6 +815,94 @@ TEST_F(Cli, SolveTheGraspForTheUr5)
     EXPECT_NE(far.err.find("out of reach"), std::string::npos) << far.err;
 }
 
+TEST_F(Cli, ReachTheGraspForTheUr5)
+{
+    const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";
+    const std::string urdf = std::string(NSS_ROBOTS) + "/ur5/ur5.urdf";
+    ASSERT_EQ(run("fit " + std::string(NSS_DEMOS) + "/grasp.csv --fixed Cup --constrained Hand --objects " + lib + " -o " + path("g.json")).status, 0);
+    std::ofstream(path("scene.json")) << R"({"objects": [{"name": "table", "pose": [-0.55, -0.1, 0, 0, 0, 0, 1], "box": [0.6, 0.8, 0.04]}]})";
+    const std::string robot = " --robot " + urdf + " --base base --tip tool0 --scene " + path("scene.json");
+    const std::string cup = " --fixed-pose -0.45,-0.1,0.07,0.7071068,0,0,0.7071068";
+    Outcome r = run("reach " + path("g.json") + robot + cup + " --count 300 --seed 3 -o " + path("reach.csv"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    int reachable = -1, of = -1;
+    double percent = -1, seconds = -1;
+    ASSERT_EQ(std::sscanf(r.out.c_str(), "reachable %d of %d (%lf%%) in %lf s", &reachable, &of, &percent, &seconds), 4) << r.out;
+    EXPECT_EQ(of, 300);
+    EXPECT_GT(reachable, 150);
+    EXPECT_NEAR(percent, 100.0 * reachable / 300, 0.05);
+    // Each row: the pose, reachable, why not, the joints where reached (their FK at the pose).
+    nss::RobotModel model = nss::loadUrdf(urdf);
+    nss::KinematicChain chain = nss::makeChain(model, "base", "tool0");
+    const nss::Pose fixed = nss::Pose::fromQuat(nss::Quat(0.7071068, 0.7071068, 0, 0), nss::Vec3(-0.45, -0.1, 0.07));
+    std::istringstream in(slurp(path("reach.csv")));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "x,y,z,qx,qy,qz,qw,reachable,why,shoulder_pan_joint,shoulder_lift_joint,elbow_joint,wrist_1_joint,wrist_2_joint,"
+                    "wrist_3_joint");
+    int rows = 0, yes = 0;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+        if (line.back() == ',') cells.push_back("");
+        ASSERT_EQ(cells.size(), 15u) << line;
+        ++rows;
+        const nss::Pose pose = nss::Pose::fromQuat(nss::Quat(std::stod(cells[6]), std::stod(cells[3]), std::stod(cells[4]), std::stod(cells[5])),
+                                                   nss::Vec3(std::stod(cells[0]), std::stod(cells[1]), std::stod(cells[2])));
+        if (cells[7] == "1") {
+            ++yes;
+            EXPECT_EQ(cells[8], "");
+            Eigen::VectorXd q(6);
+            for (int k = 0; k < 6; ++k) q[k] = std::stod(cells[size_t(9 + k)]);
+            const nss::Pose at = fixed.inverse() * nss::forwardKinematics(chain, q);
+            EXPECT_LT((at.t - pose.t).norm(), 1e-4) << line;
+        } else {
+            EXPECT_EQ(cells[7], "0");
+            EXPECT_FALSE(cells[8].empty()) << line;
+            for (int k = 9; k < 15; ++k) EXPECT_EQ(cells[size_t(k)], "") << line;
+        }
+    }
+    EXPECT_EQ(rows, 300);
+    EXPECT_EQ(yes, reachable);
+    // --json: the same counts, and why the others failed, counted.
+    Outcome j = run("reach " + path("g.json") + robot + cup + " --count 300 --seed 3 --json --threads 1");
+    ASSERT_EQ(j.status, 0) << j.err;
+    const nss::Json out = nss::Json::parse(j.out);
+    EXPECT_EQ(out["reachable"].get<int>(), reachable);
+    EXPECT_EQ(out["count"].get<int>(), 300);
+    EXPECT_NEAR(out["share"].get<double>(), percent, 1e-9);
+    EXPECT_GE(out["seconds"].get<double>(), 0);
+    long failed = 0;
+    for (const auto& [why, n] : out["why"].items()) failed += n.get<long>();
+    EXPECT_EQ(failed, 300 - reachable);
+    // A wall between the robot and the cup: every pose collides with it.
+    std::ofstream(path("wall.json")) << R"({"objects": [{"name": "wall", "pose": [-0.3, 0, 0.5, 0, 0, 0, 1], "box": [0.02, 3, 3]}]})";
+    Outcome w = run("reach " + path("g.json") + " --robot " + urdf + " --base base --tip tool0 --scene " + path("wall.json") + cup +
+                    " --count 200 --json");
+    ASSERT_EQ(w.status, 0) << w.err;
+    const nss::Json walled = nss::Json::parse(w.out);
+    EXPECT_LT(walled["reachable"].get<int>(), 5);
+    EXPECT_NE(walled["why"].dump().find("wall"), std::string::npos) << w.out;
+    // --place: from a cup 1.3 m away, the search over the table finds a placement the arm reaches.
+    Outcome p = run("reach " + path("g.json") + robot + " --fixed-pose -1.3,-0.1,0.07,0.7071068,0,0,0.7071068 --count 200 --place -0.8,-0.4,-0.3,0.2");
+    ASSERT_EQ(p.status, 0) << p.err;
+    EXPECT_NE(p.out.find("reachable 0 of 200 (0.0%)"), std::string::npos) << p.out;
+    const size_t at = p.out.find("best placement ");
+    ASSERT_NE(at, std::string::npos) << p.out;
+    double x = 0, y = 0, z = 0, best = 0;
+    ASSERT_EQ(std::sscanf(p.out.c_str() + at, "best placement %lf,%lf,%lf,%*f,%*f,%*f,%*f: %lf%%", &x, &y, &z, &best), 4) << p.out;
+    EXPECT_TRUE(x >= -0.8 && x <= -0.3 && y >= -0.4 && y <= 0.2) << p.out;
+    EXPECT_NEAR(z, 0.07, 1e-9);
+    EXPECT_GT(best, 50);
+    // Bad arguments: one line naming the option.
+    for (const char* bad : {" --place 1,2,3", " --place 0,0,-1,1", " --count 0"}) {
+        Outcome b = run("reach " + path("g.json") + robot + cup + bad);
+        EXPECT_EQ(b.status, 2) << bad;
+        EXPECT_NE(b.err.find(std::string(bad).substr(1, 7)), std::string::npos) << b.err;
+    }
+}
+
 TEST_F(Cli, SequenceOfSkillsOnTheUr5)
 {
     const std::string lib = std::string(NSS_DEMOS) + "/../objects/objects.json";

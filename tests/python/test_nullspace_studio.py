@@ -117,6 +117,39 @@ def test_solve_gives_the_commands_solutions_for_the_same_seed(grasp, tmp_path):
     assert np.all(skill.distance(mine.reached) < 1e-4)
 
 
+def test_reach_gives_the_commands_verdicts_for_the_same_seed(grasp, tmp_path):
+    skill = nss.Skill.load(grasp)
+    ur5 = os.path.join(ROBOTS, "ur5", "ur5.urdf")
+    scene = tmp_path / "wall.json"
+    # A wall beside the cup: some poses collide with it.
+    scene.write_text('{"objects": [{"name": "wall", "pose": [0.3, 0.09, 0.15, 0, 0, 0, 1], "box": [0.6, 0.02, 0.4]}]}')
+    mine = skill.reach(ur5, "base_link", "tool0", CUP_POSE, count=200, seed=4, scene=str(scene), threads=1)
+    cli("reach", grasp, "--robot", ur5, "--base", "base_link", "--tip", "tool0", "--fixed-pose", ",".join(map(str, CUP_POSE)),
+        "--count", 200, "--seed", 4, "--scene", scene, "-o", tmp_path / "reach.csv")
+    lines = (tmp_path / "reach.csv").read_text().splitlines()
+    assert lines[0].startswith("x,y,z,qx,qy,qz,qw,reachable,why,shoulder_pan_joint,")
+    rows = [line.split(",") for line in lines[1:]]
+    assert len(mine) == len(rows) == mine.count == 200
+    assert np.allclose(mine.poses, skill.sample(200, 4), atol=1e-15)  # sample's draw
+    assert np.allclose(mine.poses, np.array([[float(v) for v in r[:7]] for r in rows]), atol=1e-12)
+    assert list(mine.reachable) == [r[7] == "1" for r in rows]
+    assert mine.why == [r[8] for r in rows]
+    assert 0 < mine.reached < 200 and mine.reached == int(mine.reachable.sum())
+    assert mine.share == pytest.approx(100 * mine.reached / 200, abs=0.05)
+    assert any("wall" in why for why in mine.reasons)
+    assert sum(mine.reasons.values()) == 200 - mine.reached
+    assert set(mine.verdict) <= {"reached", "out of reach", "joint limits", "collision"}
+    assert np.isnan(mine.joints[~mine.reachable]).all() and not np.isnan(mine.joints[mine.reachable]).any()
+    assert mine.best_placement is None and mine.best_share is None
+    with pytest.raises(ValueError, match="place must be"):
+        skill.reach(ur5, "base_link", "tool0", CUP_POSE, count=10, place=(0, 0, -1, 1))
+    with pytest.raises(ValueError, match="count must be positive"):
+        skill.reach(ur5, "base_link", "tool0", CUP_POSE, count=0)
+    placed = skill.reach(ur5, "base_link", "tool0", [-1.3, -0.1, 0.07, 0.7071068, 0, 0, 0.7071068], count=100, place=(-0.8, -0.4, -0.3, 0.2))
+    assert placed.reached == 0 and placed.best_share > 50
+    assert -0.8 <= placed.best_placement[0] <= -0.3 and -0.4 <= placed.best_placement[1] <= 0.2
+
+
 def test_the_exports_are_the_commands(grasp, tmp_path):
     skill = nss.Skill.load(grasp)
     for fmt, mine in (("urdf", skill.export_urdf()), ("tsr", skill.export_tsr()), ("moveit", skill.export_moveit())):
