@@ -6,6 +6,7 @@
 #include "robot/robot_panel.h"
 #include "robot/robot_presets.h"
 #include "robot/robot_preview.h"
+#include "viewport/reach_legend.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
 #include "window/editor_app.h"
@@ -16,6 +17,7 @@
 
 #include <QApplication>
 #include <QBuffer>
+#include <QPainter>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -33,6 +35,7 @@ namespace {
 struct RenderArgs
 {
     std::string input, objects, robot, base, tip, tcp, fixedPose, output, size = "1280x800";
+    bool reach = false;
     std::vector<std::string> packagePaths;
     long frame = -1;
 };
@@ -137,6 +140,7 @@ int runRender(const RenderArgs& a, int argc, char** argv)
         w.sceneBuilder().setFixedFrameStandIn(Pose{});
     }
     w.sceneBuilder().rebuildFrame(w.document());
+    w.setReachShown(a.reach);  // for this picture only: the operator's View menu choice stays
     if (preview.hasRobot()) {
         auto skill = w.document().skill();
         auto at = w.sceneBuilder().fixedFrameWorld();
@@ -160,11 +164,28 @@ int runRender(const RenderArgs& a, int argc, char** argv)
         w.sceneBuilder().rebuildRobot();
         for (const auto& warning : w.sceneBuilder().robotDrawing().warnings())
             if (warning.find("not found") == std::string::npos) std::cerr << a.robot << ": warning: " << warning << "\n";
+        if (a.reach) {
+            if (!(skill && skill->nullspace && at)) {
+                std::cerr << "nullspace-studio render: --reach needs a skill whose fixed frame is placed\n";
+                return BadUsage;
+            }
+            if (!waitFor([&] { return w.reachMapper().isFinished() && w.sceneBuilder().reachMap() == w.reachMapper().map().get(); }, 120000))
+                return JobFailed;
+            const ReachMap& map = *w.reachMapper().map();
+            std::cerr << "reach map: reachable " << map.reached() << " of " << map.points.size() << "\n";
+        }
     }
     frameView(w);
     w.sceneView()->update();
     waitFor([] { return false; }, 200);  // a few paints
-    const QImage shot = w.sceneView()->grabFramebuffer();
+    QImage shot = w.sceneView()->grabFramebuffer();
+    if (a.reach && w.reachLegend() && !shot.isNull()) {  // the legend, a widget over the view, drawn into the picture
+        QPainter painter(&shot);
+        const QWidget* legend = w.reachLegend();
+        const double scale = double(shot.width()) / std::max(1, w.sceneView()->width());
+        painter.scale(scale, scale);
+        w.reachLegend()->render(&painter, legend->pos());
+    }
     QByteArray png;
     QBuffer buffer(&png);
     buffer.open(QIODevice::WriteOnly);
@@ -191,6 +212,7 @@ Action addRenderCommand(CLI::App& app, int argc, char** argv)
     c->add_option("--tip", a->tip, "Tip link of the chain")->needs(robot);
     c->add_option("--tcp", a->tcp, "x,y,z,qx,qy,qz,qw: the constrained frame in the tip link")->needs(robot);
     c->add_option("--fixed-pose", a->fixedPose, "x,y,z,qx,qy,qz,qw: the fixed frame in the base link")->needs(robot);
+    c->add_flag("--reach", a->reach, "Colour the nullspace by what the robot reaches (the editor's reach map, with its legend)")->needs(robot);
     c->add_option("--frame", a->frame, "The take's frame (its Frame column) to draw");
     c->add_option("--size", a->size, "WxH in pixels (default 1280x800)");
     c->add_option("-o,--output", a->output, "SHOT.png")->required();

@@ -34,6 +34,8 @@ add_library(nss_gui STATIC
   undo/document_commands.cpp
   viewport/scene_view.cpp
   viewport/manifold_mesh.cpp
+  viewport/reach_colours.cpp
+  viewport/reach_legend.cpp
   viewport/scene_builder.cpp
   viewport/osg_shapes.cpp
   viewport/robot_drawing.cpp
@@ -48,6 +50,7 @@ add_library(nss_gui STATIC
   panels/demonstrations_panel.cpp
   robot/robot_presets.cpp
   robot/robot_preview.cpp
+  robot/reach_mapper.cpp
   robot/robot_panel.cpp
   robot/robot_panel_state.cpp
   window/main_window.cpp
@@ -55,6 +58,7 @@ add_library(nss_gui STATIC
   window/main_window_files.cpp
   window/main_window_menus.cpp
   window/main_window_skill.cpp
+  window/main_window_reach.cpp
   window/view_drag.cpp
   window/wheel_guard.cpp
   window/editor_app.cpp

@@ -3,6 +3,11 @@
 #include "document/project_document.h"
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
+#include "viewport/reach_legend.h"
+#include "panels/locale_text.h"
+
+#include "nullspace_studio/skills/reach_map.h"
+#include "nullspace_studio/skills/skill_solver.h"
 
 #include "nullspace_studio/error.h"
 
@@ -87,6 +92,12 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mAddObstacle->setToolTip(tr("Put a box between the robot and the object; drag it in the 3D view and the pose "
                                 "re-solves around it inside the skill's nullspace"));
     mClearObstacles = new QPushButton(tr("Remove Obstacles"));
+    mSuggest = new QPushButton(tr("Suggest Placement"));
+    mSuggest->setToolTip(tr("Move the robot to where it reaches the most of the skill's poses around the object "
+                            "(searched over 60 × 60 cm and every heading; Undo puts it back)"));
+    mReach = new QLabel;
+    mReach->setWordWrap(true);
+    mReach->setAccessibleName(tr("Reach"));
     mSlider = new QSlider(Qt::Horizontal);
     mSlider->setEnabled(false);
     // A click on the track goes to that pose or step (not a page towards it), the arrows step by one.
@@ -149,13 +160,18 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     auto* obstacles = new QHBoxLayout;
     obstacles->addWidget(mAddObstacle);
     obstacles->addWidget(mClearObstacles);
-    layout->addWidget(mPlace);
+    auto* placing = new QHBoxLayout;
+    placing->addWidget(mPlace);
+    placing->addWidget(mSuggest);
+    layout->addWidget(mReach);
+    layout->addLayout(placing);
     layout->addLayout(obstacles);
     layout->addWidget(mTask);
     layout->addStretch(1);
 
     connect(mRobot, QOverload<int>::of(&QComboBox::activated), this, [this](int i) { chooseRobot(i); });
     connect(mPlace, &QPushButton::clicked, this, &RobotPanel::placeBeside);
+    connect(mSuggest, &QPushButton::clicked, this, &RobotPanel::placementRequested);
     connect(mSolve, &QPushButton::clicked, this, &RobotPanel::solve);
     connect(mTask, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open Task"), QString(), tr("Task sequences (*.json)"));
@@ -412,6 +428,7 @@ void RobotPanel::refresh()
     auto skill = mDoc.skill();
     const bool ready = mPreview.hasRobot() && skill && skill->nullspace && mScene.fixedFrameWorld();
     mPlace->setEnabled(mPreview.hasRobot() && mScene.fixedFrameWorld());
+    mSuggest->setEnabled(ready && !mPreview.task());
     mSolve->setEnabled(ready);
     mAddObstacle->setEnabled(mPreview.hasRobot() && mScene.fixedFrameWorld() && !mPreview.task());
     mClearObstacles->setEnabled(!mPreview.obstacles().empty());
@@ -453,5 +470,27 @@ void RobotPanel::refresh()
                          .arg(cur.solved ? (cur.bySearch ? tr("solved by the nullspace search") : tr("solved"))
                                          : tr("not solved: %1").arg(cur.reason)));
 }
+
+void RobotPanel::setReach(const ReachMap* map)
+{
+    mReach->setVisible(map != nullptr);
+    if (!map) return mReach->clear();
+    QStringList why;
+    for (Reach r : {Reach::OutOfReach, Reach::JointLimits, Reach::Collision})
+        if (const long n = map->count(r))
+            why << tr("%1 %2").arg(ReachLegend::verdictText(r), percent(double(n) / double(std::max<size_t>(1, map->judged)), 0));
+    const QString of = map->judged < map->points.size()
+                           ? tr("%1 of %2 poses judged so far").arg(decimal(double(map->judged), 0), decimal(double(map->points.size()), 0))
+                           : tr("%1 poses").arg(decimal(double(map->points.size()), 0));
+    QString text = tr("Reach: %1 of %2").arg(percent(map->share(), 0), of);
+    if (!why.isEmpty()) text += QStringLiteral(" (") + why.join(QStringLiteral(", ")) + QStringLiteral(")");
+    // The most frequent reason the others fail, in the solver's words.
+    const std::string most = mostFrequentReason(map->why());
+    if (!most.empty()) mReach->setToolTip(tr("Most of the poses not reached: %1").arg(QString::fromStdString(most)));
+    else mReach->setToolTip(QString());
+    mReach->setText(text);
+}
+
+QString RobotPanel::reachText() const { return mReach->isVisible() || !mReach->text().isEmpty() ? mReach->text() : QString(); }
 
 } // namespace nss::gui

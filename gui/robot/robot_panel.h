@@ -18,6 +18,10 @@ class QPushButton;
 class QSlider;
 class QSpinBox;
 
+namespace nss {
+struct ReachMap;
+}
+
 namespace nss::gui {
 
 class ProjectDocument;
@@ -62,6 +66,14 @@ public:
     QString warningsText() const;
     // The robot the box shows: a preset's or a loaded URDF's label, the task's robot, or "No robot".
     QString robotShown() const;
+    // The reach map's share (null: no map): "Reach: 74% of 2,000 poses (…)" under the robot.
+    void setReach(const ReachMap* map);
+    QString reachText() const;
+    QPushButton* suggestButton() const { return mSuggest; }
+
+signals:
+    // Suggest Placement was clicked: the main window searches and moves the robot (one undo step).
+    void placementRequested();
 
 private:
     void showDrawnRobot();  // the box follows the preview: the robot drawn is the robot named
@@ -69,7 +81,8 @@ private:
     RobotPreview& mPreview;
     SceneBuilder& mScene;
     QComboBox* mRobot;
-    QPushButton *mPlace, *mSolve, *mTask, *mAddObstacle, *mClearObstacles;
+    QPushButton *mPlace, *mSolve, *mTask, *mAddObstacle, *mClearObstacles, *mSuggest;
+    QLabel* mReach;
     QSpinBox* mCount;
     QComboBox* mTip;
     QDoubleSpinBox *mOffset[3], *mTurn[3];  // the TCP: x, y, z in mm; roll, pitch, yaw in degrees

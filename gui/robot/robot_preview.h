@@ -49,6 +49,9 @@ public:
     const RobotModel* model() const { return mModel.get(); }
     std::shared_ptr<const RobotModel> sharedModel() const { return mModel; }
     const KinematicChain* chain() const { return mChain.get(); }
+    std::shared_ptr<const KinematicChain> sharedChain() const { return mChain; }
+    // The collision world of the chain and the obstacles where the base is now (replaced, never changed).
+    std::shared_ptr<const CollisionWorld> sharedWorld() const { return mWorld; }
     // What loading the robot could not do as described: meshes not found or not readable for collisions.
     const std::vector<std::string>& warnings() const { return mWarnings; }
 

@@ -67,6 +67,7 @@ ManifoldMesh tessellateManifold(const NullspaceModel& ns, const Pose& W, double 
         std::vector<double> xi = mid;
         for (int s = 0; s <= n; ++s) {
             xi[size_t(k)] = value(k, s, n);
+            out.colValues.push_back(xi[size_t(k)]);
             out.points.push_back(at(xi));
         }
         out.rows = 1;
@@ -83,6 +84,8 @@ ManifoldMesh tessellateManifold(const NullspaceModel& ns, const Pose& W, double 
         }
     out.rows = na + 1;
     out.cols = nb + 1;
+    for (int i = 0; i <= na; ++i) out.rowValues.push_back(value(a, i, na));
+    for (int j = 0; j <= nb; ++j) out.colValues.push_back(value(b, j, nb));
     return out;
 }
 

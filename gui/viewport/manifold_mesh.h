@@ -15,6 +15,9 @@ struct ManifoldMesh
     std::vector<Vec3> points;  // row-major: rows x cols (a curve: rows = 1; a point: 1 x 1)
     int rows = 0, cols = 0;
     std::vector<int> moving;   // the coordinates along the rows and columns (none, one or two)
+    // The moving coordinates' values along the rows (the first moving coordinate, for a surface) and the
+    // columns (the curve's one, or the surface's second); the others sit at the middle of their range.
+    std::vector<double> rowValues, colValues;
 };
 
 // The manifold of `ns` placed by `fixedWorld`, each step at most `maxChord` metres (with at least 16

@@ -131,7 +131,7 @@ osg::ref_ptr<osg::Drawable> solid(osg::Shape* shape, const osg::Vec4& colour)
     return d;
 }
 
-osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int cols, const osg::Vec4& colour)
+osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int cols, const std::vector<osg::Vec4>& colours)
 {
     osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
     auto* v = new osg::Vec3Array;
@@ -143,15 +143,20 @@ osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int
             for (unsigned k : {a, b, e, a, e, d}) idx->push_back(k);
         }
     auto* col = new osg::Vec4Array;
-    col->push_back(colour);
+    for (const auto& c : colours) col->push_back(c);
     g->setVertexArray(v);
-    g->setColorArray(col, osg::Array::BIND_OVERALL);
+    g->setColorArray(col, colours.size() == 1 ? osg::Array::BIND_OVERALL : osg::Array::BIND_PER_VERTEX);
     g->addPrimitiveSet(idx);
     auto* s = g->getOrCreateStateSet();
     unlit(s);
     translucent(s);
     s->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
     return g;
+}
+
+osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int cols, const osg::Vec4& colour)
+{
+    return surface(grid, rows, cols, std::vector<osg::Vec4>{colour});
 }
 
 osg::ref_ptr<osg::Geometry> gripperOutline(const osg::Vec4& colour, float width)

@@ -27,6 +27,8 @@ osg::ref_ptr<osg::Geometry> mesh(const Mesh& mesh, const osg::Vec4& colour);
 osg::ref_ptr<osg::Drawable> solid(osg::Shape* shape, const osg::Vec4& colour);
 // A translucent surface over a rows x cols grid of points (row-major), drawn from both sides.
 osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int cols, const osg::Vec4& colour);
+// The same with a colour per grid point (the reach map).
+osg::ref_ptr<osg::Geometry> surface(const std::vector<Vec3>& grid, int rows, int cols, const std::vector<osg::Vec4>& colours);
 // A simple two-finger gripper in the tool frame (as the demonstrator's hand is described: the palm
 // facing z, the fingers reaching 9 cm along z, 9 cm apart along x, closing on the grasp axis along y).
 osg::ref_ptr<osg::Geometry> gripperOutline(const osg::Vec4& colour, float width = 3.f);

@@ -1,6 +1,7 @@
 #include "viewport/scene_builder.h"
 
 #include "viewport/manifold_mesh.h"
+#include "viewport/reach_colours.h"
 #include "viewport/osg_shapes.h"
 #include "robot/robot_preview.h"
 
@@ -400,6 +401,10 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
     for (Layer l : {Layer::Nullspace, Layer::Samples, Layer::Handles}) group(l)->removeChildren(0, group(l)->getNumChildren());
     mManifold.clear();
     mManifoldGrid = {0, 0};
+    mMesh = {};
+    mMeshModel.reset();
+    mManifoldGeode = nullptr;
+    mReachColours.clear();
     mHandles.clear();
     auto skill = doc.skill();
     if (!skill || !skill->nullspace || !mFixedWorld) return;
@@ -429,18 +434,12 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
 
     // The manifold: the coordinates that move the position span a curve or surface (rotation-only
     // coordinates held at their middle); drawn over their bounds, with its bounds outlined.
-    const ManifoldMesh mesh = tessellateManifold(ns, W);
-    mManifold = mesh.points;
-    mManifoldGrid = {mesh.rows, mesh.cols};
-    const osg::Vec4 surfaceColour(0.3f, 0.55f, 1.0f, 0.35f), curveColour(0.35f, 0.6f, 1.0f, 1.0f);
-    if (mesh.moving.empty()) {
-        g->addDrawable(shapes::points(mManifold, {curveColour}, 12.f));
-    } else if (mesh.rows == 1) {
-        g->addDrawable(shapes::lines(mManifold, curveColour, 4.f, GL_LINE_STRIP));
-    } else {
-        g->addDrawable(shapes::surface(mManifold, mesh.rows, mesh.cols, surfaceColour));
-        g->addDrawable(shapes::lines(manifoldOutline(mesh), osg::Vec4(0.35f, 0.6f, 1.0f, 0.8f), 1.5f, GL_LINE_LOOP));
-    }
+    mMesh = tessellateManifold(ns, W);
+    mMeshModel = skill->nullspace;
+    mManifold = mMesh.points;
+    mManifoldGrid = {mMesh.rows, mMesh.cols};
+    mManifoldGeode = g;
+    drawManifold();
     group(Layer::Nullspace)->addChild(g);
     addHandles(*skill);
 
@@ -453,6 +452,31 @@ void SceneBuilder::buildOverlay(const ProjectDocument& doc)
         f->addDrawable(shapes::axes(0.025, 1.5f));
         x->addChild(f);
         group(Layer::Samples)->addChild(x);
+    }
+}
+
+void SceneBuilder::setReachMap(std::shared_ptr<const ReachMap> map)
+{
+    mReach = std::move(map);
+    drawManifold();
+}
+
+void SceneBuilder::drawManifold()
+{
+    mReachColours.clear();
+    if (!mManifoldGeode || !mMeshModel) return;
+    mManifoldGeode->removeDrawables(0, mManifoldGeode->getNumDrawables());
+    if (mReach) mReachColours = reachVertexColours(mMesh, *mMeshModel, *mReach);
+    const bool coloured = !mReachColours.empty();
+    const osg::Vec4 surfaceColour(0.3f, 0.55f, 1.0f, 0.35f), curveColour(0.35f, 0.6f, 1.0f, 1.0f);
+    if (mMesh.moving.empty()) {
+        mManifoldGeode->addDrawable(shapes::points(mManifold, coloured ? mReachColours : std::vector<osg::Vec4>{curveColour}, 12.f));
+    } else if (mMesh.rows == 1) {
+        if (coloured) mManifoldGeode->addDrawable(shapes::points(mManifold, mReachColours, 7.f));
+        else mManifoldGeode->addDrawable(shapes::lines(mManifold, curveColour, 4.f, GL_LINE_STRIP));
+    } else {
+        mManifoldGeode->addDrawable(shapes::surface(mManifold, mMesh.rows, mMesh.cols, coloured ? mReachColours : std::vector<osg::Vec4>{surfaceColour}));
+        mManifoldGeode->addDrawable(shapes::lines(manifoldOutline(mMesh), osg::Vec4(0.35f, 0.6f, 1.0f, 0.8f), 1.5f, GL_LINE_LOOP));
     }
 }
 

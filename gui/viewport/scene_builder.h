@@ -5,10 +5,12 @@
 // surface or curve, sampled orientations as small frames). CPU-only: safe outside GL callbacks.
 #include "document/project_document.h"
 #include "viewport/constraint_handles.h"
+#include "viewport/manifold_mesh.h"
 #include "viewport/robot_drawing.h"
 
 #include "nullspace_studio/io/mesh.h"
 #include "nullspace_studio/kinematics/robot_model.h"
+#include "nullspace_studio/skills/reach_map.h"
 #include "nullspace_studio/skills/task_sequence.h"
 
 #include <osg/Geode>
@@ -61,6 +63,12 @@ public:
     std::optional<Pose> fixedFrameWorld() const { return mFixedWorld; }
     // Where the fixed frame stands when no take tracks the fixed body (a skill shown on its own).
     void setFixedFrameStandIn(std::optional<Pose> at) { mFixedStandIn = at; }
+    // The reach map over the manifold (null: none): the surface, curve or point coloured by what the robot
+    // reaches (reach_colours.h) instead of its plain blue. Recolours what is drawn at once.
+    void setReachMap(std::shared_ptr<const ReachMap> map);
+    const ReachMap* reachMap() const { return mReach.get(); }
+    // The colours the manifold is drawn in now (one per manifoldPoints() entry; empty: plain).
+    const std::vector<osg::Vec4>& reachColours() const { return mReachColours; }
     // The manifold as drawn (world points of its surface or curve), for tests and picking.
     const std::vector<Vec3>& manifoldPoints() const { return mManifold; }
     // Their grid: rows x columns (a curve is one row).
@@ -86,6 +94,12 @@ private:
     std::optional<Pose> mFixedWorld, mFixedStandIn;
     std::vector<Vec3> mManifold;
     std::pair<int, int> mManifoldGrid{0, 0};
+    ManifoldMesh mMesh;
+    std::shared_ptr<const NullspaceModel> mMeshModel;  // the nullspace mMesh was drawn for
+    osg::ref_ptr<osg::Geode> mManifoldGeode;
+    std::shared_ptr<const ReachMap> mReach;
+    std::vector<osg::Vec4> mReachColours;
+    void drawManifold();  // the manifold geode's drawables, plain or coloured by the reach map
     std::vector<ConstraintHandle> mHandles;
     RelativePoses mData;
     void buildOverlay(const ProjectDocument& doc);

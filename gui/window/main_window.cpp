@@ -37,6 +37,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mScene(std::make_
     connectFitting();
     startAutosave();
     buildMenus();
+    connectReach();
     restoreLayout();
     mScene->rebuildAll(mDoc);
     refreshTitle();
@@ -51,6 +52,7 @@ MainWindow::~MainWindow()
     mRobot->wait();
     mRunner->cancel();
     mRunner->wait();
+    if (mPlacing) mPlacing->waitForFinished();
     // The panels read the document, a member: they go first (QWidget deletes its children only after
     // the members are gone, and hiding them asks the table for its cells).
     qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));

@@ -6,6 +6,7 @@
 // recent files, autosave), _docks (central view, docks and layout, status line), _skill (fitting).
 #include "document/project_document.h"
 #include "document/project_file.h"
+#include "robot/reach_mapper.h"
 
 #include <QFutureWatcher>
 #include <QMainWindow>
@@ -31,6 +32,8 @@ class DemonstrationsPanel;
 class ResidualLegend;
 class RobotPreview;
 class RobotPanel;
+class ReachMapper;
+class ReachLegend;
 
 class MainWindow : public QMainWindow
 {
@@ -48,6 +51,14 @@ public:
     FitRunner& fitRunner() { return *mRunner; }
     RobotPreview& robotPreview() { return *mRobot; }
     RobotPanel* robotPanel() const { return mRobotPanel; }
+    ReachMapper& reachMapper() { return *mMapper; }
+    ReachLegend* reachLegend() const { return mReachLegend; }
+    // View ▸ Reach Map for this window, without changing the operator's remembered choice (render, tests).
+    void setReachShown(bool on);
+    // Suggest Placement: the robot moved (one undo step) to where it reaches the skill's poses best around
+    // the fixed object (asynchronous; the status line says what it found).
+    void suggestPlacement();
+    bool isPlacing() const;
     DemonstrationsPanel* demonstrationsPanel() const { return mDemosPanel; }
 
     // Opens a take (.csv), object library or skill (.json) or project (.nssproj); errors go to a
@@ -145,6 +156,15 @@ private:
     QDockWidget* mDemosDock;
     RobotPreview* mRobot;
     RobotPanel* mRobotPanel;
+    // The reach map (main_window_reach.cpp): what was asked last, the mapper, its legend, View ▸ Reach Map.
+    ReachMapper* mMapper = nullptr;
+    ReachLegend* mReachLegend = nullptr;
+    QAction* mReachAction = nullptr;
+    ReachRequest mReachAsked;
+    QFutureWatcher<std::optional<Placement>>* mPlacing = nullptr;
+    bool reachShown() const;
+    void requestReach();
+    void refreshReach();
     QLabel* mStatus;
     QAction* mMakeMarkerBody = nullptr;  // Edit > Make Rigid Body from Markers (three or more selected)
     QProgressBar* mProgress;
@@ -171,6 +191,7 @@ private:
     void buildStatusLine();    // message, progress bar and Cancel
     void connectTakeLoader();  // a take read in the background lands in the document
     void connectScene();       // document and robot changes rebuild the 3D scene
+    void connectReach();       // main_window_reach.cpp: the reach map follows every edit
     void connectViewInput();   // drags and picks in the 3D view
     void connectFitting();     // panels ask for fits; the runner's progress and results
     void startAutosave();

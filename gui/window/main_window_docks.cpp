@@ -10,6 +10,7 @@
 #include "panels/timeline_widget.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
+#include "viewport/reach_legend.h"
 #include "viewport/residual_legend.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
@@ -202,7 +203,10 @@ void MainWindow::reportRobotWarnings()
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
-    if (watched == mView && event->type() == QEvent::Resize) mLegend->move(10, mView->height() - mLegend->height() - 10);
+    if (watched == mView && event->type() == QEvent::Resize) {
+        mLegend->move(10, mView->height() - mLegend->height() - 10);
+        if (mReachLegend) mReachLegend->move(mView->width() - mReachLegend->width() - 10, mView->height() - mReachLegend->height() - 10);
+    }
     return QMainWindow::eventFilter(watched, event);
 }
 

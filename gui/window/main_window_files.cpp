@@ -237,7 +237,7 @@ void MainWindow::openDialog()
 
 ViewState MainWindow::viewState(const QString& projectPath) const
 {
-    return ViewState{mDoc.currentRow(), mView->cameraJson(), mRobotPanel->stateJson(QFileInfo(projectPath).absolutePath())};
+    return ViewState{mDoc.currentRow(), mView->cameraJson(), mRobotPanel->stateJson(QFileInfo(projectPath).absolutePath()), {}};
 }
 
 bool MainWindow::saveProjectAs(const QString& path)

@@ -83,6 +83,15 @@ void MainWindow::buildMenus()
             mView->update();
         });
     }
+    // The reach map over the nullspace (on unless the operator turned it off; remembered).
+    mReachAction = view->addAction(tr("&Reach Map"));
+    mReachAction->setCheckable(true);
+    mReachAction->setChecked(QSettings().value(QStringLiteral("view/reach"), true).toBool());
+    mReachAction->setToolTip(tr("Colour the nullspace by what the robot shown reaches, judged again after every edit"));
+    connect(mReachAction, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("view/reach"), on);
+        requestReach();
+    });
     view->addSeparator();
     view->addAction(tr("&Home: Frame Everything"), this, &MainWindow::homeCamera, QKeySequence(Qt::Key_Home));
     view->addAction(tr("&Look at Hand and Object"), this, &MainWindow::lookAtHandAndObject, QKeySequence(Qt::Key_F));

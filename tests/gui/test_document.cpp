@@ -15,6 +15,7 @@
 #include "panels/fit_panel.h"
 #include "panels/takes_panel.h"
 #include "panels/timeline_widget.h"
+#include "robot/reach_mapper.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_presets.h"
 #include "robot/robot_preview.h"
@@ -96,6 +97,7 @@ private slots:
     void fitsTheGraspAndListsEveryCandidate();
     void fileExportWritesTheSkillForRobotSoftware();
     void editingAConstraintMovesTheNullspaceAndUndoes();
+    void theReachMapFollowsEditsAndSuggestPlacementMovesTheRobot();
     void theNullspaceSurfaceIsSmoothUpToItsBounds();
     void aContradictoryEditIsRefusedWithAReason();
     void dragsMergeIntoOneUndoStep();
@@ -248,6 +250,54 @@ void TestDocument::editingAConstraintMovesTheNullspaceAndUndoes()
     // Through the table as a user types: the edit role takes millimetres.
     QVERIFY(model->setData(model->index(row, ConstraintTableModel::Maximum), old.max * 1000 + 30, Qt::EditRole));
     QCOMPARE(w.document().skill()->constraints[size_t(row)].max, old.max + 0.030);
+}
+
+void TestDocument::theReachMapFollowsEditsAndSuggestPlacementMovesTheRobot()
+{
+    MainWindow w;
+    openGrasp(w);
+    w.setReachShown(true);
+    QVERIFY(w.robotPanel()->chooseRobot(1));  // the UR5 beside the cup
+    ReachMapper& mapper = w.reachMapper();
+    QTRY_VERIFY_WITH_TIMEOUT(mapper.isFinished(), 60000);
+    const auto first = mapper.map();
+    QVERIFY(first->share() > 0.9);
+    QVERIFY2(w.robotPanel()->reachText().contains(QStringLiteral("2,000 poses")), qPrintable(w.robotPanel()->reachText()));
+    // A constraint edit: the map is judged again, for the poses of the new nullspace.
+    const int row = rowOf(*w.document().skill(), ConstraintType::Distance);
+    const Constraint old = w.document().skill()->constraints[size_t(row)];
+    QVERIFY(w.constraintPanel()->model()->setRange(row, old.min * 1000 + 10, old.max * 1000 + 10, false));
+    QTRY_VERIFY_WITH_TIMEOUT(mapper.isFinished() && mapper.map() != first, 60000);
+    const NullspaceModel& edited = *w.document().skill()->nullspace;
+    for (const ReachPoint& p : mapper.map()->points) {
+        const PoseResidual r = edited.residual(p.pose);
+        QVERIFY(r.translation < 1e-9 && r.rotation < 1e-9);
+    }
+    // The robot moved half a metre back from the cup: most of the skill is out of its reach...
+    RobotPreview& robot = w.robotPreview();
+    const Pose fixedInBase = robot.basePose().inverse() * *w.sceneBuilder().fixedFrameWorld();
+    const Vec3 towards = Vec3(fixedInBase.t.x(), fixedInBase.t.y(), 0).normalized();
+    Pose far = robot.basePose();
+    far.t -= far.R * (0.5 * towards);
+    robot.setBasePose(far);
+    QTRY_VERIFY_WITH_TIMEOUT(mapper.isFinished() && mapper.map()->count(Reach::OutOfReach) > 0, 60000);
+    const double away = mapper.map()->share();
+    QVERIFY2(away < 0.5, qPrintable(QString::number(away)));
+    // ...Suggest Placement brings it back within reach, as one undo step.
+    const int steps = w.document().undoStack()->count();
+    w.robotPanel()->suggestButton()->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.isPlacing() && w.document().undoStack()->count() == steps + 1, 120000);
+    QCOMPARE(w.document().undoStack()->undoText(), QStringLiteral("Suggested Placement"));
+    const Pose suggested = robot.basePose();
+    QVERIFY((suggested.t - far.t).norm() > 0.05);
+    QVERIFY((suggested.R * Vec3::UnitZ() - far.R * Vec3::UnitZ()).norm() < 1e-9);  // still upright
+    QTRY_VERIFY_WITH_TIMEOUT(mapper.isFinished() && mapper.map()->share() > away + 0.3, 60000);
+    QVERIFY2(w.robotPanel()->reachText().startsWith(QStringLiteral("Reach: ")), qPrintable(w.robotPanel()->reachText()));
+    w.document().undoStack()->undo();
+    QVERIFY((robot.basePose().t - far.t).norm() < 1e-12);
+    QTRY_VERIFY_WITH_TIMEOUT(mapper.isFinished() && std::abs(mapper.map()->share() - away) < 1e-12, 60000);
+    w.document().undoStack()->redo();
+    QVERIFY((robot.basePose().t - suggested.t).norm() < 1e-12);
 }
 
 void TestDocument::aContradictoryEditIsRefusedWithAReason()

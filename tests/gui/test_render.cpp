@@ -8,6 +8,9 @@
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
 #include "viewport/osg_shapes.h"
+#include "viewport/reach_colours.h"
+#include "viewport/reach_legend.h"
+#include "robot/reach_mapper.h"
 #include "viewport/residual_legend.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
@@ -56,6 +59,7 @@ private slots:
     void aTaskStepDrawsItsObjects();
     void aSolvedPoseShowsItsToolSeenFromTheSide();
     void theCameraOrbitsLikeATurntable();
+    void theReachMapFollowsAnEditOfTheScene();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -681,6 +685,66 @@ void TestRender::theCameraOrbitsLikeATurntable()
     view->setCameraJson(tilted);
     view->camera(eye, centre, up);
     QVERIFY(std::abs((centre - eye).normalized().cross(up).normalized().y()) < 1e-6);
+}
+
+void TestRender::theReachMapFollowsAnEditOfTheScene()
+{
+    MainWindow& w = *mWindow;
+    w.setReachShown(true);
+    QVERIFY(w.robotPanel()->chooseRobot(1));  // the UR5 beside the cup
+    ReachMapper& mapper = w.reachMapper();
+    QTRY_VERIFY_WITH_TIMEOUT(mapper.isFinished(), 60000);
+    QCOMPARE(long(mapper.map()->points.size()), 2000L);
+    QVERIFY(w.reachLegend()->isVisible());
+    QVERIFY2(w.robotPanel()->reachText().startsWith(QStringLiteral("Reach: ")), qPrintable(w.robotPanel()->reachText()));
+    const double before = mapper.map()->share();
+    QVERIFY2(before > 0.9, qPrintable(QString::number(before)));
+    const Pose cup = *w.sceneBuilder().fixedFrameWorld();
+    SceneView* view = w.sceneView();
+    const double ratio = view->devicePixelRatioF();
+    const auto at = view->project(cup.t + Vec3(0, 0.05, 0));
+    QVERIFY(at);
+    // The nullspace alone in view: the hand, the cup, the arm and the sampled frames would hide it.
+    using Layer = SceneBuilder::Layer;
+    for (Layer l : {Layer::Bodies, Layer::Labels, Layer::Samples, Layer::Handles, Layer::Robot}) w.sceneBuilder().setLayerVisible(l, false);
+    grab();
+    const QImage open = grab();
+    if (qEnvironmentVariableIsSet("NSS_KEEP_SHOTS")) open.save(QStringLiteral("/tmp/reach_open.png"));
+    const double greenBefore = colourShare(open, *at, ratio, 60, reachColour(Reach::Reached));
+    QVERIFY2(greenBefore > 0.02, qPrintable(QString::number(greenBefore)));
+    QCOMPARE(colourShare(open, *at, ratio, 60, reachColour(Reach::Collision)), 0.0);
+    // A thin wall through the cup's axis, across the robot's approach: the grasps on its far side and
+    // through it collide; the map is judged again by itself and the surface turns red there.
+    RobotPreview& robot = w.robotPreview();
+    Vec3 d = cup.t - robot.basePose().t;
+    d.y() = 0;
+    d.normalize();
+    const Vec3 up = Vec3::UnitY(), side = d.cross(up);
+    SceneObject wall;
+    wall.name = "wall";
+    wall.shape.kind = LinkShape::Box;
+    wall.shape.size = Vec3(0.005, 0.3, 0.3);
+    Mat3 R;
+    R << side, up, d;
+    wall.pose = Pose{R, cup.t + 0.05 * up};
+    robot.addObstacle(wall);
+    QTRY_VERIFY_WITH_TIMEOUT(mapper.isFinished() && mapper.map()->count(Reach::Collision) > 0, 60000);
+    const double after = mapper.map()->share();
+    QVERIFY2(after < before - 0.2, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
+    QVERIFY(std::count_if(w.sceneBuilder().reachColours().begin(), w.sceneBuilder().reachColours().end(),
+                          [](const osg::Vec4& c) { return c == reachColour(Reach::Collision); }) > 0);
+    QVERIFY(w.reachLegend()->text().contains(QStringLiteral("collision")));
+    QCoreApplication::processEvents();
+    grab();
+    const QImage walled = grab();
+    if (qEnvironmentVariableIsSet("NSS_KEEP_SHOTS")) walled.save(QStringLiteral("/tmp/reach_walled.png"));
+    const double redAfter = colourShare(walled, *at, ratio, 60, reachColour(Reach::Collision));
+    QVERIFY2(redAfter > 0.01, qPrintable(QString::number(redAfter)));
+    // Turned off in the View menu, the surface is plain again.
+    w.setReachShown(false);
+    QVERIFY(!mapper.map());
+    QVERIFY(w.sceneBuilder().reachColours().empty());
+    QVERIFY(!w.reachLegend()->isVisible());
 }
 
 NSS_GUI_TEST_MAIN(TestRender)

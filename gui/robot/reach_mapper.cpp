@@ -1,0 +1,69 @@
+#include "robot/reach_mapper.h"
+
+#include "nullspace_studio/error.h"
+
+#include <QPointer>
+#include <QThread>
+#include <QtConcurrent>
+
+namespace nss::gui {
+
+ReachMapper::ReachMapper(QObject* parent) : QObject(parent), mThreads(std::max(1, QThread::idealThreadCount() - 1)) {}
+
+ReachMapper::~ReachMapper()
+{
+    cancelRunning();
+    wait();
+}
+
+void ReachMapper::cancelRunning()
+{
+    if (mCancel) mCancel->store(true);
+    ++mGeneration;
+}
+
+void ReachMapper::wait() { mWatcher.waitForFinished(); }
+
+void ReachMapper::clear()
+{
+    cancelRunning();
+    mMap.reset();
+    emit updated();
+}
+
+void ReachMapper::request(const ReachRequest& r)
+{
+    if (!r.chain || !r.world || !r.skill) return clear();
+    cancelRunning();
+    // The cancelled map stops within a pose or two; waiting for it keeps one map running at a time.
+    wait();
+    auto cancel = mCancel = std::make_shared<std::atomic<bool>>(false);
+    const quint64 generation = mGeneration;
+    const int threads = mThreads;
+    QPointer<ReachMapper> self(this);
+    // Each round's map goes to the GUI thread, where it lands unless a newer request came since.
+    auto land = [self, generation](std::shared_ptr<const ReachMap> map) {
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, generation, map] {
+                if (!self || self->mGeneration != generation) return;
+                self->mMap = map;
+                emit self->updated();
+            },
+            Qt::QueuedConnection);
+    };
+    mWatcher.setFuture(QtConcurrent::run([r, cancel, threads, land] {
+        ReachOptions o;
+        o.count = r.count;
+        o.seed = r.seed;
+        o.threads = threads;
+        o.keepGoing = [cancel] { return !cancel->load(); };
+        o.progress = [&](const ReachMap& m) { land(std::make_shared<const ReachMap>(m)); };
+        try {
+            land(std::make_shared<const ReachMap>(reachMap(*r.chain, *r.world, *r.skill, r.fixedInBase, o)));
+        } catch (const Cancelled&) {
+        }
+    }));
+}
+
+} // namespace nss::gui
