@@ -59,6 +59,7 @@ add_library(nss_gui STATIC
   window/main_window_menus.cpp
   window/main_window_skill.cpp
   window/main_window_reach.cpp
+  window/robot_comparison.cpp
   window/view_drag.cpp
   window/wheel_guard.cpp
   window/editor_app.cpp

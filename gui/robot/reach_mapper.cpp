@@ -1,5 +1,7 @@
 #include "robot/reach_mapper.h"
 
+#include "robot/robot_preview.h"
+
 #include "nullspace_studio/error.h"
 
 #include <QPointer>
@@ -7,6 +9,24 @@
 #include <QtConcurrent>
 
 namespace nss::gui {
+
+ReachRequest reachRequestFor(const RobotPreview& robot, std::shared_ptr<const NullspaceModel> skill, const std::optional<Pose>& fixedWorld)
+{
+    ReachRequest r;
+    if (!skill || !fixedWorld || !robot.hasRobot() || robot.task()) return r;
+    r.model = robot.sharedModel();
+    r.chain = robot.sharedChain();
+    r.world = robot.sharedWorld();
+    r.skill = std::move(skill);
+    r.fixedInBase = robot.basePose().inverse() * *fixedWorld;
+    return r;
+}
+
+bool sameRequest(const ReachRequest& a, const ReachRequest& b)
+{
+    return a.chain == b.chain && a.world == b.world && a.skill == b.skill && a.count == b.count && a.seed == b.seed &&
+           (a.fixedInBase.t - b.fixedInBase.t).norm() < 1e-9 && (a.fixedInBase.R - b.fixedInBase.R).cwiseAbs().maxCoeff() < 1e-12;
+}
 
 ReachMapper::ReachMapper(QObject* parent) : QObject(parent), mThreads(std::max(1, QThread::idealThreadCount() - 1)) {}
 

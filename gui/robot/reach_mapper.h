@@ -13,6 +13,7 @@
 #include <QObject>
 
 #include <atomic>
+#include <optional>
 #include <memory>
 
 namespace nss::gui {
@@ -28,6 +29,14 @@ struct ReachRequest
     long count = 2000;
     unsigned long long seed = 1;
 };
+
+class RobotPreview;
+
+// What the editor asks of a robot preview: its robot and world, the skill, the fixed frame where it stands
+// in the world; no chain (an empty request) when one of them is missing or a task plays.
+ReachRequest reachRequestFor(const RobotPreview& robot, std::shared_ptr<const NullspaceModel> skill, const std::optional<Pose>& fixedWorld);
+// Whether two requests ask the same (the same robot, world and skill; the fixed frame within a nanometre).
+bool sameRequest(const ReachRequest& a, const ReachRequest& b);
 
 class ReachMapper : public QObject
 {

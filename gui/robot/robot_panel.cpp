@@ -95,6 +95,10 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     mSuggest = new QPushButton(tr("Suggest Placement"));
     mSuggest->setToolTip(tr("Move the robot to where it reaches the most of the skill's poses around the object "
                             "(searched over 60 × 60 cm and every heading; Undo puts it back)"));
+    mCompare = new QComboBox;
+    mCompare->setToolTip(tr("Show a second robot beside this one, in a second view with the same camera, each with its reach map"));
+    mCompare->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    mCompare->setMinimumContentsLength(12);
     mReach = new QLabel;
     mReach->setWordWrap(true);
     mReach->setAccessibleName(tr("Reach"));
@@ -146,6 +150,7 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     form->addRow(tr("Tool link"), mTip);
     form->addRow(tr("Offset (mm)"), offset);
     form->addRow(tr("Turn (°)"), turn);
+    form->addRow(tr("Compare with"), mCompare);
     auto* solveRow = new QHBoxLayout;
     solveRow->addWidget(new QLabel(tr("Poses")));
     solveRow->addWidget(mCount);
@@ -172,6 +177,7 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     connect(mRobot, QOverload<int>::of(&QComboBox::activated), this, [this](int i) { chooseRobot(i); });
     connect(mPlace, &QPushButton::clicked, this, &RobotPanel::placeBeside);
     connect(mSuggest, &QPushButton::clicked, this, &RobotPanel::placementRequested);
+    connect(mCompare, qOverload<int>(&QComboBox::activated), this, &RobotPanel::comparisonRequested);
     connect(mSolve, &QPushButton::clicked, this, &RobotPanel::solve);
     connect(mTask, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open Task"), QString(), tr("Task sequences (*.json)"));
@@ -187,7 +193,28 @@ RobotPanel::RobotPanel(ProjectDocument& doc, RobotPreview& preview, SceneBuilder
     connect(&mPreview, &RobotPreview::robotChanged, this, &RobotPanel::showDrawnRobot);
     connect(&mPreview, &RobotPreview::robotChanged, this, &RobotPanel::refreshTool);
     refreshTool();
+    refreshCompareBox();
     refresh();
+}
+
+void RobotPanel::refreshCompareBox()
+{
+    const int was = mCompare->currentIndex();
+    QSignalBlocker quiet(mCompare);
+    mCompare->clear();
+    mCompare->addItem(tr("No comparison"));
+    for (const auto& p : robotPresets()) mCompare->addItem(p.label, p.id);
+    for (const auto& p : mLoaded) mCompare->addItem(p.label, p.id);
+    mCompare->setCurrentIndex(std::clamp(was, 0, mCompare->count() - 1));
+}
+
+std::optional<RobotPreset> RobotPanel::comparedRobot(int index) const
+{
+    const std::vector<RobotPreset> presets = robotPresets();
+    if (index <= 0) return std::nullopt;
+    if (size_t(index - 1) < presets.size()) return presets[size_t(index - 1)];
+    if (size_t(index - 1) - presets.size() < mLoaded.size()) return mLoaded[size_t(index - 1) - presets.size()];
+    return std::nullopt;
 }
 
 void RobotPanel::refreshTool()
@@ -355,6 +382,7 @@ bool RobotPanel::addUrdf(const QString& path, const RobotModel& model, const std
     auto known = std::find_if(mLoaded.begin(), mLoaded.end(), [&](const RobotPreset& p) { return p.id == preset.id; });
     if (known != mLoaded.end()) *known = preset;
     else mLoaded.push_back(preset);
+    refreshCompareBox();
     if (index <= 0) {
         index = loadItem();
         mRobot->insertItem(index, text, preset.id);

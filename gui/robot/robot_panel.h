@@ -9,6 +9,7 @@
 
 #include <QWidget>
 
+#include <optional>
 #include <vector>
 
 class QComboBox;
@@ -70,10 +71,16 @@ public:
     void setReach(const ReachMap* map);
     QString reachText() const;
     QPushButton* suggestButton() const { return mSuggest; }
+    // Compare with: "No comparison", then every robot the Robot box offers (presets, URDFs loaded).
+    QComboBox* compareBox() const { return mCompare; }
+    // The robot of Compare with's entry `index` (0: none).
+    std::optional<RobotPreset> comparedRobot(int index) const;
 
 signals:
     // Suggest Placement was clicked: the main window searches and moves the robot (one undo step).
     void placementRequested();
+    // Compare with chose a robot (index into compareBox(); 0: no comparison).
+    void comparisonRequested(int index);
 
 private:
     void showDrawnRobot();  // the box follows the preview: the robot drawn is the robot named
@@ -83,6 +90,8 @@ private:
     QComboBox* mRobot;
     QPushButton *mPlace, *mSolve, *mTask, *mAddObstacle, *mClearObstacles, *mSuggest;
     QLabel* mReach;
+    QComboBox* mCompare;
+    void refreshCompareBox();  // the robots to compare with: the presets and the URDFs loaded
     QSpinBox* mCount;
     QComboBox* mTip;
     QDoubleSpinBox *mOffset[3], *mTurn[3];  // the TCP: x, y, z in mm; roll, pitch, yaw in degrees

@@ -5,6 +5,8 @@
 
 #include <QPainter>
 
+#include <algorithm>
+
 namespace nss::gui {
 namespace {
 
@@ -22,6 +24,12 @@ ReachLegend::ReachLegend(QWidget* parent) : QWidget(parent)
     setAttribute(Qt::WA_TransparentForMouseEvents);
     setAccessibleName(tr("Reach map colours"));
     setFixedSize(250, 104);
+}
+
+void placeReachLegend(ReachLegend* legend, QWidget* view)
+{
+    legend->setFixedWidth(std::clamp(view->width() - 20, 120, 250));
+    legend->move(view->width() - legend->width() - 10, 10);
 }
 
 QString ReachLegend::verdictText(Reach r)

@@ -28,4 +28,7 @@ private:
     QString mRobot;
 };
 
+// Puts the legend in the view's top right corner, as wide as it needs and the view allows.
+void placeReachLegend(ReachLegend* legend, QWidget* view);
+
 } // namespace nss::gui

@@ -175,6 +175,10 @@ void SceneView::paintGL()
     if (std::lround(mViewer->getCamera()->getViewport()->width()) != std::lround(width() * ratio()))
         setViewport(width(), height());  // the screen (and its pixel ratio) changed
     mViewer->frame();
+    if (Json now = cameraJson(); now != mPaintedCamera) {
+        mPaintedCamera = std::move(now);
+        emit cameraMoved();
+    }
 }
 
 std::optional<QPointF> SceneView::project(const Vec3& world) const

@@ -68,6 +68,8 @@ signals:
     void dragStarted(const QPointF& at, const QString& what);
     void dragMoved(const QPointF& at);
     void dragFinished();
+    // The camera moved (the operator turned or zoomed it, or it was set): seen after a paint.
+    void cameraMoved();
 
 protected:
     void initializeGL() override;
@@ -86,6 +88,7 @@ private:
     QPointF mPressAt;
     bool mDragging = false;
     std::function<QString(const QString&)> mDescribe;
+    Json mPaintedCamera;  // the camera of the last paint, to tell cameraMoved
     void releaseGL();
     double ratio() const { return devicePixelRatioF(); }
     void setViewport(int logicalWidth, int logicalHeight);

@@ -34,6 +34,7 @@ class RobotPreview;
 class RobotPanel;
 class ReachMapper;
 class ReachLegend;
+class RobotComparison;
 
 class MainWindow : public QMainWindow
 {
@@ -53,6 +54,9 @@ public:
     RobotPanel* robotPanel() const { return mRobotPanel; }
     ReachMapper& reachMapper() { return *mMapper; }
     ReachLegend* reachLegend() const { return mReachLegend; }
+    // Two robots side by side (Robot panel ▸ Compare with): the second robot's view, beside the first.
+    RobotComparison* comparison() const { return mCompare; }
+    bool compareWith(int index);  // compareBox()'s entry; false (status says why) when it cannot load
     // View ▸ Reach Map for this window, without changing the operator's remembered choice (render, tests).
     void setReachShown(bool on);
     // Suggest Placement: the robot moved (one undo step) to where it reaches the skill's poses best around
@@ -158,6 +162,8 @@ private:
     RobotPanel* mRobotPanel;
     // The reach map (main_window_reach.cpp): what was asked last, the mapper, its legend, View ▸ Reach Map.
     ReachMapper* mMapper = nullptr;
+    RobotComparison* mCompare = nullptr;
+    QLabel* mFirstCaption = nullptr;  // over the main view while comparing: its robot and share
     ReachLegend* mReachLegend = nullptr;
     QAction* mReachAction = nullptr;
     ReachRequest mReachAsked;

@@ -29,9 +29,12 @@
 #include <QScrollBar>
 #include <QTabBar>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QStyle>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace nss::gui {
 
@@ -58,7 +61,21 @@ void MainWindow::buildCentralView()
     auto* central = new QWidget;
     auto* cl = new QVBoxLayout(central);
     cl->setContentsMargins(0, 0, 0, 0);
-    cl->addWidget(mView, 1);
+    // The main view and, while comparing robots, the second robot's view beside it (one camera).
+    auto* first = new QWidget;
+    auto* fl = new QVBoxLayout(first);
+    fl->setContentsMargins(0, 0, 0, 0);
+    mFirstCaption = new QLabel;
+    mFirstCaption->setAlignment(Qt::AlignCenter);
+    mFirstCaption->setWordWrap(true);
+    mFirstCaption->hide();
+    fl->addWidget(mFirstCaption);
+    fl->addWidget(mView, 1);
+    auto* views = new QSplitter(Qt::Horizontal);
+    views->setObjectName(QStringLiteral("ViewSplitter"));
+    views->setChildrenCollapsible(false);
+    views->addWidget(first);  // the comparison joins it once the robot preview exists (connectReach)
+    cl->addWidget(views, 1);
     cl->addLayout(bottom);
     setCentralWidget(central);
 }
@@ -204,8 +221,9 @@ void MainWindow::reportRobotWarnings()
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
     if (watched == mView && event->type() == QEvent::Resize) {
+        mLegend->setFixedWidth(std::clamp(mView->width() - 20, 120, 230));  // a narrow view (two robots side by side)
         mLegend->move(10, mView->height() - mLegend->height() - 10);
-        if (mReachLegend) mReachLegend->move(mView->width() - mReachLegend->width() - 10, mView->height() - mReachLegend->height() - 10);
+        if (mReachLegend) placeReachLegend(mReachLegend, mView);
     }
     return QMainWindow::eventFilter(watched, event);
 }
@@ -215,6 +233,7 @@ void MainWindow::refreshLegend()
     const Thresholds t = mDoc.thresholds();
     mLegend->setThresholds(t.translationMm, t.rotationDeg);
     mLegend->setVisible(mDoc.skill() && mDoc.skill()->nullspace && !mDoc.takes().empty());
+    mLegend->setFixedWidth(std::clamp(mView->width() - 20, 120, 230));
     mLegend->move(10, mView->height() - mLegend->height() - 10);
 }
 

@@ -90,7 +90,7 @@ void MainWindow::buildMenus()
     mReachAction->setToolTip(tr("Colour the nullspace by what the robot shown reaches, judged again after every edit"));
     connect(mReachAction, &QAction::toggled, this, [this](bool on) {
         QSettings().setValue(QStringLiteral("view/reach"), on);
-        requestReach();
+        setReachShown(on);
     });
     view->addSeparator();
     view->addAction(tr("&Home: Frame Everything"), this, &MainWindow::homeCamera, QKeySequence(Qt::Key_Home));

@@ -12,15 +12,18 @@
 #include "viewport/reach_legend.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
+#include "window/robot_comparison.h"
 #include "panels/locale_text.h"
 
 #include "nullspace_studio/error.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QLabel>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSignalBlocker>
+#include <QSplitter>
 #include <QThread>
 #include <QtConcurrent>
 
@@ -40,6 +43,54 @@ void MainWindow::connectReach()
     connect(mRobot, &RobotPreview::obstaclesChanged, this, again);
     connect(mMapper, &ReachMapper::updated, this, &MainWindow::refreshReach);
     connect(mRobotPanel, &RobotPanel::placementRequested, this, &MainWindow::suggestPlacement);
+
+    // Two robots side by side: the second view beside the first, one camera for both.
+    mCompare = new RobotComparison(mDoc, *mRobot, *mScene);
+    findChild<QSplitter*>(QStringLiteral("ViewSplitter"))->addWidget(mCompare);
+    connect(mRobotPanel, &RobotPanel::comparisonRequested, this, [this](int index) { compareWith(index); });
+    connect(mView, &SceneView::cameraMoved, this, [this] {
+        if (mCompare->isVisible() && mCompare->view()->cameraJson() != mView->cameraJson()) mCompare->view()->setCameraJson(mView->cameraJson());
+    });
+    connect(mCompare->view(), &SceneView::cameraMoved, this, [this] {
+        if (mCompare->view()->cameraJson() != mView->cameraJson()) mView->setCameraJson(mCompare->view()->cameraJson());
+    });
+    connect(mCompare, &RobotComparison::reachUpdated, this, &MainWindow::refreshReach);
+}
+
+bool MainWindow::compareWith(int index)
+{
+    const std::optional<RobotPreset> robot = mRobotPanel->comparedRobot(index);
+    if (!robot) {
+        mCompare->clear();
+        refreshReach();
+        return true;
+    }
+    if (!mCompare->setRobot(*robot)) {
+        mStatus->setText(tr("Cannot compare with %1: %2").arg(robot->label, mCompare->error()));
+        mRobotPanel->compareBox()->setCurrentIndex(0);
+        refreshReach();
+        return false;
+    }
+    mCompare->setReachShown(reachShown());
+    // One camera on both robots and the object: each view shows its robot where it stands.
+    std::vector<Vec3> points;
+    for (const RobotPreview* r : {mRobot, &mCompare->robot()})
+        if (r->hasRobot())
+            for (const Pose& l : linkPoses(*r->chain(), r->currentJoints())) points.push_back((r->rootPose() * l).t);
+    if (auto at = mScene->fixedFrameWorld()) points.push_back(at->t);
+    if (!points.empty()) {
+        Vec3 lo = points.front(), hi = points.front();
+        for (const Vec3& p : points) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        mView->homeOn(0.5 * (lo + hi), std::max(0.3, 0.5 * (hi - lo).norm()));
+    }
+    mCompare->view()->setCameraJson(mView->cameraJson());
+    if (mRobotPanel->compareBox()->currentIndex() != index) mRobotPanel->compareBox()->setCurrentIndex(index);
+    refreshReach();
+    mStatus->setText(tr("Comparing %1 with %2: the same skill and obstacles, one camera").arg(mRobotPanel->robotShown(), robot->label));
+    return true;
 }
 
 bool MainWindow::isPlacing() const { return mPlacing && mPlacing->isRunning(); }
@@ -50,6 +101,7 @@ void MainWindow::setReachShown(bool on)
     QSignalBlocker quiet(mReachAction);
     mReachAction->setChecked(on);
     requestReach();
+    if (mCompare) mCompare->setReachShown(on);
 }
 
 bool MainWindow::reachShown() const { return mReachAction && mReachAction->isChecked(); }
@@ -57,21 +109,11 @@ bool MainWindow::reachShown() const { return mReachAction && mReachAction->isChe
 void MainWindow::requestReach()
 {
     auto skill = mDoc.skill();
-    const auto fixed = mScene->fixedFrameWorld();
     ReachRequest r;
-    if (reachShown() && skill && skill->nullspace && fixed && mRobot->hasRobot() && !mRobot->task()) {
-        r.model = mRobot->sharedModel();
-        r.chain = mRobot->sharedChain();
-        r.world = mRobot->sharedWorld();
-        r.skill = skill->nullspace;
-        r.fixedInBase = mRobot->basePose().inverse() * *fixed;
-    }
+    if (reachShown() && skill) r = reachRequestFor(*mRobot, skill->nullspace, mScene->fixedFrameWorld());
     // The same question as the map being judged or shown (a frame of a take where the object stands
     // still): nothing to do.
-    const bool same = r.chain == mReachAsked.chain && r.world == mReachAsked.world && r.skill == mReachAsked.skill &&
-                      (r.fixedInBase.t - mReachAsked.fixedInBase.t).norm() < 1e-9 &&
-                      (r.fixedInBase.R - mReachAsked.fixedInBase.R).cwiseAbs().maxCoeff() < 1e-12;
-    if (same && (r.chain == nullptr || mMapper->map() || mMapper->isRunning())) return;
+    if (sameRequest(r, mReachAsked) && (r.chain == nullptr || mMapper->map() || mMapper->isRunning())) return;
     mReachAsked = r;
     if (!r.chain) return mMapper->clear();
     mMapper->request(r);
@@ -84,8 +126,16 @@ void MainWindow::refreshReach()
     mView->update();
     mReachLegend->setVisible(bool(map));
     if (map) mReachLegend->setMap(*map, mRobotPanel->robotShown());
-    mReachLegend->move(mView->width() - mReachLegend->width() - 10, mView->height() - mReachLegend->height() - 10);
+    placeReachLegend(mReachLegend, mView);
     mRobotPanel->setReach(map.get());
+    // While comparing, each view says its robot and its share over it.
+    mFirstCaption->setVisible(mCompare && mCompare->isActive());
+    if (mFirstCaption->isVisible()) {
+        QString text = mRobotPanel->robotShown();
+        if (map && map->judged == map->points.size())
+            text = tr("%1: reaches %2 of the skill's %3 poses").arg(text, percent(map->share(), 0), decimal(double(map->points.size()), 0));
+        mFirstCaption->setText(text);
+    }
 }
 
 void MainWindow::suggestPlacement()

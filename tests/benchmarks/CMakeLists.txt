@@ -24,9 +24,10 @@ target_compile_definitions(bench_skill_solve PRIVATE NSS_ROBOTS="${PROJECT_SOURC
                                                      NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
 nss_warnings(bench_skill_solve)
 
-# The grasp on a real iCub model (its URDF passed in: not ours to ship), sampling beside the nullspace search.
+# The grasp on a real iCub model (its URDF passed in: not ours to ship), sampling beside the nullspace search,
+# within reach as the oracle of bench_reach judges it (reach_oracle.h).
 add_executable(bench_icub_grasp bench_icub_grasp.cpp)
-target_link_libraries(bench_icub_grasp PRIVATE nss_solver)
+target_link_libraries(bench_icub_grasp PRIVATE nss_solver NLopt::nlopt)
 target_compile_definitions(bench_icub_grasp PRIVATE NSS_DEMOS="${PROJECT_SOURCE_DIR}/resources/demos")
 nss_warnings(bench_icub_grasp)
 

@@ -9,6 +9,8 @@
 //   bench_icub_grasp .../icub/iCub/robots/iCubGazeboV2_5_visuomanip/model.urdf
 // To study it: B_SEED (the solver's seed, default 7), B_ARM=left (the left arm, the scene mirrored), B_TRACE
 // (each call of the search and its rejections), and the search's settings (B_SEARCHES ... B_PUSHROUNDS).
+#include "reach_oracle.h"
+
 #include "nullspace_studio/collision/collision.h"
 #include "nullspace_studio/collision/collision_matrix.h"
 #include "nullspace_studio/fitting/fit_job.h"
@@ -96,33 +98,28 @@ long solveAt(const KinematicChain& chain, const CollisionWorld& world, const Nul
     return solved;
 }
 
-// The judge of "within reach", independent of the solver graded here (no sampling, walk, push or
-// prioritised search): a grid over the skill's coordinates, each pose given to IK from 20 random joint
-// configurations within the limits (a redundant arm has many solutions per pose, and most collide), a
-// solution verified as every solution is (limits, collisions, inside the nullspace). Slow and exhaustive
-// on purpose; a position it misses but a graded run solves counts as within reach too (a verified
-// solution is proof), and is reported.
+// The judge of "within reach", independent of the solver graded here (reach_oracle.h: NLopt's BOBYQA on
+// the pose error, not our IK, no sampling, walk, push or prioritised search): a grid over the skill's
+// coordinates, each pose given to it from 12 random joint configurations within the limits (a redundant
+// arm has many solutions per pose, and most collide), a solution verified as every solution is (limits,
+// collisions, inside the nullspace). Slow and exhaustive on purpose; a position it misses but a graded
+// run solves counts as within reach too (a verified solution is proof), and is reported.
 bool oracleReaches(const KinematicChain& chain, const CollisionWorld& world, const NullspaceModel& skill, const Pose& cup)
 {
     const auto& coords = skill.coordinates();
-    const int per = coords.size() <= 2 ? 12 : coords.size() == 3 ? 6 : 4, starts = 20;
+    const int per = coords.size() <= 2 ? 12 : coords.size() == 3 ? 6 : 4;
     std::vector<double> xi(coords.size());
     long cells = 1;
     for (size_t k = 0; k < coords.size(); ++k) cells *= per;
-    Rng rng(5);
-    IkOptions ik;
-    ik.timeoutMs = 2;
+    bench::OracleOptions oo;
+    oo.starts = 12;
     for (long cell = 0; cell < cells; ++cell) {
         long rest = cell;
         for (size_t k = 0; k < coords.size(); ++k, rest /= per)
             xi[k] = coords[k].lo + (coords[k].hi - coords[k].lo) * (0.5 + double(rest % per)) / per;
-        const Pose target = cup * skill.fromCoordinates(xi.data());
-        for (int s = 0; s < starts; ++s) {
-            const Eigen::VectorXd start = randomConfiguration(chain, rng);
-            ik.seed = rng();
-            const IkResult r = solveIk(chain, target, start, ik);
-            if (r.solved && rejectionOf(chain, world, skill, cup, r.q, 1e-4).empty()) return true;
-        }
+        oo.seed = 5 + uint64_t(cell);
+        const auto q = bench::oracleSolve(chain, world, cup * skill.fromCoordinates(xi.data()), oo);
+        if (q && rejectionOf(chain, world, skill, cup, *q, 1e-4).empty()) return true;
     }
     return false;
 }
@@ -288,6 +285,11 @@ int main(int argc, char** argv)
     line("sampling alone:", s);
     line("sampling + search, warm:", h);
     line("sampling + search, cold:", cold);
+    // The cold-start rate: each call from the limits' middle (no walk from a previous solution), over the
+    // positions the oracle (or a verified solution) puts within reach.
+    const long coldCalls = long(reach.positions) * count;
+    std::printf("cold-start rate: %ld of %ld calls from the limits' middle found a solution (%.0f%%), at %d of %d positions within reach\n",
+                cold.solutions, coldCalls, coldCalls ? 100.0 * double(cold.solutions) / double(coldCalls) : 0.0, cold.positions, reach.positions);
     for (const auto& [name, t] : {std::pair{"sampling alone", &s}, {"the search, warm", &h}, {"the search, cold", &cold}}) {
         std::printf("%s: %ld calls found none, %.2f s in all;", name, t->failedCalls, t->failedSeconds);
         std::vector<std::pair<long, std::string>> why;

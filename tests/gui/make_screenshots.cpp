@@ -6,6 +6,7 @@
 #include "gui_test_main.h"
 
 #include "document/fit_runner.h"
+#include "robot/reach_mapper.h"
 #include "robot/robot_panel.h"
 #include "robot/robot_preview.h"
 #include "viewport/scene_builder.h"
@@ -60,6 +61,11 @@ int main(int argc, char** argv)
     w.robotPreview().moveObstacle(0, w.robotPreview().obstacles()[0].pose, w.document().skill()->nullspace.get(), *fixed);
     QTest::qWait(300);
     w.grab().save(out + QStringLiteral("/robot-preview.png"));
+    // The reach map over the grasp with the obstacle in the way: what the arm reaches, and why not.
+    w.setReachShown(true);
+    for (int k = 0; k < 600 && !w.reachMapper().isFinished(); ++k) QTest::qWait(100);
+    QTest::qWait(300);
+    w.grab().save(out + QStringLiteral("/reach-map.png"));
     QSignalSpy taskSolved(&w.robotPreview(), &nss::gui::RobotPreview::solved);
     if (!w.robotPanel()->openTask(QStringLiteral(NSS_TASKS "/tea/tea.ur5.json")) || !taskSolved.wait(60000)) return 1;
     w.robotPanel()->slider()->setValue(2);

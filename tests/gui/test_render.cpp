@@ -11,6 +11,7 @@
 #include "viewport/reach_colours.h"
 #include "viewport/reach_legend.h"
 #include "robot/reach_mapper.h"
+#include "window/robot_comparison.h"
 #include "viewport/residual_legend.h"
 #include "viewport/scene_builder.h"
 #include "viewport/scene_view.h"
@@ -60,6 +61,7 @@ private slots:
     void aSolvedPoseShowsItsToolSeenFromTheSide();
     void theCameraOrbitsLikeATurntable();
     void theReachMapFollowsAnEditOfTheScene();
+    void twoRobotsSideBySideShareOneCamera();
 
 private:
     std::unique_ptr<MainWindow> mWindow;
@@ -745,6 +747,57 @@ void TestRender::theReachMapFollowsAnEditOfTheScene()
     QVERIFY(!mapper.map());
     QVERIFY(w.sceneBuilder().reachColours().empty());
     QVERIFY(!w.reachLegend()->isVisible());
+}
+
+void TestRender::twoRobotsSideBySideShareOneCamera()
+{
+    MainWindow& w = *mWindow;
+    w.setReachShown(true);
+    QVERIFY(w.robotPanel()->chooseRobot(1));  // the UR5
+    RobotComparison* other = w.comparison();
+    QVERIFY(!other->isVisible());
+    QVERIFY2(w.compareWith(3), qPrintable(other->error()));  // the iCub's left arm and torso
+    QVERIFY(other->isVisible() && other->isActive());
+    QCOMPARE(other->robot().preset().id, QStringLiteral("icub-left-arm-torso"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.reachMapper().isFinished() && other->mapper().isFinished(), 60000);
+    // Each view draws its robot, with its own map and share, and says which.
+    QVERIFY(w.sceneBuilder().robotShapeCount() > 3);
+    QVERIFY(other->scene().robotShapeCount() > 3);
+    QVERIFY(other->scene().reachMap() == other->mapper().map().get());
+    QVERIFY(!other->scene().reachColours().empty());
+    QVERIFY2(other->caption().contains(QStringLiteral("iCub")), qPrintable(other->caption()));
+    QVERIFY(other->legend()->isVisible());
+    // One camera: turning the first view turns the second.
+    w.sceneView()->orbit(0.2, 0.05);
+    QTRY_VERIFY_WITH_TIMEOUT(other->view()->cameraJson() == w.sceneView()->cameraJson(), 5000);
+    other->view()->orbit(-0.1, 0);
+    QTRY_VERIFY_WITH_TIMEOUT(other->view()->cameraJson() == w.sceneView()->cameraJson(), 5000);
+    // Both robots are in their pictures: hiding the robot layer changes each view.
+    QCoreApplication::processEvents();
+    auto grabOf = [](SceneView* v) { return v->grabFramebuffer().convertToFormat(QImage::Format_RGB32); };
+    grabOf(w.sceneView());
+    grabOf(other->view());
+    const QImage firstWith = grabOf(w.sceneView()), secondWith = grabOf(other->view());
+    if (qEnvironmentVariableIsSet("NSS_KEEP_SHOTS")) {
+        w.grab().save(QStringLiteral("/tmp/side_by_side.png"));
+        secondWith.save(QStringLiteral("/tmp/second.png"));
+    }
+    w.sceneBuilder().setLayerVisible(SceneBuilder::Layer::Robot, false);
+    other->scene().setLayerVisible(SceneBuilder::Layer::Robot, false);
+    const QImage firstWithout = grabOf(w.sceneView()), secondWithout = grabOf(other->view());
+    auto changed = [](const QImage& a, const QImage& b) {
+        const QPointF centre(a.width() / 2.0, a.height() / 2.0);
+        return changedShare(a, b, centre, 1.0, std::min(a.width(), a.height()) / 2);
+    };
+    QVERIFY2(changed(firstWith, firstWithout) > 0.01, qPrintable(QString::number(changed(firstWith, firstWithout))));
+    QVERIFY2(changed(secondWith, secondWithout) > 0.01, qPrintable(QString::number(changed(secondWith, secondWithout))));
+    // The obstacles are the same for both robots.
+    w.robotPreview().addObstacle(w.robotPreview().obstacleBeside(*w.sceneBuilder().fixedFrameWorld()));
+    QCOMPARE(other->robot().obstacles().size(), size_t(1));
+    QVERIFY((other->robot().obstacles()[0].pose.t - w.robotPreview().obstacles()[0].pose.t).norm() < 1e-12);
+    // No comparison: the second view goes.
+    QVERIFY(w.compareWith(0));
+    QVERIFY(!other->isVisible());
 }
 
 NSS_GUI_TEST_MAIN(TestRender)
