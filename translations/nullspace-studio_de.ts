@@ -885,6 +885,54 @@ Durch die Bedingungen der Anpassung ersetzen oder die Fertigkeit so behalten, wi
         <source>Choose where to save the object library for %1 first.</source>
         <translation>Zuerst wählen, wo die Objektbibliothek für %1 gespeichert wird.</translation>
     </message>
+    <message>
+        <source>&amp;Reach Map</source>
+        <translation>&amp;Reichweitenkarte</translation>
+    </message>
+    <message>
+        <source>Colour the nullspace by what the robot shown reaches, judged again after every edit</source>
+        <translation>Den Nullraum danach färben, was der gezeigte Roboter erreicht, nach jeder Änderung neu beurteilt</translation>
+    </message>
+    <message>
+        <source>Cannot compare with %1: %2</source>
+        <translation>Vergleich mit %1 nicht möglich: %2</translation>
+    </message>
+    <message>
+        <source>Comparing %1 with %2: the same skill and obstacles, one camera</source>
+        <translation>Vergleich von %1 mit %2: dieselbe Fertigkeit und Hindernisse, eine Kamera</translation>
+    </message>
+    <message>
+        <source>%1: reaches %2 of the skill&apos;s %3 poses</source>
+        <translation>%1: erreicht %2 der %3 Posen der Fertigkeit</translation>
+    </message>
+    <message>
+        <source>Suggest Placement needs a skill and a robot beside its object</source>
+        <translation>Aufstellung vorschlagen braucht eine Fertigkeit und einen Roboter neben ihrem Objekt</translation>
+    </message>
+    <message>
+        <source>Searching for where the robot reaches the skill best…</source>
+        <translation>Suche, wo der Roboter die Fertigkeit am besten erreicht…</translation>
+    </message>
+    <message>
+        <source>Suggest Placement could not search: the robot changed</source>
+        <translation>Aufstellung vorschlagen konnte nicht suchen: der Roboter hat sich geändert</translation>
+    </message>
+    <message>
+        <source>Suggest Placement: the robot moved while searching; search again</source>
+        <translation>Aufstellung vorschlagen: der Roboter wurde während der Suche bewegt; erneut suchen</translation>
+    </message>
+    <message>
+        <source>The robot already stands where it reaches the skill best (%1 of the poses)</source>
+        <translation>Der Roboter steht schon dort, wo er die Fertigkeit am besten erreicht (%1 der Posen)</translation>
+    </message>
+    <message>
+        <source>Suggested Placement</source>
+        <translation>Vorgeschlagene Aufstellung</translation>
+    </message>
+    <message>
+        <source>Robot moved to where it reaches %1 of the skill&apos;s poses (%2 placements tried; Undo puts it back)</source>
+        <translation>Roboter dorthin versetzt, wo er %1 der Posen der Fertigkeit erreicht (%2 Aufstellungen versucht; Rückgängig stellt ihn zurück)</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -906,6 +954,53 @@ Durch die Bedingungen der Anpassung ersetzen oder die Fertigkeit so behalten, wi
     </message>
 </context>
 <context>
+    <name>nss::gui::ReachLegend</name>
+    <message>
+        <source>Reach map colours</source>
+        <translation>Farben der Reichweitenkarte</translation>
+    </message>
+    <message>
+        <source>reached</source>
+        <translation>erreicht</translation>
+    </message>
+    <message>
+        <source>out of reach</source>
+        <translation>außer Reichweite</translation>
+    </message>
+    <message>
+        <source>joint limits</source>
+        <translation>Gelenkgrenzen</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>%1 of %2 poses judged</source>
+        <translation>%1 von %2 Posen beurteilt</translation>
+    </message>
+    <message>
+        <source>%1 poses</source>
+        <translation>%1 Posen</translation>
+    </message>
+    <message>
+        <source>Reach map (%1, %2): %3</source>
+        <translation>Reichweitenkarte (%1, %2): %3</translation>
+    </message>
+    <message>
+        <source>Reach: %1 of %2 poses judged</source>
+        <translation>Reichweite: %1 von %2 Posen beurteilt</translation>
+    </message>
+    <message>
+        <source>Reach: %1 poses</source>
+        <translation>Reichweite: %1 Posen</translation>
+    </message>
+</context>
+<context>
     <name>nss::gui::ResidualLegend</name>
     <message>
         <source>Residual colours</source>
@@ -922,6 +1017,21 @@ Durch die Bedingungen der Anpassung ersetzen oder die Fertigkeit so behalten, wi
     <message>
         <source>%1 mm / %2°</source>
         <translation>%1 mm / %2°</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::RobotComparison</name>
+    <message>
+        <source>The second robot&apos;s view</source>
+        <translation>Die Ansicht des zweiten Roboters</translation>
+    </message>
+    <message>
+        <source>%1: judging the reach…</source>
+        <translation>%1: Reichweite wird beurteilt…</translation>
+    </message>
+    <message>
+        <source>%1: reaches %2 of the skill&apos;s %3 poses</source>
+        <translation>%1: erreicht %2 der %3 Posen der Fertigkeit</translation>
     </message>
 </context>
 <context>
@@ -1117,6 +1227,50 @@ Durch die Bedingungen der Anpassung ersetzen oder die Fertigkeit so behalten, wi
     <message>
         <source>Tip link (the hand; its offset and turn are set in the panel):</source>
         <translation>Endglied (die Hand; Versatz und Drehung werden im Bereich eingestellt):</translation>
+    </message>
+    <message>
+        <source>Suggest Placement</source>
+        <translation>Aufstellung vorschlagen</translation>
+    </message>
+    <message>
+        <source>Move the robot to where it reaches the most of the skill&apos;s poses around the object (searched over 60 × 60 cm and every heading; Undo puts it back)</source>
+        <translation>Den Roboter dorthin stellen, wo er die meisten Posen der Fertigkeit um das Objekt erreicht (gesucht über 60 × 60 cm und jede Ausrichtung; Rückgängig stellt ihn zurück)</translation>
+    </message>
+    <message>
+        <source>Show a second robot beside this one, in a second view with the same camera, each with its reach map</source>
+        <translation>Einen zweiten Roboter neben diesem zeigen, in einer zweiten Ansicht mit derselben Kamera, jeder mit seiner Reichweitenkarte</translation>
+    </message>
+    <message>
+        <source>Reach</source>
+        <translation>Reichweite</translation>
+    </message>
+    <message>
+        <source>Compare with</source>
+        <translation>Vergleichen mit</translation>
+    </message>
+    <message>
+        <source>No comparison</source>
+        <translation>Kein Vergleich</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>%1 of %2 poses judged so far</source>
+        <translation>bisher %1 von %2 Posen beurteilt</translation>
+    </message>
+    <message>
+        <source>%1 poses</source>
+        <translation>%1 Posen</translation>
+    </message>
+    <message>
+        <source>Reach: %1 of %2</source>
+        <translation>Reichweite: %1 von %2</translation>
+    </message>
+    <message>
+        <source>Most of the poses not reached: %1</source>
+        <translation>Die meisten nicht erreichten Posen: %1</translation>
     </message>
 </context>
 <context>

@@ -877,6 +877,54 @@ Replace them with the fit&apos;s constraints, or keep the skill as you edited it
         <source>Choose where to save the object library for %1 first.</source>
         <translation>请先选择 %1 的物体库保存位置。</translation>
     </message>
+    <message>
+        <source>&amp;Reach Map</source>
+        <translation>可达图(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Colour the nullspace by what the robot shown reaches, judged again after every edit</source>
+        <translation>按所示机器人能否到达为零空间着色，每次编辑后重新判断</translation>
+    </message>
+    <message>
+        <source>Cannot compare with %1: %2</source>
+        <translation>无法与 %1 比较：%2</translation>
+    </message>
+    <message>
+        <source>Comparing %1 with %2: the same skill and obstacles, one camera</source>
+        <translation>正在比较 %1 与 %2：相同的技能和障碍物，同一相机</translation>
+    </message>
+    <message>
+        <source>%1: reaches %2 of the skill&apos;s %3 poses</source>
+        <translation>%1：可到达技能 %3 个位姿中的 %2</translation>
+    </message>
+    <message>
+        <source>Suggest Placement needs a skill and a robot beside its object</source>
+        <translation>建议摆放需要一个技能和位于其物体旁的机器人</translation>
+    </message>
+    <message>
+        <source>Searching for where the robot reaches the skill best…</source>
+        <translation>正在搜索机器人最能完成该技能的位置…</translation>
+    </message>
+    <message>
+        <source>Suggest Placement could not search: the robot changed</source>
+        <translation>建议摆放无法搜索：机器人已更改</translation>
+    </message>
+    <message>
+        <source>Suggest Placement: the robot moved while searching; search again</source>
+        <translation>建议摆放：搜索期间机器人被移动；请重新搜索</translation>
+    </message>
+    <message>
+        <source>The robot already stands where it reaches the skill best (%1 of the poses)</source>
+        <translation>机器人已位于最能完成该技能的位置（%1 的位姿）</translation>
+    </message>
+    <message>
+        <source>Suggested Placement</source>
+        <translation>建议的摆放</translation>
+    </message>
+    <message>
+        <source>Robot moved to where it reaches %1 of the skill&apos;s poses (%2 placements tried; Undo puts it back)</source>
+        <translation>机器人已移至可到达技能 %1 位姿的位置（尝试了 %2 种摆放；撤销可复原）</translation>
+    </message>
 </context>
 <context>
     <name>nss::gui::PreferencesDialog</name>
@@ -898,6 +946,53 @@ Replace them with the fit&apos;s constraints, or keep the skill as you edited it
     </message>
 </context>
 <context>
+    <name>nss::gui::ReachLegend</name>
+    <message>
+        <source>Reach map colours</source>
+        <translation>可达图颜色</translation>
+    </message>
+    <message>
+        <source>reached</source>
+        <translation>可到达</translation>
+    </message>
+    <message>
+        <source>out of reach</source>
+        <translation>超出范围</translation>
+    </message>
+    <message>
+        <source>joint limits</source>
+        <translation>关节限位</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>碰撞</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>%1 of %2 poses judged</source>
+        <translation>已判断 %2 个位姿中的 %1 个</translation>
+    </message>
+    <message>
+        <source>%1 poses</source>
+        <translation>%1 个位姿</translation>
+    </message>
+    <message>
+        <source>Reach map (%1, %2): %3</source>
+        <translation>可达图（%1，%2）：%3</translation>
+    </message>
+    <message>
+        <source>Reach: %1 of %2 poses judged</source>
+        <translation>可达：已判断 %2 个位姿中的 %1 个</translation>
+    </message>
+    <message>
+        <source>Reach: %1 poses</source>
+        <translation>可达：%1 个位姿</translation>
+    </message>
+</context>
+<context>
     <name>nss::gui::ResidualLegend</name>
     <message>
         <source>Residual colours</source>
@@ -914,6 +1009,21 @@ Replace them with the fit&apos;s constraints, or keep the skill as you edited it
     <message>
         <source>%1 mm / %2°</source>
         <translation>%1 mm / %2°</translation>
+    </message>
+</context>
+<context>
+    <name>nss::gui::RobotComparison</name>
+    <message>
+        <source>The second robot&apos;s view</source>
+        <translation>第二个机器人的视图</translation>
+    </message>
+    <message>
+        <source>%1: judging the reach…</source>
+        <translation>%1：正在判断可达性…</translation>
+    </message>
+    <message>
+        <source>%1: reaches %2 of the skill&apos;s %3 poses</source>
+        <translation>%1：可到达技能 %3 个位姿中的 %2</translation>
     </message>
 </context>
 <context>
@@ -1109,6 +1219,50 @@ Replace them with the fit&apos;s constraints, or keep the skill as you edited it
     <message>
         <source>Tip link (the hand; its offset and turn are set in the panel):</source>
         <translation>末端连杆（手；其偏移和旋转在面板中设置）：</translation>
+    </message>
+    <message>
+        <source>Suggest Placement</source>
+        <translation>建议摆放</translation>
+    </message>
+    <message>
+        <source>Move the robot to where it reaches the most of the skill&apos;s poses around the object (searched over 60 × 60 cm and every heading; Undo puts it back)</source>
+        <translation>将机器人移至能到达物体周围最多技能位姿的位置（在 60 × 60 厘米及所有朝向中搜索；撤销可复原）</translation>
+    </message>
+    <message>
+        <source>Show a second robot beside this one, in a second view with the same camera, each with its reach map</source>
+        <translation>在旁边的第二个视图中以同一相机显示第二个机器人，各自带有可达图</translation>
+    </message>
+    <message>
+        <source>Reach</source>
+        <translation>可达</translation>
+    </message>
+    <message>
+        <source>Compare with</source>
+        <translation>比较对象</translation>
+    </message>
+    <message>
+        <source>No comparison</source>
+        <translation>不比较</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>%1 of %2 poses judged so far</source>
+        <translation>目前已判断 %2 个位姿中的 %1 个</translation>
+    </message>
+    <message>
+        <source>%1 poses</source>
+        <translation>%1 个位姿</translation>
+    </message>
+    <message>
+        <source>Reach: %1 of %2</source>
+        <translation>可达：%2 中的 %1</translation>
+    </message>
+    <message>
+        <source>Most of the poses not reached: %1</source>
+        <translation>多数未到达位姿的原因：%1</translation>
     </message>
 </context>
 <context>

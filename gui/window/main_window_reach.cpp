@@ -175,9 +175,12 @@ void MainWindow::suggestPlacement()
             mStatus->setText(tr("The robot already stands where it reaches the skill best (%1 of the poses)").arg(percent(before, 0)));
             return;
         }
+        // Undone or redone on the robot it was for (another robot since keeps its own placement).
         RobotPreview* robot = mRobot;
-        mDoc.undoStack()->push(new ChangeValueCommand<Pose>(tr("Suggested Placement"), base, moved,
-                                                            [robot](const Pose& p) { robot->setBasePose(p); }));
+        const QString id = mRobot->preset().id;
+        mDoc.undoStack()->push(new ChangeValueCommand<Pose>(tr("Suggested Placement"), base, moved, [robot, id](const Pose& p) {
+            if (robot->hasRobot() && !robot->task() && robot->preset().id == id) robot->setBasePose(p);
+        }));
         mStatus->setText(tr("Robot moved to where it reaches %1 of the skill's poses (%2 placements tried; Undo puts it back)")
                              .arg(percent(best->share, 0))
                              .arg(best->placementsTried));

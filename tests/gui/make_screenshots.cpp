@@ -61,7 +61,23 @@ int main(int argc, char** argv)
     w.robotPreview().moveObstacle(0, w.robotPreview().obstacles()[0].pose, w.document().skill()->nullspace.get(), *fixed);
     QTest::qWait(300);
     w.grab().save(out + QStringLiteral("/robot-preview.png"));
-    // The reach map over the grasp with the obstacle in the way: what the arm reaches, and why not.
+    // The reach map over the grasp, a thin wall through the cup's axis across the arm's approach: what the
+    // arm reaches, and where the wall is in the way.
+    {
+        nss::Vec3 d = fixed->t - w.robotPreview().basePose().t;
+        d.y() = 0;
+        d.normalize();
+        const nss::Vec3 up = nss::Vec3::UnitY(), side = d.cross(up);
+        nss::SceneObject wall;
+        wall.name = "wall";
+        wall.shape.kind = nss::LinkShape::Box;
+        wall.shape.size = nss::Vec3(0.005, 0.3, 0.3);
+        nss::Mat3 R;
+        R << side, up, d;
+        wall.pose = nss::Pose{R, fixed->t + 0.05 * up};
+        w.robotPanel()->clearObstacles();
+        w.robotPreview().addObstacle(wall);
+    }
     w.setReachShown(true);
     for (int k = 0; k < 600 && !w.reachMapper().isFinished(); ++k) QTest::qWait(100);
     QTest::qWait(300);

@@ -275,7 +275,16 @@ private:
         }
         case 16: {
             RobotPanel* r = w.robotPanel();
-            const int which = pick(4);
+            const int which = pick(6);
+            if (which == 4) {
+                w.suggestPlacement();  // runs on while the monkey goes on
+                return QStringLiteral("suggest placement");
+            }
+            if (which == 5) {
+                const int i = pick(r->compareBox()->count());
+                w.compareWith(i);
+                return QStringLiteral("compare with %1").arg(i);
+            }
             if (which == 0) {
                 const int i = 1 + pick(std::max(1, r->robotBox()->count() - 2));  // not "No robot" nor "Load URDF…"
                 r->chooseRobot(i);
