@@ -122,11 +122,7 @@ void MainWindow::requestReach()
 void MainWindow::refreshReach()
 {
     auto map = mMapper->map();
-    mScene->setReachMap(map);
-    mView->update();
-    mReachLegend->setVisible(bool(map));
-    if (map) mReachLegend->setMap(*map, mRobotPanel->robotShown());
-    placeReachLegend(mReachLegend, mView);
+    showReachMap(*mScene, mView, mReachLegend, map, mRobotPanel->robotShown());
     mRobotPanel->setReach(map.get());
     // While comparing, each view says its robot and its share over it.
     mFirstCaption->setVisible(mCompare && mCompare->isActive());

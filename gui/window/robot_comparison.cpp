@@ -16,6 +16,15 @@
 
 namespace nss::gui {
 
+void showReachMap(SceneBuilder& scene, SceneView* view, ReachLegend* legend, std::shared_ptr<const ReachMap> map, const QString& robot)
+{
+    scene.setReachMap(map);
+    view->update();
+    legend->setVisible(bool(map));
+    if (map) legend->setMap(*map, robot);
+    placeReachLegend(legend, view);
+}
+
 RobotComparison::RobotComparison(ProjectDocument& doc, RobotPreview& first, SceneBuilder& firstScene, QWidget* parent)
     : QWidget(parent), mDoc(doc), mFirst(first), mFirstScene(firstScene), mScene(std::make_unique<SceneBuilder>())
 {
@@ -147,12 +156,7 @@ void RobotComparison::requestReach()
 
 void RobotComparison::refreshReach()
 {
-    auto map = mMapper->map();
-    mScene->setReachMap(map);
-    mView->update();
-    mLegend->setVisible(bool(map));
-    if (map) mLegend->setMap(*map, mRobot->preset().label);
-    placeReachLegend(mLegend, mView);
+    showReachMap(*mScene, mView, mLegend, mMapper->map(), mRobot->preset().label);
     mCaption->setText(caption());
     emit reachUpdated();
 }

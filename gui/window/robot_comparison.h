@@ -20,6 +20,10 @@ class RobotPreview;
 class SceneBuilder;
 class SceneView;
 
+// A reach map shown in a view: the scene's surface coloured by it, the legend over the view saying it for
+// `robot` (hidden without a map), the view repainted.
+void showReachMap(SceneBuilder& scene, SceneView* view, ReachLegend* legend, std::shared_ptr<const ReachMap> map, const QString& robot);
+
 class RobotComparison : public QWidget
 {
     Q_OBJECT
