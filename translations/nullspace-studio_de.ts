@@ -930,8 +930,8 @@ Durch die Bedingungen der Anpassung ersetzen oder die Fertigkeit so behalten, wi
         <translation>Vorgeschlagene Aufstellung</translation>
     </message>
     <message>
-        <source>Robot moved to where it reaches %1 of the skill&apos;s poses (%2 placements tried; Undo puts it back)</source>
-        <translation>Roboter dorthin versetzt, wo er %1 der Posen der Fertigkeit erreicht (%2 Aufstellungen versucht; Rückgängig stellt ihn zurück)</translation>
+        <source>Robot moved to where it reaches %1 of the skill&apos;s poses (%2 placements tried; Undo puts it back). Or leave the robot and move the object by %3 mm, %4 mm in the robot&apos;s x, y and turn it by %5°</source>
+        <translation>Roboter dorthin versetzt, wo er %1 der Posen der Fertigkeit erreicht (%2 Aufstellungen versucht; Rückgängig stellt ihn zurück). Oder den Roboter lassen und das Objekt um %3 mm, %4 mm in x, y des Roboters verschieben und um %5° drehen</translation>
     </message>
 </context>
 <context>

@@ -922,8 +922,8 @@ Replace them with the fit&apos;s constraints, or keep the skill as you edited it
         <translation>建议的摆放</translation>
     </message>
     <message>
-        <source>Robot moved to where it reaches %1 of the skill&apos;s poses (%2 placements tried; Undo puts it back)</source>
-        <translation>机器人已移至可到达技能 %1 位姿的位置（尝试了 %2 种摆放；撤销可复原）</translation>
+        <source>Robot moved to where it reaches %1 of the skill&apos;s poses (%2 placements tried; Undo puts it back). Or leave the robot and move the object by %3 mm, %4 mm in the robot&apos;s x, y and turn it by %5°</source>
+        <translation>机器人已移至可到达技能 %1 位姿的位置（尝试了 %2 种摆放；撤销可复原）。或保持机器人不动，将物体沿机器人的 x、y 移动 %3 毫米、%4 毫米并旋转 %5°</translation>
     </message>
 </context>
 <context>

@@ -159,7 +159,7 @@ void MainWindow::suggestPlacement()
     if (!mPlacing) mPlacing = new QFutureWatcher<std::optional<Placement>>(this);
     disconnect(mPlacing, nullptr, this, nullptr);
     mStatus->setText(tr("Searching for where the robot reaches the skill best…"));
-    connect(mPlacing, &QFutureWatcherBase::finished, this, [this, base, fixedWorld, chain, world] {
+    connect(mPlacing, &QFutureWatcherBase::finished, this, [this, base, fixedWorld, fixedInBase, chain, world] {
         const std::optional<Placement> best = mPlacing->result();
         if (!best) return mStatus->setText(tr("Suggest Placement could not search: the robot changed"));
         // The robot's base such that the object, where it stands, sits at the best placement in its frame.
@@ -177,9 +177,15 @@ void MainWindow::suggestPlacement()
         mDoc.undoStack()->push(new ChangeValueCommand<Pose>(tr("Suggested Placement"), base, moved, [robot, id](const Pose& p) {
             if (robot->hasRobot() && !robot->task() && robot->preset().id == id) robot->setBasePose(p);
         }));
-        mStatus->setText(tr("Robot moved to where it reaches %1 of the skill's poses (%2 placements tried; Undo puts it back)")
+        // The other way round: where the object would stand best for the robot where it stood.
+        const Pose was = fixedInBase;
+        const Vec3 shift = best->fixedPose.t - was.t;
+        const double turn = std::atan2((best->fixedPose.R * was.R.transpose())(1, 0), (best->fixedPose.R * was.R.transpose())(0, 0));
+        mStatus->setText(tr("Robot moved to where it reaches %1 of the skill's poses (%2 placements tried; Undo puts it back). "
+                            "Or leave the robot and move the object by %3 mm, %4 mm in the robot's x, y and turn it by %5°")
                              .arg(percent(best->share, 0))
-                             .arg(best->placementsTried));
+                             .arg(best->placementsTried)
+                             .arg(decimal(1000 * shift.x(), 0), decimal(1000 * shift.y(), 0), decimal(turn * 180 / M_PI, 0)));
     });
     const int threads = std::max(1, QThread::idealThreadCount() - 1);
     mPlacing->setFuture(QtConcurrent::run([=]() -> std::optional<Placement> {
