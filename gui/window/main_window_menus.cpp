@@ -1,5 +1,6 @@
 // The main window's menus, toolbar and their actions.
 #include "window/main_window.h"
+#include "window/robot_comparison.h"
 
 #include "panels/takes_panel.h"
 #include "panels/timeline_widget.h"
@@ -81,6 +82,10 @@ void MainWindow::buildMenus()
             mScene->setLayerVisible(layer, on);
             QSettings().setValue(key, on);
             mView->update();
+            if (mCompare) {  // the second robot's view shows what the first shows
+                mCompare->scene().setLayerVisible(layer, on);
+                mCompare->view()->update();
+            }
         });
     }
     // The reach map over the nullspace (on unless the operator turned it off; remembered).
