@@ -347,6 +347,17 @@ void RobotPreview::cancel()
 
 void RobotPreview::wait() { mWatcher.waitForFinished(); }
 
+void RobotPreview::showSolution(const RobotSolution& s)
+{
+    if (!mChain || s.q.size() != mChain->dof()) return;
+    cancel();
+    wait();
+    mSolutions = {s};
+    mCurrent = 0;
+    emit solved();
+    emit currentChanged(0);
+}
+
 void RobotPreview::setCurrent(int index)
 {
     if (index < -1 || index >= int(mSolutions.size()) || index == mCurrent) return;

@@ -98,6 +98,8 @@ public:
     // nullspace and from the joints shown (least motion). Synchronous, like follow().
     RobotSolution moveObstacle(int index, const Pose& world, const NullspaceModel* skill, const Pose& fixedWorld);
 
+    // Shows one solution found elsewhere (the reach map's): the only one, current. Cancels a running solve.
+    void showSolution(const RobotSolution& s);
     const std::vector<RobotSolution>& solutions() const { return mSolutions; }
     int current() const { return mCurrent; }
     void setCurrent(int index);

@@ -11,6 +11,8 @@
 #include "nullspace_studio/error.h"
 
 #include <QEvent>
+
+#include <algorithm>
 #include <QLabel>
 #include <QVBoxLayout>
 
@@ -66,6 +68,10 @@ RobotComparison::RobotComparison(ProjectDocument& doc, RobotPreview& first, Scen
         mScene->rebuildRobot();
         mView->update();
         requestReach();
+    });
+    connect(mRobot, &RobotPreview::currentChanged, this, [this] {
+        mScene->rebuildRobot();
+        mView->update();
     });
     connect(mMapper, &ReachMapper::updated, this, &RobotComparison::refreshReach);
 }
@@ -156,7 +162,21 @@ void RobotComparison::requestReach()
 
 void RobotComparison::refreshReach()
 {
-    showReachMap(*mScene, mView, mLegend, mMapper->map(), mRobot->preset().label);
+    auto map = mMapper->map();
+    showReachMap(*mScene, mView, mLegend, map, mRobot->preset().label);
+    // The second robot drawn at a pose of the skill it reaches (the first of the map's), else at rest.
+    if (map && mMapper->isFinished()) {
+        const auto reached = std::find_if(map->points.begin(), map->points.end(), [](const ReachPoint& p) { return p.verdict == Reach::Reached; });
+        if (reached != map->points.end()) {
+            RobotSolution s;
+            s.solved = true;
+            s.q = reached->q;
+            s.reached = reached->pose;
+            mRobot->showSolution(s);
+        } else if (mRobot->current() >= 0) {
+            mRobot->setCurrent(-1);
+        }
+    }
     mCaption->setText(caption());
     emit reachUpdated();
 }

@@ -767,6 +767,11 @@ void TestRender::twoRobotsSideBySideShareOneCamera()
     QVERIFY(!other->scene().reachColours().empty());
     QVERIFY2(other->caption().contains(QStringLiteral("iCub")), qPrintable(other->caption()));
     QVERIFY(other->legend()->isVisible());
+    // The second robot stands at a pose of the skill it reaches: its hand in the nullspace where the cup is.
+    QCOMPARE(other->robot().current(), 0);
+    const Pose cup = *w.sceneBuilder().fixedFrameWorld();
+    const PoseResidual onSet = w.document().skill()->nullspace->residual(cup.inverse() * other->robot().handWorld());
+    QVERIFY2(onSet.translation < 1e-4 && onSet.rotation < 1e-4, qPrintable(QStringLiteral("%1 m, %2 rad").arg(onSet.translation).arg(onSet.rotation)));
     // One camera: turning the first view turns the second.
     w.sceneView()->orbit(0.2, 0.05);
     QTRY_VERIFY_WITH_TIMEOUT(other->view()->cameraJson() == w.sceneView()->cameraJson(), 5000);
