@@ -40,6 +40,7 @@ void ReachMapper::cancelRunning()
 {
     if (mCancel) mCancel->store(true);
     ++mGeneration;
+    mFinished = false;
 }
 
 void ReachMapper::wait() { mWatcher.waitForFinished(); }
@@ -62,12 +63,13 @@ void ReachMapper::request(const ReachRequest& r)
     const int threads = mThreads;
     QPointer<ReachMapper> self(this);
     // Each round's map goes to the GUI thread, where it lands unless a newer request came since.
-    auto land = [self, generation](std::shared_ptr<const ReachMap> map) {
+    auto land = [self, generation](std::shared_ptr<const ReachMap> map, bool final) {
         QMetaObject::invokeMethod(
             self.data(),
-            [self, generation, map] {
+            [self, generation, map, final] {
                 if (!self || self->mGeneration != generation) return;
                 self->mMap = map;
+                self->mFinished = final;
                 emit self->updated();
             },
             Qt::QueuedConnection);
@@ -78,9 +80,9 @@ void ReachMapper::request(const ReachRequest& r)
         o.seed = r.seed;
         o.threads = threads;
         o.keepGoing = [cancel] { return !cancel->load(); };
-        o.progress = [&](const ReachMap& m) { land(std::make_shared<const ReachMap>(m)); };
+        o.progress = [&](const ReachMap& m) { land(std::make_shared<const ReachMap>(m), false); };
         try {
-            land(std::make_shared<const ReachMap>(reachMap(*r.chain, *r.world, *r.skill, r.fixedInBase, o)));
+            land(std::make_shared<const ReachMap>(reachMap(*r.chain, *r.world, *r.skill, r.fixedInBase, o)), true);
         } catch (const Cancelled&) {
         }
     }));

@@ -52,7 +52,8 @@ public:
     // The latest map (its `judged` prefix has verdicts; all once finished), or null.
     std::shared_ptr<const ReachMap> map() const { return mMap; }
     bool isRunning() const { return mWatcher.isRunning(); }
-    bool isFinished() const { return mMap && !isRunning() && mMap->judged == mMap->points.size(); }
+    // The map shown is the finished one of the last request (its final round has landed).
+    bool isFinished() const { return mMap && mFinished; }
     void wait();
     // Threads a map uses (default: one fewer than the cores, at least one).
     void setThreads(int threads) { mThreads = threads; }
@@ -66,6 +67,7 @@ private:
     QFutureWatcher<void> mWatcher;
     std::shared_ptr<std::atomic<bool>> mCancel;
     quint64 mGeneration = 0;
+    bool mFinished = false;
     int mThreads;
 };
 
