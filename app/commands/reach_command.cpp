@@ -49,10 +49,11 @@ std::string reachCsv(const ReachMap& map, const std::vector<std::string>& joints
     return out;
 }
 
+// The share as `reach` prints it: sharePercent's tenth of a percent.
 std::string percent(double share)
 {
     char text[32];
-    std::snprintf(text, sizeof text, "%.1f", 100 * share);
+    std::snprintf(text, sizeof text, "%.1f", sharePercent(share));
     return text;
 }
 
@@ -93,10 +94,10 @@ int runReach(const ReachArgs& a)
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%.3f", map.seconds);
     if (a.json) {
-        Json j = {{"reachable", map.reached()}, {"count", long(map.points.size())}, {"share", std::stod(percent(map.share()))},
+        Json j = {{"reachable", map.reached()}, {"count", long(map.points.size())}, {"share", sharePercent(map.share())},
                   {"seconds", std::stod(seconds)}, {"why", map.why()}, {"verdicts", map.verdicts()}};
         if (best)
-            j["best_placement"] = {{"pose", poseText(best->fixedPose)}, {"share", std::stod(percent(best->share))},
+            j["best_placement"] = {{"pose", poseText(best->fixedPose)}, {"share", sharePercent(best->share)},
                                    {"placements_tried", best->placementsTried}, {"seconds", best->seconds}};
         std::cout << j.dump() << "\n";
     } else {

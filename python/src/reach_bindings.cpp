@@ -43,8 +43,6 @@ struct ReachResult
     std::optional<Placement> best;
 };
 
-double percent(double share) { return std::round(1000 * share) / 10; }
-
 ReachResult reach(const Skill& skill, const std::filesystem::path& robot, const std::string& base, const std::string& tip,
                   const py::object& fixedPose, long count, unsigned long long seed, const py::object& tcp,
                   const std::vector<std::string>& packagePaths, const std::string& srdf, const std::string& scene, const py::object& place,
@@ -125,7 +123,7 @@ void bindReach(py::module_& m)
         .def_readonly("joint_names", &ReachResult::jointNames)
         .def_property_readonly("reached", [](const ReachResult& r) { return r.map.reached(); }, "How many poses are reached.")
         .def_property_readonly("count", [](const ReachResult& r) { return r.map.points.size(); }, "How many poses were drawn.")
-        .def_property_readonly("share", [](const ReachResult& r) { return percent(r.map.share()); },
+        .def_property_readonly("share", [](const ReachResult& r) { return sharePercent(r.map.share()); },
                                "The share of the poses reached, in percent (as `reach --json`).")
         .def_property_readonly("seconds", [](const ReachResult& r) { return r.map.seconds; })
         .def_property_readonly("reasons", [](const ReachResult& r) { return r.map.why(); }, "Why poses are not reached, counted.")
@@ -136,13 +134,13 @@ void bindReach(py::module_& m)
         }, "With place: the fixed frame's pose (7,) in the base frame where the robot reaches the most; else None.")
         .def_property_readonly("best_share", [](const ReachResult& r) -> py::object {
             if (!r.best) return py::none();
-            return py::float_(percent(r.best->share));
+            return py::float_(sharePercent(r.best->share));
         }, "With place: the share reached there, in percent; else None.")
         .def("__len__", [](const ReachResult& r) { return r.map.points.size(); })
         .def("__repr__", [](const ReachResult& r) {
             char text[120];
             std::snprintf(text, sizeof text, "<nullspace_studio.Reach %ld of %zu poses reached (%.1f%%)>", r.map.reached(), r.map.points.size(),
-                          percent(r.map.share()));
+                          sharePercent(r.map.share()));
             return std::string(text);
         });
     auto skill = py::reinterpret_borrow<py::class_<Skill, SkillPtr>>(m.attr("Skill"));

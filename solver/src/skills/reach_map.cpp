@@ -34,6 +34,8 @@ long ReachMap::count(Reach r) const
     return n;
 }
 
+double sharePercent(double share) { return std::round(1000 * share) / 10; }
+
 double ReachMap::share() const { return judged ? double(reached()) / double(judged) : 0.0; }
 
 std::map<std::string, long> ReachMap::why() const

@@ -77,6 +77,9 @@ struct ReachMap
     std::map<std::string, long> verdicts() const;
 };
 
+// A share 0..1 in percent to a tenth, as `reach` prints it and Python reports it (one rounding for both).
+double sharePercent(double share);
+
 // The `count` poses drawn from the skill with `seed` (as `sample` draws them), judged for the chain with
 // the fixed frame at `fixedPose` (in the chain's base frame). Deterministic: the same verdicts whatever
 // the number of threads.
