@@ -101,9 +101,7 @@ bool RobotComparison::setRobot(const RobotPreset& preset)
     show();
     rebuildScene();
     if (auto at = mScene->fixedFrameWorld()) mRobot->placeBeside(*at);
-    followObstacles();
-    mScene->rebuildRobot();
-    requestReach();
+    followObstacles();  // its obstaclesChanged redraws the robot where it now stands and asks for its map
     return true;
 }
 

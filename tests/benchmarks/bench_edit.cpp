@@ -38,16 +38,19 @@ int main(int argc, char** argv)
     auto t0 = Clock::now();
     for (int k = 0; k < n; ++k) scene.rebuildFrame(doc);
     const double frameMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n;
-    // Each edit moves the band's top by up to 0.9 mm, as a handle drag does.
+    // Edit k moves the band's top by up to 0.9 mm, as a handle drag does: the skill, then the overlay.
+    auto edit = [&](int k) {
+        Constraint c = skill->constraints[row];
+        c.max += 0.0001 * (k % 10);
+        doc.setSkill(withConstraint(*doc.skill(), row, c));
+        scene.rebuildData(doc);
+        scene.rebuildFrame(doc);
+    };
     auto edits = [&](const std::function<void()>& follow) {
         std::vector<double> ms;
         for (int k = 0; k < n; ++k) {
-            Constraint c = skill->constraints[row];
-            c.max += 0.0001 * (k % 10);
             const auto start = Clock::now();
-            doc.setSkill(withConstraint(*doc.skill(), row, c));
-            scene.rebuildData(doc);
-            scene.rebuildFrame(doc);
+            edit(k);
             follow();
             ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
         }
@@ -113,12 +116,8 @@ int main(int argc, char** argv)
     recolourMs = 0;
     recolours = 0;
     for (int k = 0; k < 20; ++k) {
-        Constraint c = skill->constraints[row];
-        c.max += 0.0001 * (k % 10);
         const auto start = Clock::now();
-        doc.setSkill(withConstraint(*doc.skill(), row, c));
-        scene.rebuildData(doc);
-        scene.rebuildFrame(doc);
+        edit(k);
         ask();
         double first = 0;
         while (!mapper.isFinished()) {
